@@ -1,0 +1,38 @@
+#include "app/cli/args.h"
+
+namespace bfree::cli {
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+    auto it = values.find(name);
+    return it == values.end() ? fallback : it->second;
+}
+
+std::string Args::choice(const std::string& name, const std::vector<std::string>& allowed) const {
+    const std::string v = get(name, allowed.front());
+    for (const auto& a : allowed)
+        if (a == v) return v;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
+    throw UsageError(name + " must be one of " + list + ", got '" + v + "'");
+}
+
+Args parse_args(int argc, char** argv, int first, const std::set<std::string>& with_value,
+                const std::set<std::string>& flags) {
+    Args args;
+    for (int i = first; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (with_value.count(a)) {
+            if (i + 1 >= argc) throw UsageError(a + " needs a value");
+            args.values[a] = argv[++i];
+        } else if (flags.count(a)) {
+            args.flags.insert(a);
+        } else if (a.size() > 1 && a[0] == '-') {
+            throw UsageError("unknown option '" + a + "'");
+        } else {
+            args.positional.push_back(a);
+        }
+    }
+    return args;
+}
+
+}  // namespace bfree::cli

@@ -1,0 +1,70 @@
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/input.h"
+#include "app/cli/table.h"
+#include "app/io/atomic_file.h"
+#include "core/cut/dijkstra.h"
+#include "core/error.h"
+
+namespace bfree::cli {
+namespace {
+
+// "1,2,3/4,5" -> {{1,2,3},{4,5}}
+std::vector<std::vector<int>> parse_through(const std::string& text) {
+    std::vector<std::vector<int>> lines;
+    std::stringstream all(text);
+    std::string line;
+    while (std::getline(all, line, '/')) {
+        std::vector<int> picks;
+        std::stringstream items(line);
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            try {
+                size_t used = 0;
+                picks.push_back(std::stoi(item, &used));
+                if (used != item.size()) throw std::invalid_argument(item);
+            } catch (const std::exception&) {
+                throw UsageError("--through: '" + item + "' is not a vertex index");
+            }
+        }
+        if (picks.size() < 2) throw UsageError("--through: each polyline needs at least two vertices");
+        lines.push_back(picks);
+    }
+    if (lines.empty()) throw UsageError("--through needs vertex indices");
+    return lines;
+}
+
+}  // namespace
+
+int cmd_cut(int argc, char** argv) {
+    const Args args = parse_args(argc, argv, 2, {"--through", "-o"}, {});
+    if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
+    if (!args.has("--through")) throw UsageError("cut needs --through i,j,k[/l,m,...]");
+    if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
+    const std::vector<std::vector<int>> picks = parse_through(args.get("--through"));
+    const Input in = load_input(args.positional[0], "");
+    require_clean(in.report, in.path);
+    const EdgeGraph graph(in.file.mesh);
+    std::vector<std::vector<int>> paths;
+    for (const auto& line : picks) {
+        try {
+            paths.push_back(path_through(graph, line));
+        } catch (const InvalidInputError& e) {
+            throw InvalidInputError(in.path + ": " + e.what());
+        }
+    }
+    const EdgeList edges = polyline_edges(paths);
+    const CutMesh disk = cut_along_edges(in.file.mesh, edges);
+    const MeshReport after = inspect(disk.mesh);
+    std::cout << "before: " << in.report.topology() << "\nafter:  " << after.topology() << " ("
+              << edges.rows() << " cut edges)\n";
+    write_file_atomic(args.get("-o"), [&](std::ostream& out) {
+        out << format_edge_list(edges, "bfree cut of " + in.path + " through " + args.get("--through"));
+    });
+    return kExitOk;
+}
+
+}  // namespace bfree::cli

@@ -1,0 +1,36 @@
+#include <iostream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/input.h"
+#include "app/cli/table.h"
+#include "app/io/report.h"
+
+namespace bfree::cli {
+
+int cmd_info(int argc, char** argv) {
+    const Args args = parse_args(argc, argv, 2, {"--cut"}, {"--json"});
+    if (args.positional.size() != 1) throw UsageError("info takes one MESH");
+    const Input in = load_input(args.positional[0], args.get("--cut"));
+    if (args.has("--json")) {
+        nlohmann::json j = to_json(in.report);
+        j["file"] = in.path;
+        j["polygons_triangulated"] = in.file.polygons_triangulated;
+        j["notes"] = in.file.notes;
+        if (in.cut) {
+            j["after_cut"] = to_json(in.disk_report);
+            j["after_cut"]["cut_edges"] = cut_edges_of(in).rows();
+        }
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    std::cout << info_text(in.path, in.report);
+    for (const std::string& note : in.file.notes) std::cout << "  note: " << note << "\n";
+    if (in.cut) {
+        std::cout << "after the cut (" << cut_edges_of(in).rows() << " edges):\n"
+                  << info_text(args.get("--cut"), in.disk_report);
+    }
+    return kExitOk;
+}
+
+}  // namespace bfree::cli

@@ -1,0 +1,104 @@
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/input.h"
+#include "app/cli/table.h"
+#include "app/io/atomic_file.h"
+#include "app/io/obj_export.h"
+#include "app/io/report.h"
+#include "core/error.h"
+
+namespace bfree::cli {
+namespace {
+
+PipelineParams params_from(const Args& args) {
+    PipelineParams p;
+    p.holes = args.choice("--holes", {"natural", "fill"}) == "fill" ? Holes::Fill : Holes::Natural;
+    p.weights = args.choice("--weights", {"cotan", "mean-value"}) == "mean-value" ? Weights::MeanValue : Weights::Cotan;
+    p.tensor = args.choice("--tensor", {"inverse", "literal"}) == "literal" ? Tensor::Literal : Tensor::Inverse;
+    p.fixed_qh = !args.has("--no-fixed-qh");
+    return p;
+}
+
+Stage final_from(const Args& args, const PipelineParams& p) {
+    const std::string name = args.get("--final", p.fixed_qh ? "fixed-qh" : "free-qh");
+    const auto stage = stage_from_name(name);
+    if (!stage) throw UsageError("--final must be circle|free-conformal|free-qh|fixed-qh, got '" + name + "'");
+    if (*stage == Stage::FixedQH && !p.fixed_qh) throw UsageError("--final fixed-qh contradicts --no-fixed-qh");
+    return *stage;
+}
+
+void require_extension(const std::string& path, const std::string& ext) {
+    if (path.size() < ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0)
+        throw IoError(path + ": unknown output extension (expected " + ext + ")");
+}
+
+std::string obj_header(const Input& in, Stage s, const PipelineParams& p) {
+    return "bfree " + std::string(stage_name(s)) + " map of " + in.path + "\noptions: " + to_json(p).dump();
+}
+
+void save_stage(const std::string& path, const Input& in, const Pipeline& pipe, Stage s) {
+    save_uv_obj(path, in.file.mesh.V, in.file.mesh.F, pipe.record(s).result.UV, in.disk.mesh.F,
+                obj_header(in, s, pipe.params()));
+}
+
+}  // namespace
+
+int cmd_param(int argc, char** argv) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Args args = parse_args(argc, argv, 2,
+                                 {"--cut", "-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor"},
+                                 {"--no-fixed-qh"});
+    if (args.positional.size() != 1) throw UsageError("param takes one MESH");
+    const PipelineParams params = params_from(args);
+    const Stage final_stage = final_from(args, params);
+    if (args.has("-o")) require_extension(args.get("-o"), ".obj");
+    if (args.has("--report")) require_extension(args.get("--report"), ".json");
+
+    const Input in = load_input(args.positional[0], args.get("--cut"));
+    require_clean(in.report, in.path);
+    const std::string what = in.cut ? in.path + " cut by " + args.get("--cut") : in.path;
+    require_disk(in.disk_report, what, params.holes == Holes::Fill);
+
+    Pipeline pipeline(in.disk.mesh, params);
+    const bool ok = pipeline.run_to(final_stage);
+    std::cout << stage_table(pipeline);
+    if (!ok) {
+        for (int k = 0; k < kNumStages; ++k)
+            if (pipeline.record(Stage(k)).state == StageState::Failed)
+                throw SolverError(in.path + ": stage " + stage_name(Stage(k)) + " failed: " + pipeline.record(Stage(k)).error);
+        throw SolverError(in.path + ": pipeline stopped before " + stage_name(final_stage));
+    }
+    // Everything is computed; now write, each file atomically.
+    if (args.has("--stages-dir")) {
+        const std::string dir = args.get("--stages-dir");
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw IoError(dir + ": cannot create directory: " + ec.message());
+        for (int k = 0; k < kNumStages; ++k)
+            if (pipeline.done(Stage(k))) save_stage(dir + "/" + stage_name(Stage(k)) + ".obj", in, pipeline, Stage(k));
+    }
+    if (args.has("-o")) {
+        save_stage(args.get("-o"), in, pipeline, final_stage);
+        std::cout << "wrote " << args.get("-o") << " (" << stage_name(final_stage) << ")\n";
+    }
+    if (args.has("--report")) {
+        nlohmann::json j;
+        j["mesh"] = to_json(in.report);
+        j["mesh"]["file"] = in.path;
+        if (in.cut) j["cut"] = {{"file", args.get("--cut")}, {"edges", cut_edges_of(in).rows()}, {"after", to_json(in.disk_report)}};
+        j["options"] = to_json(params);
+        j["options"]["final"] = stage_name(final_stage);
+        j["stages"] = nlohmann::json::array();
+        for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
+        j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};
+        j["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+    }
+    return kExitOk;
+}
+
+}  // namespace bfree::cli

@@ -1,0 +1,60 @@
+// bfree: command-line front end of the core pipeline.
+#include <cstring>
+#include <iostream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/error.h"
+
+namespace {
+
+const char* kUsage = R"(usage: bfree <command> [options]
+
+commands:
+  info MESH [--json] [--cut FILE]
+      validation report: counts, components, boundary loops, genus, defects
+  param MESH [--cut FILE] [-o OUT.obj] [--stages-dir DIR] [--report FILE.json]
+             [--final circle|free-conformal|free-qh|fixed-qh] [--holes natural|fill]
+             [--weights cotan|mean-value] [--tensor inverse|literal] [--no-fixed-qh]
+      run the boundary-free pipeline and print the per-stage table
+  metrics UVMESH.obj [--json]
+      METRICS.md summary of any OBJ with texture coordinates
+  cut MESH --through i,j,k[/l,m,...] -o CUTFILE
+      cut along shortest paths through picked vertices
+
+exit codes: 0 ok, 1 usage, 2 bad input or I/O, 3 topology or solver failure
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace bfree;
+    using namespace bfree::cli;
+    if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+        (argc < 2 ? std::cerr : std::cout) << kUsage;
+        return argc < 2 ? kExitUsage : kExitOk;
+    }
+    const std::string command = argv[1];
+    try {
+        if (command == "info") return cmd_info(argc, argv);
+        if (command == "param") return cmd_param(argc, argv);
+        if (command == "metrics") return cmd_metrics(argc, argv);
+        if (command == "cut") return cmd_cut(argc, argv);
+        throw UsageError("unknown command '" + command + "'");
+    } catch (const UsageError& e) {
+        std::cerr << "bfree: " << e.what() << "\n" << kUsage;
+        return kExitUsage;
+    } catch (const TopologyError& e) {
+        std::cerr << "bfree: error: " << e.what() << "\n";
+        return kExitFailure;
+    } catch (const SolverError& e) {
+        std::cerr << "bfree: error: " << e.what() << "\n";
+        return kExitFailure;
+    } catch (const Error& e) {
+        std::cerr << "bfree: error: " << e.what() << "\n";
+        return kExitInput;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "bfree: error: out of memory\n";
+        return kExitFailure;
+    }
+}

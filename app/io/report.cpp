@@ -1,0 +1,83 @@
+#include "app/io/report.h"
+
+namespace bfree {
+
+const char* holes_name(Holes h) { return h == Holes::Natural ? "natural" : "fill"; }
+const char* weights_name(Weights w) { return w == Weights::Cotan ? "cotan" : "mean-value"; }
+const char* tensor_name(Tensor t) { return t == Tensor::Inverse ? "inverse" : "literal"; }
+
+nlohmann::json to_json(const MeshReport& r) {
+    nlohmann::json loops = nlohmann::json::array();
+    for (const auto& l : r.boundary_loops) loops.push_back({{"vertices", l.vertices}, {"length", l.length}});
+    return {{"vertices", r.vertices},
+            {"faces", r.faces},
+            {"edges", r.edges},
+            {"components", r.components},
+            {"boundary_loops", loops},
+            {"euler_characteristic", r.euler_characteristic},
+            {"genus", r.genus},
+            {"topology", r.topology()},
+            {"non_manifold_edges", r.non_manifold_edges},
+            {"inconsistent_edges", r.inconsistent_edges},
+            {"non_manifold_vertices", r.non_manifold_vertices},
+            {"zero_area_faces", r.zero_area_faces},
+            {"duplicate_faces", r.duplicate_faces},
+            {"unreferenced_vertices", r.unreferenced_vertices},
+            {"non_finite_vertices", r.non_finite_vertices},
+            {"openmesh_rejected_faces", r.openmesh_rejected_faces}};
+}
+
+nlohmann::json to_json(const DistortionSummary& s) {
+    return {{"faces", s.faces},
+            {"flipped", s.flipped},
+            {"degenerate", s.degenerate},
+            {"qc_mean", s.qc_mean},
+            {"qc_p95", s.qc_p95},
+            {"qc_max", s.qc_max},
+            {"area_log_abs_mean", s.area_log_abs_mean},
+            {"area_log_abs_p95", s.area_log_abs_p95},
+            {"angle_err_mean_deg", s.angle_err_mean_deg},
+            {"sym_dirichlet", s.sym_dirichlet},
+            {"boundary_self_intersections", s.boundary_self_intersections}};
+}
+
+nlohmann::json to_json(const PipelineParams& p) {
+    return {{"holes", holes_name(p.holes)},
+            {"weights", weights_name(p.weights)},
+            {"tensor", tensor_name(p.tensor)},
+            {"fixed_qh", p.fixed_qh}};
+}
+
+nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
+    const StageRecord& rec = pipeline.record(stage);
+    nlohmann::json j = {{"name", stage_name(stage)}, {"state", state_name(rec.state)}};
+    if (rec.state == StageState::Failed) j["error"] = rec.error;
+    if (rec.state != StageState::Done) return j;
+    const StageResult& r = rec.result;
+    j["seconds"] = r.seconds;
+    j["solve"] = {{"method", r.solve.method},
+                  {"unknowns", r.solve.unknowns},
+                  {"residual", r.solve.residual},
+                  {"assemble_seconds", r.solve.assemble_seconds},
+                  {"analyze_seconds", r.solve.analyze_seconds},
+                  {"factor_seconds", r.solve.factor_seconds},
+                  {"solve_seconds", r.solve.solve_seconds},
+                  {"reused_analysis", r.solve.reused_analysis}};
+    j["metrics"] = to_json(rec.metrics);
+    nlohmann::json diags = nlohmann::json::array();
+    const StageDiagnostics& d = r.diagnostics;
+    if (!d.flipped_faces.empty())
+        diags.push_back({{"kind", "flipped_faces"}, {"count", d.flipped_faces.size()}, {"faces", d.flipped_faces}});
+    if (!d.degenerate_faces.empty())
+        diags.push_back({{"kind", "degenerate_faces"}, {"count", d.degenerate_faces.size()}, {"faces", d.degenerate_faces}});
+    if (!d.boundary_crossings.empty()) {
+        nlohmann::json pairs = nlohmann::json::array();
+        for (const auto& [a, b] : d.boundary_crossings) pairs.push_back({a, b});
+        diags.push_back({{"kind", "boundary_self_intersections"}, {"count", d.boundary_crossings.size()}, {"face_pairs", pairs}});
+    }
+    for (const std::string& note : d.notes) diags.push_back({{"kind", "note"}, {"message", note}});
+    j["diagnostics"] = diags;
+    return j;
+}
+
+}  // namespace bfree

@@ -1,0 +1,21 @@
+#pragma once
+// JSON forms of bfree's results (the `--json` and `--report` outputs).
+#include <nlohmann/json.hpp>
+
+#include "core/mesh/validate.h"
+#include "core/metrics/distortion.h"
+#include "core/pipeline/pipeline.h"
+
+namespace bfree {
+
+nlohmann::json to_json(const MeshReport& report);
+nlohmann::json to_json(const DistortionSummary& summary);
+nlohmann::json to_json(const PipelineParams& params);
+// {"name", "state", "seconds", "solve": {...}, "metrics": {...}, "diagnostics": [...]}
+nlohmann::json stage_json(const Pipeline& pipeline, Stage stage);
+
+const char* holes_name(Holes h);
+const char* weights_name(Weights w);
+const char* tensor_name(Tensor t);
+
+}  // namespace bfree

@@ -1,0 +1,8 @@
+# bfree_core: geometry only. No GL, ImGui, GLFW, tinygltf or stb (checked by a test).
+file(GLOB_RECURSE BFREE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bfree_core STATIC ${BFREE_CORE_SOURCES})
+target_include_directories(bfree_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(bfree_core SYSTEM PUBLIC ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(bfree_core PUBLIC Eigen3::Eigen OpenMeshCore
+  ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+target_compile_definitions(bfree_core PUBLIC _USE_MATH_DEFINES)

@@ -1,0 +1,111 @@
+#include "core/cut/cut_io.h"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace bfree {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<long> parse_ints(const std::string& name, const std::string& line, int line_no) {
+    std::vector<long> out;
+    std::istringstream in(line);
+    std::string tok;
+    while (in >> tok) {
+        long v;
+        auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+        if (ec != std::errc() || ptr != tok.data() + tok.size())
+            throw IoError(name + ": line " + std::to_string(line_no) + ": expected an integer, got '" + tok + "'");
+        out.push_back(v);
+    }
+    return out;
+}
+
+void check_index(const std::string& name, long v, int num_vertices, int line_no) {
+    if (v < 0 || v >= num_vertices)
+        throw IoError(name + ": line " + std::to_string(line_no) + ": vertex " + std::to_string(v) +
+                      " out of range (mesh has " + std::to_string(num_vertices) + " vertices)");
+}
+
+EdgeList to_edges(const std::vector<std::pair<int, int>>& pairs) {
+    EdgeList E(pairs.size(), 2);
+    for (size_t k = 0; k < pairs.size(); ++k) E.row(k) << pairs[k].first, pairs[k].second;
+    return E;
+}
+
+}  // namespace
+
+CutFile parse_cut_file(const std::string& name, const std::string& content, int num_vertices) {
+    std::istringstream in(content);
+    std::string line;
+    std::vector<std::pair<int, int>> pairs;
+    CutFile out;
+    int line_no = 0;
+    if (ends_with(name, ".selection.txt")) {
+        std::vector<std::string> lines;
+        while (std::getline(in, line)) lines.push_back(line);
+        if (lines.empty()) throw IoError(name + ": empty selection file");
+        lines.resize(3);  // missing trailing lines are empty selections
+        const std::vector<long> verts = parse_ints(name, lines[0], 1);
+        parse_ints(name, lines[1], 2);  // faces: validated as integers, unused
+        const std::vector<long> ev = parse_ints(name, lines[2], 3);
+        if (ev.size() % 2) throw IoError(name + ": line 3: odd number of edge vertex indices");
+        for (long v : verts) check_index(name, v, num_vertices, 1);
+        for (size_t k = 0; k < ev.size(); k += 2) {
+            check_index(name, ev[k], num_vertices, 3);
+            check_index(name, ev[k + 1], num_vertices, 3);
+            pairs.push_back({int(ev[k]), int(ev[k + 1])});
+        }
+        if (pairs.empty())
+            for (long v : verts) out.landmarks.push_back(int(v));
+        out.edges = to_edges(pairs);
+        return out;
+    }
+    while (std::getline(in, line)) {
+        ++line_no;
+        const std::string body = line.substr(0, line.find('#'));
+        const std::vector<long> v = parse_ints(name, body, line_no);
+        if (v.empty()) continue;
+        if (v.size() != 2)
+            throw IoError(name + ": line " + std::to_string(line_no) + ": expected 'i j', got " +
+                          std::to_string(v.size()) + " numbers");
+        check_index(name, v[0], num_vertices, line_no);
+        check_index(name, v[1], num_vertices, line_no);
+        if (v[0] == v[1]) throw IoError(name + ": line " + std::to_string(line_no) + ": edge from a vertex to itself");
+        pairs.push_back({int(v[0]), int(v[1])});
+    }
+    out.edges = to_edges(pairs);
+    return out;
+}
+
+CutFile read_cut_file(const std::string& path, int num_vertices) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open cut file (missing or unreadable)");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return parse_cut_file(path, buffer.str(), num_vertices);
+}
+
+void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges) {
+    for (int k = 0; k < cut.rows(); ++k)
+        if (find_edge(mesh_edges, cut(k, 0), cut(k, 1)) < 0)
+            throw IoError(name + ": pair " + std::to_string(k + 1) + " (" + std::to_string(cut(k, 0)) + ", " +
+                          std::to_string(cut(k, 1)) + ") is not an edge of the mesh");
+}
+
+std::string format_edge_list(const EdgeList& edges, const std::string& comment) {
+    std::ostringstream out;
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line)) out << "# " << line << "\n";
+    for (int k = 0; k < edges.rows(); ++k) out << edges(k, 0) << " " << edges(k, 1) << "\n";
+    return out.str();
+}
+
+}  // namespace bfree

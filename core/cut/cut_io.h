@@ -1,0 +1,28 @@
+#pragma once
+// Cut files: edge lists (`i j` per line, 0-based vertex indices, `#` comments) and CGAL
+// `.selection.txt` (line 1 vertices, line 2 faces, line 3 edge vertex pairs).
+#include <string>
+#include <vector>
+
+#include "core/mesh/topology.h"
+
+namespace bfree {
+
+struct CutFile {
+    EdgeList edges;              // #E by 2 vertex pairs as written
+    std::vector<int> landmarks;  // selection line 1 (vertices), when its line 3 is empty
+};
+
+// Reads `path` (format by name: *.selection.txt is CGAL's, anything else an edge list) and
+// checks every index against `num_vertices`. Throws IoError naming the file, the line and
+// the problem.
+CutFile read_cut_file(const std::string& path, int num_vertices);
+CutFile parse_cut_file(const std::string& name, const std::string& content, int num_vertices);
+
+// Checks that every pair is an edge of F; throws IoError naming the file and the first pair that is not.
+void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges);
+
+// Writes an edge list with a comment header.
+std::string format_edge_list(const EdgeList& edges, const std::string& comment);
+
+}  // namespace bfree

@@ -1,0 +1,520 @@
+#include "core/mesh/mesh_io.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace bfree {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    auto dot = path.find_last_of('.');
+    auto slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string ext = path.substr(dot);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+// A parse failure: carries the line number so read_mesh can name it.
+struct ParseError {
+    std::string what;
+    long line;  // 1-based, 0 when not line-related
+};
+
+[[noreturn]] void fail(const std::string& what, long line = 0) { throw ParseError{what, line}; }
+
+// Splits a line into whitespace-separated tokens without copying.
+struct Tokens {
+    std::vector<std::string_view> items;
+    void split(std::string_view line) {
+        items.clear();
+        size_t i = 0;
+        while (i < line.size()) {
+            while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+            size_t j = i;
+            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+            if (j > i) items.push_back(line.substr(i, j - i));
+            i = j;
+        }
+    }
+};
+
+bool parse_double(std::string_view s, double& out) {
+    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+bool parse_long(std::string_view s, long& out) {
+    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+double need_double(std::string_view s, long line, const char* what) {
+    double v;
+    if (!parse_double(s, v)) fail(std::string("expected a number for ") + what + ", got '" + std::string(s) + "'", line);
+    return v;
+}
+
+long need_long(std::string_view s, long line, const char* what) {
+    long v;
+    if (!parse_long(s, v)) fail(std::string("expected an integer for ") + what + ", got '" + std::string(s) + "'", line);
+    return v;
+}
+
+// Iterates lines of a text buffer, tracking the line number.
+struct LineReader {
+    std::string_view text;
+    size_t pos = 0;
+    long number = 0;
+    bool next(std::string_view& line) {
+        if (pos >= text.size()) return false;
+        size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        line = text.substr(pos, end - pos);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        pos = end + 1;
+        ++number;
+        return true;
+    }
+};
+
+std::string_view strip_comment(std::string_view line) {
+    auto hash = line.find('#');
+    return hash == std::string_view::npos ? line : line.substr(0, hash);
+}
+
+// Collects polygons and fan-triangulates them.
+struct FaceBuilder {
+    std::vector<std::array<int, 3>> tris;
+    std::vector<std::array<int, 3>> uv_tris;
+    int polygons = 0;
+    void add(const std::vector<long>& poly, const std::vector<long>& uv, long nv, long line) {
+        if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", line);
+        for (long v : poly)
+            if (v < 0 || v >= nv)
+                fail("face references vertex " + std::to_string(v) + " but there are " +
+                         std::to_string(nv) + " vertices (0-based)", line);
+        if (poly.size() > 3) ++polygons;
+        for (size_t k = 1; k + 1 < poly.size(); ++k) {
+            tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
+            if (!uv.empty()) uv_tris.push_back({int(uv[0]), int(uv[k]), int(uv[k + 1])});
+        }
+    }
+};
+
+void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, const FaceBuilder& faces) {
+    out.mesh.V.resize(verts.size(), 3);
+    for (size_t i = 0; i < verts.size(); ++i)
+        out.mesh.V.row(i) << verts[i][0], verts[i][1], verts[i][2];
+    out.mesh.F.resize(faces.tris.size(), 3);
+    for (size_t f = 0; f < faces.tris.size(); ++f)
+        out.mesh.F.row(f) << faces.tris[f][0], faces.tris[f][1], faces.tris[f][2];
+    out.polygons_triangulated = faces.polygons;
+    if (faces.polygons > 0)
+        out.notes.push_back(std::to_string(faces.polygons) + " polygons fan-triangulated");
+    if (out.mesh.F.rows() == 0) fail("no faces");
+}
+
+// ---------------------------------------------------------------- OBJ
+long obj_index(std::string_view s, long count, long line, const char* what) {
+    long i = need_long(s, line, what);
+    if (i == 0) fail(std::string(what) + " index 0 (OBJ indices start at 1)", line);
+    return i > 0 ? i - 1 : count + i;
+}
+
+MeshFile parse_obj(std::string_view text) {
+    MeshFile out;
+    std::vector<std::array<double, 3>> verts;
+    std::vector<std::array<double, 2>> uvs;
+    FaceBuilder faces;
+    bool all_faces_have_uv = true;
+    int ignored_elements = 0;
+    LineReader reader{text};
+    Tokens tok;
+    std::string_view line;
+    std::vector<long> poly, poly_uv;
+    while (reader.next(line)) {
+        tok.split(strip_comment(line));
+        if (tok.items.empty()) continue;
+        const std::string_view key = tok.items[0];
+        const long ln = reader.number;
+        if (key == "v") {
+            if (tok.items.size() < 4) fail("vertex needs 3 coordinates", ln);
+            verts.push_back({need_double(tok.items[1], ln, "x"), need_double(tok.items[2], ln, "y"),
+                             need_double(tok.items[3], ln, "z")});
+        } else if (key == "vt") {
+            if (tok.items.size() < 3) fail("texture coordinate needs 2 values", ln);
+            uvs.push_back({need_double(tok.items[1], ln, "u"), need_double(tok.items[2], ln, "v")});
+        } else if (key == "f") {
+            poly.clear();
+            poly_uv.clear();
+            bool has_uv = true;
+            for (size_t k = 1; k < tok.items.size(); ++k) {
+                std::string_view t = tok.items[k];
+                size_t slash = t.find('/');
+                poly.push_back(obj_index(t.substr(0, slash), long(verts.size()), ln, "vertex"));
+                std::string_view rest = slash == std::string_view::npos ? "" : t.substr(slash + 1);
+                std::string_view vt = rest.substr(0, rest.find('/'));
+                if (vt.empty()) {
+                    has_uv = false;
+                } else {
+                    long u = obj_index(vt, long(uvs.size()), ln, "texture coordinate");
+                    if (u < 0 || u >= long(uvs.size()))
+                        fail("face references texture coordinate " + std::to_string(u + 1) +
+                                 " but there are " + std::to_string(uvs.size()), ln);
+                    poly_uv.push_back(u);
+                }
+            }
+            if (!has_uv) poly_uv.clear();
+            all_faces_have_uv = all_faces_have_uv && has_uv;
+            faces.add(poly, poly_uv, long(verts.size()), ln);
+        } else if (key == "l" || key == "p") {
+            ++ignored_elements;
+        }
+    }
+    if (ignored_elements > 0)
+        out.notes.push_back(std::to_string(ignored_elements) + " line/point elements ignored");
+    finish(out, verts, faces);
+    if (all_faces_have_uv && !uvs.empty()) {
+        out.UV.resize(uvs.size(), 2);
+        for (size_t i = 0; i < uvs.size(); ++i) out.UV.row(i) << uvs[i][0], uvs[i][1];
+        out.FUV.resize(faces.uv_tris.size(), 3);
+        for (size_t f = 0; f < faces.uv_tris.size(); ++f)
+            out.FUV.row(f) << faces.uv_tris[f][0], faces.uv_tris[f][1], faces.uv_tris[f][2];
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------- OFF
+MeshFile parse_off(std::string_view text) {
+    MeshFile out;
+    LineReader reader{text};
+    Tokens tok;
+    std::string_view line;
+    auto next_tokens = [&]() {
+        while (reader.next(line)) {
+            tok.split(strip_comment(line));
+            if (!tok.items.empty()) return true;
+        }
+        return false;
+    };
+    if (!next_tokens()) fail("empty file");
+    std::string header(tok.items[0]);
+    if (header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
+        fail("missing OFF header (got '" + header + "')", reader.number);
+    const bool homogeneous = header.find('4') != std::string::npos;
+    if (tok.items.size() > 1 && tok.items[1] == "BINARY") fail("binary OFF is not supported", reader.number);
+    std::vector<std::string_view> counts(tok.items.begin() + 1, tok.items.end());
+    if (counts.empty()) {
+        if (!next_tokens()) fail("missing vertex/face counts", reader.number);
+        counts = tok.items;
+    }
+    if (counts.size() < 2) fail("expected 'vertices faces edges' counts", reader.number);
+    const long nv = need_long(counts[0], reader.number, "vertex count");
+    const long nf = need_long(counts[1], reader.number, "face count");
+    if (nv < 0 || nf < 0) fail("negative counts", reader.number);
+    std::vector<std::array<double, 3>> verts;
+    verts.reserve(nv);
+    for (long i = 0; i < nv; ++i) {
+        if (!next_tokens()) fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices", reader.number);
+        if (tok.items.size() < (homogeneous ? 4u : 3u)) fail("vertex needs 3 coordinates", reader.number);
+        const long ln = reader.number;
+        std::array<double, 3> p{need_double(tok.items[0], ln, "x"), need_double(tok.items[1], ln, "y"),
+                                need_double(tok.items[2], ln, "z")};
+        if (homogeneous) {
+            double w = need_double(tok.items[3], ln, "w");
+            for (double& c : p) c /= w;
+        }
+        verts.push_back(p);
+    }
+    FaceBuilder faces;
+    std::vector<long> poly;
+    for (long f = 0; f < nf; ++f) {
+        if (!next_tokens()) fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces", reader.number);
+        const long ln = reader.number;
+        long n = need_long(tok.items[0], ln, "corner count");
+        if (n < 0 || long(tok.items.size()) < n + 1) fail("face lists fewer corners than it declares", ln);
+        poly.clear();
+        for (long k = 0; k < n; ++k) poly.push_back(need_long(tok.items[k + 1], ln, "vertex index"));
+        faces.add(poly, {}, nv, ln);  // trailing tokens are face colours
+    }
+    finish(out, verts, faces);
+    return out;
+}
+
+// ---------------------------------------------------------------- PLY
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+PlyType ply_type(std::string_view s, long line) {
+    static const std::pair<const char*, PlyType> names[] = {
+        {"char", PlyType::Int8},     {"int8", PlyType::Int8},      {"uchar", PlyType::UInt8},
+        {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},    {"int16", PlyType::Int16},
+        {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},  {"int", PlyType::Int32},
+        {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},    {"uint32", PlyType::UInt32},
+        {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+        {"float64", PlyType::Float64}};
+    for (const auto& [name, type] : names)
+        if (s == name) return type;
+    fail("unknown PLY type '" + std::string(s) + "'", line);
+}
+
+size_t ply_size(PlyType t) {
+    switch (t) {
+        case PlyType::Int8: case PlyType::UInt8: return 1;
+        case PlyType::Int16: case PlyType::UInt16: return 2;
+        case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+        case PlyType::Float64: return 8;
+    }
+    return 0;
+}
+
+struct PlyProperty {
+    std::string name;
+    PlyType type;
+    bool is_list = false;
+    PlyType count_type = PlyType::UInt8;
+};
+
+struct PlyElement {
+    std::string name;
+    long count;
+    std::vector<PlyProperty> props;
+};
+
+// Reads scalar values from the body: ascii tokens or binary with either byte order.
+struct PlyBody {
+    std::string_view data;
+    size_t pos = 0;
+    bool ascii = true, big_endian = false;
+    double read(PlyType t) {
+        if (ascii) {
+            while (pos < data.size() && std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
+            size_t end = pos;
+            while (end < data.size() && !std::isspace(static_cast<unsigned char>(data[end]))) ++end;
+            if (end == pos) fail("file ends inside the data");
+            double v = need_double(data.substr(pos, end - pos), 0, "PLY value");
+            pos = end;
+            return v;
+        }
+        size_t n = ply_size(t);
+        if (pos + n > data.size()) fail("file ends inside the binary data");
+        unsigned char b[8];
+        std::memcpy(b, data.data() + pos, n);
+        pos += n;
+        if (big_endian) std::reverse(b, b + n);
+        switch (t) {
+            case PlyType::Int8: return double(static_cast<std::int8_t>(b[0]));
+            case PlyType::UInt8: return double(b[0]);
+            case PlyType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+            case PlyType::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+            case PlyType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+            case PlyType::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+            case PlyType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
+            case PlyType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+        }
+        return 0.0;
+    }
+};
+
+MeshFile parse_ply(std::string_view text) {
+    LineReader reader{text};
+    Tokens tok;
+    std::string_view line;
+    if (!reader.next(line) || line.substr(0, 3) != "ply") fail("missing 'ply' magic", 1);
+    PlyBody body;
+    std::vector<PlyElement> elements;
+    bool has_format = false, ended = false;
+    while (reader.next(line)) {
+        tok.split(line);
+        if (tok.items.empty()) continue;
+        const long ln = reader.number;
+        const std::string_view key = tok.items[0];
+        if (key == "end_header") {
+            ended = true;
+            break;
+        } else if (key == "format" && tok.items.size() >= 2) {
+            has_format = true;
+            body.ascii = tok.items[1] == "ascii";
+            body.big_endian = tok.items[1] == "binary_big_endian";
+            if (!body.ascii && !body.big_endian && tok.items[1] != "binary_little_endian")
+                fail("unknown PLY format '" + std::string(tok.items[1]) + "'", ln);
+        } else if (key == "element" && tok.items.size() >= 3) {
+            elements.push_back({std::string(tok.items[1]), need_long(tok.items[2], ln, "element count"), {}});
+            if (elements.back().count < 0) fail("negative element count", ln);
+        } else if (key == "property" && tok.items.size() >= 3) {
+            if (elements.empty()) fail("property before any element", ln);
+            PlyProperty p;
+            if (tok.items[1] == "list") {
+                if (tok.items.size() < 5) fail("incomplete list property", ln);
+                p = {std::string(tok.items[4]), ply_type(tok.items[3], ln), true, ply_type(tok.items[2], ln)};
+            } else {
+                p = {std::string(tok.items[2]), ply_type(tok.items[1], ln)};
+            }
+            elements.back().props.push_back(p);
+        }
+    }
+    if (!has_format) fail("PLY header has no format line");
+    if (!ended) fail("PLY header has no end_header");
+    body.data = text.substr(std::min(reader.pos, text.size()));
+
+    std::vector<std::array<double, 3>> verts;
+    FaceBuilder faces;
+    long nv = 0;
+    std::vector<long> poly;
+    for (const PlyElement& el : elements) {
+        const bool is_vertex = el.name == "vertex", is_face = el.name == "face";
+        int xyz[3] = {-1, -1, -1};
+        for (size_t k = 0; k < el.props.size(); ++k)
+            for (int c = 0; c < 3; ++c)
+                if (el.props[k].name == std::string(1, char('x' + c))) xyz[c] = int(k);
+        if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) fail("vertex element lacks x, y or z");
+        if (is_vertex) nv = el.count;
+        for (long i = 0; i < el.count; ++i) {
+            std::array<double, 3> p{0, 0, 0};
+            bool got_face = false;
+            for (size_t k = 0; k < el.props.size(); ++k) {
+                const PlyProperty& pr = el.props[k];
+                if (pr.is_list) {
+                    long n = long(body.read(pr.count_type));
+                    if (n < 0 || n > 1000000) fail("implausible list length " + std::to_string(n));
+                    const bool indices = is_face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+                    if (indices) poly.clear();
+                    for (long j = 0; j < n; ++j) {
+                        double v = body.read(pr.type);
+                        if (indices) poly.push_back(long(v));
+                    }
+                    if (indices) got_face = true;
+                } else {
+                    double v = body.read(pr.type);
+                    for (int c = 0; c < 3; ++c)
+                        if (int(k) == xyz[c]) p[c] = v;
+                }
+            }
+            if (is_vertex) verts.push_back(p);
+            if (got_face) faces.add(poly, {}, nv, 0);
+        }
+    }
+    MeshFile out;
+    finish(out, verts, faces);
+    return out;
+}
+
+// ---------------------------------------------------------------- STL
+struct Welder {
+    std::vector<std::array<double, 3>> verts;
+    std::unordered_map<std::string, int> index;
+    int add(const std::array<double, 3>& p) {
+        std::string key(reinterpret_cast<const char*>(p.data()), sizeof(double) * 3);
+        auto [it, inserted] = index.try_emplace(key, int(verts.size()));
+        if (inserted) verts.push_back(p);
+        return it->second;
+    }
+};
+
+MeshFile parse_stl_binary(std::string_view text) {
+    std::uint32_t n;
+    std::memcpy(&n, text.data() + 80, 4);
+    Welder weld;
+    FaceBuilder faces;
+    std::vector<long> tri(3);
+    for (std::uint32_t f = 0; f < n; ++f) {
+        const char* rec = text.data() + 84 + 50 * size_t(f) + 12;  // skip the normal
+        for (int c = 0; c < 3; ++c) {
+            float xyz[3];
+            std::memcpy(xyz, rec + 12 * c, 12);
+            tri[c] = weld.add({xyz[0], xyz[1], xyz[2]});
+        }
+        faces.add(tri, {}, long(weld.verts.size()), 0);
+    }
+    MeshFile out;
+    finish(out, weld.verts, faces);
+    return out;
+}
+
+MeshFile parse_stl_ascii(std::string_view text) {
+    LineReader reader{text};
+    Tokens tok;
+    std::string_view line;
+    Welder weld;
+    FaceBuilder faces;
+    std::vector<long> poly;
+    bool in_loop = false;
+    while (reader.next(line)) {
+        tok.split(line);
+        if (tok.items.empty()) continue;
+        const long ln = reader.number;
+        if (tok.items[0] == "outer") {
+            in_loop = true;
+            poly.clear();
+        } else if (tok.items[0] == "vertex") {
+            if (!in_loop || tok.items.size() < 4) fail("misplaced or incomplete vertex", ln);
+            poly.push_back(weld.add({need_double(tok.items[1], ln, "x"), need_double(tok.items[2], ln, "y"),
+                                     need_double(tok.items[3], ln, "z")}));
+        } else if (tok.items[0] == "endloop") {
+            if (!in_loop) fail("endloop without outer loop", ln);
+            in_loop = false;
+            faces.add(poly, {}, long(weld.verts.size()), ln);
+        }
+    }
+    if (in_loop) fail("file ends inside a facet", reader.number);
+    MeshFile out;
+    finish(out, weld.verts, faces);
+    return out;
+}
+
+MeshFile parse_stl(std::string_view text) {
+    if (text.size() >= 84) {
+        std::uint32_t n;
+        std::memcpy(&n, text.data() + 80, 4);
+        if (text.size() == 84 + 50 * std::uint64_t(n)) return parse_stl_binary(text);
+    }
+    if (text.substr(0, 5) == "solid") return parse_stl_ascii(text);
+    fail("neither ascii STL ('solid ...') nor binary STL of consistent size");
+}
+
+}  // namespace
+
+bool is_mesh_extension(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
+}
+
+MeshFile read_mesh_from_string(const std::string& name, const std::string& content) {
+    const std::string ext = lower_extension(name);
+    if (!is_mesh_extension(name))
+        throw IoError(name + ": unknown mesh extension '" + ext + "' (expected .obj, .off, .ply or .stl)");
+    if (content.empty()) throw IoError(name + ": file is empty");
+    try {
+        if (ext == ".obj") return parse_obj(content);
+        if (ext == ".off") return parse_off(content);
+        if (ext == ".ply") return parse_ply(content);
+        return parse_stl(content);
+    } catch (const ParseError& e) {
+        std::string where = e.line > 0 ? " (line " + std::to_string(e.line) + ")" : "";
+        throw IoError(name + ": " + e.what + where);
+    }
+}
+
+MeshFile read_mesh(const std::string& path) {
+    if (!is_mesh_extension(path))
+        throw IoError(path + ": unknown mesh extension '" + lower_extension(path) +
+                      "' (expected .obj, .off, .ply or .stl)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(path + ": cannot open file (missing or unreadable)");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) throw IoError(path + ": read error");
+    return read_mesh_from_string(path, buffer.str());
+}
+
+}  // namespace bfree

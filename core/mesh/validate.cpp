@@ -1,0 +1,139 @@
+#include "core/mesh/validate.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+
+#include "core/error.h"
+#include "core/mesh/openmesh_adapter.h"
+#include "core/mesh/topology.h"
+
+namespace bfree {
+namespace {
+
+bool is_zero_area(const Mesh& mesh, int f) {
+    const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
+    if (a == b || b == c || a == c) return true;
+    const double l = longest_edge(mesh, f);
+    return 2.0 * face_area(mesh, f) <= 1e-12 * l * l;
+}
+
+void count_face_defects(const Mesh& mesh, MeshReport& r) {
+    std::vector<std::pair<std::array<int, 3>, int>> sorted_faces;
+    sorted_faces.reserve(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        if (is_zero_area(mesh, f)) r.zero_area_face_ids.push_back(f);
+        std::array<int, 3> key{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
+        std::sort(key.begin(), key.end());
+        sorted_faces.push_back({key, f});
+    }
+    std::sort(sorted_faces.begin(), sorted_faces.end());
+    for (size_t k = 1; k < sorted_faces.size(); ++k)
+        if (sorted_faces[k].first == sorted_faces[k - 1].first)
+            r.duplicate_face_ids.push_back(sorted_faces[k].second);
+    std::sort(r.duplicate_face_ids.begin(), r.duplicate_face_ids.end());
+    r.zero_area_faces = static_cast<int>(r.zero_area_face_ids.size());
+    r.duplicate_faces = static_cast<int>(r.duplicate_face_ids.size());
+}
+
+void count_vertex_defects(const Mesh& mesh, const EdgeIncidence& inc, MeshReport& r) {
+    std::vector<char> referenced(mesh.num_vertices(), 0);
+    for (int k = 0; k < mesh.F.size(); ++k) referenced[mesh.F.data()[k]] = 1;
+    for (int i = 0; i < mesh.num_vertices(); ++i) {
+        if (!referenced[i]) ++r.unreferenced_vertices;
+        if (!mesh.V.row(i).allFinite()) ++r.non_finite_vertices;
+    }
+    // A vertex with several fans (joined only through manifold edges) is non-manifold.
+    CornerVertices fans = split_along_edges(mesh.F, mesh.num_vertices(), inc,
+                                            std::vector<char>(inc.E.rows(), 0));
+    for (size_t k = 1; k < fans.origin.size(); ++k)
+        if (fans.origin[k] == fans.origin[k - 1] &&
+            (r.non_manifold_vertex_ids.empty() || r.non_manifold_vertex_ids.back() != fans.origin[k]))
+            r.non_manifold_vertex_ids.push_back(fans.origin[k]);
+    r.non_manifold_vertices = static_cast<int>(r.non_manifold_vertex_ids.size());
+}
+
+}  // namespace
+
+MeshReport inspect(const Mesh& mesh) {
+    MeshReport r;
+    r.vertices = mesh.num_vertices();
+    r.faces = mesh.num_faces();
+    if (r.faces == 0) return r;
+    const EdgeIncidence inc = edge_incidence(mesh.F);
+    r.edges = static_cast<int>(inc.E.rows());
+    for (int e = 0; e < r.edges; ++e) {
+        if (inc.face_count[e] > 2) ++r.non_manifold_edges;
+        else if (inc.same_winding[e] > 0) ++r.inconsistent_edges;
+    }
+    r.components = face_components(mesh.F, r.vertices).count;
+    for (const auto& loop : boundary_loops(mesh.F, r.vertices))
+        r.boundary_loops.push_back({static_cast<int>(loop.size()), loop_length(mesh.V, loop)});
+    std::sort(r.boundary_loops.begin(), r.boundary_loops.end(),
+              [](const BoundaryLoopInfo& a, const BoundaryLoopInfo& b) { return a.length > b.length; });
+    count_face_defects(mesh, r);
+    count_vertex_defects(mesh, inc, r);
+    r.euler_characteristic = (r.vertices - r.unreferenced_vertices) - r.edges + r.faces;
+    r.genus = (2 * r.components - r.euler_characteristic - int(r.boundary_loops.size())) / 2;
+    r.openmesh_rejected_faces = static_cast<int>(to_openmesh(mesh).rejected_faces.size());
+    return r;
+}
+
+std::string MeshReport::topology() const {
+    if (faces == 0) return "empty";
+    if (components > 1) return std::to_string(components) + " components";
+    if (!is_manifold()) return "non-manifold";
+    const int loops = static_cast<int>(boundary_loops.size());
+    if (loops == 0) return "closed genus " + std::to_string(genus);
+    std::string s = genus == 0 ? "disk" : "genus " + std::to_string(genus) + " with boundary";
+    if (loops == 2 && genus == 0) return "annulus (disk with 1 hole)";
+    if (loops > 1) s += " with " + std::to_string(loops - 1) + (loops == 2 ? " hole" : " holes");
+    return s;
+}
+
+void require_clean(const MeshReport& r, const std::string& name) {
+    const std::string prefix = name + ": ";
+    if (r.faces == 0) throw InvalidInputError(prefix + "mesh has no faces");
+    if (r.non_finite_vertices > 0)
+        throw InvalidInputError(prefix + std::to_string(r.non_finite_vertices) +
+                                " vertices have NaN or infinite coordinates");
+    if (r.non_manifold_edges > 0)
+        throw InvalidInputError(prefix + std::to_string(r.non_manifold_edges) +
+                                " non-manifold edges (more than two faces on one edge)");
+    if (r.inconsistent_edges > 0)
+        throw InvalidInputError(prefix + std::to_string(r.inconsistent_edges) +
+                                " edges with inconsistently oriented faces (fix the winding)");
+    if (r.non_manifold_vertices > 0)
+        throw InvalidInputError(prefix + std::to_string(r.non_manifold_vertices) +
+                                " non-manifold vertices (first: vertex " +
+                                std::to_string(r.non_manifold_vertex_ids.front()) + ")");
+    if (r.duplicate_faces > 0)
+        throw InvalidInputError(prefix + std::to_string(r.duplicate_faces) + " duplicate faces (first: face " +
+                                std::to_string(r.duplicate_face_ids.front()) + ")");
+    if (r.zero_area_faces > 0)
+        throw InvalidInputError(prefix + std::to_string(r.zero_area_faces) + " zero-area faces (first: face " +
+                                std::to_string(r.zero_area_face_ids.front()) + ")");
+}
+
+void require_disk(const MeshReport& r, const std::string& name, bool allow_annulus) {
+    const std::string prefix = name + ": ";
+    require_clean(r, name);
+    if (r.components > 1)
+        throw TopologyError(prefix + "mesh has " + std::to_string(r.components) +
+                            " connected components; parameterize one piece at a time");
+    if (r.boundary_loops.empty())
+        throw TopologyError(prefix + "mesh is closed (genus " + std::to_string(r.genus) +
+                            "); give a cut with --cut FILE to open it into a disk");
+    if (r.genus > 0)
+        throw TopologyError(prefix + "mesh has genus " + std::to_string(r.genus) + " with " +
+                            std::to_string(r.boundary_loops.size()) +
+                            " boundary loops; cut through every handle (--cut FILE) to make a disk");
+    if (r.boundary_loops.size() == 2 && !allow_annulus)
+        throw TopologyError(prefix + "mesh is an annulus (2 boundary loops, 3D lengths " +
+                            std::to_string(r.boundary_loops[0].length) + " and " +
+                            std::to_string(r.boundary_loops[1].length) +
+                            "); its map collapses unless the hole is cut to the outer loop "
+                            "(--cut FILE) or filled (--holes fill)");
+}
+
+}  // namespace bfree

@@ -1,0 +1,57 @@
+#pragma once
+// What a mesh is, before anything runs on it: counts, topology and defects.
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace bfree {
+
+struct BoundaryLoopInfo {
+    int vertices = 0;
+    double length = 0.0;  // 3D length
+};
+
+struct MeshReport {
+    int vertices = 0;  // all rows of V
+    int faces = 0;
+    int edges = 0;
+    int components = 0;
+    std::vector<BoundaryLoopInfo> boundary_loops;  // longest first
+    int euler_characteristic = 0;                  // V - E + F over referenced vertices
+    int genus = 0;                                 // summed over components; valid when manifold
+    int non_manifold_edges = 0;       // edges with more than two faces
+    int inconsistent_edges = 0;       // edges whose two faces run the same direction
+    int non_manifold_vertices = 0;    // vertices whose faces form more than one fan
+    int zero_area_faces = 0;          // 2A <= 1e-12 * longest edge^2, or repeated corner
+    int duplicate_faces = 0;          // faces on the same vertex set as an earlier face
+    int unreferenced_vertices = 0;
+    int non_finite_vertices = 0;
+    int openmesh_rejected_faces = 0;  // faces OpenMesh's add_face refused
+    std::vector<int> zero_area_face_ids, duplicate_face_ids, non_manifold_vertex_ids;
+
+    bool is_manifold() const {
+        return non_manifold_edges == 0 && inconsistent_edges == 0 && non_manifold_vertices == 0;
+    }
+    // Connected, manifold, genus 0, at least one boundary loop: what the pipeline accepts.
+    bool is_disk() const {
+        return components == 1 && is_manifold() && genus == 0 && !boundary_loops.empty();
+    }
+    // "disk", "disk with 2 holes", "closed genus 1", "2 components", ...
+    std::string topology() const;
+};
+
+MeshReport inspect(const Mesh& mesh);
+
+// Throws InvalidInputError for defects no cut can mend: no faces, non-finite coordinates,
+// non-manifold or inconsistently wound edges, non-manifold vertices, duplicate or zero-area
+// faces. `name` (a file name) starts the message.
+void require_clean(const MeshReport& report, const std::string& name);
+
+// Throws TopologyError unless the surface is one disk (holes allowed): closed, genus > 0 and
+// several pieces are refused, each with what to do. An annulus (exactly two loops) is refused
+// unless `allow_annulus`: with free ("natural") hole vertices its map collapses (METHOD.md,
+// known failure modes); filling the hole makes it a disk.
+void require_disk(const MeshReport& report, const std::string& name, bool allow_annulus = false);
+
+}  // namespace bfree

@@ -1,0 +1,150 @@
+#include "core/metrics/distortion.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/metrics/boundary_intersections.h"
+#include "core/ops/tensors.h"
+
+namespace bfree {
+namespace {
+
+double corner_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+}
+
+// Singular values of a 2x2 matrix, closed form of METRICS.md.
+void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
+    const double a = J(0, 0), b = J(0, 1), c = J(1, 0), d = J(1, 1);
+    const double cq = std::hypot(a + d, c - b) / 2.0, aq = std::hypot(a - d, c + b) / 2.0;
+    s1 = cq + aq;
+    s2 = std::abs(cq - aq);
+}
+
+}  // namespace
+
+FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
+                               const RowMatrix3i& FUV) {
+    const int nf = static_cast<int>(F.rows());
+    FaceDistortion d;
+    d.area3.resize(nf);
+    d.area2.resize(nf);
+    d.s1.resize(nf);
+    d.s2.resize(nf);
+    d.qc.resize(nf);
+    d.log_area.setZero(nf);
+    d.angle_ratio.resize(nf, 3);
+    d.angle_err_deg.resize(nf, 3);
+    d.flipped.assign(nf, 0);
+    d.degenerate.assign(nf, 0);
+    for (int f = 0; f < nf; ++f) {
+        const Matrix32d q = flatten_triangle(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+        Matrix32d u;
+        for (int a = 0; a < 3; ++a) u.row(a) = UV.row(FUV(f, a));
+        const Eigen::Matrix2d DU = edge_matrix(u), DQ = edge_matrix(q);
+        d.area3(f) = 0.5 * DQ.determinant();
+        d.area2(f) = 0.5 * DU.determinant();
+        double longest = 0.0;
+        for (int a = 0; a < 3; ++a) {
+            const Eigen::Vector2d eu1 = u.row((a + 1) % 3) - u.row(a), eu2 = u.row((a + 2) % 3) - u.row(a);
+            const Eigen::Vector2d eq1 = q.row((a + 1) % 3) - q.row(a), eq2 = q.row((a + 2) % 3) - q.row(a);
+            const double uv_angle = corner_angle(eu1, eu2), angle3 = corner_angle(eq1, eq2);
+            d.angle_ratio(f, a) = uv_angle / angle3;
+            d.angle_err_deg(f, a) = std::abs(uv_angle - angle3) * 180.0 / M_PI;
+            longest = std::max(longest, eu1.squaredNorm());
+        }
+        d.degenerate[f] = !u.allFinite() || !(std::abs(2.0 * d.area2(f)) > 1e-12 * longest) ||
+                          !(d.area3(f) > 0.0);
+        singular_values(DU * DQ.inverse(), d.s1(f), d.s2(f));
+        d.qc(f) = d.degenerate[f] ? INFINITY : d.s1(f) / d.s2(f);
+    }
+    // Majority orientation by 3D area; then normalized log area ratios.
+    double positive = 0, negative = 0, sum2 = 0, sum3 = 0;
+    for (int f = 0; f < nf; ++f) {
+        if (d.degenerate[f]) continue;
+        (d.area2(f) > 0 ? positive : negative) += d.area3(f);
+        sum2 += std::abs(d.area2(f));
+        sum3 += d.area3(f);
+    }
+    d.majority_sign = positive >= negative ? 1 : -1;
+    for (int f = 0; f < nf; ++f) {
+        if (d.degenerate[f]) continue;
+        d.flipped[f] = d.area2(f) * d.majority_sign < 0;
+        d.log_area(f) = std::log((std::abs(d.area2(f)) / sum2) / (d.area3(f) / sum3));
+    }
+    return d;
+}
+
+double weighted_percentile(const Eigen::VectorXd& values, const Eigen::VectorXd& weights,
+                           const std::vector<char>& mask, double q) {
+    std::vector<int> order;
+    double total = 0.0;
+    for (int i = 0; i < values.size(); ++i)
+        if (mask[i]) {
+            order.push_back(i);
+            total += weights(i);
+        }
+    if (order.empty()) return 0.0;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return values(a) < values(b); });
+    double cumulative = 0.0;
+    for (int i : order) {
+        cumulative += weights(i);
+        if (cumulative >= q * total) return values(i);
+    }
+    return values(order.back());
+}
+
+DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections) {
+    DistortionSummary s;
+    const int nf = static_cast<int>(d.qc.size());
+    s.faces = nf;
+    s.boundary_self_intersections = boundary_self_intersections;
+    std::vector<char> valid(nf);
+    double weight = 0, sum2 = 0;
+    for (int f = 0; f < nf; ++f) {
+        valid[f] = !d.degenerate[f];
+        s.flipped += d.flipped[f];
+        s.degenerate += d.degenerate[f];
+        if (!valid[f]) continue;
+        weight += d.area3(f);
+        sum2 += std::abs(d.area2(f));
+    }
+    const Eigen::VectorXd log_abs = d.log_area.cwiseAbs();
+    // Scale making sum|A2| = sum A3: singular values scale by sqrt of the area ratio.
+    const double k = sum2 > 0 ? std::sqrt(weight / sum2) : 1.0;
+    for (int f = 0; f < nf; ++f) {
+        if (!valid[f]) continue;
+        const double w = d.area3(f);
+        s.qc_mean += w * d.qc(f);
+        s.qc_max = std::max(s.qc_max, d.qc(f));
+        s.area_log_abs_mean += w * log_abs(f);
+        const double a = k * d.s1(f), b = k * d.s2(f);
+        s.sym_dirichlet += w * (a * a + b * b + 1.0 / (a * a) + 1.0 / (b * b)) / 4.0;
+    }
+    if (weight > 0) {
+        s.qc_mean /= weight;
+        s.area_log_abs_mean /= weight;
+        s.sym_dirichlet /= weight;
+    }
+    s.qc_p95 = weighted_percentile(d.qc, d.area3, valid, 0.95);
+    s.area_log_abs_p95 = weighted_percentile(log_abs, d.area3, valid, 0.95);
+    double angle_sum = 0;
+    int corners = 0;
+    for (int f = 0; f < nf; ++f)
+        for (int a = 0; a < 3; ++a)
+            if (std::isfinite(d.angle_err_deg(f, a))) {
+                angle_sum += d.angle_err_deg(f, a);
+                ++corners;
+            }
+    s.angle_err_mean_deg = corners ? angle_sum / corners : 0.0;
+    return s;
+}
+
+DistortionSummary distortion_summary(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
+                                     const RowMatrix3i& FUV) {
+    return summarize(face_distortion(V, F, UV, FUV), count_boundary_self_intersections(FUV, UV));
+}
+
+}  // namespace bfree

@@ -1,0 +1,48 @@
+#pragma once
+// Distortion of a UV map, exactly as ../shared/METRICS.md defines it: per face, per corner and
+// summarized. Independent of vertex order and of the map's global scale, rotation, translation.
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace bfree {
+
+struct FaceDistortion {
+    Eigen::VectorXd area3;      // #F 3D area
+    Eigen::VectorXd area2;      // #F signed UV area
+    Eigen::VectorXd s1, s2;     // #F singular values of J (flat 3D triangle -> UV), s1 >= s2
+    Eigen::VectorXd qc;         // #F s1 / s2 (infinite when degenerate)
+    Eigen::VectorXd log_area;   // #F log of normalized UV area over normalized 3D area
+    RowMatrix3d angle_ratio;    // #F by 3 UV angle / 3D angle per corner
+    RowMatrix3d angle_err_deg;  // #F by 3 |UV angle - 3D angle| in degrees
+    std::vector<char> flipped;     // #F opposite to the majority orientation (not degenerate)
+    std::vector<char> degenerate;  // #F |2 A2| <= 1e-12 (longest UV edge)^2, or non-finite UV
+    int majority_sign = 1;         // +1: counter-clockwise carries more 3D area
+};
+
+// V #V by 3, F #F by 3, UV #U by 2, FUV #F by 3 (indices into UV; F itself when UV is per vertex).
+FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
+                               const RowMatrix3i& FUV);
+
+struct DistortionSummary {
+    int faces = 0, flipped = 0, degenerate = 0;
+    double qc_mean = 0, qc_p95 = 0, qc_max = 0;
+    double area_log_abs_mean = 0, area_log_abs_p95 = 0;
+    double angle_err_mean_deg = 0;
+    double sym_dirichlet = 0;
+    int boundary_self_intersections = 0;
+};
+
+// METRICS.md summary: 3D-area-weighted means and percentiles (weighted p95 = smallest value
+// whose cumulative weight reaches 95%), degenerate faces excluded from QC/area/Dirichlet.
+DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections);
+
+// Everything at once for a map with its own UV indexing.
+DistortionSummary distortion_summary(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
+                                     const RowMatrix3i& FUV);
+
+// Area-weighted percentile of `values` (q in [0,1]) over entries with mask = 1.
+double weighted_percentile(const Eigen::VectorXd& values, const Eigen::VectorXd& weights,
+                           const std::vector<char>& mask, double q);
+
+}  // namespace bfree

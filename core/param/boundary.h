@@ -1,0 +1,22 @@
+#pragma once
+// Boundary loops of a disk-like mesh and the stage-0 circle boundary.
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace bfree {
+
+struct Boundary {
+    std::vector<std::vector<int>> loops;  // face-orientation order (counter-clockwise outer loop)
+    int outer = -1;                       // index of the longest loop by 3D length
+    std::vector<int> all_vertices() const;  // every boundary vertex, loop by loop
+};
+
+// Throws TopologyError when the mesh has no boundary.
+Boundary find_boundary(const Mesh& mesh);
+
+// Positions on the unit circle by 3D arc length, loop[0] at angle 0, counter-clockwise.
+// Returns #loop by 2.
+RowMatrix2d circle_by_arc_length(const RowMatrix3d& V, const std::vector<int>& loop);
+
+}  // namespace bfree

@@ -1,0 +1,24 @@
+#include "core/param/circle_conformal.h"
+
+#include <chrono>
+
+#include "core/param/boundary.h"
+
+namespace bfree {
+
+StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, SolverCache* cache) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Boundary boundary = find_boundary(mesh);
+    const std::vector<int>& outer = boundary.loops[boundary.outer];
+    const RowMatrix2d circle = circle_by_arc_length(mesh.V, outer);
+    const bool cotan = params.weights == Weights::Cotan;
+    const SparseMatrix L = cotan ? cotan_laplacian(mesh) : mean_value_laplacian(mesh);
+    StageResult r;
+    r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.UV = solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
+    r.diagnostics = diagnose(mesh, r.UV);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace bfree

@@ -1,0 +1,36 @@
+#include "core/param/free_conformal.h"
+
+#include <chrono>
+
+#include "core/ops/tensors.h"
+
+namespace bfree {
+
+PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0) {
+    const FaceTensors t = face_tensors(mesh, UV0);
+    const std::vector<Eigen::Matrix3d> K = cot_stiffness_blocks(mesh);
+    PoissonSystem s;
+    s.L = assemble(mesh.F, mesh.num_vertices(), K);
+    s.b = apply_blocks(mesh.F, mesh.num_vertices(), K, t.fragment);
+    for (int f = 0; f < mesh.num_faces(); ++f) s.constant += (t.fragment[f].transpose() * K[f] * t.fragment[f]).trace();
+    return s;
+}
+
+RowMatrix2d solve_pinned(const PoissonSystem& system, const RowMatrix2d& anchor, SolverCache* cache,
+                         const std::string& stage, SolveInfo& info) {
+    const RowMatrix2d pin = anchor.row(kPinnedVertex);
+    return solve_with_fixed(system.L, {kPinnedVertex}, pin, system.b, true, cache, stage, info);
+}
+
+StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PoissonSystem system = free_conformal_system(mesh, UV0);
+    StageResult r;
+    r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.UV = solve_pinned(system, UV0, cache, "free-conformal", r.solve);
+    r.diagnostics = diagnose(mesh, r.UV);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace bfree

@@ -1,0 +1,27 @@
+#pragma once
+// Stage 1: boundary-free conformal map (Poisson). Fragments of stage 0's map give
+// b = sum_t K3_t x'_t; L u = b is solved on all vertices with the 3D cot Laplacian, vertex 0
+// pinned at its stage-0 position (sum b = 0 keeps the pinned system consistent).
+#include "core/param/stage_result.h"
+
+namespace bfree {
+
+struct PoissonSystem {
+    SparseMatrix L;  // #V by #V
+    RowMatrix2d b;   // #V by 2
+    double constant = 0.0;  // sum_t x_t^T K_t x_t, so E(u) = u^T L u - 2 b.u + constant >= 0
+};
+
+// The stage-1 system built from a stage-0 map UV0 (#V by 2).
+PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0);
+
+StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache = nullptr);
+
+// Vertex pinned by the boundary-free stages.
+constexpr int kPinnedVertex = 0;
+
+// Solves a Poisson system with kPinnedVertex fixed at `anchor`'s position; `stage` names errors.
+RowMatrix2d solve_pinned(const PoissonSystem& system, const RowMatrix2d& anchor, SolverCache* cache,
+                         const std::string& stage, SolveInfo& info);
+
+}  // namespace bfree

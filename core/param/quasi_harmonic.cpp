@@ -1,0 +1,88 @@
+#include "core/param/quasi_harmonic.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "core/ops/tensors.h"
+#include "core/param/boundary.h"
+
+namespace bfree {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<Eigen::Matrix2d> tensors_of(const Mesh& mesh, const FaceTensors& t, Tensor option,
+                                        const std::string& stage) {
+    std::vector<Eigen::Matrix2d> M(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        M[f] = option == Tensor::Inverse ? tensor_inverse(t, f) : tensor_literal(t, f);
+        if (!M[f].allFinite())
+            throw SolverError(stage + ": tensor of face " + std::to_string(f) +
+                              " is not finite (its triangle in the previous map is degenerate)");
+    }
+    return M;
+}
+
+std::vector<Eigen::Matrix3d> stiffness_blocks(const Mesh& mesh, const FaceTensors& t,
+                                              const std::vector<Eigen::Matrix2d>& M, const std::string& stage) {
+    std::vector<Eigen::Matrix3d> K(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        K[f] = tensor_stiffness(t.planar[f], M[f]);
+        if (!K[f].allFinite())
+            throw SolverError(stage + ": stiffness of face " + std::to_string(f) +
+                              " is not finite (zero-area triangle in the previous map)");
+    }
+    return K;
+}
+
+}  // namespace
+
+std::vector<Eigen::Matrix2d> quasi_harmonic_tensors(const Mesh& mesh, const RowMatrix2d& P, Tensor option,
+                                                    const std::string& stage) {
+    return tensors_of(mesh, face_tensors(mesh, P), option, stage);
+}
+
+PoissonSystem free_quasi_harmonic_system(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option) {
+    const FaceTensors t = face_tensors(mesh, UV1);
+    const auto K = stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "free-qh"), "free-qh");
+    PoissonSystem s;
+    s.L = assemble(mesh.F, mesh.num_vertices(), K);
+    s.b = apply_blocks(mesh.F, mesh.num_vertices(), K, t.fragment);
+    for (int f = 0; f < mesh.num_faces(); ++f) s.constant += (t.fragment[f].transpose() * K[f] * t.fragment[f]).trace();
+    return s;
+}
+
+StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option, SolverCache* cache) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PoissonSystem system = free_quasi_harmonic_system(mesh, UV1, option);
+    StageResult r;
+    r.solve.assemble_seconds = seconds_since(t0);
+    r.UV = solve_pinned(system, UV1, cache, "free-qh", r.solve);
+    r.diagnostics = diagnose(mesh, r.UV);
+    r.seconds = seconds_since(t0);
+    return r;
+}
+
+SparseMatrix fixed_quasi_harmonic_operator(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option) {
+    const FaceTensors t = face_tensors(mesh, UV2);
+    return assemble(mesh.F, mesh.num_vertices(),
+                    stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "fixed-qh"), "fixed-qh"));
+}
+
+StageResult fixed_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option, SolverCache* cache) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SparseMatrix L = fixed_quasi_harmonic_operator(mesh, UV2, option);
+    const std::vector<int> fixed = find_boundary(mesh).all_vertices();
+    RowMatrix2d fixed_uv(fixed.size(), 2);
+    for (size_t k = 0; k < fixed.size(); ++k) fixed_uv.row(k) = UV2.row(fixed[k]);
+    StageResult r;
+    r.solve.assemble_seconds = seconds_since(t0);
+    r.UV = solve_with_fixed(L, fixed, fixed_uv, RowMatrix2d(), true, cache, "fixed-qh", r.solve);
+    r.diagnostics = diagnose(mesh, r.UV);
+    r.seconds = seconds_since(t0);
+    return r;
+}
+
+}  // namespace bfree

@@ -1,0 +1,20 @@
+#include "core/param/stage_result.h"
+
+#include "core/metrics/boundary_intersections.h"
+#include "core/metrics/distortion.h"
+
+namespace bfree {
+
+StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV) {
+    StageDiagnostics d;
+    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        if (fd.flipped[f]) d.flipped_faces.push_back(f);
+        if (fd.degenerate[f]) d.degenerate_faces.push_back(f);
+    }
+    d.boundary_crossings = boundary_self_intersections(mesh.F, UV);
+    if (fd.majority_sign < 0) d.notes.push_back("map is mirrored (clockwise majority orientation)");
+    return d;
+}
+
+}  // namespace bfree

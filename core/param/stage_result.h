@@ -1,0 +1,28 @@
+#pragma once
+// What every stage function returns: the map, how its solve went, and what is wrong with it.
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/solve/linear_solve.h"
+
+namespace bfree {
+
+struct StageDiagnostics {
+    std::vector<int> flipped_faces;     // faces against the map's majority orientation
+    std::vector<int> degenerate_faces;  // zero-area or non-finite UV triangles
+    std::vector<std::pair<int, int>> boundary_crossings;  // faces owning crossing boundary edges
+    std::vector<std::string> notes;     // non-fatal findings, human-readable
+};
+
+struct StageResult {
+    RowMatrix2d UV;  // #V by 2, in the map's own units (3D scale for stages 1-3)
+    SolveInfo solve;
+    StageDiagnostics diagnostics;
+    double seconds = 0.0;  // whole stage, assembly included
+};
+
+// Flips, degenerate faces and boundary crossings of UV on mesh.
+StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV);
+
+}  // namespace bfree

@@ -1,0 +1,173 @@
+#include "core/pipeline/pipeline.h"
+
+#include "core/error.h"
+#include "core/param/boundary.h"
+#include "core/param/circle_conformal.h"
+#include "core/param/free_conformal.h"
+#include "core/param/hole_fill.h"
+#include "core/param/quasi_harmonic.h"
+
+namespace bfree {
+
+const char* stage_name(Stage stage) {
+    switch (stage) {
+        case Stage::Circle: return "circle";
+        case Stage::FreeConformal: return "free-conformal";
+        case Stage::FreeQH: return "free-qh";
+        case Stage::FixedQH: return "fixed-qh";
+    }
+    return "?";
+}
+
+std::optional<Stage> stage_from_name(const std::string& name) {
+    for (int k = 0; k < kNumStages; ++k)
+        if (name == stage_name(Stage(k))) return Stage(k);
+    return std::nullopt;
+}
+
+const char* state_name(StageState state) {
+    switch (state) {
+        case StageState::Stale: return "stale";
+        case StageState::Done: return "done";
+        case StageState::Failed: return "failed";
+        case StageState::Skipped: return "skipped";
+    }
+    return "?";
+}
+
+struct Pipeline::Impl {
+    Mesh mesh;
+    PipelineParams params;
+    Progress progress;
+    std::array<StageRecord, kNumStages> records;
+    // Stages 0-2 run on the work mesh (the hole-filled mesh with holes=fill); their full UVs
+    // are kept here, the records hold only the original vertices.
+    std::optional<FilledMesh> filled;
+    std::array<RowMatrix2d, kNumStages> work_uv;
+    std::unique_ptr<SolverCache> cache = std::make_unique<SolverCache>();
+    bool cancelled = false;
+
+    const Mesh& work_mesh(Stage s) const {
+        return (filled && s != Stage::FixedQH) ? filled->mesh : mesh;
+    }
+
+    void mark_stale_from(int first) {
+        for (int k = first; k < kNumStages; ++k) records[k] = StageRecord{};
+    }
+
+    void prepare_work_mesh() {
+        filled.reset();
+        if (params.holes != Holes::Fill || mesh.num_faces() == 0) return;
+        const Boundary b = find_boundary(mesh);
+        if (b.loops.size() > 1) filled = fill_holes(mesh, b);
+    }
+
+    StageResult run_stage(Stage s) {
+        switch (s) {
+            case Stage::Circle:
+                prepare_work_mesh();
+                return circle_conformal(work_mesh(s), CircleParams{params.weights}, cache.get());
+            case Stage::FreeConformal: return free_conformal(work_mesh(s), work_uv[0], cache.get());
+            case Stage::FreeQH: return free_quasi_harmonic(work_mesh(s), work_uv[1], params.tensor, cache.get());
+            case Stage::FixedQH:
+                return fixed_quasi_harmonic(mesh, work_uv[2].topRows(mesh.num_vertices()), params.tensor, cache.get());
+        }
+        throw InvalidInputError("Pipeline: unknown stage");
+    }
+
+    void record_result(Stage s, StageResult result) {
+        StageRecord& rec = records[int(s)];
+        work_uv[int(s)] = result.UV;
+        if (filled && s != Stage::FixedQH) {
+            // Report on the original mesh only: the fan never reaches the output.
+            result.UV = RowMatrix2d(result.UV.topRows(filled->original_vertices));
+            const StageDiagnostics notes = result.diagnostics;
+            result.diagnostics = diagnose(mesh, result.UV);
+            result.diagnostics.notes.insert(result.diagnostics.notes.begin(), notes.notes.begin(), notes.notes.end());
+        }
+        rec.metrics = summarize(face_distortion(mesh.V, mesh.F, result.UV, mesh.F),
+                                static_cast<int>(result.diagnostics.boundary_crossings.size()));
+        rec.result = std::move(result);
+        rec.state = StageState::Done;
+    }
+};
+
+Pipeline::Pipeline() : impl_(std::make_unique<Impl>()) {}
+Pipeline::Pipeline(Mesh disk, PipelineParams params) : Pipeline() {
+    impl_->mesh = std::move(disk);
+    impl_->params = params;
+}
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+
+void Pipeline::set_mesh(Mesh disk) {
+    impl_->mesh = std::move(disk);
+    impl_->cache = std::make_unique<SolverCache>();  // the old mesh's patterns are useless now
+    impl_->mark_stale_from(0);
+}
+
+void Pipeline::set_params(const PipelineParams& p) {
+    const PipelineParams& old = impl_->params;
+    int first = kNumStages;
+    if (p.holes != old.holes || p.weights != old.weights) first = 0;
+    else if (p.tensor != old.tensor) first = 2;
+    else if (p.fixed_qh != old.fixed_qh) first = 3;
+    impl_->params = p;
+    impl_->mark_stale_from(first);
+}
+
+void Pipeline::set_progress(Progress progress) { impl_->progress = std::move(progress); }
+const Mesh& Pipeline::mesh() const { return impl_->mesh; }
+const PipelineParams& Pipeline::params() const { return impl_->params; }
+const StageRecord& Pipeline::record(Stage stage) const { return impl_->records[int(stage)]; }
+bool Pipeline::cancelled() const { return impl_->cancelled; }
+int Pipeline::analyses() const { return impl_->cache->analyses(); }
+int Pipeline::factorizations() const { return impl_->cache->factorizations(); }
+
+bool Pipeline::step() {
+    impl_->cancelled = false;
+    for (int k = 0; k < kNumStages; ++k) {
+        StageRecord& rec = impl_->records[k];
+        if (rec.state == StageState::Done || rec.state == StageState::Skipped) continue;
+        if (rec.state == StageState::Failed) return false;
+        const Stage s = Stage(k);
+        if (s == Stage::FixedQH && !impl_->params.fixed_qh) {
+            rec.state = StageState::Skipped;
+            return true;
+        }
+        if (impl_->progress && !impl_->progress(s, double(k) / kNumStages)) {
+            impl_->cancelled = true;
+            return false;
+        }
+        try {
+            impl_->record_result(s, impl_->run_stage(s));
+            return true;
+        } catch (const std::exception& e) {
+            rec = StageRecord{};
+            rec.state = StageState::Failed;
+            rec.error = e.what();
+            return false;
+        }
+    }
+    return false;
+}
+
+bool Pipeline::run_to(Stage last) {
+    auto finished = [&] {
+        StageState st = record(last).state;
+        return st == StageState::Done || st == StageState::Skipped;
+    };
+    while (!finished())
+        if (!step()) break;
+    if (finished() && impl_->progress) impl_->progress(last, 1.0);
+    return finished();
+}
+
+std::optional<Stage> Pipeline::last_done() const {
+    for (int k = kNumStages - 1; k >= 0; --k)
+        if (impl_->records[k].state == StageState::Done) return Stage(k);
+    return std::nullopt;
+}
+
+}  // namespace bfree

@@ -1,0 +1,83 @@
+#pragma once
+// Orchestration of the four stages of METHOD.md. Keeps every stage's result side by side,
+// marks later stages stale when the mesh or a parameter changes, runs step() / run_to(),
+// never throws from running (a failure is recorded with its message), reports progress and
+// honours cancel. The CLI and the viewer share this class.
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/metrics/distortion.h"
+#include "core/param/options.h"
+#include "core/param/stage_result.h"
+
+namespace bfree {
+
+enum class Stage { Circle = 0, FreeConformal = 1, FreeQH = 2, FixedQH = 3 };
+constexpr int kNumStages = 4;
+
+// "circle", "free-conformal", "free-qh", "fixed-qh"
+const char* stage_name(Stage stage);
+std::optional<Stage> stage_from_name(const std::string& name);
+
+struct PipelineParams {
+    Holes holes = Holes::Natural;
+    Weights weights = Weights::Cotan;
+    Tensor tensor = Tensor::Inverse;
+    bool fixed_qh = true;  // run stage 3
+};
+
+enum class StageState { Stale, Done, Failed, Skipped };
+const char* state_name(StageState state);
+
+struct StageRecord {
+    StageState state = StageState::Stale;
+    std::string error;        // when Failed
+    StageResult result;       // when Done: UV on the pipeline's mesh, solve info, diagnostics
+    DistortionSummary metrics;  // when Done
+};
+
+class Pipeline {
+  public:
+    // Called before each stage runs with the stage and the fraction of the run done so far;
+    // return false to cancel (the stage stays Stale).
+    using Progress = std::function<bool(Stage, double)>;
+
+    Pipeline();
+    // disk: a disk-like mesh (holes allowed), e.g. the output of a cut.
+    explicit Pipeline(Mesh disk, PipelineParams params = {});
+    ~Pipeline();
+    Pipeline(Pipeline&&) noexcept;
+    Pipeline& operator=(Pipeline&&) noexcept;
+
+    void set_mesh(Mesh disk);                       // every stage stale
+    void set_params(const PipelineParams& params);  // stale from the first affected stage
+    void set_progress(Progress progress);
+
+    const Mesh& mesh() const;
+    const PipelineParams& params() const;
+    const StageRecord& record(Stage stage) const;
+    bool done(Stage stage) const { return record(stage).state == StageState::Done; }
+
+    // Runs the first stale stage. False when nothing was left, it failed, or it was cancelled.
+    bool step();
+    // Runs stages up to `last`. True when `last` ends Done or Skipped.
+    bool run_to(Stage last);
+    bool run_all() { return run_to(Stage::FixedQH); }
+
+    // Last stage that is Done, if any.
+    std::optional<Stage> last_done() const;
+    // Whether the last run stopped because progress returned false.
+    bool cancelled() const;
+    // Number of CHOLMOD symbolic analyses / numeric factorizations so far.
+    int analyses() const;
+    int factorizations() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bfree
