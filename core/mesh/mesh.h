@@ -1,6 +1,7 @@
 #pragma once
 // The indexed triangle mesh every core algorithm takes: plain Eigen arrays, double precision.
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant() and inverse() of the small fixed-size matrices
 
 namespace bfree {
 

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/mesh/mesh_io.h"
+
+using namespace bfree;
+
+namespace {
+const char* kSquareObj = "# square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
+
+std::string error_of(const std::string& name, const std::string& text) {
+    try {
+        read_mesh_from_string(name, text);
+    } catch (const IoError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(MeshIo, ObjQuadIsFanTriangulatedWithUvs) {
+    const MeshFile m = read_mesh_from_string("sq.obj", kSquareObj);
+    EXPECT_EQ(m.mesh.num_vertices(), 4);
+    EXPECT_EQ(m.mesh.num_faces(), 2);
+    EXPECT_EQ(m.polygons_triangulated, 1);
+    ASSERT_EQ(m.FUV.rows(), 2);
+    EXPECT_EQ(m.FUV.row(1), Eigen::RowVector3i(0, 2, 3));
+    EXPECT_DOUBLE_EQ(m.UV(2, 1), 1.0);
+}
+
+TEST(MeshIo, ObjNegativeIndicesAreRelative) {
+    const MeshFile m = read_mesh_from_string("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+    EXPECT_EQ(m.mesh.F.row(0), Eigen::RowVector3i(0, 1, 2));
+}
+
+TEST(MeshIo, OffVariantsWithCommentsAndColours) {
+    const std::string off = "OFF\n# comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2 255 0 0\n3 0 2 3\n";
+    EXPECT_EQ(read_mesh_from_string("a.off", off).mesh.num_faces(), 2);
+    const std::string coff = "COFF 3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n";
+    EXPECT_EQ(read_mesh_from_string("a.off", coff).mesh.num_vertices(), 3);
+    const std::string hom = "4OFF\n3 1 0\n0 0 0 1\n2 0 0 2\n0 4 0 2\n3 0 1 2\n";
+    EXPECT_DOUBLE_EQ(read_mesh_from_string("a.off", hom).mesh.V(2, 1), 2.0);
+    const std::string noff = "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2\n";
+    EXPECT_NE(error_of("a.off", noff).find("fewer corners"), std::string::npos);
+}
+
+TEST(MeshIo, PlyAsciiAndBinaryAgree) {
+    const std::string ascii =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    std::string bin =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+        "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const double v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    bin.append(reinterpret_cast<const char*>(v), sizeof v);
+    bin.push_back(3);
+    const int idx[3] = {0, 1, 2};
+    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    const MeshFile a = read_mesh_from_string("a.ply", ascii), b = read_mesh_from_string("b.ply", bin);
+    EXPECT_EQ(a.mesh.V, b.mesh.V);
+    EXPECT_EQ(a.mesh.F, b.mesh.F);
+    EXPECT_NE(error_of("c.ply", bin.substr(0, bin.size() - 5)).find("ends inside"), std::string::npos);
+}
+
+TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
+    const std::string ascii =
+        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+        "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    EXPECT_EQ(read_mesh_from_string("a.stl", ascii).mesh.num_vertices(), 4);
+    std::string bin(80, ' ');
+    const uint32_t n = 2;
+    bin.append(reinterpret_cast<const char*>(&n), 4);
+    const float tris[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 1, 0}};
+    for (const auto& t : tris) {
+        bin.append(reinterpret_cast<const char*>(t), sizeof t);
+        bin.append(2, '\0');
+    }
+    const MeshFile b = read_mesh_from_string("b.stl", bin);
+    EXPECT_EQ(b.mesh.num_vertices(), 4);
+    EXPECT_EQ(b.mesh.num_faces(), 2);
+}
+
+TEST(MeshIo, BadFilesNameFileLineAndProblem) {
+    EXPECT_NE(error_of("x.obj", "").find("x.obj: file is empty"), std::string::npos);
+    EXPECT_NE(error_of("x.xyz", "v 0 0 0").find("unknown mesh extension"), std::string::npos);
+    EXPECT_NE(error_of("x.obj", "v 0 0 0\nv 1 0\n").find("line 2"), std::string::npos);
+    EXPECT_NE(error_of("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").find("references vertex"), std::string::npos);
+    EXPECT_NE(error_of("x.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n").find("file ends after 2 of 3 vertices"), std::string::npos);
+    EXPECT_NE(error_of("x.off", "\x7f" "ELF garbage\n").find("missing OFF header"), std::string::npos);
+    EXPECT_NE(error_of("x.obj", "v 0 0 0\n").find("no faces"), std::string::npos);
+    EXPECT_NE(error_of("x.stl", "garbage").find("neither ascii STL"), std::string::npos);
+    EXPECT_THROW(read_mesh("/nonexistent/dir/mesh.obj"), IoError);
+}
+
+TEST(MeshIo, NonFiniteCoordinatesAreReadForInspection) {
+    const MeshFile m = read_mesh_from_string("n.obj", "v nan 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n");
+    EXPECT_FALSE(m.mesh.V.allFinite());
+}

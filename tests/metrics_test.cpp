@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+
+#include "core/mesh/shapes.h"
+#include "core/metrics/boundary_intersections.h"
+#include "core/metrics/distortion.h"
+
+using namespace bfree;
+
+namespace {
+RowMatrix2d planar_uv(const Mesh& m, const Eigen::Matrix2d& A) { return m.V.leftCols<2>() * A.transpose(); }
+}  // namespace
+
+TEST(Metrics, IdentityAndUniformScaleAreUndistorted) {
+    const Mesh m = disk(3, 10);
+    for (double scale : {1.0, 7.5}) {
+        const DistortionSummary s = distortion_summary(m.V, m.F, planar_uv(m, scale * Eigen::Matrix2d::Identity()), m.F);
+        EXPECT_EQ(s.flipped, 0);
+        EXPECT_NEAR(s.qc_mean, 1.0, 1e-12);
+        EXPECT_NEAR(s.qc_max, 1.0, 1e-12);
+        EXPECT_NEAR(s.area_log_abs_mean, 0.0, 1e-12);
+        EXPECT_NEAR(s.angle_err_mean_deg, 0.0, 1e-9);
+        EXPECT_NEAR(s.sym_dirichlet, 1.0, 1e-12);
+        EXPECT_EQ(s.boundary_self_intersections, 0);
+    }
+}
+
+TEST(Metrics, ShearHasItsSingularValueRatio) {
+    const Mesh m = grid(4, 4);
+    Eigen::Matrix2d A;
+    A << 1.0, 0.5, 0.0, 1.0;
+    const FaceDistortion d = face_distortion(m.V, m.F, planar_uv(m, A), m.F);
+    const Eigen::Vector2d sv = A.jacobiSvd().singularValues();
+    for (int f = 0; f < m.num_faces(); ++f) {
+        EXPECT_NEAR(d.qc(f), sv(0) / sv(1), 1e-12);
+        EXPECT_NEAR(d.log_area(f), 0.0, 1e-12);  // det 1 everywhere
+    }
+    const DistortionSummary s = summarize(d, 0);
+    EXPECT_NEAR(s.qc_p95, sv(0) / sv(1), 1e-12);
+    EXPECT_GT(s.angle_err_mean_deg, 1.0);
+}
+
+TEST(Metrics, ReflectedFaceIsFlippedAndMirroredMapIsNot) {
+    // Per-face UV indexing, so one face can be reflected on its own.
+    const Mesh m = grid(3, 3);
+    RowMatrix2d UV(3 * m.num_faces(), 2);
+    RowMatrix3i FUV(m.num_faces(), 3);
+    for (int f = 0; f < m.num_faces(); ++f)
+        for (int a = 0; a < 3; ++a) {
+            UV.row(3 * f + a) = m.V.row(m.F(f, a)).head<2>();
+            if (f == 4) UV(3 * f + a, 0) = 2.0 - UV(3 * f + a, 0);
+            FUV(f, a) = 3 * f + a;
+        }
+    const FaceDistortion d = face_distortion(m.V, m.F, UV, FUV);
+    EXPECT_EQ(summarize(d, 0).flipped, 1);
+    EXPECT_TRUE(d.flipped[4]);
+    Eigen::Matrix2d mirror;
+    mirror << -1, 0, 0, 1;
+    const FaceDistortion all = face_distortion(m.V, m.F, planar_uv(m, mirror), m.F);
+    EXPECT_EQ(all.majority_sign, -1);
+    EXPECT_EQ(summarize(all, 0).flipped, 0);
+}
+
+TEST(Metrics, DegenerateFacesAreCountedAndExcluded) {
+    const Mesh m = grid(2, 1);
+    RowMatrix2d UV = m.V.leftCols<2>();
+    UV.row(1) = UV.row(0);  // collapses the faces using vertex 1
+    const DistortionSummary s = distortion_summary(m.V, m.F, UV, m.F);
+    EXPECT_GE(s.degenerate, 1);
+    EXPECT_TRUE(std::isfinite(s.qc_mean));
+    EXPECT_TRUE(std::isfinite(s.qc_max));
+}
+
+TEST(Metrics, OverlappingBoundaryIsDetectedWithoutFlips) {
+    // A strip bent into a spiral-free "C" whose two arms overlap: two grids, the second
+    // translated over the first, joined by nothing; their boundaries cross.
+    Mesh m = grid(4, 1, 4.0, 1.0);
+    RowMatrix2d UV = m.V.leftCols<2>();
+    // Fold the right half back over the left, keeping orientation (rotate by 180 degrees about a
+    // point and shift up by half a cell: the arm crosses, no triangle flips orientation).
+    for (int i = 0; i < m.num_vertices(); ++i)
+        if (m.V(i, 0) > 2.5) UV.row(i) << m.V(i, 0) - 2.2, m.V(i, 1) + 0.5;
+    const auto crossings = boundary_self_intersections(m.F, UV);
+    EXPECT_GT(crossings.size(), 0u);
+    EXPECT_EQ(count_boundary_self_intersections(m.F, m.V.leftCols<2>()), 0);
+}
+
+TEST(Metrics, WeightedPercentileUsesAreas) {
+    Eigen::VectorXd v(4), w(4);
+    v << 1, 2, 3, 4;
+    w << 10, 1, 1, 1;
+    EXPECT_EQ(weighted_percentile(v, w, std::vector<char>(4, 1), 0.5), 1.0);
+    EXPECT_EQ(weighted_percentile(v, w, std::vector<char>(4, 1), 0.95), 4.0);
+}

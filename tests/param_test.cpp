@@ -1,0 +1,237 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <Eigen/LU>
+
+#include "core/cut/cut_mesh.h"
+#include "core/mesh/shapes.h"
+#include "core/metrics/distortion.h"
+#include "core/ops/tensors.h"
+#include "core/param/circle_conformal.h"
+#include "core/param/free_conformal.h"
+#include "core/param/quasi_harmonic.h"
+#include "core/pipeline/pipeline.h"
+
+using namespace bfree;
+
+namespace {
+
+// Best rotation+translation fit of B to A (Procrustes), returns max residual.
+double rigid_residual(const RowMatrix2d& A, const RowMatrix2d& B) {
+    const Eigen::RowVector2d ca = A.colwise().mean(), cb = B.colwise().mean();
+    const Eigen::MatrixXd a = A.rowwise() - ca, b = B.rowwise() - cb;
+    const Eigen::Matrix2d R = polar_orthogonal(b.transpose() * a);
+    return ((b * R).rowwise() + ca - A).rowwise().norm().maxCoeff();
+}
+
+// A non-convex planar mesh (L-shape) with jittered interior vertices.
+Mesh planar_l_shape() {
+    Mesh g = grid(8, 8, 2.0, 2.0);
+    std::vector<int> keep;
+    for (int f = 0; f < g.num_faces(); ++f) {
+        const Eigen::RowVector3d c = (g.V.row(g.F(f, 0)) + g.V.row(g.F(f, 1)) + g.V.row(g.F(f, 2))) / 3.0;
+        if (!(c.x() > 1.0 && c.y() > 1.0)) keep.push_back(f);
+    }
+    Mesh m;
+    m.F.resize(keep.size(), 3);
+    for (size_t k = 0; k < keep.size(); ++k) m.F.row(k) = g.F.row(keep[k]);
+    m.V = g.V;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.06, 0.06);
+    for (int i = 0; i < m.num_vertices(); ++i) {
+        const double x = m.V(i, 0), y = m.V(i, 1);
+        const bool border = x == 0 || y == 0 || x == 2 || y == 2 || (x >= 1 && y >= 1);
+        if (!border) m.V.row(i) += Eigen::RowVector3d(jitter(rng), jitter(rng), 0.0);
+    }
+    return cut_along_edges(m, EdgeList(0, 2)).mesh;  // drop the vertices of removed faces
+}
+
+RowMatrix2d rigid_copy(const Mesh& m) {
+    const double c = std::cos(1.1), s = std::sin(1.1);
+    Eigen::Matrix2d R;
+    R << c, -s, s, c;
+    return (m.V.leftCols<2>() * R.transpose()).rowwise() + Eigen::RowVector2d(3.0, -2.0);
+}
+
+Mesh cut_cylinder(int rings, int sectors) {
+    const Mesh c = open_cylinder(rings, sectors, 2.0);
+    EdgeList seam(rings, 2);
+    for (int r = 0; r < rings; ++r) seam.row(r) << r * sectors, (r + 1) * sectors;
+    return cut_along_edges(c, seam).mesh;
+}
+
+}  // namespace
+
+TEST(Stage0, PlanarDiskOnTheUnitCircleComesBackUnchanged) {
+    const Mesh m = disk(6, 24);
+    for (Weights w : {Weights::Cotan, Weights::MeanValue}) {
+        const StageResult r = circle_conformal(m, {w});
+        EXPECT_LT(rigid_residual(m.V.leftCols<2>(), r.UV), 1e-10);
+        // The circle map fixes rotation only up to where the loop starts: centre stays at 0.
+        EXPECT_LT(r.UV.row(0).norm(), 1e-10);
+        EXPECT_EQ(r.solve.method, w == Weights::Cotan ? "cholmod-supernodal" : "umfpack");
+    }
+}
+
+TEST(Stages123, PlanarMeshIsAFixedPointUpToItsRigidMotion) {
+    const Mesh m = planar_l_shape();
+    const RowMatrix2d prior = rigid_copy(m);
+    const double size = bounding_diagonal(m);
+    EXPECT_LT((free_conformal(m, prior).UV - prior).rowwise().norm().maxCoeff(), 1e-8 * size);
+    for (Tensor t : {Tensor::Inverse, Tensor::Literal}) {
+        EXPECT_LT((free_quasi_harmonic(m, prior, t).UV - prior).rowwise().norm().maxCoeff(), 1e-8 * size);
+        EXPECT_LT((fixed_quasi_harmonic(m, prior, t).UV - prior).rowwise().norm().maxCoeff(), 1e-8 * size);
+    }
+}
+
+TEST(Stages123, PlanarMeshThroughThePipelineIsNearlyIsometric) {
+    // From the circle map the boundary-free stages move towards the true shape.
+    const Mesh m = planar_l_shape();
+    Pipeline p(m);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_GT(p.record(Stage::Circle).metrics.area_log_abs_mean, 0.1);
+    EXPECT_LT(p.record(Stage::FreeQH).metrics.area_log_abs_mean, 0.25 * p.record(Stage::Circle).metrics.area_log_abs_mean);
+    EXPECT_LT(p.record(Stage::FreeConformal).metrics.qc_mean, p.record(Stage::Circle).metrics.qc_mean);
+}
+
+TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion) {
+    for (const Mesh& m : {hemisphere(12, 32), cut_cylinder(10, 24)}) {
+        Pipeline p(m);
+        ASSERT_TRUE(p.run_all());
+        for (int k = 0; k < kNumStages; ++k) {
+            EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
+            EXPECT_EQ(p.record(Stage(k)).metrics.boundary_self_intersections, 0) << stage_name(Stage(k));
+            EXPECT_TRUE(p.record(Stage(k)).result.UV.allFinite());
+        }
+        EXPECT_LT(p.record(Stage::FreeConformal).metrics.area_log_abs_mean,
+                  p.record(Stage::Circle).metrics.area_log_abs_mean);
+    }
+}
+
+TEST(Energy, Stage1MatrixEnergyEqualsPerTriangleSum) {
+    const Mesh m = hemisphere(5, 12);
+    const RowMatrix2d UV0 = circle_conformal(m).UV;
+    const PoissonSystem sys = free_conformal_system(m, UV0);
+    const FaceTensors t = face_tensors(m, UV0);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    RowMatrix2d U(m.num_vertices(), 2);
+    for (int i = 0; i < U.size(); ++i) U.data()[i] = n(rng);
+    const double matrix_energy = (U.transpose() * sys.L * U).trace() - 2.0 * (sys.b.array() * U.array()).sum() + sys.constant;
+    // Per triangle: A3 |J_u - R^T|_F^2 with J_u the map from the flat 3D triangle to U.
+    double sum = 0.0;
+    for (int f = 0; f < m.num_faces(); ++f) {
+        Matrix32d u;
+        for (int a = 0; a < 3; ++a) u.row(a) = U.row(m.F(f, a));
+        const Eigen::Matrix2d J = edge_matrix(u) * edge_matrix(t.flat[f]).inverse();
+        sum += 0.5 * edge_matrix(t.flat[f]).determinant() * (J - t.R[f].transpose()).squaredNorm();
+    }
+    EXPECT_NEAR(matrix_energy, sum, 1e-9 * sum);
+}
+
+TEST(Energy, Stage2MatrixEnergyEqualsPerTriangleSum) {
+    const Mesh m = hemisphere(5, 12);
+    const RowMatrix2d UV1 = free_conformal(m, circle_conformal(m).UV).UV;
+    for (Tensor option : {Tensor::Inverse, Tensor::Literal}) {
+        const PoissonSystem sys = free_quasi_harmonic_system(m, UV1, option);
+        const FaceTensors t = face_tensors(m, UV1);
+        const auto M = quasi_harmonic_tensors(m, UV1, option, "test");
+        RowMatrix2d U = UV1 + RowMatrix2d::Constant(UV1.rows(), 2, 0.01);
+        U.col(0) += 0.05 * UV1.col(1).cwiseAbs2();
+        const double matrix_energy =
+            (U.transpose() * sys.L * U).trace() - 2.0 * (sys.b.array() * U.array()).sum() + sys.constant;
+        // sum_t |A_t| tr((Du - C_t) M_t (Du - C_t)^T) on stage 1's triangles.
+        double sum = 0.0;
+        for (int f = 0; f < m.num_faces(); ++f) {
+            Matrix32d u;
+            for (int a = 0; a < 3; ++a) u.row(a) = U.row(m.F(f, a));
+            const Eigen::Matrix2d D2 = edge_matrix(t.planar[f]);
+            const Eigen::Matrix2d Du = edge_matrix(u) * D2.inverse();
+            const Eigen::Matrix2d C = t.R[f].transpose() * edge_matrix(t.flat[f]) * D2.inverse();
+            sum += 0.5 * std::abs(D2.determinant()) * ((Du - C) * M[f] * (Du - C).transpose()).trace();
+        }
+        EXPECT_NEAR(matrix_energy, sum, 1e-8 * sum);
+    }
+}
+
+TEST(Solver, ReusedAnalysisGivesTheSameResultAsAFreshOne) {
+    const Mesh m = hemisphere(10, 24);
+    SolverCache cache;
+    const StageResult s0 = circle_conformal(m, {}, &cache);
+    const StageResult s1 = free_conformal(m, s0.UV, &cache);
+    const StageResult s2 = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, &cache);
+    EXPECT_TRUE(s2.solve.reused_analysis);   // same pinned pattern as stage 1
+    EXPECT_FALSE(s1.solve.reused_analysis);  // stage 0's pattern is the interior block
+    EXPECT_EQ(cache.analyses(), 2);
+    EXPECT_EQ(cache.factorizations(), 3);
+    const StageResult fresh = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, nullptr);
+    EXPECT_LT((fresh.UV - s2.UV).norm(), 1e-12 * s2.UV.norm());
+    EXPECT_LT(s2.solve.residual, 1e-12);
+}
+
+TEST(Pipeline, StalenessFollowsParameters) {
+    Pipeline p(hemisphere(6, 16));
+    ASSERT_TRUE(p.run_all());
+    PipelineParams params = p.params();
+    params.tensor = Tensor::Literal;
+    p.set_params(params);
+    EXPECT_TRUE(p.done(Stage::FreeConformal));
+    EXPECT_EQ(p.record(Stage::FreeQH).state, StageState::Stale);
+    EXPECT_EQ(p.record(Stage::FixedQH).state, StageState::Stale);
+    params.fixed_qh = false;
+    p.set_params(params);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(p.record(Stage::FixedQH).state, StageState::Skipped);
+    EXPECT_EQ(p.last_done(), Stage::FreeQH);
+    params.weights = Weights::MeanValue;
+    p.set_params(params);
+    EXPECT_EQ(p.record(Stage::Circle).state, StageState::Stale);
+}
+
+TEST(Pipeline, FailureIsRecordedNotThrown) {
+    Pipeline p(icosphere(1));  // closed: no boundary for stage 0
+    EXPECT_FALSE(p.run_all());
+    EXPECT_EQ(p.record(Stage::Circle).state, StageState::Failed);
+    EXPECT_NE(p.record(Stage::Circle).error.find("no boundary"), std::string::npos);
+    EXPECT_EQ(p.record(Stage::FreeConformal).state, StageState::Stale);
+}
+
+TEST(Pipeline, ProgressReportsAndCancelStops) {
+    Pipeline p(hemisphere(6, 16));
+    std::vector<Stage> seen;
+    p.set_progress([&](Stage s, double) {
+        seen.push_back(s);
+        return s != Stage::FreeQH;
+    });
+    EXPECT_FALSE(p.run_all());
+    EXPECT_TRUE(p.cancelled());
+    EXPECT_TRUE(p.done(Stage::FreeConformal));
+    EXPECT_EQ(p.record(Stage::FreeQH).state, StageState::Stale);
+    EXPECT_EQ(seen.size(), 3u);
+}
+
+TEST(Pipeline, HoleFillKeepsOnlyOriginalVertices) {
+    // An annulus collapses with free hole vertices; filled, it maps like a disk.
+    const Mesh tube = open_cylinder(6, 24, 0.5);
+    PipelineParams params;
+    params.holes = Holes::Fill;
+    Pipeline p(tube, params);
+    ASSERT_TRUE(p.run_all());
+    for (int k = 0; k < kNumStages; ++k) {
+        EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), tube.num_vertices());
+        EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
+    }
+}
+
+TEST(Pipeline, SingleTriangleMapsToItsOwnShape) {
+    Mesh t;
+    t.V.resize(3, 3);
+    t.V << 0, 0, 0, 3, 0, 0, 1, 2, 0;
+    t.F.resize(1, 3);
+    t.F << 0, 1, 2;
+    Pipeline p(t);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_LT(rigid_residual(t.V.leftCols<2>(), p.record(Stage::FreeConformal).result.UV), 1e-10);
+    EXPECT_NEAR(p.record(Stage::FixedQH).metrics.qc_max, 1.0, 1e-10);
+}
