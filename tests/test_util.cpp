@@ -17,7 +17,11 @@ std::string temp_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string dir = (std::filesystem::temp_directory_path() / "bfree_tests" /
                        (std::string(info->test_suite_name()) + "." + info->name())).string();
-    std::filesystem::remove_all(dir);
+    static std::string last_wiped;  // wipe once per test, so helpers can share the directory
+    if (last_wiped != dir) {
+        std::filesystem::remove_all(dir);
+        last_wiped = dir;
+    }
     std::filesystem::create_directories(dir);
     return dir;
 }
@@ -36,5 +40,24 @@ CliResult run_cli(const std::string& args) {
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir + "/out"), slurp(dir + "/err")};
 }
+
+}  // namespace bfree::test
+
+namespace bfree::test {
+
+std::string write_obj(const std::string& path, const Mesh& mesh) {
+    std::ofstream out(path);
+    out.precision(17);
+    for (int i = 0; i < mesh.num_vertices(); ++i) out << "v " << mesh.V(i, 0) << " " << mesh.V(i, 1) << " " << mesh.V(i, 2) << "\n";
+    for (int f = 0; f < mesh.num_faces(); ++f) out << "f " << mesh.F(f, 0) + 1 << " " << mesh.F(f, 1) + 1 << " " << mesh.F(f, 2) + 1 << "\n";
+    return path;
+}
+
+std::string write_text(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+std::string read_text(const std::string& path) { return slurp(path); }
 
 }  // namespace bfree::test

@@ -4,10 +4,18 @@
 namespace bfree::test {
 std::string data_path(const std::string& name);  // tests/data/<name>
 std::string asset_path(const std::string& name); // assets/<name>
-std::string temp_dir();                          // a fresh directory for this test
+std::string temp_dir();                          // this test's directory, emptied on first use
 struct CliResult {
     int code;
     std::string out, err;
 };
 CliResult run_cli(const std::string& args);      // runs the bfree binary
+}  // namespace bfree::test
+
+#include "core/mesh/mesh.h"
+namespace bfree::test {
+// Writes V and F as a plain OBJ (no texture coordinates); returns the path.
+std::string write_obj(const std::string& path, const Mesh& mesh);
+std::string write_text(const std::string& path, const std::string& text);
+std::string read_text(const std::string& path);
 }  // namespace bfree::test

@@ -6,6 +6,7 @@
 #include "app/cli/input.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
+#include "core/cut/auto_cut.h"
 #include "core/cut/dijkstra.h"
 #include "core/error.h"
 
@@ -40,21 +41,33 @@ std::vector<std::vector<int>> parse_through(const std::string& text) {
 }  // namespace
 
 int cmd_cut(int argc, char** argv) {
-    const Args args = parse_args(argc, argv, 2, {"--through", "-o"}, {});
+    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto"});
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
-    if (!args.has("--through")) throw UsageError("cut needs --through i,j,k[/l,m,...]");
+    if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
-    const std::vector<std::vector<int>> picks = parse_through(args.get("--through"));
     const Input in = load_input(args.positional[0], "");
     require_clean(in.report, in.path);
-    const EdgeGraph graph(in.file.mesh);
     std::vector<std::vector<int>> paths;
-    for (const auto& line : picks) {
-        try {
-            paths.push_back(path_through(graph, line));
-        } catch (const InvalidInputError& e) {
-            throw InvalidInputError(in.path + ": " + e.what());
+    std::string how;
+    try {
+        if (args.has("--auto")) {
+            int k = 0;
+            try {
+                k = std::stoi(args.get("--landmarks", "4"));
+            } catch (const std::exception&) {
+                throw UsageError("--landmarks needs a number");
+            }
+            const AutoCut cut = landmark_tree_cut(in.file.mesh, k);
+            paths = cut.paths;
+            how = "landmarks";
+            for (int v : cut.landmarks) how += " " + std::to_string(v);
+        } else {
+            const EdgeGraph graph(in.file.mesh);
+            for (const auto& line : parse_through(args.get("--through"))) paths.push_back(path_through(graph, line));
+            how = "through " + args.get("--through");
         }
+    } catch (const InvalidInputError& e) {
+        throw InvalidInputError(in.path + ": " + e.what());
     }
     const EdgeList edges = polyline_edges(paths);
     const CutMesh disk = cut_along_edges(in.file.mesh, edges);
@@ -62,7 +75,7 @@ int cmd_cut(int argc, char** argv) {
     std::cout << "before: " << in.report.topology() << "\nafter:  " << after.topology() << " ("
               << edges.rows() << " cut edges)\n";
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
-        out << format_edge_list(edges, "bfree cut of " + in.path + " through " + args.get("--through"));
+        out << format_edge_list(edges, "bfree cut of " + in.path + ", " + how);
     });
     return kExitOk;
 }

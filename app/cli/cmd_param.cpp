@@ -61,6 +61,9 @@ int cmd_param(int argc, char** argv) {
     const Input in = load_input(args.positional[0], args.get("--cut"));
     require_clean(in.report, in.path);
     const std::string what = in.cut ? in.path + " cut by " + args.get("--cut") : in.path;
+    if (in.cut && in.disk_report.boundary_loops.empty() && in.disk_report.is_manifold())
+        throw TopologyError(what + ": the cut leaves the mesh closed (a path opens only the vertices between "
+                                   "two of its edges; join at least two edges)");
     require_disk(in.disk_report, what, params.holes == Holes::Fill);
 
     Pipeline pipeline(in.disk.mesh, params);

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -509,6 +510,8 @@ MeshFile read_mesh(const std::string& path) {
     if (!is_mesh_extension(path))
         throw IoError(path + ": unknown mesh extension '" + lower_extension(path) +
                       "' (expected .obj, .off, .ply or .stl)");
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open file (missing or unreadable)");
     std::ostringstream buffer;

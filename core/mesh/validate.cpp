@@ -97,6 +97,12 @@ void require_clean(const MeshReport& r, const std::string& name) {
     if (r.non_finite_vertices > 0)
         throw InvalidInputError(prefix + std::to_string(r.non_finite_vertices) +
                                 " vertices have NaN or infinite coordinates");
+    if (r.duplicate_faces > 0)
+        throw InvalidInputError(prefix + std::to_string(r.duplicate_faces) + " duplicate faces (first: face " +
+                                std::to_string(r.duplicate_face_ids.front()) + ")");
+    if (r.zero_area_faces > 0)
+        throw InvalidInputError(prefix + std::to_string(r.zero_area_faces) + " zero-area faces (first: face " +
+                                std::to_string(r.zero_area_face_ids.front()) + ")");
     if (r.non_manifold_edges > 0)
         throw InvalidInputError(prefix + std::to_string(r.non_manifold_edges) +
                                 " non-manifold edges (more than two faces on one edge)");
@@ -107,12 +113,6 @@ void require_clean(const MeshReport& r, const std::string& name) {
         throw InvalidInputError(prefix + std::to_string(r.non_manifold_vertices) +
                                 " non-manifold vertices (first: vertex " +
                                 std::to_string(r.non_manifold_vertex_ids.front()) + ")");
-    if (r.duplicate_faces > 0)
-        throw InvalidInputError(prefix + std::to_string(r.duplicate_faces) + " duplicate faces (first: face " +
-                                std::to_string(r.duplicate_face_ids.front()) + ")");
-    if (r.zero_area_faces > 0)
-        throw InvalidInputError(prefix + std::to_string(r.zero_area_faces) + " zero-area faces (first: face " +
-                                std::to_string(r.zero_area_face_ids.front()) + ")");
 }
 
 void require_disk(const MeshReport& r, const std::string& name, bool allow_annulus) {

@@ -1,0 +1,186 @@
+// The bfree command line: bad input gets one clear line naming the file and the problem, the
+// documented exit code, and no output file; good input gets the table and the files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh/shapes.h"
+#include "tests/test_util.h"
+
+using namespace bfree;
+using namespace bfree::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs `param` on `mesh_path` with -o and expects failure with `code` and `message`.
+void expect_param_fails(const std::string& mesh_path, const std::string& extra, int code, const std::string& message) {
+    const std::string out = temp_dir() + "/out.obj";
+    const CliResult r = run_cli("param " + mesh_path + " " + extra + " -o " + out);
+    EXPECT_EQ(r.code, code) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << "stderr: " << r.err;
+    EXPECT_NE(r.err.find("bfree: error: "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "partial output written";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+Mesh two_pieces() {
+    Mesh a = disk(2, 8), b = disk(2, 8);
+    Mesh m;
+    m.V.resize(a.V.rows() * 2, 3);
+    m.V << a.V, (b.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
+    m.F.resize(a.F.rows() * 2, 3);
+    m.F << a.F, (b.F.array() + int(a.V.rows())).matrix();
+    return m;
+}
+
+}  // namespace
+
+TEST(Cli, BadFilesExit2AndNameTheFile) {
+    const std::string d = temp_dir();
+    expect_param_fails(d + "/missing.obj", "", 2, d + "/missing.obj: cannot open");
+    expect_param_fails(write_text(d + "/empty.obj", ""), "", 2, "empty.obj: file is empty");
+    expect_param_fails(write_text(d + "/mesh.xyz", "v 0 0 0"), "", 2, "unknown mesh extension");
+    fs::create_directories(d + "/dir.obj");
+    expect_param_fails(d + "/dir.obj", "", 2, "is a directory");
+    expect_param_fails(write_text(d + "/trunc.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), "", 2, "file ends after 2 of 4 vertices");
+    expect_param_fails(write_text(d + "/garbage.obj", "\x89PNG\r\n\x1a\n\x01\x02 binary junk"), "", 2, "no faces");
+    expect_param_fails(write_text(d + "/garbage.off", "OFF\n3 1 0\n0 0 zero\n"), "", 2, "line 3");
+    expect_param_fails(write_text(d + "/nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n"), "", 2, "NaN or infinite");
+    expect_param_fails(write_text(d + "/inf.off", "OFF\n3 1 0\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n"), "", 2, "NaN or infinite");
+    expect_param_fails(write_text(d + "/idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "", 2, "references vertex 3");
+}
+
+TEST(Cli, DefectiveMeshesExit2) {
+    const std::string d = temp_dir();
+    Mesh fin = grid(2, 2);
+    const int n = int(fin.V.rows()), nf = int(fin.F.rows());
+    fin.V.conservativeResize(n + 2, 3);
+    fin.V.row(n) << 0.5, 0, 1;
+    fin.V.row(n + 1) << 0.5, -1, 0;
+    fin.F.conservativeResize(nf + 2, 3);
+    fin.F.row(nf) << 1, 0, n;
+    fin.F.row(nf + 1) << 1, 0, n + 1;
+    expect_param_fails(write_obj(d + "/fin.obj", fin), "", 2, "non-manifold edges");
+    expect_param_fails(write_text(d + "/bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n"),
+                       "", 2, "non-manifold vertices");
+    expect_param_fails(write_text(d + "/dup.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nf 2 3 1\n"), "",
+                       2, "duplicate faces");
+    expect_param_fails(write_text(d + "/zero.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\nf 1 3 2\n"),
+                       "", 2, "");
+    expect_param_fails(write_text(d + "/flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 4 3\nf 1 2 2\n"), "",
+                       2, "zero-area faces");
+}
+
+TEST(Cli, WrongTopologyExits3WithAdvice) {
+    const std::string d = temp_dir();
+    expect_param_fails(write_obj(d + "/ball.obj", icosphere(1)), "", 3, "mesh is closed (genus 0); give a cut");
+    expect_param_fails(write_obj(d + "/two.obj", two_pieces()), "", 3, "2 connected components");
+    expect_param_fails(write_obj(d + "/tube.obj", open_cylinder(3, 12, 1.0)), "", 3, "annulus");
+    Mesh holed_torus = torus(12, 8);
+    holed_torus.F.conservativeResize(holed_torus.F.rows() - 1, 3);
+    expect_param_fails(write_obj(d + "/torus.obj", holed_torus), "", 3, "genus 1");
+}
+
+TEST(Cli, BadCutFilesExit2) {
+    const std::string d = temp_dir();
+    const std::string ball = write_obj(d + "/ball.obj", icosphere(1));
+    expect_param_fails(ball, "--cut " + write_text(d + "/range.cut", "0 1\n1 999\n"), 2, "line 2: vertex 999 out of range");
+    expect_param_fails(ball, "--cut " + write_text(d + "/nonedge.cut", "# far apart\n0 3\n"), 2, "(0, 3) is not an edge");
+    expect_param_fails(ball, "--cut " + write_text(d + "/words.cut", "zero one\n"), 2, "expected an integer");
+    expect_param_fails(ball, "--cut " + write_text(d + "/empty.cut", "# nothing\n"), 2, "names no edges");
+    expect_param_fails(ball, "--cut " + d + "/missing.cut", 2, "missing.cut: cannot open");
+    expect_param_fails(ball, "--cut " + write_text(d + "/bad.selection.txt", "0 1\n\n0 1 2\n"), 2, "odd number");
+    // Two disjoint slits open two holes: an annulus, refused with advice.
+    const Mesh sphere = icosphere(1);
+    int far = 0;  // the face opposite face 0
+    for (int f = 0; f < sphere.num_faces(); ++f)
+        if (sphere.V.row(sphere.F(f, 0)).dot(sphere.V.row(sphere.F(0, 0))) < sphere.V.row(sphere.F(far, 0)).dot(sphere.V.row(sphere.F(0, 0)))) far = f;
+    // Each slit runs along two edges of a face, opening the vertex between them.
+    auto slit = [&](int f) {
+        const auto v = [&](int k) { return std::to_string(sphere.F(f, k)); };
+        return v(0) + " " + v(1) + "\n" + v(1) + " " + v(2) + "\n";
+    };
+    const std::string slits = slit(0) + slit(far);
+    expect_param_fails(ball, "--cut " + write_text(d + "/two_slits.cut", slits), 3, "annulus");
+    const std::string one_edge = std::to_string(sphere.F(0, 0)) + " " + std::to_string(sphere.F(0, 1)) + "\n";
+    expect_param_fails(ball, "--cut " + write_text(d + "/one_edge.cut", one_edge), 3, "the cut leaves the mesh closed");
+}
+
+TEST(Cli, UsageErrorsExit1) {
+    EXPECT_EQ(run_cli("").code, 1);
+    EXPECT_EQ(run_cli("frobnicate x.obj").code, 1);
+    EXPECT_EQ(run_cli("param").code, 1);
+    const CliResult r = run_cli("param x.obj --tensor sideways");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("--tensor must be one of inverse|literal"), std::string::npos);
+    EXPECT_EQ(run_cli("param x.obj --final fixed-qh --no-fixed-qh").code, 1);
+    EXPECT_EQ(run_cli("param x.obj --bogus").code, 1);
+    EXPECT_EQ(run_cli("--help").code, 0);
+}
+
+TEST(Cli, ParamWritesObjStagesAndReport) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + data_path("hand.off") + " --cut " + data_path("hand.cut") + " -o " + d +
+                                "/out.obj --stages-dir " + d + "/stages --report " + d + "/r.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* col : {"stage", "seconds", "flipped", "qc_mean", "area_log_abs_mean", "angle_err_mean_deg",
+                            "boundary_self_intersections"})
+        EXPECT_NE(r.out.find(col), std::string::npos) << col;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos);
+    for (const char* s : {"circle", "free-conformal", "free-qh", "fixed-qh"}) EXPECT_TRUE(fs::exists(d + "/stages/" + s + ".obj"));
+    // The OBJ keeps the input's v lines (1197 vertices) and carries the seam in vt.
+    const std::string obj = read_text(d + "/out.obj");
+    auto count_prefix = [&](const std::string& prefix) {
+        int n = 0;
+        for (size_t p = 0; (p = obj.find("\n" + prefix, p)) != std::string::npos; ++p) ++n;
+        return n;
+    };
+    EXPECT_EQ(count_prefix("v "), 1197);
+    EXPECT_EQ(count_prefix("f "), 2390);
+    EXPECT_GT(count_prefix("vt "), 1197);  // seam vertices appear twice
+    const CliResult m = run_cli("metrics " + d + "/out.obj --json");
+    ASSERT_EQ(m.code, 0) << m.err;
+    const auto report = nlohmann::json::parse(read_text(d + "/r.json"));
+    const auto metrics = nlohmann::json::parse(m.out);
+    EXPECT_NEAR(metrics["qc_mean"].get<double>(), report["stages"][3]["metrics"]["qc_mean"].get<double>(), 1e-9);
+    EXPECT_EQ(metrics["flipped"], report["stages"][3]["metrics"]["flipped"]);
+    EXPECT_EQ(report["stages"][3]["name"], "fixed-qh");
+    EXPECT_TRUE(report["stages"][0].contains("seconds"));
+    EXPECT_TRUE(report.contains("seconds_total"));
+    EXPECT_EQ(report["mesh"]["vertices"], 1197);
+}
+
+TEST(Cli, SingleTriangleWorks) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n") + " -o " + d + "/o.obj");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(d + "/o.obj"));
+}
+
+TEST(Cli, InfoReportsTopologyAndJson) {
+    const CliResult r = run_cli("info " + data_path("pig.off") + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["boundary_loops"].size(), 7u);
+    EXPECT_EQ(j["genus"], 0);
+    EXPECT_EQ(j["euler_characteristic"], -5);
+    const CliResult c = run_cli("info " + data_path("hand.off") + " --cut " + data_path("hand.cut"));
+    ASSERT_EQ(c.code, 0);
+    EXPECT_NE(c.out.find("topology: closed genus 0"), std::string::npos);
+    EXPECT_NE(c.out.find("topology: disk"), std::string::npos);
+}
+
+TEST(Cli, EveryMeshRunsWithEveryOption) {
+    const char* options[] = {"", "--holes fill", "--weights mean-value", "--tensor literal", "--no-fixed-qh",
+                             "--final free-conformal"};
+    for (const std::string mesh : {"nefertiti.off", "mushroom.off", "pig.off", "head.off", "hand.off"}) {
+        const std::string cut = mesh == "hand.off" ? " --cut " + data_path("hand.cut") : "";
+        for (const char* opt : options) {
+            const CliResult r = run_cli("param " + data_path(mesh) + cut + " " + opt);
+            EXPECT_EQ(r.code, 0) << mesh << " " << opt << ": " << r.err;
+            EXPECT_EQ(r.out.find("nan"), std::string::npos) << mesh << " " << opt;
+        }
+    }
+}
