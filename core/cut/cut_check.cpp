@@ -1,0 +1,29 @@
+#include "core/cut/cut_check.h"
+
+#include "core/cut/cut_mesh.h"
+
+namespace bfree {
+
+CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
+    CutCheck c;
+    c.cut_edges = static_cast<int>(edges.rows());
+    c.after = inspect(cut_along_edges(mesh, edges).mesh);
+    const MeshReport& r = c.after;
+    c.is_disk = r.is_disk();
+    if (c.is_disk) {
+        c.message = r.topology();
+    } else if (r.components > 1) {
+        c.message = "cut separates the mesh into " + std::to_string(r.components) + " pieces";
+    } else if (!r.is_manifold()) {
+        c.message = "mesh is non-manifold";
+    } else if (r.boundary_loops.empty()) {
+        c.message = edges.rows() == 0 ? "closed genus " + std::to_string(r.genus) + ": draw a cut"
+                                      : "cut does not open the mesh yet: a path needs two or more edges";
+    } else if (r.genus > 0) {
+        c.message = "still genus " + std::to_string(r.genus) + ": add a cut through " +
+                    (r.genus == 1 ? "the handle" : "each handle") + " (or use auto cut)";
+    }
+    return c;
+}
+
+}  // namespace bfree
