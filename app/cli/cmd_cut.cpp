@@ -41,7 +41,7 @@ std::vector<std::vector<int>> parse_through(const std::string& text) {
 }  // namespace
 
 int cmd_cut(int argc, char** argv) {
-    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto"});
+    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes"});
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
     if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
@@ -53,13 +53,14 @@ int cmd_cut(int argc, char** argv) {
         if (args.has("--auto")) {
             int k = 0;
             try {
-                k = std::stoi(args.get("--landmarks", "4"));
+                k = std::stoi(args.get("--landmarks", "0"));
             } catch (const std::exception&) {
                 throw UsageError("--landmarks needs a number");
             }
-            const AutoCut cut = landmark_tree_cut(in.file.mesh, k);
+            const AutoCut cut = auto_cut(in.file.mesh, {k, args.has("--cut-holes")});
             paths = cut.paths;
-            how = "landmarks";
+            how = cut.method;
+            if (!cut.landmarks.empty()) how += ": landmarks";
             for (int v : cut.landmarks) how += " " + std::to_string(v);
         } else {
             const EdgeGraph graph(in.file.mesh);

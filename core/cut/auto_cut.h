@@ -1,21 +1,48 @@
 #pragma once
-// Automatic cuts for closed genus-0 meshes, the paper's way: landmarks at geodesic extremities
-// (farthest-point sampling on the edge graph) joined by a tree of shortest paths.
+// Automatic cuts that open any connected manifold mesh into a disk (holes allowed):
+// - closed genus 0: landmarks at geodesic extremities (farthest-point sampling on the edge graph)
+//   joined by a tree of shortest paths, the paper's way;
+// - genus g > 0: a tree-cotree cut graph (Eppstein 2003) made of 2g loops that are as short as
+//   the greedy system of Erickson & Whittlesey (SODA 2005): shortest-path tree, maximum spanning
+//   dual tree by loop length; dangling branches pruned. Holes are closed by a temporary fan while
+//   the loops are found, and loops crossing a hole become arcs between its boundary vertices;
+// - extra boundary loops: joined to the outer loop by shortest paths when asked, and always for an
+//   annulus (two loops), whose map collapses otherwise (METHOD.md).
+#include <string>
 #include <vector>
 
 #include "core/cut/dijkstra.h"
 
 namespace bfree {
 
-struct AutoCut {
-    std::vector<int> landmarks;           // in sampling order
-    std::vector<std::vector<int>> paths;  // one polyline per landmark after the first
-    EdgeList edges;                       // union of the paths
+struct AutoCutOptions {
+    int landmarks = 0;       // closed genus 0 only; 0 = chosen from the shape (2..12 extremities)
+    bool cut_holes = false;  // join every inner boundary loop to the outer one
 };
 
-// k >= 2 landmarks; the first is the vertex farthest from vertex 0, each next one the vertex
-// farthest from those chosen. Landmark i joins the tree of the earlier ones by its shortest path
-// to the tree. Throws InvalidInputError for k < 2 or a mesh with fewer than k vertices.
+struct AutoCut {
+    std::vector<int> landmarks;           // closed genus 0: in sampling order
+    std::vector<std::vector<int>> paths;  // polylines of the cut (vertex indices of the mesh)
+    EdgeList edges;                       // the whole cut, #E by 2
+    std::string method;                   // what was done, for messages
+};
+
+// Throws TopologyError for non-manifold or disconnected meshes, InvalidInputError for bad
+// options. The result always cuts `mesh` into a disk (checked).
+AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options = {});
+
+// k >= 2 landmarks: the first is the vertex farthest from vertex 0, each next one the vertex
+// farthest from those chosen; landmark i joins the earlier tree by its shortest path to it.
 AutoCut landmark_tree_cut(const Mesh& mesh, int k);
+
+// Landmark count for a closed genus-0 mesh: farthest-point samples whose distance to the earlier
+// samples is at least 40% of the first sample distance (a diameter estimate), clamped to [2, 12].
+int default_landmark_count(const Mesh& mesh);
+
+// Removes cut edges that end at a vertex of cut degree 1 not on the mesh boundary, repeatedly.
+EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges);
+
+// The 2g-loop cut graph of a genus-g mesh (see above), pruned; empty for genus 0.
+EdgeList handle_cut(const Mesh& mesh);
 
 }  // namespace bfree

@@ -8,7 +8,7 @@
 
 namespace bfree {
 
-EdgeGraph::EdgeGraph(const Mesh& mesh) {
+EdgeGraph::EdgeGraph(const Mesh& mesh, double boundary_scale) : V_(mesh.V) {
     const EdgeIncidence inc = edge_incidence(mesh.F);
     const int n = mesh.num_vertices();
     start_.assign(n + 1, 0);
@@ -20,9 +20,9 @@ EdgeGraph::EdgeGraph(const Mesh& mesh) {
     neighbor_.resize(start_[n]);
     length_.resize(start_[n]);
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (int e = 0; e < inc.E.rows(); ++e) {
+    for (int e = 0; e < inc.E.rows(); ++e) {  // edges are sorted, so neighbours are too
         const int a = inc.E(e, 0), b = inc.E(e, 1);
-        const double l = (mesh.V.row(a) - mesh.V.row(b)).norm();
+        const double l = (mesh.V.row(a) - mesh.V.row(b)).norm() * (inc.face_count[e] == 1 ? boundary_scale : 1.0);
         neighbor_[fill[a]] = b;
         length_[fill[a]++] = l;
         neighbor_[fill[b]] = a;
@@ -32,26 +32,29 @@ EdgeGraph::EdgeGraph(const Mesh& mesh) {
     parent_.assign(n, -1);
 }
 
-std::vector<int> EdgeGraph::shortest_path(int source, int target) const {
-    const int n = num_vertices();
-    if (source < 0 || source >= n || target < 0 || target >= n)
-        throw InvalidInputError("shortest_path: vertex " + std::to_string(source < 0 || source >= n ? source : target) +
-                                " out of range (mesh has " + std::to_string(n) + " vertices)");
+// Best-first search from `sources`; returns the first vertex popped with goal(v), or -1.
+// dist_/parent_ hold the search tree afterwards (reset lazily through touched_).
+template <typename Heuristic, typename IsGoal>
+int EdgeGraph::search(const std::vector<int>& sources, Heuristic h, IsGoal goal) const {
     for (int v : touched_) {
         dist_[v] = INFINITY;
         parent_[v] = -1;
     }
     touched_.clear();
-    using Item = std::pair<double, int>;
+    using Item = std::pair<double, int>;  // (dist + heuristic, vertex): ties to the smaller index
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    dist_[source] = 0.0;
-    touched_.push_back(source);
-    queue.push({0.0, source});
+    for (int s : sources) {
+        if (dist_[s] == 0.0) continue;
+        dist_[s] = 0.0;
+        touched_.push_back(s);
+        queue.push({h(s), s});
+    }
     while (!queue.empty()) {
-        const auto [d, v] = queue.top();
+        const auto [key, v] = queue.top();
         queue.pop();
-        if (d > dist_[v]) continue;
-        if (v == target) break;
+        const double d = dist_[v];
+        if (key > d + h(v)) continue;  // stale entry
+        if (goal(v)) return v;
         for (int k = start_[v]; k < start_[v + 1]; ++k) {
             const int w = neighbor_[k];
             const double nd = d + length_[k];
@@ -59,36 +62,45 @@ std::vector<int> EdgeGraph::shortest_path(int source, int target) const {
                 if (std::isinf(dist_[w])) touched_.push_back(w);
                 dist_[w] = nd;
                 parent_[w] = v;
-                queue.push({nd, w});
+                queue.push({nd + h(w), w});
             }
         }
     }
+    return -1;
+}
+
+std::vector<int> EdgeGraph::trace(int target) const {
     std::vector<int> path;
-    if (std::isinf(dist_[target])) return path;
     for (int v = target; v != -1; v = parent_[v]) path.push_back(v);
     std::reverse(path.begin(), path.end());
     return path;
 }
 
+std::vector<int> EdgeGraph::shortest_path(int source, int target) const {
+    const int n = num_vertices();
+    for (int v : {source, target})
+        if (v < 0 || v >= n)
+            throw InvalidInputError("shortest_path: vertex " + std::to_string(v) + " out of range (mesh has " +
+                                    std::to_string(n) + " vertices)");
+    const Eigen::RowVector3d t = V_.row(target);
+    const int hit = search({source}, [&](int v) { return (V_.row(v) - t).norm(); }, [&](int v) { return v == target; });
+    return hit < 0 ? std::vector<int>{} : trace(hit);
+}
+
+std::vector<int> EdgeGraph::shortest_path_to_any(int source, const std::vector<char>& is_target) const {
+    const int hit = search({source}, [](int) { return 0.0; }, [&](int v) { return is_target[v] != 0; });
+    return hit < 0 ? std::vector<int>{} : trace(hit);
+}
+
 std::vector<double> EdgeGraph::distances(const std::vector<int>& sources) const {
-    std::vector<double> dist(num_vertices(), INFINITY);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (int s : sources) {
-        dist[s] = 0.0;
-        queue.push({0.0, s});
-    }
-    while (!queue.empty()) {
-        const auto [d, v] = queue.top();
-        queue.pop();
-        if (d > dist[v]) continue;
-        for (int k = start_[v]; k < start_[v + 1]; ++k)
-            if (d + length_[k] < dist[neighbor_[k]]) {
-                dist[neighbor_[k]] = d + length_[k];
-                queue.push({dist[neighbor_[k]], neighbor_[k]});
-            }
-    }
-    return dist;
+    search(sources, [](int) { return 0.0; }, [](int) { return false; });
+    return dist_;
+}
+
+std::vector<int> EdgeGraph::shortest_path_tree(int root, std::vector<double>* dist) const {
+    search({root}, [](int) { return 0.0; }, [](int) { return false; });
+    if (dist) *dist = dist_;
+    return parent_;
 }
 
 std::vector<int> path_through(const EdgeGraph& graph, const std::vector<int>& picks) {
