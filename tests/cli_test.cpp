@@ -184,3 +184,42 @@ TEST(Cli, EveryMeshRunsWithEveryOption) {
         }
     }
 }
+
+TEST(CliCut, ThroughAutoAndFormats) {
+    const std::string d = temp_dir();
+    const std::string ball = write_obj(d + "/ball.obj", icosphere(3));
+    CliResult r = run_cli("cut " + ball + " --through 0,100,200/5,7 -o " + d + "/a.paths");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("before: closed genus 0"), std::string::npos);
+    EXPECT_NE(read_text(d + "/a.paths").find("path 0 100 200"), std::string::npos);
+    r = run_cli("cut " + ball + " --auto -o " + d + "/auto.selection.txt");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("after:  disk"), std::string::npos);
+    r = run_cli("param " + ball + " --cut " + d + "/auto.selection.txt");
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run_cli("param " + ball + " --auto-cut --landmarks 3 -o " + d + "/uv.obj");
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run_cli("info " + ball + " --auto-cut");
+    EXPECT_NE(r.out.find("after the cut"), std::string::npos);
+    EXPECT_EQ(run_cli("param " + data_path("elephant.off") + " --auto-cut").code, 0);
+    EXPECT_EQ(run_cli("param " + write_obj(d + "/tube.obj", open_cylinder(4, 16, 1.0)) + " --auto-cut").code, 0);
+}
+
+TEST(CliCut, BadCutsGetClearErrors) {
+    const std::string d = temp_dir();
+    const std::string ball = write_obj(d + "/ball.obj", icosphere(2));
+    CliResult r = run_cli("cut " + ball + " --through 0,99999 -o " + d + "/x.cut");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("vertex 99999 out of range"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d + "/x.cut"));
+    r = run_cli("cut " + write_obj(d + "/two.obj", two_pieces()) + " --through 0,20 -o " + d + "/y.cut");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no path from vertex 0 to vertex 20 (different components)"), std::string::npos) << r.err;
+    EXPECT_EQ(run_cli("cut " + ball + " --through 0 -o " + d + "/z.cut").code, 1);
+    EXPECT_EQ(run_cli("param " + ball + " --auto-cut --cut foo.cut").code, 1);
+    expect_param_fails(write_obj(d + "/torus.obj", torus(16, 8)), "--cut " + write_text(d + "/m.cut", "0 1\n1 2\n2 3\n3 4\n4 5\n5 6\n6 7\n7 0\n"), 3,
+                       "annulus");
+    expect_param_fails(ball, "--cut " + write_text(d + "/p.paths", "path 0 99999\n"), 2, "out of range");
+    expect_param_fails(ball, "--cut " + write_text(d + "/q.paths", "nonsense\n"), 2, "expected 'path v0 v1 ...'");
+    expect_param_fails(write_obj(d + "/torus2.obj", torus(16, 8)), "", 3, "closed (genus 1)");
+}

@@ -6,7 +6,11 @@
 #include "core/cut/dijkstra.h"
 #include "core/error.h"
 #include "core/mesh/shapes.h"
+#include "core/cut/cut_check.h"
+#include "core/mesh/mesh_io.h"
 #include "core/mesh/validate.h"
+
+#include <cmath>
 
 using namespace bfree;
 
@@ -78,4 +82,122 @@ TEST(CutIo, EdgeListsAndSelectionsParse) {
     EXPECT_THROW(parse_cut_file("c.cut", "0 7\n", 5), IoError);
     EXPECT_THROW(parse_cut_file("c.cut", "3 3\n", 5), IoError);
     EXPECT_EQ(parse_cut_file("d.cut", format_edge_list(e.edges, "two\nlines"), 5).edges, e.edges);
+}
+
+namespace {
+std::string data(const std::string& name) { return std::string(BFREE_SOURCE_DIR) + "/tests/data/" + name; }
+
+// Surjective map back, same faces, same area, manifold disk.
+void expect_valid_disk_cut(const Mesh& mesh, const EdgeList& edges) {
+    const CutMesh cut = cut_along_edges(mesh, edges);
+    const MeshReport r = inspect(cut.mesh);
+    EXPECT_TRUE(r.is_disk()) << r.topology();
+    EXPECT_TRUE(r.is_manifold());
+    EXPECT_NEAR(surface_area(cut.mesh), surface_area(mesh), 1e-9 * surface_area(mesh));
+    std::vector<char> hit(mesh.num_vertices(), 0);
+    for (int v : cut.to_original) hit[v] = 1;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+        for (int c = 0; c < 3; ++c) EXPECT_TRUE(hit[mesh.F(f, c)]);
+}
+}  // namespace
+
+TEST(AutoCut, TorusAndGenusThreeMeshesBecomeDisks) {
+    expect_valid_disk_cut(torus(24, 12), auto_cut(torus(24, 12)).edges);
+    for (const char* name : {"3torus.off", "elephant.off"}) {
+        const Mesh m = read_mesh(data(name)).mesh;
+        ASSERT_EQ(inspect(m).genus, 3) << name;
+        const AutoCut cut = auto_cut(m);
+        EXPECT_NE(cut.method.find("3 handles"), std::string::npos);
+        expect_valid_disk_cut(m, cut.edges);
+    }
+}
+
+TEST(AutoCut, AnnulusIsJoinedAndHolesAreKeptUnlessAsked) {
+    const Mesh tube = open_cylinder(6, 20, 1.0);
+    const AutoCut cut = auto_cut(tube);
+    expect_valid_disk_cut(tube, cut.edges);
+    EXPECT_EQ(inspect(cut_along_edges(tube, cut.edges).mesh).boundary_loops.size(), 1u);
+    const Mesh lion = read_mesh(data("lion.off")).mesh;  // disk with 4 holes
+    EXPECT_EQ(auto_cut(lion).edges.rows(), 0);
+    const AutoCut joined = auto_cut(lion, {0, true});
+    EXPECT_EQ(inspect(cut_along_edges(lion, joined.edges).mesh).boundary_loops.size(), 1u);
+}
+
+TEST(AutoCut, DefaultLandmarksFindTheBunnyExtremities) {
+    const Mesh bunny = read_mesh(std::string(BFREE_SOURCE_DIR) + "/assets/bunny.off").mesh;
+    EXPECT_EQ(default_landmark_count(bunny), 5);
+    expect_valid_disk_cut(bunny, auto_cut(bunny).edges);
+}
+
+TEST(Cut, CgalLionSeamOpensADartFromTheOuterBoundary) {
+    // CGAL's seam example: 66 edges from the outer loop into the face; topology unchanged
+    // (disk with 4 holes), the outer loop grows by both sides of the seam.
+    const Mesh lion = read_mesh(data("lion.off")).mesh;
+    const CutFile seam = read_cut_file(data("lion.selection.txt"), lion.num_vertices());
+    ASSERT_EQ(seam.edges.rows(), 66);
+    const CutMesh cut = cut_along_edges(lion, seam.edges);
+    const MeshReport r = inspect(cut.mesh);
+    EXPECT_EQ(r.topology(), "disk with 4 holes");
+    EXPECT_EQ(cut.mesh.num_vertices(), lion.num_vertices() + 66);
+    EXPECT_EQ(r.boundary_loops[0].vertices, 36 + 2 * 66);
+}
+
+TEST(Dijkstra, PathLengthsOnAUnitGridAreGraphDistances) {
+    const Mesh g = grid(8, 8, 8.0, 8.0);  // unit squares split along the (1,1) diagonal
+    const EdgeGraph graph(g);
+    const std::vector<double> d = graph.distances({0});
+    for (int j = 0; j <= 8; ++j)
+        for (int i = 0; i <= 8; ++i) {
+            const int v = j * 9 + i;
+            const double expect = std::min(i, j) * std::sqrt(2.0) + std::abs(i - j);
+            EXPECT_NEAR(d[v], expect, 1e-12);
+            const std::vector<int> p = graph.shortest_path(0, v);
+            double length = 0;
+            for (size_t k = 0; k + 1 < p.size(); ++k) length += (g.V.row(p[k]) - g.V.row(p[k + 1])).norm();
+            EXPECT_NEAR(length, expect, 1e-12);
+        }
+}
+
+TEST(CutCheck, ExplainsWhatACutLeaves) {
+    EXPECT_NE(check_cut(icosphere(2), EdgeList(0, 2)).message.find("draw a cut"), std::string::npos);
+    const Mesh t = torus(16, 8);
+    EdgeList ring(8, 2);  // one meridian: still genus... no, a meridian opens the tube: annulus
+    for (int j = 0; j < 8; ++j) ring.row(j) << j, (j + 1) % 8;
+    const CutCheck meridian = check_cut(t, ring);
+    EXPECT_TRUE(meridian.is_disk);
+    EXPECT_NE(meridian.message.find("collapses"), std::string::npos);
+    const Mesh tube = open_cylinder(4, 12, 1.0);
+    EdgeList two(8, 2);
+    for (int r = 0; r < 4; ++r) {
+        two.row(r) << r * 12, (r + 1) * 12;
+        two.row(4 + r) << r * 12 + 6, (r + 1) * 12 + 6;
+    }
+    EXPECT_NE(check_cut(tube, two).message.find("2 pieces"), std::string::npos);
+    const Mesh d = disk(6, 16);
+    EdgeList slit(2, 2);
+    slit << 17, 33, 33, 49;  // radial, inside the disk
+    EXPECT_NE(check_cut(d, slit).message.find("interior slit"), std::string::npos);
+    // A handle left: a closed genus-2 surface cut through one handle only.
+    const Mesh two_holes = read_mesh(data("3torus.off")).mesh;
+    const CutCheck partial = check_cut(two_holes, EdgeList(0, 2));
+    EXPECT_FALSE(partial.is_disk);
+}
+
+TEST(Cut, PruneRemovesDanglingBranchesOnly) {
+    const Mesh s = icosphere(2);
+    const AutoCut tree = landmark_tree_cut(s, 4);
+    EXPECT_EQ(prune_dangling(s, tree.edges).rows(), 0);  // a tree on a closed surface is all branches
+    const Mesh t = torus(16, 8);
+    const EdgeList loops = handle_cut(t);
+    EXPECT_EQ(prune_dangling(t, loops).rows(), loops.rows());
+}
+
+TEST(CutIo, PathsAndSelectionRoundTrip) {
+    const std::vector<std::vector<int>> picks{{3, 9, 4}, {1, 2}};
+    EXPECT_EQ(parse_cut_file("x.paths", format_paths(picks, "picked"), 10).picks, picks);
+    EdgeList e(2, 2);
+    e << 0, 1, 1, 2;
+    EXPECT_EQ(parse_cut_file("x.selection.txt", format_selection(e), 10).edges, e);
+    EXPECT_THROW(parse_cut_file("x.paths", "path 1\n", 10), IoError);
+    EXPECT_THROW(parse_cut_file("x.paths", "line 1 2\n", 10), IoError);
 }

@@ -7,6 +7,7 @@
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
 #include "core/cut/auto_cut.h"
+#include "core/cut/cut_check.h"
 #include "core/cut/dijkstra.h"
 #include "core/error.h"
 
@@ -45,9 +46,9 @@ int cmd_cut(int argc, char** argv) {
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
     if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
-    const Input in = load_input(args.positional[0], "");
+    const Input in = load_input(args.positional[0]);
     require_clean(in.report, in.path);
-    std::vector<std::vector<int>> paths;
+    std::vector<std::vector<int>> paths, picks;
     std::string how;
     try {
         if (args.has("--auto")) {
@@ -58,25 +59,32 @@ int cmd_cut(int argc, char** argv) {
                 throw UsageError("--landmarks needs a number");
             }
             const AutoCut cut = auto_cut(in.file.mesh, {k, args.has("--cut-holes")});
-            paths = cut.paths;
+            paths = picks = cut.paths;
             how = cut.method;
             if (!cut.landmarks.empty()) how += ": landmarks";
             for (int v : cut.landmarks) how += " " + std::to_string(v);
         } else {
             const EdgeGraph graph(in.file.mesh);
-            for (const auto& line : parse_through(args.get("--through"))) paths.push_back(path_through(graph, line));
+            picks = parse_through(args.get("--through"));
+            for (const auto& line : picks) paths.push_back(path_through(graph, line));
             how = "through " + args.get("--through");
         }
     } catch (const InvalidInputError& e) {
         throw InvalidInputError(in.path + ": " + e.what());
+    } catch (const TopologyError& e) {
+        throw TopologyError(in.path + ": " + e.what());
     }
     const EdgeList edges = polyline_edges(paths);
-    const CutMesh disk = cut_along_edges(in.file.mesh, edges);
-    const MeshReport after = inspect(disk.mesh);
-    std::cout << "before: " << in.report.topology() << "\nafter:  " << after.topology() << " ("
-              << edges.rows() << " cut edges)\n";
+    const CutCheck check = check_cut(in.file.mesh, edges);
+    std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
+              << edges.rows() << " cut edges)" << (check.is_disk ? "" : "; not a disk: " + check.message) << "\n";
+    const std::string comment = "bfree cut of " + in.path + ", " + how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
-        out << format_edge_list(edges, "bfree cut of " + in.path + ", " + how);
+        switch (cut_format(args.get("-o"))) {
+            case CutFormat::Selection: out << format_selection(edges); break;
+            case CutFormat::Paths: out << format_paths(picks, comment); break;
+            case CutFormat::EdgeList: out << format_edge_list(edges, comment); break;
+        }
     });
     return kExitOk;
 }

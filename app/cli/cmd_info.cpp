@@ -9,27 +9,28 @@
 namespace bfree::cli {
 
 int cmd_info(int argc, char** argv) {
-    const Args args = parse_args(argc, argv, 2, {"--cut"}, {"--json"});
+    std::set<std::string> flags = kCutFlags;
+    flags.insert("--json");
+    const Args args = parse_args(argc, argv, 2, kCutValueOptions, flags);
     if (args.positional.size() != 1) throw UsageError("info takes one MESH");
-    const Input in = load_input(args.positional[0], args.get("--cut"));
+    const Input in = load_input(args.positional[0], cut_request(args));
     if (args.has("--json")) {
         nlohmann::json j = to_json(in.report);
         j["file"] = in.path;
         j["polygons_triangulated"] = in.file.polygons_triangulated;
         j["notes"] = in.file.notes;
-        if (in.cut) {
+        if (in.has_cut) {
             j["after_cut"] = to_json(in.disk_report);
-            j["after_cut"]["cut_edges"] = cut_edges_of(in).rows();
+            j["after_cut"]["cut_edges"] = in.cut_edges.rows();
+            j["after_cut"]["cut"] = in.cut_source;
         }
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
     std::cout << info_text(in.path, in.report);
     for (const std::string& note : in.file.notes) std::cout << "  note: " << note << "\n";
-    if (in.cut) {
-        std::cout << "after the cut (" << cut_edges_of(in).rows() << " edges):\n"
-                  << info_text(args.get("--cut"), in.disk_report);
-    }
+    if (in.has_cut)
+        std::cout << "after the cut (" << in.cut_edges.rows() << " edges):\n" << info_text(in.cut_source, in.disk_report);
     return kExitOk;
 }
 

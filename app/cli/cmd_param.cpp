@@ -49,22 +49,27 @@ void save_stage(const std::string& path, const Input& in, const Pipeline& pipe, 
 
 int cmd_param(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Args args = parse_args(argc, argv, 2,
-                                 {"--cut", "-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor"},
-                                 {"--no-fixed-qh"});
+    std::set<std::string> values = kCutValueOptions, flags = kCutFlags;
+    values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor"});
+    flags.insert("--no-fixed-qh");
+    const Args args = parse_args(argc, argv, 2, values, flags);
     if (args.positional.size() != 1) throw UsageError("param takes one MESH");
     const PipelineParams params = params_from(args);
     const Stage final_stage = final_from(args, params);
     if (args.has("-o")) require_extension(args.get("-o"), ".obj");
     if (args.has("--report")) require_extension(args.get("--report"), ".json");
 
-    const Input in = load_input(args.positional[0], args.get("--cut"));
+    const Input in = load_input(args.positional[0], cut_request(args));
     require_clean(in.report, in.path);
-    const std::string what = in.cut ? in.path + " cut by " + args.get("--cut") : in.path;
-    if (in.cut && in.disk_report.boundary_loops.empty() && in.disk_report.is_manifold())
+    const std::string what = in.has_cut ? in.path + " cut by " + in.cut_source : in.path;
+    if (in.has_cut && in.disk_report.boundary_loops.empty() && in.disk_report.is_manifold())
         throw TopologyError(what + ": the cut leaves the mesh closed (a path opens only the vertices between "
-                                   "two of its edges; join at least two edges)");
-    require_disk(in.disk_report, what, params.holes == Holes::Fill);
+                                   "two of its edges; join at least two edges, or use --auto-cut)");
+    try {
+        require_disk(in.disk_report, what, params.holes == Holes::Fill);
+    } catch (const TopologyError& e) {
+        throw TopologyError(std::string(e.what()) + (in.has_cut ? " (or use --auto-cut)" : ""));
+    }
 
     Pipeline pipeline(in.disk.mesh, params);
     const bool ok = pipeline.run_to(final_stage);
@@ -92,7 +97,7 @@ int cmd_param(int argc, char** argv) {
         nlohmann::json j;
         j["mesh"] = to_json(in.report);
         j["mesh"]["file"] = in.path;
-        if (in.cut) j["cut"] = {{"file", args.get("--cut")}, {"edges", cut_edges_of(in).rows()}, {"after", to_json(in.disk_report)}};
+        if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
         j["options"] = to_json(params);
         j["options"]["final"] = stage_name(final_stage);
         j["stages"] = nlohmann::json::array();

@@ -5,26 +5,74 @@
 
 namespace bfree::cli {
 
-EdgeList cut_edges_of(const Input& in) {
-    if (!in.cut) return EdgeList(0, 2);
-    if (in.cut->edges.rows() > 0 || in.cut->landmarks.size() < 2) return in.cut->edges;
-    // A selection with landmarks only: join them in order by shortest paths (the paper's cut).
-    const EdgeGraph graph(in.file.mesh);
-    return polyline_edges({path_through(graph, in.cut->landmarks)});
+namespace {
+
+EdgeList edges_from_file(const std::string& cut_path, const Mesh& mesh) {
+    const CutFile cut = read_cut_file(cut_path, mesh.num_vertices());
+    if (!cut.picks.empty()) {
+        try {
+            const EdgeGraph graph(mesh);
+            std::vector<std::vector<int>> paths;
+            for (const auto& p : cut.picks) paths.push_back(path_through(graph, p));
+            return polyline_edges(paths);
+        } catch (const InvalidInputError& e) {
+            throw IoError(cut_path + ": " + e.what());
+        }
+    }
+    if (cut.edges.rows() > 0) {
+        check_cut_edges(cut_path, cut.edges, edge_incidence(mesh.F).E);
+        return cut.edges;
+    }
+    if (cut.landmarks.size() < 2) throw IoError(cut_path + ": cut file names no edges");
+    try {  // a selection with landmarks only: join them in order (the paper's cut)
+        return polyline_edges({path_through(EdgeGraph(mesh), cut.landmarks)});
+    } catch (const InvalidInputError& e) {
+        throw IoError(cut_path + ": " + e.what());
+    }
 }
 
-Input load_input(const std::string& path, const std::string& cut_path) {
+}  // namespace
+
+CutRequest cut_request(const Args& args) {
+    CutRequest r;
+    r.file = args.get("--cut");
+    r.automatic = args.has("--auto-cut");
+    if (!r.file.empty() && r.automatic) throw UsageError("--cut and --auto-cut exclude each other");
+    if ((args.has("--landmarks") || args.has("--cut-holes")) && !r.automatic)
+        throw UsageError("--landmarks and --cut-holes go with --auto-cut");
+    r.auto_options.cut_holes = args.has("--cut-holes");
+    if (args.has("--landmarks")) {
+        try {
+            r.auto_options.landmarks = std::stoi(args.get("--landmarks"));
+        } catch (const std::exception&) {
+            throw UsageError("--landmarks needs a number");
+        }
+        if (r.auto_options.landmarks < 2) throw UsageError("--landmarks needs at least 2");
+    }
+    return r;
+}
+
+Input load_input(const std::string& path, const CutRequest& request) {
     Input in;
     in.path = path;
     in.file = read_mesh(path);
     in.report = inspect(in.file.mesh);
-    if (!cut_path.empty()) {
-        in.cut = read_cut_file(cut_path, in.file.mesh.num_vertices());
-        if (in.cut->edges.rows() == 0 && in.cut->landmarks.size() < 2)
-            throw IoError(cut_path + ": cut file names no edges");
-        check_cut_edges(cut_path, in.cut->edges, edge_incidence(in.file.mesh.F).E);
+    if (!request.file.empty()) {
+        in.has_cut = true;
+        in.cut_source = request.file;
+        in.cut_edges = edges_from_file(request.file, in.file.mesh);
+    } else if (request.automatic) {
+        require_clean(in.report, path);
+        try {
+            const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);
+            in.has_cut = true;
+            in.cut_source = "auto-cut (" + cut.method + ")";
+            in.cut_edges = cut.edges;
+        } catch (const Error& e) {
+            throw TopologyError(path + ": " + e.what());
+        }
     }
-    in.disk = cut_along_edges(in.file.mesh, cut_edges_of(in));
+    in.disk = cut_along_edges(in.file.mesh, in.cut_edges);
     in.disk_report = inspect(in.disk.mesh);
     return in;
 }

@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "app/cli/args.h"
+#include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/cut/cut_mesh.h"
 #include "core/mesh/mesh_io.h"
@@ -10,20 +12,34 @@
 
 namespace bfree::cli {
 
+// Where the cut comes from: a file, an automatic cut, or none.
+struct CutRequest {
+    std::string file;            // edge list or CGAL selection; empty = none
+    bool automatic = false;      // --auto-cut
+    AutoCutOptions auto_options;
+};
+
 struct Input {
     std::string path;
-    MeshFile file;         // the mesh as read
-    MeshReport report;     // inspect() of the mesh as read
-    std::optional<CutFile> cut;
-    CutMesh disk;          // the mesh cut along the cut (or just compacted)
+    MeshFile file;             // the mesh as read
+    MeshReport report;         // inspect() of the mesh as read
+    bool has_cut = false;
+    std::string cut_source;    // the cut file, or "auto-cut (method)"
+    EdgeList cut_edges = EdgeList(0, 2);
+    CutMesh disk;              // the mesh cut along cut_edges (or just compacted)
     MeshReport disk_report;
 };
 
-// Reads `path` and, when cut_path is not empty, the cut. Throws IoError / InvalidInputError
-// naming the file for bad files and defects that no cut can mend.
-Input load_input(const std::string& path, const std::string& cut_path);
+// Reads `path` and the cut. Throws IoError / InvalidInputError naming the file for bad files,
+// TopologyError when an automatic cut is impossible (non-manifold, several pieces).
+// Landmark-only selection files are joined by shortest paths in the order given.
+Input load_input(const std::string& path, const CutRequest& cut = {});
 
-// The cut file's edges, landmarks turned into shortest paths where the file has no edges.
-EdgeList cut_edges_of(const Input& input);
+// Options naming a cut, shared by the subcommands that take one.
+inline const std::set<std::string> kCutValueOptions = {"--cut", "--landmarks"};
+inline const std::set<std::string> kCutFlags = {"--auto-cut", "--cut-holes"};
+
+// --cut FILE | --auto-cut [--landmarks N] [--cut-holes]; UsageError when contradictory.
+CutRequest cut_request(const Args& args);
 
 }  // namespace bfree::cli

@@ -10,7 +10,12 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
     c.after = inspect(cut_along_edges(mesh, edges).mesh);
     const MeshReport& r = c.after;
     c.is_disk = r.is_disk();
-    if (c.is_disk) {
+    const size_t loops_before = boundary_loops(mesh.F, mesh.num_vertices()).size();
+    if (c.is_disk && loops_before > 0 && r.boundary_loops.size() > loops_before && edges.rows() > 0) {
+        c.message = "cut does not touch the boundary and leaves an interior slit (" + r.topology() + ")";
+    } else if (c.is_disk && r.boundary_loops.size() == 2) {
+        c.message = r.topology() + ": its map collapses unless the hole is joined to the outer loop or filled";
+    } else if (c.is_disk) {
         c.message = r.topology();
     } else if (r.components > 1) {
         c.message = "cut separates the mesh into " + std::to_string(r.components) + " pieces";

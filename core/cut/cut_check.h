@@ -10,7 +10,8 @@ namespace bfree {
 
 struct CutCheck {
     MeshReport after;        // inspect() of the cut mesh
-    bool is_disk = false;    // one piece, genus 0, at least one boundary loop
+    bool is_disk = false;    // one piece, genus 0, at least one boundary loop (holes allowed;
+                             // the message warns about annuli and interior slits)
     int cut_edges = 0;
     std::string message;     // "disk", "disk with 2 holes", or what is wrong and what to do
 };

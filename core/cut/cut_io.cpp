@@ -41,13 +41,46 @@ EdgeList to_edges(const std::vector<std::pair<int, int>>& pairs) {
 
 }  // namespace
 
+CutFormat cut_format(const std::string& path) {
+    if (ends_with(path, ".selection.txt")) return CutFormat::Selection;
+    if (ends_with(path, ".paths")) return CutFormat::Paths;
+    return CutFormat::EdgeList;
+}
+
+namespace {
+
+CutFile parse_paths(const std::string& name, const std::string& content, int num_vertices) {
+    std::istringstream in(content);
+    std::string line;
+    CutFile out;
+    out.edges.resize(0, 2);
+    for (int line_no = 1; std::getline(in, line); ++line_no) {
+        std::string body = line.substr(0, line.find('#'));
+        const size_t start = body.find_first_not_of(" \t");
+        if (start == std::string::npos) continue;
+        if (body.compare(start, 5, "path ") != 0)
+            throw IoError(name + ": line " + std::to_string(line_no) + ": expected 'path v0 v1 ...'");
+        std::vector<int> picks;
+        for (long v : parse_ints(name, body.substr(start + 5), line_no)) {
+            check_index(name, v, num_vertices, line_no);
+            picks.push_back(int(v));
+        }
+        if (picks.size() < 2) throw IoError(name + ": line " + std::to_string(line_no) + ": a path needs two vertices");
+        out.picks.push_back(picks);
+    }
+    return out;
+}
+
+}  // namespace
+
 CutFile parse_cut_file(const std::string& name, const std::string& content, int num_vertices) {
+    if (cut_format(name) == CutFormat::Paths) return parse_paths(name, content, num_vertices);
     std::istringstream in(content);
     std::string line;
     std::vector<std::pair<int, int>> pairs;
     CutFile out;
     int line_no = 0;
-    if (ends_with(name, ".selection.txt")) {
+    if (cut_format(name) == CutFormat::Selection) {
         std::vector<std::string> lines;
         while (std::getline(in, line)) lines.push_back(line);
         if (lines.empty()) throw IoError(name + ": empty selection file");
@@ -97,6 +130,27 @@ void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeLis
         if (find_edge(mesh_edges, cut(k, 0), cut(k, 1)) < 0)
             throw IoError(name + ": pair " + std::to_string(k + 1) + " (" + std::to_string(cut(k, 0)) + ", " +
                           std::to_string(cut(k, 1)) + ") is not an edge of the mesh");
+}
+
+std::string format_selection(const EdgeList& edges) {
+    std::ostringstream out;
+    out << "\n\n";
+    for (int k = 0; k < edges.rows(); ++k) out << (k ? " " : "") << edges(k, 0) << " " << edges(k, 1);
+    out << "\n";
+    return out.str();
+}
+
+std::string format_paths(const std::vector<std::vector<int>>& picks, const std::string& comment) {
+    std::ostringstream out;
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line)) out << "# " << line << "\n";
+    for (const auto& p : picks) {
+        out << "path";
+        for (int v : p) out << " " << v;
+        out << "\n";
+    }
+    return out.str();
 }
 
 std::string format_edge_list(const EdgeList& edges, const std::string& comment) {

@@ -1,6 +1,8 @@
 #pragma once
-// Cut files: edge lists (`i j` per line, 0-based vertex indices, `#` comments) and CGAL
-// `.selection.txt` (line 1 vertices, line 2 faces, line 3 edge vertex pairs).
+// Cut files: edge lists (`i j` per line, 0-based vertex indices, `#` comments), CGAL
+// `.selection.txt` (line 1 vertices, line 2 faces, line 3 edge vertex pairs) and bfree's
+// `.paths` (one `path v0 v1 ...` line per polyline of picked vertices, joined by shortest paths,
+// so an editor can reload the picks and keep editing).
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@ namespace bfree {
 struct CutFile {
     EdgeList edges;              // #E by 2 vertex pairs as written
     std::vector<int> landmarks;  // selection line 1 (vertices), when its line 3 is empty
+    std::vector<std::vector<int>> picks;  // .paths: picked vertices per polyline
 };
 
 // Reads `path` (format by name: *.selection.txt is CGAL's, anything else an edge list) and
@@ -24,5 +27,15 @@ void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeLis
 
 // Writes an edge list with a comment header.
 std::string format_edge_list(const EdgeList& edges, const std::string& comment);
+
+// CGAL selection text: empty vertex and face lines, the edges on line 3.
+std::string format_selection(const EdgeList& edges);
+
+// bfree .paths text with a comment header.
+std::string format_paths(const std::vector<std::vector<int>>& picks, const std::string& comment);
+
+// The format a cut file name implies.
+enum class CutFormat { EdgeList, Selection, Paths };
+CutFormat cut_format(const std::string& path);
 
 }  // namespace bfree
