@@ -78,3 +78,19 @@ TEST(Validate, TopologyErrorsSayWhatToDo) {
     EXPECT_NO_THROW(require_disk(inspect(open_cylinder(2, 8, 1.0)), "tube.obj", true));
     EXPECT_NO_THROW(require_disk(inspect(disk(2, 8)), "disk.obj"));
 }
+
+#include "core/mesh/loop_subdivide.h"
+
+TEST(LoopSubdivide, QuadruplesFacesAndKeepsTopology) {
+    for (const Mesh& m : {disk(3, 10), torus(10, 6), open_cylinder(3, 12, 1.0)}) {
+        const MeshReport before = inspect(m);
+        const Mesh s = loop_subdivide(m);
+        const MeshReport after = inspect(s);
+        EXPECT_EQ(s.num_faces(), 4 * m.num_faces());
+        EXPECT_EQ(after.topology(), before.topology());
+        EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+        EXPECT_TRUE(after.is_manifold());
+    }
+    // Boundary vertices follow the boundary curve: a planar disk stays planar.
+    EXPECT_LT(loop_subdivide(disk(3, 10)).V.col(2).cwiseAbs().maxCoeff(), 1e-15);
+}

@@ -1,0 +1,106 @@
+// bfree_bench: speed targets as benchmarks, not timed tests (README "Performance").
+//   build/tests/bench/bfree_bench                       all cases
+//   build/tests/bench/bfree_bench --benchmark_filter=Path
+#include <benchmark/benchmark.h>
+
+#include <Eigen/CholmodSupport>
+#include <map>
+#include <memory>
+#include <random>
+
+#include "core/cut/auto_cut.h"
+#include "core/cut/cut_mesh.h"
+#include "core/cut/dijkstra.h"
+#include "core/mesh/loop_subdivide.h"
+#include "core/mesh/mesh_io.h"
+#include "core/ops/stiffness.h"
+#include "core/pipeline/pipeline.h"
+
+using namespace bfree;
+
+namespace {
+
+Mesh load(const std::string& relative) { return read_mesh(std::string(BFREE_SOURCE_DIR) + "/" + relative).mesh; }
+
+// The bunny Loop-subdivided twice: 1.2M faces.
+const Mesh& bunny_1m() {
+    static const Mesh m = loop_subdivide(loop_subdivide(load("assets/bunny.off")));
+    return m;
+}
+
+// CGAL's camel (19.5K faces, closed) cut automatically, then Loop-subdivided `levels` times:
+// 19.5K, 78K, 312K, 1.25M faces.
+const Mesh& camel_disk(int levels) {
+    static std::map<int, Mesh> cache;
+    auto it = cache.find(levels);
+    if (it != cache.end()) return it->second;
+    Mesh m = levels == 0 ? [] {
+        const Mesh closed = load("tests/data/camel.off");
+        return cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    }()
+                         : loop_subdivide(camel_disk(levels - 1));
+    return cache[levels] = std::move(m);
+}
+
+void BM_ShortestPath1M(benchmark::State& state) {
+    const Mesh& m = bunny_1m();
+    const EdgeGraph graph(m);
+    std::mt19937 rng(42);
+    std::uniform_int_distribution<int> pick(0, m.num_vertices() - 1);
+    size_t steps = 0;
+    for (auto _ : state) {
+        const std::vector<int> p = graph.shortest_path(pick(rng), pick(rng));
+        steps += p.size();
+        benchmark::DoNotOptimize(p.data());
+    }
+    state.counters["faces"] = m.num_faces();
+    state.counters["path_vertices"] = benchmark::Counter(double(steps), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_ShortestPath1M)->Unit(benchmark::kMillisecond)->Iterations(50);
+
+void BM_Pipeline(benchmark::State& state) {
+    const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
+    std::array<double, kNumStages> seconds{};
+    for (auto _ : state) {
+        Pipeline p(m);
+        if (!p.run_all()) state.SkipWithError("pipeline failed");
+        for (int k = 0; k < kNumStages; ++k) seconds[k] = p.record(Stage(k)).result.seconds;
+    }
+    state.counters["faces"] = m.num_faces();
+    for (int k = 0; k < kNumStages; ++k) state.counters[std::string(stage_name(Stage(k))) + "_s"] = seconds[k];
+}
+BENCHMARK(BM_Pipeline)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The floor any Cholesky-based method pays once: analyze + factorize + two-column solve of the
+// cotangent Laplacian with one pinned vertex. Printed with the pipeline's ratio to it.
+void BM_CholmodFloor(benchmark::State& state) {
+    const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
+    const SparseMatrix L = cotan_laplacian(m);
+    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
+    Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
+    for (auto _ : state) {
+        Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
+        llt.compute(A);
+        Eigen::MatrixXd X = llt.solve(B);
+        benchmark::DoNotOptimize(X.data());
+    }
+    state.counters["faces"] = m.num_faces();
+}
+BENCHMARK(BM_CholmodFloor)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
+
+// A cut edit on the 78K-face camel: every stage recomputed (what the viewer does live).
+void BM_CutEditRerun(benchmark::State& state) {
+    const Mesh& m = camel_disk(1);
+    Pipeline p(m);
+    p.run_all();
+    for (auto _ : state) {
+        p.set_mesh(m);
+        if (!p.run_all()) state.SkipWithError("pipeline failed");
+    }
+    state.counters["faces"] = m.num_faces();
+}
+BENCHMARK(BM_CutEditRerun)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
