@@ -3,6 +3,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/table.h"
+#include "app/io/mesh_loader.h"
 #include "app/io/report.h"
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
@@ -14,7 +15,7 @@ int cmd_metrics(int argc, char** argv) {
     const Args args = parse_args(argc, argv, 2, {}, {"--json"});
     if (args.positional.size() != 1) throw UsageError("metrics takes one UVMESH.obj");
     const std::string& path = args.positional[0];
-    const MeshFile file = read_mesh(path);
+    const MeshFile file = load_mesh_file(path);  // glTF/GLB too: TEXCOORD_0 is measured
     if (file.FUV.rows() == 0) throw IoError(path + ": no texture coordinates (every face needs f v/vt)");
     if (!file.mesh.V.allFinite()) throw IoError(path + ": NaN or infinite vertex coordinates");
     const DistortionSummary s = distortion_summary(file.mesh.V, file.mesh.F, file.UV, file.FUV);

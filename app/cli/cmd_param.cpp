@@ -5,6 +5,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/input.h"
+#include "app/cli/outputs.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
 #include "app/io/obj_export.h"
@@ -52,11 +53,13 @@ int cmd_param(int argc, char** argv) {
     std::set<std::string> values = kCutValueOptions, flags = kCutFlags;
     values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor"});
     flags.insert("--no-fixed-qh");
+    values.insert(kExportValueOptions.begin(), kExportValueOptions.end());
+    flags.insert(kExportFlags.begin(), kExportFlags.end());
     const Args args = parse_args(argc, argv, 2, values, flags);
     if (args.positional.size() != 1) throw UsageError("param takes one MESH");
     const PipelineParams params = params_from(args);
     const Stage final_stage = final_from(args, params);
-    if (args.has("-o")) require_extension(args.get("-o"), ".obj");
+    check_export_args(args);
     if (args.has("--report")) require_extension(args.get("--report"), ".json");
 
     const Input in = load_input(args.positional[0], cut_request(args));
@@ -89,10 +92,7 @@ int cmd_param(int argc, char** argv) {
         for (int k = 0; k < kNumStages; ++k)
             if (pipeline.done(Stage(k))) save_stage(dir + "/" + stage_name(Stage(k)) + ".obj", in, pipeline, Stage(k));
     }
-    if (args.has("-o")) {
-        save_stage(args.get("-o"), in, pipeline, final_stage);
-        std::cout << "wrote " << args.get("-o") << " (" << stage_name(final_stage) << ")\n";
-    }
+    write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) {
         nlohmann::json j;
         j["mesh"] = to_json(in.report);

@@ -1,5 +1,6 @@
 #include "app/cli/input.h"
 
+#include "app/io/mesh_loader.h"
 #include "core/cut/dijkstra.h"
 #include "core/error.h"
 
@@ -55,7 +56,7 @@ CutRequest cut_request(const Args& args) {
 Input load_input(const std::string& path, const CutRequest& request) {
     Input in;
     in.path = path;
-    in.file = read_mesh(path);
+    in.file = load_mesh_file(path);  // glTF/GLB too
     in.report = inspect(in.file.mesh);
     if (!request.file.empty()) {
         in.has_cut = true;

@@ -1,0 +1,31 @@
+#pragma once
+// The files `bfree param` writes from a finished run besides the table and the JSON report:
+// the textured mesh (-o OUT.glb|OUT.gltf|OUT.obj), the UV layout picture and the per-face CSV.
+// Kept apart from cmd_param so that command only parses, runs and reports.
+#include <set>
+#include <string>
+
+#include "app/cli/args.h"
+#include "app/cli/input.h"
+#include "app/io/export_input.h"
+#include "core/pipeline/pipeline.h"
+
+namespace bfree::cli {
+
+// Options of the export, merged into param's parser.
+inline const std::set<std::string> kExportValueOptions = {"--texture-size", "--checkers", "--bake-heatmap",
+                                                          "--layout-png", "--faces-csv"};
+inline const std::set<std::string> kExportFlags = {"--all-stages-uv"};
+
+// --texture-size N --checkers N --all-stages-uv --bake-heatmap qc|area; UsageError when bad.
+ExportOptions export_options_from(const Args& args);
+
+// Before the run, so a typo costs no solve: the options parse, -o has a known extension
+// (IoError, exit 2), --layout-png ends in .png and --faces-csv in .csv.
+void check_export_args(const Args& args);
+
+// After a successful run: writes each requested file (each all-or-nothing) and prints one
+// "wrote ..." line per output. Throws IoError naming a file that cannot be written.
+void write_exports(const Args& args, const Input& input, const Pipeline& pipeline, Stage final_stage);
+
+}  // namespace bfree::cli

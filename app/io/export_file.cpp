@@ -1,0 +1,23 @@
+#include "app/io/export_file.h"
+
+#include "app/io/file_set.h"
+#include "app/io/gltf_export.h"
+#include "app/io/obj_mtl_export.h"
+#include "core/error.h"
+
+namespace bfree {
+
+ExportFormat export_format_of(const std::string& path) {
+    const std::string ext = lower_extension_of(path);
+    if (ext == ".glb") return ExportFormat::Glb;
+    if (ext == ".gltf") return ExportFormat::Gltf;
+    if (ext == ".obj") return ExportFormat::Obj;
+    throw IoError(path + ": unknown output extension '" + ext + "' (expected .glb, .gltf or .obj)");
+}
+
+void export_file(const ExportInput& input, const ExportOptions& options, const std::string& path) {
+    if (export_format_of(path) == ExportFormat::Obj) export_obj(input, options, path);
+    else export_gltf(input, options, path);
+}
+
+}  // namespace bfree

@@ -1,0 +1,19 @@
+#pragma once
+// One entry point for every textured mesh format, chosen by the output's extension, for the
+// CLI's `-o` and the viewer's Export panel.
+#include <string>
+
+#include "app/io/export_input.h"
+
+namespace bfree {
+
+enum class ExportFormat { Glb, Gltf, Obj };
+
+// By extension (case-insensitive). Throws IoError "PATH: unknown output extension '.x'
+// (expected .glb, .gltf or .obj)".
+ExportFormat export_format_of(const std::string& path);
+
+// export_gltf or export_obj by extension; see there. Writes all of a format's files or none.
+void export_file(const ExportInput& input, const ExportOptions& options, const std::string& path);
+
+}  // namespace bfree

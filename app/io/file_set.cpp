@@ -1,0 +1,62 @@
+#include "app/io/file_set.h"
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/error.h"
+
+namespace bfree {
+
+namespace {
+
+std::string temp_name(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+
+void remove_temps(const std::vector<FilePart>& parts) {
+    for (const FilePart& p : parts) std::remove(temp_name(p.path).c_str());
+}
+
+void write_temp(const FilePart& part) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(part.path, ec)) throw IoError(part.path + ": is a directory");
+    std::ofstream out(temp_name(part.path), std::ios::binary);
+    if (!out) throw IoError(part.path + ": cannot write (directory missing or not writable)");
+    out.write(part.bytes.data(), std::streamsize(part.bytes.size()));
+    out.flush();
+    if (!out) throw IoError(part.path + ": write failed (disk full?)");
+}
+
+}  // namespace
+
+void write_files_atomic(const std::vector<FilePart>& parts) {
+    try {
+        for (const FilePart& p : parts) write_temp(p);
+    } catch (const IoError&) {
+        remove_temps(parts);
+        throw;
+    }
+    for (const FilePart& p : parts) {
+        std::error_code ec;
+        std::filesystem::rename(temp_name(p.path), p.path, ec);
+        if (ec) {
+            remove_temps(parts);
+            throw IoError(p.path + ": cannot rename into place: " + ec.message());
+        }
+    }
+}
+
+std::string file_name_of(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string replace_extension(const std::string& path, const std::string& ext) {
+    return std::filesystem::path(path).replace_extension(ext).string();
+}
+
+std::string lower_extension_of(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+}  // namespace bfree

@@ -1,0 +1,21 @@
+#pragma once
+// glTF 2.0 export of a UV map: positions, normals, indices, TEXCOORD_0 = the map in [0,1]^2
+// (aspect ratio kept; scale and offset in extras), vertices duplicated along seams only, a
+// material whose base colour texture is a checkerboard PNG, optionally one TEXCOORD_n per stage
+// and a distortion heatmap as COLOR_0; metadata (options, per-stage metrics) in asset.extras.
+// Checked with the Khronos validator in tests/gltf_test.cpp.
+#include <string>
+
+#include "app/io/export_input.h"
+
+namespace bfree {
+
+// By extension of `path`: .glb writes one file with everything embedded; .gltf writes `path`
+// plus <stem>.bin and <stem>.png beside it, all or none. Throws IoError naming the file that
+// cannot be written or an unknown extension, InvalidInputError for bad options.
+void export_gltf(const ExportInput& input, const ExportOptions& options, const std::string& path);
+
+// The .glb file as bytes.
+std::string glb_bytes(const ExportInput& input, const ExportOptions& options);
+
+}  // namespace bfree

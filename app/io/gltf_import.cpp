@@ -1,0 +1,276 @@
+#include "app/io/gltf_import.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <Eigen/Geometry>
+#include <tiny_gltf.h>
+
+#include "app/io/file_set.h"
+#include "core/error.h"
+
+namespace bfree {
+
+namespace {
+
+using Matrix4 = Eigen::Matrix4d;
+
+// Geometry is all bfree reads: images are not decoded (a missing texture is only a warning).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+std::string one_line(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ';';
+    return text;
+}
+
+// Extensions that change geometry in ways bfree cannot read; everything else only affects looks.
+void refuse_extensions(const tinygltf::Model& model, const std::string& path) {
+    auto used = [&](const std::string& name) {
+        const auto& u = model.extensionsUsed;
+        return std::find(u.begin(), u.end(), name) != u.end();
+    };
+    if (used("KHR_draco_mesh_compression"))
+        throw IoError(path + ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
+                             "decompress the file first");
+    for (const std::string& ext : model.extensionsRequired)
+        if (ext == "EXT_meshopt_compression")
+            throw IoError(path + ": compressed buffers (EXT_meshopt_compression) are not supported; "
+                                 "decompress the file first");
+}
+
+double component(const unsigned char* p, int type, bool normalized) {
+    switch (type) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+        default: return 0.0;
+    }
+}
+
+// Accessor `index` as count by components doubles (normalized integers mapped to [0,1] / [-1,1]).
+Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std::string& path, const std::string& what) {
+    const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
+    if (index < 0 || index >= int(model.accessors.size())) throw IoError(path + ": " + name + " does not exist");
+    const tinygltf::Accessor& acc = model.accessors[index];
+    if (acc.sparse.isSparse) throw IoError(path + ": " + name + " is sparse; sparse accessors are not supported");
+    if (acc.bufferView < 0 || acc.bufferView >= int(model.bufferViews.size()))
+        throw IoError(path + ": " + name + " has no buffer view");
+    const tinygltf::BufferView& view = model.bufferViews[acc.bufferView];
+    if (view.buffer < 0 || view.buffer >= int(model.buffers.size())) throw IoError(path + ": " + name + " has no buffer");
+    const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+    const int comps = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
+    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
+    const int stride = acc.ByteStride(view);
+    if (comps <= 0 || size <= 0 || stride <= 0) throw IoError(path + ": " + name + " has an invalid type");
+    const size_t start = view.byteOffset + acc.byteOffset;
+    const size_t end = acc.count == 0 ? start : start + size_t(stride) * (acc.count - 1) + size_t(comps) * size;
+    if (end > view.byteOffset + view.byteLength || end > data.size())
+        throw IoError(path + ": " + name + " reads past the end of its buffer (truncated or missing .bin?)");
+    Eigen::MatrixXd out(Eigen::Index(acc.count), comps);
+    for (size_t i = 0; i < acc.count; ++i)
+        for (int c = 0; c < comps; ++c)
+            out(Eigen::Index(i), c) = component(&data[start + i * stride + size_t(c) * size], acc.componentType, acc.normalized);
+    return out;
+}
+
+Matrix4 local_matrix(const tinygltf::Node& node) {
+    Matrix4 M = Matrix4::Identity();
+    if (node.matrix.size() == 16) {
+        for (int k = 0; k < 16; ++k) M(k % 4, k / 4) = node.matrix[k];  // column-major
+        return M;
+    }
+    Eigen::Affine3d T = Eigen::Affine3d::Identity();
+    if (node.translation.size() == 3) T.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+        T.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized());
+    if (node.scale.size() == 3) T.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
+    return T.matrix();
+}
+
+// Triangles of one primitive's index list in its draw mode; empty for points and lines.
+std::vector<std::array<int, 3>> triangles(const std::vector<int>& idx, int mode) {
+    std::vector<std::array<int, 3>> tris;
+    const size_t n = idx.size();
+    if (mode == TINYGLTF_MODE_TRIANGLES || mode == -1) {
+        for (size_t i = 0; i + 2 < n; i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        for (size_t i = 0; i + 2 < n; ++i)  // every other triangle reversed keeps one winding
+            tris.push_back(i % 2 == 0 ? std::array<int, 3>{idx[i], idx[i + 1], idx[i + 2]}
+                                      : std::array<int, 3>{idx[i + 1], idx[i], idx[i + 2]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+        for (size_t i = 1; i + 1 < n; ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
+    }
+    return tris;
+}
+
+bool is_triangle_mode(int mode) {
+    return mode == -1 || mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+           mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+// Collects the merged geometry while walking the scene.
+struct Collector {
+    const tinygltf::Model& model;
+    const std::string& path;
+    std::vector<Eigen::RowVector3d> V;
+    std::vector<Eigen::RowVector2d> UV;
+    std::vector<std::array<int, 3>> F;
+    int primitives = 0, ignored = 0, without_uv = 0;
+
+    void add_primitive(const tinygltf::Primitive& prim, const Matrix4& M) {
+        if (prim.extensions.count("KHR_draco_mesh_compression"))
+            throw IoError(path + ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
+                                 "decompress the file first");
+        if (!is_triangle_mode(prim.mode)) {
+            ++ignored;
+            return;
+        }
+        const auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) throw IoError(path + ": a triangle primitive has no POSITION");
+        const Eigen::MatrixXd P = read_accessor(model, pos->second, path, "POSITION");
+        if (P.cols() != 3) throw IoError(path + ": POSITION is not VEC3");
+        std::vector<int> idx;
+        if (prim.indices >= 0) {
+            const Eigen::MatrixXd I = read_accessor(model, prim.indices, path, "indices");
+            for (Eigen::Index i = 0; i < I.rows(); ++i) {
+                if (I(i, 0) < 0 || I(i, 0) >= double(P.rows()))
+                    throw IoError(path + ": index " + std::to_string(long(I(i, 0))) + " out of range (" +
+                                  std::to_string(P.rows()) + " vertices)");
+                idx.push_back(int(I(i, 0)));
+            }
+        } else {
+            for (Eigen::Index i = 0; i < P.rows(); ++i) idx.push_back(int(i));
+        }
+        const int base = int(V.size());
+        for (Eigen::Index i = 0; i < P.rows(); ++i) {
+            const Eigen::Vector4d p = M * Eigen::Vector4d(P(i, 0), P(i, 1), P(i, 2), 1.0);
+            V.push_back(p.head<3>().transpose());
+        }
+        add_texcoords(prim, P.rows());
+        const bool mirrored = M.topLeftCorner<3, 3>().determinant() < 0;  // a mirror flips the winding
+        for (auto t : triangles(idx, prim.mode)) {
+            if (mirrored) std::swap(t[1], t[2]);
+            F.push_back({base + t[0], base + t[1], base + t[2]});
+        }
+        ++primitives;
+    }
+
+    void add_texcoords(const tinygltf::Primitive& prim, Eigen::Index count) {
+        const auto tc = prim.attributes.find("TEXCOORD_0");
+        if (tc == prim.attributes.end()) {
+            ++without_uv;
+            UV.resize(V.size(), Eigen::RowVector2d::Zero());
+            return;
+        }
+        const Eigen::MatrixXd T = read_accessor(model, tc->second, path, "TEXCOORD_0");
+        if (T.rows() != count || T.cols() != 2) throw IoError(path + ": TEXCOORD_0 does not match POSITION");
+        for (Eigen::Index i = 0; i < T.rows(); ++i) UV.emplace_back(T(i, 0), 1.0 - T(i, 1));
+    }
+
+    void visit(int node_index, const Matrix4& parent, int depth) {
+        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > 64)
+            throw IoError(path + ": node " + std::to_string(node_index) + " does not exist (or the hierarchy loops)");
+        const tinygltf::Node& node = model.nodes[node_index];
+        const Matrix4 M = parent * local_matrix(node);
+        if (node.mesh >= 0) add_mesh(node.mesh, M);
+        for (int child : node.children) visit(child, M, depth + 1);
+    }
+
+    void add_mesh(int mesh_index, const Matrix4& M) {
+        if (mesh_index >= int(model.meshes.size())) throw IoError(path + ": mesh " + std::to_string(mesh_index) + " does not exist");
+        for (const tinygltf::Primitive& prim : model.meshes[mesh_index].primitives) add_primitive(prim, M);
+    }
+};
+
+tinygltf::Model load_model(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
+    if (!std::ifstream(path)) throw IoError(path + ": cannot open file (missing or unreadable)");
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(skip_image, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool ok = lower_extension_of(path) == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                                                       : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) throw IoError(path + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
+    return model;
+}
+
+}  // namespace
+
+bool is_gltf_extension(const std::string& path) {
+    const std::string ext = lower_extension_of(path);
+    return ext == ".gltf" || ext == ".glb";
+}
+
+GltfMesh read_gltf(const std::string& path) {
+    const tinygltf::Model model = load_model(path);
+    refuse_extensions(model, path);
+    Collector c{model, path, {}, {}, {}};
+    if (!model.scenes.empty()) {
+        const int scene = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
+        for (int node : model.scenes[scene].nodes) c.visit(node, Matrix4::Identity(), 0);
+    } else {
+        for (int m = 0; m < int(model.meshes.size()); ++m) c.add_mesh(m, Matrix4::Identity());
+    }
+    if (c.F.empty()) {
+        if (c.ignored > 0)
+            throw IoError(path + ": only point or line primitives (" + std::to_string(c.ignored) + "); bfree needs triangles");
+        throw IoError(path + ": no triangles (no mesh with a triangle primitive in the scene)");
+    }
+    GltfMesh out;
+    out.V.resize(Eigen::Index(c.V.size()), 3);
+    for (size_t i = 0; i < c.V.size(); ++i) out.V.row(Eigen::Index(i)) = c.V[i];
+    out.F.resize(Eigen::Index(c.F.size()), 3);
+    for (size_t f = 0; f < c.F.size(); ++f) out.F.row(Eigen::Index(f)) << c.F[f][0], c.F[f][1], c.F[f][2];
+    if (c.without_uv == 0) {
+        out.UV.resize(Eigen::Index(c.UV.size()), 2);
+        for (size_t i = 0; i < c.UV.size(); ++i) out.UV.row(Eigen::Index(i)) = c.UV[i];
+    } else if (c.without_uv < c.primitives) {
+        out.notes.push_back(std::to_string(c.without_uv) + " of " + std::to_string(c.primitives) +
+                            " primitives have no TEXCOORD_0; texture coordinates dropped");
+    }
+    out.primitives = c.primitives;
+    if (c.primitives > 1) out.notes.push_back("merged " + std::to_string(c.primitives) + " triangle primitives into one mesh");
+    if (c.ignored > 0) out.notes.push_back(std::to_string(c.ignored) + " point/line primitives ignored");
+    return out;
+}
+
+MeshFile read_gltf_mesh(const std::string& path) {
+    GltfMesh g = read_gltf(path);
+    MeshFile out;
+    std::map<std::array<double, 3>, int> index;
+    std::vector<int> welded(size_t(g.V.rows()));
+    std::vector<Eigen::RowVector3d> unique;
+    for (Eigen::Index i = 0; i < g.V.rows(); ++i) {
+        const auto [it, fresh] = index.try_emplace({g.V(i, 0), g.V(i, 1), g.V(i, 2)}, int(unique.size()));
+        if (fresh) unique.push_back(g.V.row(i));
+        welded[size_t(i)] = it->second;
+    }
+    out.mesh.V.resize(Eigen::Index(unique.size()), 3);
+    for (size_t i = 0; i < unique.size(); ++i) out.mesh.V.row(Eigen::Index(i)) = unique[i];
+    out.mesh.F = g.F.unaryExpr([&](int v) { return welded[size_t(v)]; });
+    if (g.UV.rows() > 0) {
+        out.UV = g.UV;
+        out.FUV = g.F;
+    }
+    out.notes = g.notes;
+    if (out.mesh.V.rows() < g.V.rows())
+        out.notes.push_back("welded " + std::to_string(g.V.rows()) + " glTF vertices at identical positions into " +
+                            std::to_string(out.mesh.V.rows()));
+    return out;
+}
+
+}  // namespace bfree

@@ -1,0 +1,34 @@
+#pragma once
+// Reading triangle meshes from glTF 2.0 (.gltf with its external or embedded buffers, .glb) with
+// tinygltf: every triangle primitive of the default scene (node transforms applied) merged into
+// one mesh, TEXCOORD_0 kept so maps made elsewhere can be measured. Core's read_mesh does not
+// know glTF on purpose: core stays free of file-format libraries (app/io/mesh_loader.h joins the
+// two).
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh_io.h"
+
+namespace bfree {
+
+struct GltfMesh {
+    RowMatrix3d V;   // #N by 3 positions of the glTF vertices (seam copies stay separate)
+    RowMatrix3i F;   // #T by 3 into V, counter-clockwise as glTF prescribes
+    RowMatrix2d UV;  // #N by 2 TEXCOORD_0 with v up (1 - t); empty when a primitive has none
+    int primitives = 0;               // triangle primitives merged
+    std::vector<std::string> notes;   // non-fatal findings: merging, ignored primitives, ...
+};
+
+// Throws IoError naming `path` and the problem: missing or unreadable file, invalid glTF, a
+// missing external .bin, sparse accessors, Draco (KHR_draco_mesh_compression) or other
+// required extensions, indices out of range, no triangles at all (lines or points only).
+GltfMesh read_gltf(const std::string& path);
+
+// read_gltf as a MeshFile: glTF vertices at identical positions are welded back into one (glTF
+// duplicates them along seams), TEXCOORD_0 becomes UV with FUV the glTF indices.
+MeshFile read_gltf_mesh(const std::string& path);
+
+// .gltf or .glb, case-insensitive.
+bool is_gltf_extension(const std::string& path);
+
+}  // namespace bfree

@@ -1,0 +1,94 @@
+#include "app/io/obj_mtl_export.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "app/io/checker_texture.h"
+#include "app/io/file_set.h"
+#include "core/error.h"
+
+namespace bfree {
+
+namespace {
+
+constexpr const char* kMaterial = "bfree_checker";
+
+void comment_lines(std::string& out, const std::string& text) {
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) out += "# " + line + "\n";
+}
+
+// Appends "key x y [z]" lines, shortest exact form of each double.
+template <class Matrix>
+void rows(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors = nullptr) {
+    char buf[160];
+    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+        int n = std::snprintf(buf, sizeof buf, "%s", key);
+        for (Eigen::Index j = 0; j < M.cols(); ++j) n += std::snprintf(buf + n, sizeof buf - n, " %.17g", M(i, j));
+        if (colors)
+            for (int c = 0; c < 3; ++c) n += std::snprintf(buf + n, sizeof buf - n, " %.6g", (*colors)(i, c));
+        out.append(buf, size_t(n));
+        out.push_back('\n');
+    }
+}
+
+std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name) {
+    const StageMap& map = in.maps.at(0);
+    std::string out;
+    comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + in.options.dump() +
+                           "\nvt are in the map's own units; the material maps their bounding square onto the texture");
+    out += "mtllib " + mtl_name + "\n";
+    RowMatrix3d colors;
+    if (o.heatmap != Heatmap::None) {
+        // Per original vertex: seam copies share one `v` line, so the colour averages both sides.
+        const FaceDistortion d = map_distortion(in, 0);
+        colors = vertex_heat_colors(in.original.F, in.original.num_vertices(), d, heatmap_scale(o.heatmap, map.metrics));
+        comment_lines(out, std::string("vertex colours: ") + heatmap_scale(o.heatmap, map.metrics).quantity() +
+                               " heatmap, magenta = flipped");
+    }
+    rows(out, "v", in.original.V, colors.rows() ? &colors : nullptr);
+    rows(out, "vn", vertex_normals(in.original));
+    rows(out, "vt", map.UV);
+    out += std::string("usemtl ") + kMaterial + "\n";
+    char buf[128];
+    for (int f = 0; f < in.original.num_faces(); ++f) {
+        int n = std::snprintf(buf, sizeof buf, "f");
+        for (int k = 0; k < 3; ++k) {
+            const int v = in.original.F(f, k) + 1;
+            n += std::snprintf(buf + n, sizeof buf - n, " %d/%d/%d", v, in.disk.mesh.F(f, k) + 1, v);
+        }
+        out.append(buf, size_t(n));
+        out.push_back('\n');
+    }
+    return out;
+}
+
+std::string mtl_text(const ExportInput& in, const std::string& png_name) {
+    const UvFrame frame = unit_frame(in.maps.at(0).UV);
+    char map_kd[256];
+    // texture = vt * s + o (the MTL -s/-o convention): the bounding square becomes [0,1]^2.
+    std::snprintf(map_kd, sizeof map_kd, "map_Kd -s %.17g %.17g 1 -o %.17g %.17g 0 ", frame.scale, frame.scale,
+                  -frame.offset[0] * frame.scale, -frame.offset[1] * frame.scale);
+    return std::string("# bfree checker material\nnewmtl ") + kMaterial +
+           "\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\n" + map_kd + png_name + "\n";
+}
+
+}  // namespace
+
+ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name, const std::string& png_name) {
+    check_export_options(o);
+    if (in.maps.empty()) throw InvalidInputError("export_obj: no map to export");
+    if (in.original.num_faces() != in.disk.mesh.num_faces())
+        throw InvalidInputError("export_obj: the cut mesh has other faces than the mesh as read");
+    return {obj_text(in, o, mtl_name), mtl_text(in, png_name), encode_png(checker_texture(o.texture_size, o.checkers))};
+}
+
+void export_obj(const ExportInput& in, const ExportOptions& o, const std::string& path) {
+    if (lower_extension_of(path) != ".obj") throw IoError(path + ": unknown OBJ extension (expected .obj)");
+    const std::string mtl = replace_extension(path, ".mtl"), png = replace_extension(path, ".png");
+    ObjFiles files = obj_files(in, o, file_name_of(mtl), file_name_of(png));
+    write_files_atomic({{mtl, std::move(files.mtl)}, {png, std::move(files.png)}, {path, std::move(files.obj)}});
+}
+
+}  // namespace bfree

@@ -1,0 +1,25 @@
+#pragma once
+// Textured OBJ: `v` lines of the mesh as read in its order (with an sRGB vertex colour when a
+// heatmap is baked), `vn` per `v`, one `vt` per cut-mesh vertex in the map's own units (so seams
+// live in the vt indices, as `bfree param -o OUT.obj` always wrote), faces `f v/vt/vn`, and
+// `mtllib`/`usemtl` naming a material whose `map_Kd` is the checker PNG; `map_Kd -s -o` maps the
+// map's bounding square onto the texture (aspect kept), so the vt values themselves stay as
+// computed.
+#include <string>
+
+#include "app/io/export_input.h"
+
+namespace bfree {
+
+// Writes `path` (.obj) with <stem>.mtl and <stem>.png beside it, all or none. Throws IoError
+// naming the file that cannot be written, InvalidInputError for bad options.
+void export_obj(const ExportInput& input, const ExportOptions& options, const std::string& path);
+
+// The three files' contents; mtl_name and png_name are the names the OBJ and MTL refer to.
+struct ObjFiles {
+    std::string obj, mtl, png;
+};
+ObjFiles obj_files(const ExportInput& input, const ExportOptions& options, const std::string& mtl_name,
+                   const std::string& png_name);
+
+}  // namespace bfree
