@@ -1,0 +1,50 @@
+#pragma once
+// Cameras for the panes: an arcball orbit camera for the 3D surface, an orthographic pan/zoom
+// camera for the UV layout. Mouse input arrives in normalized pane coordinates ([-1,1], y up).
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace bfree::render {
+
+struct Ray {
+    glm::vec3 origin;
+    glm::vec3 direction;  // unit
+};
+
+class Camera3D {
+  public:
+    void fit(const glm::vec3& center, float radius);
+    // Arcball (Shoemake): rotates as if dragging a sphere from `from` to `to`.
+    void orbit(const glm::vec2& from, const glm::vec2& to);
+    void pan(const glm::vec2& from, const glm::vec2& to);
+    void zoom(float factor);  // > 1 moves closer
+    // Turntable step, for scripts: yaw and pitch in degrees.
+    void rotate(float yaw_deg, float pitch_deg);
+
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+    Ray ray(const glm::vec2& ndc, float aspect) const;
+
+  private:
+    glm::quat rotation_ = glm::quat(1, 0, 0, 0);
+    glm::vec3 target_ = glm::vec3(0);
+    float distance_ = 3.0f, radius_ = 1.0f;
+    static constexpr float kFovY = 0.6f;  // radians
+};
+
+class Camera2D {
+  public:
+    // Shows the box [lo, hi] with a small margin in a pane of the given aspect (width / height).
+    void fit(const glm::vec2& lo, const glm::vec2& hi, float aspect);
+    void pan(const glm::vec2& from, const glm::vec2& to, float aspect);
+    // Zooms about the point under `at` (ndc) so it stays under the mouse.
+    void zoom(float factor, const glm::vec2& at, float aspect);
+    glm::mat4 matrix(float aspect) const;
+
+  private:
+    glm::vec2 center_ = glm::vec2(0);
+    float half_height_ = 1.0f;
+    glm::vec2 to_world(const glm::vec2& ndc, float aspect) const;
+};
+
+}  // namespace bfree::render

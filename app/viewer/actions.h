@@ -1,0 +1,45 @@
+#pragma once
+// What panels, shortcuts, mouse and scripts ask for; applied by the app after drawing, so a
+// frame never changes the document halfway through.
+#include <string>
+#include <vector>
+
+#include "core/pipeline/pipeline.h"
+
+namespace bfree::viewer {
+
+struct Action {
+    enum class Type {
+        OpenMesh,      // text: mesh path
+        LoadCut,       // text: cut path
+        SaveCut,       // text: cut path
+        Run,
+        Step,
+        Reset,
+        Cancel,
+        SetParams,     // params
+        PickVertex,    // index: vertex of the original mesh
+        NewPolyline,
+        Undo,
+        Redo,
+        ClearCut,
+        AutoCut,       // index: landmarks
+        Screenshot,    // text: PNG path, index: pane or -1 for the window
+        FitAll,
+    };
+    Type type;
+    int index = -1;
+    std::string text;
+    PipelineParams params;
+};
+
+using Actions = std::vector<Action>;
+
+inline Action make_action(Action::Type type, int index = -1, std::string text = {}) {
+    Action a{type};
+    a.index = index;
+    a.text = std::move(text);
+    return a;
+}
+
+}  // namespace bfree::viewer

@@ -1,0 +1,464 @@
+#include "app/viewer/app.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "app/render/screenshot.h"
+#include "app/viewer/panels.h"
+#include "core/mesh/mesh_io.h"
+
+namespace bfree::viewer {
+namespace {
+
+constexpr double kFrameSeconds = 1.0 / 60.0;  // swap interval does not throttle under Xvfb
+constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+std::optional<Stage> stage_arg(const std::string& s) {
+    if (auto st = stage_from_name(s)) return st;
+    if (s.size() == 1 && s[0] >= '0' && s[0] <= '3') return Stage(s[0] - '0');
+    return std::nullopt;
+}
+
+std::optional<ColorMode> color_arg(const std::string& s) {
+    if (s == "checker") return ColorMode::Checker;
+    if (s == "qc") return ColorMode::QC;
+    if (s == "area") return ColorMode::Area;
+    if (s == "angle") return ColorMode::Angle;
+    return std::nullopt;
+}
+
+}  // namespace
+
+App::App(ViewerOptions options) : options_(std::move(options)) {
+    view_.pane_count = options_.panes;
+    for (int i = 0; i < 4; ++i) view_.panes[i].stage = Stage(i);
+    if (auto s = stage_arg(options_.stage))
+        for (int i = 0; i < 4; ++i) view_.panes[i].stage = Stage(std::min(int(*s) + i, kNumStages - 1));
+    if (auto c = color_arg(options_.color)) view_.color = *c;
+}
+
+App::~App() {
+    if (imgui_ready_) {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    scene_.reset();  // GL objects go before the context
+    if (window_) glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+bool App::create_window() {
+    if (!glfwInit()) {
+        std::cerr << "bfree-view: cannot initialise GLFW (no display? run under xvfb-run -a)\n";
+        return false;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    window_ = glfwCreateWindow(options_.width, options_.height, "bfree-view", nullptr, nullptr);
+    if (!window_) {
+        std::cerr << "bfree-view: cannot create an OpenGL 3.3 core window\n";
+        return false;
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+    glfwSetWindowUserPointer(window_, this);
+    // Set before ImGui installs its callbacks, which chain to these.
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { app_of(w)->on_scroll(dy); });
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** p) { app_of(w)->on_drop(n, p); });
+    return true;
+}
+
+void App::init_imgui() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini in the working directory; the layout is fixed anyway
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().FrameRounding = 3.0f;
+    if (std::filesystem::exists(kFontPath)) {
+        ImFontGlyphRangesBuilder builder;
+        builder.AddRanges(io.Fonts->GetGlyphRangesDefault());
+        builder.AddChar(0x2713);  // check mark of "disk ✓"
+        ImVector<ImWchar> ranges;
+        builder.BuildRanges(&ranges);
+        io.Fonts->AddFontFromFileTTF(kFontPath, 15.0f, nullptr, ranges.Data);
+        io.Fonts->Build();  // uses `ranges` now, before it goes out of scope
+    }
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_ready_ = true;
+}
+
+void App::on_drop(int count, const char** paths) {
+    for (int i = 0; i < count; ++i) dropped_.push_back(paths[i]);
+}
+
+void App::log(const std::string& message) {
+    view_.messages.push_back(message);
+    if (view_.messages.size() > 200) view_.messages.erase(view_.messages.begin());
+    std::cout << "[bfree-view] " << message << std::endl;
+}
+
+void App::submit(PipelineJob job) {
+    if (!runner_.submit(std::move(job))) log("the pipeline is busy; try again when it is done");
+}
+
+void App::load_initial() {
+    std::string mesh = options_.mesh, cut = options_.cut;
+    if (mesh.empty()) {
+        mesh = std::string(BFREE_ASSET_DIR) + "/bunny.off";
+        if (cut.empty()) cut = std::string(BFREE_ASSET_DIR) + "/bunny.cut";
+    }
+    try {
+        doc_ = load_document(mesh, "");
+        doc_->generation = next_generation_++;
+        view_.recent.push_back(mesh);
+        if (!cut.empty()) {
+            load_cut(*doc_, cut);
+            view_.recent.push_back(cut);
+        }
+    } catch (const std::exception& e) {
+        log(std::string("error: ") + e.what());
+    }
+    if (doc_) submit(rebuild_job(*doc_));
+}
+
+void App::open_file(const std::string& path) {
+    if (doc_ && !is_mesh_extension(path)) {
+        // Not a mesh: a cut for the mesh on screen.
+        apply_cut_action(make_action(Action::Type::LoadCut, -1, path));
+        return;
+    }
+    try {
+        auto doc = load_document(path, "");
+        doc->generation = next_generation_++;
+        doc_ = std::move(doc);
+        runner_.cancel();
+        for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true;
+        log("opened " + path + " (" + doc_->report.topology() + ", " + doc_->check.message + ")");
+        if (std::find(view_.recent.begin(), view_.recent.end(), path) == view_.recent.end())
+            view_.recent.insert(view_.recent.begin(), path);
+        submit(rebuild_job(*doc_));
+    } catch (const std::exception& e) {
+        log(std::string("error: ") + e.what() + (doc_ ? " (the current mesh stays loaded)" : ""));
+    }
+}
+
+void App::cut_edited() {
+    cut_changed(*doc_);
+    view_.preview_path.clear();
+    scene_->set_preview(*doc_, {});
+    if (!doc_->check.is_disk) {
+        log("cut: " + doc_->check.message + " (the pipeline waits for a disk)");
+        return;
+    }
+    if (view_.auto_run) submit(rebuild_job(*doc_));
+}
+
+void App::apply_cut_action(const Action& a) {
+    Document& d = *doc_;
+    try {
+        switch (a.type) {
+            case Action::Type::LoadCut: load_cut(d, a.text); log("loaded cut " + a.text); break;
+            case Action::Type::SaveCut: save_cut(d, a.text); log("saved cut to " + a.text); return;
+            case Action::Type::PickVertex:
+                if (a.index < 0 || a.index >= d.mesh.num_vertices()) throw std::invalid_argument("no vertex " + std::to_string(a.index));
+                if (!d.cut.pick(a.index, *d.graph)) {
+                    log("vertex " + std::to_string(a.index) + " cannot be reached from the last pick");
+                    return;
+                }
+                break;
+            case Action::Type::NewPolyline: d.cut.new_polyline(); return;
+            case Action::Type::Undo: if (!d.cut.undo()) return; break;
+            case Action::Type::Redo: if (!d.cut.redo()) return; break;
+            case Action::Type::ClearCut: d.cut.clear(); break;
+            case Action::Type::AutoCut: auto_cut(d, a.index); log("auto cut with " + std::to_string(a.index) + " landmarks"); break;
+            default: return;
+        }
+    } catch (const std::exception& e) {
+        log(std::string("error: ") + e.what());
+        return;
+    }
+    cut_edited();
+}
+
+void App::apply(const Action& a) {
+    using T = Action::Type;
+    switch (a.type) {
+        case T::OpenMesh: open_file(a.text); return;
+        case T::Screenshot: screenshots_.push_back({a.text, a.index}); return;
+        case T::FitAll: for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true; return;
+        case T::Cancel: runner_.cancel(); return;
+        default: break;
+    }
+    if (!doc_) return;
+    switch (a.type) {
+        case T::Run: submit(continue_job(*doc_, PipelineJob::Mode::RunAll)); break;
+        case T::Step: submit(continue_job(*doc_, PipelineJob::Mode::Step)); break;
+        case T::Reset: reset_stages(*doc_); break;
+        case T::SetParams:
+            doc_->params = a.params;
+            if (doc_->pipeline) doc_->pipeline->set_params(a.params);
+            if (view_.auto_run) submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
+            break;
+        default: apply_cut_action(a); break;
+    }
+}
+
+void App::poll_runner() {
+    std::optional<PipelineOutcome> out = runner_.poll();
+    if (!out || !doc_ || out->tag != doc_->generation) return;
+    const bool had_results = doc_->result_revision > 0;
+    log(adopt_outcome(*doc_, std::move(*out)));
+    for (auto& p : view_.panes) {
+        p.fit_uv_pending = true;
+        if (!had_results) p.fit_pending = true;
+    }
+}
+
+void App::refresh_statistics() {
+    if (!doc_ || doc_->result_revision == statistics_revision_) return;
+    ranges_ = compute_ranges(*doc_);
+    curves_ = face_sequence_curves(*doc_, 400);
+    statistics_revision_ = doc_->result_revision;
+}
+
+int App::pane_at(const glm::vec2& p) const {
+    for (int i = 0; i < view_.pane_count; ++i)
+        if (view_.panes[i].rect.contains(p)) return i;
+    return -1;
+}
+
+glm::vec2 App::to_ndc(const PaneState& pane, const glm::vec2& p) const {
+    const Rect& r = pane.rect;
+    return glm::vec2((p.x - r.x) / r.w * 2.0f - 1.0f, 1.0f - (p.y - r.y) / r.h * 2.0f);
+}
+
+std::optional<int> App::vertex_under(const PaneState& pane, const glm::vec2& mouse) const {
+    if (!doc_ || pane.view != PaneView::Surface3D || !scene_->has_stage(pane.stage)) return std::nullopt;
+    const render::Ray ray = pane.camera3d.ray(to_ndc(pane, mouse), pane.rect.w / pane.rect.h);
+    const auto hit = doc_->picker->pick(ray.origin, ray.direction);
+    if (!hit) return std::nullopt;
+    return hit->vertex;
+}
+
+void App::update_hover(const PaneState& pane, const glm::vec2& mouse) {
+    const int v = vertex_under(pane, mouse).value_or(-1);
+    if (v == view_.hovered_vertex) return;
+    view_.hovered_vertex = v;
+    view_.preview_path.clear();
+    if (v >= 0 && doc_->cut.drawing()) view_.preview_path = doc_->graph->shortest_path(doc_->cut.last_pick(), v);
+    scene_->set_preview(*doc_, view_.preview_path);
+}
+
+void App::handle_mouse(Actions& actions) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+    const float scroll = scroll_;
+    scroll_ = 0;
+    if (view_.drag_pane < 0 && io.WantCaptureMouse) return;
+    const int hovered = pane_at(mouse);
+    if (view_.drag_pane < 0) {
+        for (int b = 0; b < 3 && hovered >= 0; ++b) {
+            if (!ImGui::IsMouseClicked(b)) continue;
+            view_.drag_pane = hovered;
+            view_.drag_button = b;
+            view_.drag_last = mouse;
+            view_.drag_moved = false;
+            view_.active_pane = hovered;
+        }
+    }
+    if (hovered >= 0 && scroll != 0) {
+        PaneState& p = view_.panes[hovered];
+        const float factor = std::pow(1.15f, scroll);
+        if (p.view == PaneView::Surface3D) p.camera3d.zoom(factor);
+        else p.camera2d.zoom(factor, to_ndc(p, mouse), p.rect.w / p.rect.h);
+    }
+    if (view_.cut_tool && hovered >= 0 && view_.drag_pane < 0) update_hover(view_.panes[hovered], mouse);
+    if (view_.drag_pane < 0) return;
+    PaneState& p = view_.panes[view_.drag_pane];
+    const glm::vec2 from = to_ndc(p, view_.drag_last), to = to_ndc(p, mouse);
+    if (glm::distance(mouse, view_.drag_last) > 0.5f) {
+        view_.drag_moved = true;
+        const float aspect = p.rect.w / p.rect.h;
+        if (p.view == PaneView::UV) p.camera2d.pan(from, to, aspect);
+        else if (view_.drag_button == 0) p.camera3d.orbit(from, to);
+        else p.camera3d.pan(from, to);
+        view_.drag_last = mouse;
+    }
+    if (!ImGui::IsMouseDown(view_.drag_button)) {
+        if (!view_.drag_moved && view_.drag_button == 0 && view_.cut_tool)
+            if (auto v = vertex_under(p, mouse)) actions.push_back(make_action(Action::Type::PickVertex, *v));
+        view_.drag_pane = -1;
+    }
+}
+
+void App::handle_keys(Actions& actions) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard) return;
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    const bool ctrl = io.KeyCtrl;
+    PaneState& active = view_.panes[view_.active_pane];
+    using T = Action::Type;
+    if (ctrl && pressed(GLFW_KEY_Z)) actions.push_back(make_action(T::Undo));
+    else if (ctrl && pressed(GLFW_KEY_Y)) actions.push_back(make_action(T::Redo));
+    else if (ctrl && pressed(GLFW_KEY_O)) view_.show_open = true;
+    if (ctrl) return;
+    if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) view_.show_help = !view_.show_help;
+    if (pressed(GLFW_KEY_F)) actions.push_back(make_action(T::FitAll));
+    if (pressed(GLFW_KEY_1)) view_.pane_count = 1;
+    if (pressed(GLFW_KEY_2)) view_.pane_count = 2;
+    if (pressed(GLFW_KEY_4)) view_.pane_count = 4;
+    if (view_.active_pane >= view_.pane_count) view_.active_pane = 0;
+    if (pressed(GLFW_KEY_TAB)) view_.active_pane = (view_.active_pane + 1) % view_.pane_count;
+    if (pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET)) {
+        const int step = pressed(GLFW_KEY_RIGHT_BRACKET) ? 1 : kNumStages - 1;
+        active.stage = Stage((int(active.stage) + step) % kNumStages);
+        active.fit_uv_pending = true;
+    }
+    if (pressed(GLFW_KEY_V)) {
+        active.view = active.view == PaneView::UV ? PaneView::Surface3D : PaneView::UV;
+        active.fit_uv_pending = true;
+    }
+    if (pressed(GLFW_KEY_K)) view_.color = ColorMode::Checker;
+    if (pressed(GLFW_KEY_Q)) view_.color = ColorMode::QC;
+    if (pressed(GLFW_KEY_A)) view_.color = ColorMode::Area;
+    if (pressed(GLFW_KEY_G)) view_.color = ColorMode::Angle;
+    if (pressed(GLFW_KEY_W)) view_.wireframe = !view_.wireframe;
+    if (pressed(GLFW_KEY_L)) view_.flat_shading = !view_.flat_shading;
+    if (pressed(GLFW_KEY_C)) view_.cut_tool = !view_.cut_tool;
+    if (pressed(GLFW_KEY_N)) actions.push_back(make_action(T::NewPolyline));
+    if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));
+    if (pressed(GLFW_KEY_S) && !runner_.busy()) actions.push_back(make_action(T::Step));
+    if (pressed(GLFW_KEY_ESCAPE)) actions.push_back(make_action(T::Cancel));
+    if (pressed(GLFW_KEY_F12)) actions.push_back(make_action(T::Screenshot, view_.screenshot_pane, view_.screenshot_path));
+}
+
+void App::take_screenshots() {
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+    glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+    glfwGetWindowSize(window_, &win_w, &win_h);
+    const float scale = win_w > 0 ? float(fb_w) / float(win_w) : 1.0f;
+    for (const auto& [path, pane] : screenshots_) {
+        int x = 0, y = 0, w = fb_w, h = fb_h;
+        if (pane >= 0 && pane < view_.pane_count) {
+            const Rect& r = view_.panes[pane].rect;
+            x = int(r.x * scale);
+            w = int(r.w * scale);
+            h = int(r.h * scale);
+            y = fb_h - int((r.y + r.h) * scale);
+        }
+        const std::string error = render::save_back_buffer_png(path, x, y, w, h);
+        log(error.empty() ? "screenshot " + path : "error: " + error);
+        if (!error.empty()) exit_code_ = 2;
+    }
+    screenshots_.clear();
+}
+
+void App::frame(Actions& actions) {
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+    glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+    glfwGetWindowSize(window_, &win_w, &win_h);
+    const float scale = win_w > 0 ? float(fb_w) / float(win_w) : 1.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+
+    const PanelLayout layout = panel_layout(float(win_w), float(win_h));
+    layout_panes(layout.panes, view_);
+    if (doc_) scene_->sync(*doc_, view_, ranges_);
+    for (int i = 0; i < view_.pane_count; ++i)
+        if (view_.panes[i].fit_pending || view_.panes[i].fit_uv_pending) scene_->fit(view_.panes[i]);
+
+    view_.widgets.clear();
+    const PanelContext ctx{doc_.get(), runner_, ranges_, curves_, *scene_};
+    draw_sidebar(ctx, layout.sidebar, view_, actions);
+    draw_stats(ctx, layout.stats, view_);
+    draw_pane_overlays(ctx, view_);
+    draw_open_dialog(view_, actions);
+    draw_help(view_);
+    handle_mouse(actions);
+    handle_keys(actions);
+    ImGui::Render();
+
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.09f, 0.09f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (doc_)
+        for (int i = 0; i < view_.pane_count; ++i) scene_->draw_pane(*doc_, view_, view_.panes[i], fb_h, scale);
+    glViewport(0, 0, fb_w, fb_h);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+int App::run() {
+    if (!create_window()) return 2;
+    init_imgui();
+    try {
+        scene_ = std::make_unique<Scene>();
+        scene_->init();
+    } catch (const std::exception& e) {
+        std::cerr << "bfree-view: " << e.what() << "\n";
+        return 2;
+    }
+    if (options_.headless()) {
+        try {
+            if (!options_.script.empty()) script_ = read_script(options_.script);
+        } catch (const std::exception& e) {
+            std::cerr << "bfree-view: " << e.what() << "\n";
+            return 1;
+        }
+        // Without a script: wait for the first run, settle, then the screenshot.
+        script_.insert(script_.begin(), ScriptCommand{0, {"wait"}});
+        script_.push_back({0, {"frames", std::to_string(std::max(options_.frames, 2))}});
+        if (!options_.screenshot.empty()) script_.push_back({0, {"screenshot", options_.screenshot}});
+    }
+    load_initial();
+    const auto start = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window_)) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (options_.headless() || runner_.busy() || view_.drag_pane >= 0) glfwPollEvents();
+        else glfwWaitEventsTimeout(0.1);
+        poll_runner();
+        for (const std::string& path : dropped_) open_file(path);
+        dropped_.clear();
+        refresh_statistics();
+        Actions actions;
+        if (options_.headless()) script_step(actions);
+        frame(actions);
+        take_screenshots();
+        if (timed_frames_ > 0) glFinish();
+        glfwSwapBuffers(window_);
+        for (const Action& a : actions) apply(a);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (timed_frames_ > 0) {
+            timed_ms_ += seconds * 1000.0;
+            ++timed_count_;
+            --timed_frames_;
+        }
+        if (options_.headless()) {
+            if (!script_running() && timed_frames_ == 0 && settle_frames_ == 0) break;
+            if (std::chrono::steady_clock::now() - start > std::chrono::seconds(options_.timeout_s)) {
+                log("error: headless run timed out after " + std::to_string(options_.timeout_s) + " s");
+                exit_code_ = 3;
+                break;
+            }
+        } else if (seconds < kFrameSeconds) {
+            std::this_thread::sleep_for(std::chrono::duration<double>(kFrameSeconds - seconds));
+        }
+    }
+    if (options_.timing && timed_count_ > 0)
+        std::cout << "frame_ms " << timed_ms_ / timed_count_ << " over " << timed_count_ << " frames\n";
+    return exit_code_;
+}
+
+}  // namespace bfree::viewer

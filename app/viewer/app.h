@@ -1,0 +1,84 @@
+#pragma once
+// The viewer application: window, frame loop, input, actions, headless scripts.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/render/gl.h"
+#include "app/viewer/actions.h"
+#include "app/viewer/document.h"
+#include "app/viewer/heatmap.h"
+#include "app/viewer/options.h"
+#include "app/viewer/pipeline_runner.h"
+#include "app/viewer/scene.h"
+#include "app/viewer/script.h"
+#include "app/viewer/view_state.h"
+
+namespace bfree::viewer {
+
+class App {
+  public:
+    explicit App(ViewerOptions options);
+    ~App();
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+    // Runs until the window closes (or the headless script ends). Returns the exit code.
+    int run();
+
+    // GLFW callbacks (through the window user pointer; no globals).
+    void on_scroll(double dy) { scroll_ += float(dy); }
+    void on_drop(int count, const char** paths);
+
+  private:
+    bool create_window();
+    void init_imgui();
+    void load_initial();
+    void frame(Actions& actions);
+    void handle_mouse(Actions& actions);
+    void handle_keys(Actions& actions);
+    void update_hover(const PaneState& pane, const glm::vec2& mouse);
+    void apply(const Action& action);
+    void apply_cut_action(const Action& action);
+    void open_file(const std::string& path);
+    void cut_edited();
+    void submit(PipelineJob job);
+    void poll_runner();
+    void refresh_statistics();
+    void take_screenshots();
+    void log(const std::string& message);
+    int pane_at(const glm::vec2& p) const;
+    glm::vec2 to_ndc(const PaneState& pane, const glm::vec2& p) const;
+    std::optional<int> vertex_under(const PaneState& pane, const glm::vec2& mouse) const;
+
+    // Headless scripts.
+    bool script_running() const { return script_pos_ < script_.size(); }
+    void script_step(Actions& actions);
+    bool run_command(const ScriptCommand& cmd, Actions& actions);
+    void print_state() const;
+
+    ViewerOptions options_;
+    GLFWwindow* window_ = nullptr;
+    bool imgui_ready_ = false;
+    ViewState view_;
+    std::unique_ptr<Document> doc_;
+    int next_generation_ = 1;
+    PipelineRunner runner_;
+    std::unique_ptr<Scene> scene_;  // GL objects: created once the context exists
+    HeatmapRanges ranges_;
+    FaceSequenceCurves curves_;
+    int statistics_revision_ = -1;
+    float scroll_ = 0;
+    std::vector<std::string> dropped_;
+    std::vector<std::pair<std::string, int>> screenshots_;  // path, pane (-1 window); this frame
+
+    std::vector<ScriptCommand> script_;
+    size_t script_pos_ = 0;
+    int settle_frames_ = 0;     // frames to render before the next command
+    int timed_frames_ = 0;      // `frames N` left to render
+    double timed_ms_ = 0;
+    int timed_count_ = 0;
+    int wait_frames_ = 0;       // frames spent in the current waiting command
+    int exit_code_ = 0;
+};
+
+}  // namespace bfree::viewer

@@ -1,0 +1,172 @@
+// The headless half of App: script commands (script.h lists them).
+#include <iostream>
+
+#include "app/viewer/app.h"
+
+namespace bfree::viewer {
+namespace {
+
+constexpr int kSettleFrames = 2;  // ImGui sizes auto-resized windows one frame late
+
+int number(const ScriptCommand& c, size_t i) {
+    if (i >= c.words.size()) throw std::invalid_argument("missing argument");
+    return std::stoi(c.words[i]);
+}
+
+bool on_off(const ScriptCommand& c) {
+    if (c.words.size() < 2 || (c.words[1] != "on" && c.words[1] != "off")) throw std::invalid_argument("expected on|off");
+    return c.words[1] == "on";
+}
+
+int pane_index(const ScriptCommand& c, int pane_count) {
+    const int p = number(c, 1) - 1;
+    if (p < 0 || p >= pane_count) throw std::invalid_argument("no pane " + c.words[1]);
+    return p;
+}
+
+}  // namespace
+
+void App::print_state() const {
+    if (!doc_) {
+        std::cout << "state: no document\n";
+        return;
+    }
+    std::cout << "state: mesh " << doc_->path << " picks " << doc_->cut.picks().size() << " polylines "
+              << doc_->cut.polylines().size() << " cut_edges " << doc_->check.cut_edges << " disk "
+              << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
+    for (int k = 0; k < kNumStages; ++k)
+        std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(doc_->records[k].state) << " flipped "
+                  << doc_->records[k].metrics.flipped << "\n";
+    std::cout << std::flush;
+}
+
+void App::script_step(Actions& actions) {
+    if (settle_frames_ > 0) {
+        --settle_frames_;
+        return;
+    }
+    if (timed_frames_ > 0 || !script_running()) return;
+    const ScriptCommand& cmd = script_[script_pos_];
+    bool done = true;
+    try {
+        done = run_command(cmd, actions);
+    } catch (const std::exception& e) {
+        log("error: script line " + std::to_string(cmd.line) + " (" + cmd.words[0] + "): " + e.what());
+        exit_code_ = 1;
+    }
+    if (!done) {
+        ++wait_frames_;
+        return;
+    }
+    wait_frames_ = 0;
+    ++script_pos_;
+    settle_frames_ = kSettleFrames;
+}
+
+// Returns false while the command waits (it runs again next frame).
+bool App::run_command(const ScriptCommand& c, Actions& actions) {
+    using T = Action::Type;
+    const std::string& w = c.words[0];
+    const bool idle = !runner_.busy();
+    if (w == "wait") return idle;
+    if (w == "frames") {
+        timed_frames_ = number(c, 1);
+        return true;
+    }
+    if (w == "screenshot") {
+        if (!idle) return false;
+        if (c.words.size() < 2) throw std::invalid_argument("screenshot FILE [PANE]");
+        const int pane = c.words.size() > 2 ? pane_index({c.line, {w, c.words[2]}}, view_.pane_count) : -1;
+        screenshots_.push_back({c.words[1], pane});
+        return true;
+    }
+    if (w == "print") {
+        print_state();
+        return true;
+    }
+    if (w == "layout") {
+        for (int i = 0; i < view_.pane_count; ++i) {
+            const Rect& r = view_.panes[i].rect;
+            std::cout << "layout pane" << i + 1 << " " << r.x << " " << r.y << " " << r.w << " " << r.h << "\n";
+        }
+        for (const auto& [name, r] : view_.widgets)
+            std::cout << "layout " << name << " " << r.x << " " << r.y << " " << r.w << " " << r.h << "\n";
+        std::cout << std::flush;
+        return true;
+    }
+    if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || wait_frames_ > 60 * 30;
+    if (w == "waitdone") {
+        const auto s = stage_from_name(c.words.at(1));
+        if (!s) throw std::invalid_argument("unknown stage");
+        return (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || wait_frames_ > 60 * 30;
+    }
+    if (w == "pick")
+        for (size_t i = 1; i < c.words.size(); ++i) actions.push_back(make_action(T::PickVertex, number(c, i)));
+    else if (w == "newpath") actions.push_back(make_action(T::NewPolyline));
+    else if (w == "undo") actions.push_back(make_action(T::Undo));
+    else if (w == "redo") actions.push_back(make_action(T::Redo));
+    else if (w == "clear") actions.push_back(make_action(T::ClearCut));
+    else if (w == "autocut") actions.push_back(make_action(T::AutoCut, number(c, 1)));
+    else if (w == "run" || w == "step") {
+        if (!idle) return false;
+        actions.push_back(make_action(w == "run" ? T::Run : T::Step));
+    } else if (w == "reset") {
+        if (!idle) return false;
+        actions.push_back(make_action(T::Reset));
+    } else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
+    else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
+    else if (w == "savecut") actions.push_back(make_action(T::SaveCut, -1, c.words.at(1)));
+    else if (w == "fit") actions.push_back(make_action(T::FitAll));
+    else if (w == "panes") {
+        const int n = number(c, 1);
+        if (n != 1 && n != 2 && n != 4) throw std::invalid_argument("panes 1|2|4");
+        view_.pane_count = n;
+        for (auto& p : view_.panes) p.fit_uv_pending = true;
+    } else if (w == "stage") {
+        const int p = pane_index(c, view_.pane_count);
+        const auto s = stage_from_name(c.words.at(2));
+        if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
+        view_.panes[p].stage = *s;
+        view_.panes[p].fit_uv_pending = true;
+    } else if (w == "view") {
+        const int p = pane_index(c, view_.pane_count);
+        view_.panes[p].view = c.words.at(2) == "uv" ? PaneView::UV : PaneView::Surface3D;
+        view_.panes[p].fit_uv_pending = true;
+    } else if (w == "color") {
+        const std::string& m = c.words.at(1);
+        if (m == "checker") view_.color = ColorMode::Checker;
+        else if (m == "qc") view_.color = ColorMode::QC;
+        else if (m == "area") view_.color = ColorMode::Area;
+        else if (m == "angle") view_.color = ColorMode::Angle;
+        else throw std::invalid_argument("color checker|qc|area|angle");
+    } else if (w == "wireframe") view_.wireframe = on_off(c);
+    else if (w == "flat") view_.flat_shading = on_off(c);
+    else if (w == "lock") view_.lock_range = on_off(c);
+    else if (w == "cuttool") view_.cut_tool = on_off(c);
+    else if (w == "help") view_.show_help = on_off(c);
+    else if (w == "cells") view_.checker_cells = float(number(c, 1));
+    else if (w == "style") view_.checker_style = c.words.at(1) == "grid" ? 1 : 0;
+    else if (w == "orbit") {
+        const int p = pane_index(c, view_.pane_count);
+        view_.panes[p].camera3d.rotate(std::stof(c.words.at(2)), std::stof(c.words.at(3)));
+    } else if (w == "zoom") {
+        const int p = pane_index(c, view_.pane_count);
+        view_.panes[p].camera3d.zoom(std::stof(c.words.at(2)));
+    } else if (w == "set") {
+        if (!doc_) throw std::invalid_argument("no mesh");
+        PipelineParams p = doc_->params;
+        const std::string& key = c.words.at(1);
+        const std::string& v = c.words.at(2);
+        if (key == "holes") p.holes = v == "fill" ? Holes::Fill : Holes::Natural;
+        else if (key == "weights") p.weights = v == "mean-value" ? Weights::MeanValue : Weights::Cotan;
+        else if (key == "tensor") p.tensor = v == "literal" ? Tensor::Literal : Tensor::Inverse;
+        else if (key == "fixed-qh") p.fixed_qh = v == "on";
+        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh VALUE");
+        Action a = make_action(T::SetParams);
+        a.params = p;
+        actions.push_back(a);
+    } else throw std::invalid_argument("unknown command");
+    return true;
+}
+
+}  // namespace bfree::viewer

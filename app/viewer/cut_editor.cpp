@@ -1,0 +1,69 @@
+#include "app/viewer/cut_editor.h"
+
+namespace bfree::viewer {
+
+void CutEditor::push() {
+    undo_.push_back(now_);
+    redo_.clear();
+}
+
+bool CutEditor::pick(int v, const EdgeGraph& graph) {
+    if (!drawing()) {
+        push();
+        now_.polylines.push_back({v});
+        now_.picks.push_back(v);
+        now_.open = true;
+        return true;
+    }
+    const int from = last_pick();
+    if (from == v) return false;
+    const std::vector<int> path = graph.shortest_path(from, v);
+    if (path.empty()) return false;
+    push();
+    auto& line = now_.polylines.back();
+    line.insert(line.end(), path.begin() + 1, path.end());
+    now_.picks.push_back(v);
+    return true;
+}
+
+void CutEditor::new_polyline() {
+    if (!drawing()) return;
+    push();
+    now_.open = false;
+}
+
+void CutEditor::set(std::vector<std::vector<int>> polylines, std::vector<int> picks) {
+    push();
+    now_ = {std::move(polylines), std::move(picks), false};
+}
+
+bool CutEditor::undo() {
+    if (undo_.empty()) return false;
+    redo_.push_back(now_);
+    now_ = undo_.back();
+    undo_.pop_back();
+    return true;
+}
+
+bool CutEditor::redo() {
+    if (redo_.empty()) return false;
+    undo_.push_back(now_);
+    now_ = redo_.back();
+    redo_.pop_back();
+    return true;
+}
+
+void CutEditor::reset() {
+    now_ = {};
+    undo_.clear();
+    redo_.clear();
+}
+
+std::vector<std::vector<int>> edges_as_polylines(const EdgeList& edges) {
+    std::vector<std::vector<int>> out;
+    out.reserve(edges.rows());
+    for (int e = 0; e < edges.rows(); ++e) out.push_back({edges(e, 0), edges(e, 1)});
+    return out;
+}
+
+}  // namespace bfree::viewer

@@ -1,0 +1,123 @@
+#include "app/viewer/document.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "app/io/atomic_file.h"
+#include "core/cut/auto_cut.h"
+#include "core/cut/cut_io.h"
+#include "core/error.h"
+#include "core/mesh/mesh_io.h"
+
+namespace bfree::viewer {
+namespace {
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string job_name(const Document& doc) {
+    const int lines = int(doc.cut.polylines().size());
+    if (lines == 0) return file_name(doc.path);
+    return file_name(doc.path) + " cut by " + std::to_string(lines) + (lines == 1 ? " polyline" : " polylines");
+}
+
+}  // namespace
+
+std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path) {
+    auto doc = std::make_unique<Document>();
+    doc->path = mesh_path;
+    MeshFile file = read_mesh(mesh_path);
+    doc->mesh = std::move(file.mesh);
+    doc->report = inspect(doc->mesh);
+    require_clean(doc->report, mesh_path);
+    doc->graph = std::make_unique<EdgeGraph>(doc->mesh);
+    doc->picker = std::make_unique<Picker>(doc->mesh);
+    if (!cut_path.empty()) load_cut(*doc, cut_path);
+    else cut_changed(*doc);
+    return doc;
+}
+
+void load_cut(Document& doc, const std::string& path) {
+    const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
+    if (file.edges.rows() > 0) {
+        check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
+        doc.cut.set(edges_as_polylines(file.edges), {});
+    } else if (file.landmarks.size() >= 2) {
+        // A selection with landmarks only: the paper's cut joins them in order.
+        doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);
+    } else {
+        throw IoError(path + ": cut file names no edges");
+    }
+    cut_changed(doc);
+}
+
+void save_cut(const Document& doc, const std::string& path) {
+    const std::string text = format_edge_list(doc.cut.edges(), "bfree-view cut of " + doc.path);
+    write_file_atomic(path, [&](std::ostream& out) { out << text; });
+}
+
+void auto_cut(Document& doc, int landmarks) {
+    const AutoCut cut = landmark_tree_cut(doc.mesh, landmarks);
+    doc.cut.set(cut.paths, cut.landmarks);
+    cut_changed(doc);
+}
+
+void cut_changed(Document& doc) {
+    const EdgeList edges = doc.cut.edges();
+    doc.check = check_cut(doc.mesh, edges);
+    doc.seams = SeamChains(edges, doc.mesh.num_vertices());
+    ++doc.cut_revision;
+}
+
+PipelineJob rebuild_job(const Document& doc) {
+    PipelineJob job;
+    job.mesh = doc.mesh;
+    job.edges = doc.cut.edges();
+    job.params = doc.params;
+    job.name = job_name(doc);
+    job.tag = doc.generation;
+    return job;
+}
+
+PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
+    if (!doc.pipeline) {
+        PipelineJob job = rebuild_job(doc);
+        job.mode = mode;
+        return job;
+    }
+    PipelineJob job;
+    job.mode = mode;
+    job.pipeline = std::move(doc.pipeline);
+    job.disk = doc.disk;
+    job.name = job_name(doc);
+    job.tag = doc.generation;
+    return job;
+}
+
+std::string adopt_outcome(Document& doc, PipelineOutcome out) {
+    doc.last_run_seconds = out.seconds;
+    doc.pipeline_error = out.error;
+    if (!out.pipeline) return "error: " + out.error + " (the previous results stay on screen)";
+    doc.pipeline = std::move(out.pipeline);
+    doc.disk = std::move(out.disk);
+    doc.records = std::move(out.records);
+    doc.distortion = std::move(out.distortion);
+    ++doc.result_revision;
+    std::ostringstream msg;
+    if (!out.error.empty()) msg << "error: " << out.error;
+    else if (out.cancelled) msg << "pipeline cancelled";
+    else msg << "pipeline finished in " << out.seconds << " s";
+    return msg.str();
+}
+
+void reset_stages(Document& doc) {
+    if (!doc.pipeline) return;
+    doc.pipeline->set_mesh(doc.disk.mesh);
+    for (int k = 0; k < kNumStages; ++k) {
+        doc.records[k] = doc.pipeline->record(Stage(k));
+        doc.distortion[k] = FaceDistortion();
+    }
+    doc.pipeline_error.clear();
+    ++doc.result_revision;
+}
+
+}  // namespace bfree::viewer

@@ -1,0 +1,61 @@
+#pragma once
+// The loaded mesh, the cut being edited and the pipeline results on screen. Loading builds a
+// whole new Document, so a failure leaves the current one untouched.
+#include <array>
+#include <memory>
+#include <string>
+
+#include "app/viewer/cut_editor.h"
+#include "app/viewer/picker.h"
+#include "app/viewer/pipeline_runner.h"
+#include "app/viewer/seams.h"
+#include "core/cut/cut_check.h"
+#include "core/mesh/validate.h"
+
+namespace bfree::viewer {
+
+struct Document {
+    int generation = 0;  // tags pipeline jobs, so a late result of a closed mesh is dropped
+    std::string path;
+    Mesh mesh;  // as read; cuts and picks refer to its vertices
+    MeshReport report;
+    std::unique_ptr<EdgeGraph> graph;
+    std::unique_ptr<Picker> picker;
+
+    CutEditor cut;
+    CutCheck check;  // of cut.edges(), refreshed after every edit
+    SeamChains seams;
+    int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
+
+    PipelineParams params;
+    // On screen: the disk the stages were computed on and their results.
+    CutMesh disk;
+    std::array<StageRecord, kNumStages> records;
+    std::array<FaceDistortion, kNumStages> distortion;
+    std::unique_ptr<Pipeline> pipeline;  // null while a job holds it
+    int result_revision = 0;             // bumps when disk or records change
+    std::string pipeline_error;          // last failure, shown in the pipeline panel
+    double last_run_seconds = 0;
+};
+
+// Reads and checks the mesh and (optionally) a cut. Throws bfree::Error naming the file.
+std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path);
+// Replaces the cut by a file's (edge list or CGAL selection). Throws, leaving the cut as it was.
+void load_cut(Document& doc, const std::string& path);
+// Writes the cut as an edge list. Throws IoError.
+void save_cut(const Document& doc, const std::string& path);
+// Replaces the cut by a landmark tree (closed meshes).
+void auto_cut(Document& doc, int landmarks);
+// After any change of doc.cut: topology check and seam colours.
+void cut_changed(Document& doc);
+
+// A job that cuts the mesh along the current cut and runs every stage.
+PipelineJob rebuild_job(const Document& doc);
+// A job that continues the current pipeline (step or run), or a rebuild when there is none.
+PipelineJob continue_job(Document& doc, PipelineJob::Mode mode);
+// Takes a finished job's results onto the screen; returns the message for the log.
+std::string adopt_outcome(Document& doc, PipelineOutcome outcome);
+// All stages stale (Reset).
+void reset_stages(Document& doc);
+
+}  // namespace bfree::viewer

@@ -1,0 +1,132 @@
+#include "app/viewer/heatmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bfree::viewer {
+
+const char* color_mode_label(ColorMode mode) {
+    switch (mode) {
+        case ColorMode::Checker: return "checkerboard";
+        case ColorMode::QC: return "conformal distortion (QC)";
+        case ColorMode::Area: return "area distortion (log)";
+        case ColorMode::Angle: return "angle error";
+    }
+    return "";
+}
+
+const char* quantity_label(ColorMode mode) {
+    switch (mode) {
+        case ColorMode::QC: return "QC = s1/s2";
+        case ColorMode::Area: return "log area ratio";
+        case ColorMode::Angle: return "angle error (deg)";
+        default: return "";
+    }
+}
+
+std::vector<float> face_values(const FaceDistortion& d, ColorMode mode) {
+    const int n = int(d.qc.size());
+    std::vector<float> out(n, 0.0f);
+    for (int f = 0; f < n; ++f) {
+        if (mode == ColorMode::QC) out[f] = float(d.qc[f]);
+        else if (mode == ColorMode::Area) out[f] = float(d.log_area[f]);
+        else if (mode == ColorMode::Angle) out[f] = float(d.angle_err_deg.row(f).mean());
+    }
+    return out;
+}
+
+HeatmapRanges compute_ranges(const Document& doc) {
+    HeatmapRanges r;
+    for (int k = 0; k < kNumStages; ++k) {
+        if (doc.records[k].state != StageState::Done) continue;
+        const DistortionSummary& m = doc.records[k].metrics;
+        r.automatic[int(ColorMode::QC)][k] = {1.0f, std::max(float(m.qc_p95), 1.01f)};
+        const float a = std::max(float(m.area_log_abs_p95), 0.01f);
+        r.automatic[int(ColorMode::Area)][k] = {-a, a};
+        const FaceDistortion& d = doc.distortion[k];
+        const std::vector<float> angle = face_values(d, ColorMode::Angle);
+        Eigen::VectorXd values(angle.size());
+        std::vector<char> mask(angle.size());
+        for (size_t f = 0; f < angle.size(); ++f) {
+            values[f] = angle[f];
+            mask[f] = d.degenerate[f] ? 0 : 1;
+        }
+        const double p95 = angle.empty() ? 1.0 : weighted_percentile(values, d.area3, mask, 0.95);
+        r.automatic[int(ColorMode::Angle)][k] = {0.0f, std::max(float(p95), 0.1f)};
+    }
+    return r;
+}
+
+ValueRange shown_range(const ViewState& view, const HeatmapRanges& ranges, Stage stage) {
+    if (view.manual_range) return view.manual;
+    const auto& per_stage = ranges.automatic[int(view.color)];
+    if (!view.lock_range) return per_stage[int(stage)];
+    // Locked: the union over the stages on screen, so equal colours mean equal values.
+    ValueRange r = per_stage[int(view.panes[0].stage)];
+    for (int p = 1; p < view.pane_count; ++p) {
+        const ValueRange& q = per_stage[int(view.panes[p].stage)];
+        if (q.hi <= q.lo) continue;
+        if (r.hi <= r.lo) r = q;
+        r.lo = std::min(r.lo, q.lo);
+        r.hi = std::max(r.hi, q.hi);
+    }
+    return r;
+}
+
+render::Colormap colormap_of(ColorMode mode) {
+    return mode == ColorMode::Area ? render::Colormap::Diverging : render::Colormap::Viridis;
+}
+
+float colorbar_position(float v, const ValueRange& range) {
+    if (!(range.hi > range.lo) || !std::isfinite(v)) return 1.0f;
+    return std::clamp((v - range.lo) / (range.hi - range.lo), 0.0f, 1.0f);
+}
+
+std::vector<glm::vec4> corner_colors(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range) {
+    const FaceDistortion& d = doc.distortion[int(stage)];
+    const int faces = doc.disk.mesh.num_faces();
+    std::vector<glm::vec4> out(size_t(faces) * 3, glm::vec4(0.8f, 0.8f, 0.8f, 0.0f));
+    if (int(d.qc.size()) != faces) return out;
+    const std::vector<float> values = face_values(d, mode);
+    const render::Colormap map = colormap_of(mode);
+    for (int f = 0; f < faces; ++f) {
+        glm::vec4 c(0.8f, 0.8f, 0.8f, 0.0f);
+        if (d.flipped[f]) c = glm::vec4(render::kFlipColor, 1.0f);
+        else if (d.degenerate[f]) c = glm::vec4(render::kDegenerateColor, 1.0f);
+        else if (mode != ColorMode::Checker) c = glm::vec4(render::colormap(map, colorbar_position(values[f], range)), 0.0f);
+        for (int k = 0; k < 3; ++k) out[size_t(f) * 3 + k] = c;
+    }
+    return out;
+}
+
+}  // namespace bfree::viewer
+
+namespace bfree::viewer {
+
+FaceSequenceCurves face_sequence_curves(const Document& doc, int buckets) {
+    FaceSequenceCurves out;
+    for (int k = 0; k < kNumStages; ++k) {
+        const FaceDistortion& d = doc.distortion[k];
+        const int faces = int(d.qc.size());
+        if (doc.records[k].state != StageState::Done || faces == 0) continue;
+        const int n = std::min(buckets, faces);
+        out.area_ratio[k].assign(n, 0.0f);
+        out.angle_ratio[k].assign(n, 0.0f);
+        std::vector<int> count(n, 0);
+        for (int f = 0; f < faces; ++f) {
+            if (d.degenerate[f]) continue;
+            const int b = int(int64_t(f) * n / faces);
+            out.area_ratio[k][b] += float(std::exp(d.log_area[f]));
+            out.angle_ratio[k][b] += float(d.angle_ratio.row(f).maxCoeff());  // the most opened corner
+            ++count[b];
+        }
+        for (int b = 0; b < n; ++b) {
+            if (count[b] == 0) continue;
+            out.area_ratio[k][b] /= float(count[b]);
+            out.angle_ratio[k][b] /= float(count[b]);
+        }
+    }
+    return out;
+}
+
+}  // namespace bfree::viewer

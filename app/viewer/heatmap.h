@@ -1,0 +1,46 @@
+#pragma once
+// Heatmap values, ranges and colours per METRICS.md: QC in [1, qc_p95], log area symmetric
+// around 0, angle error in degrees in [0, p95]; flipped faces always in render::kFlipColor.
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/render/colormap.h"
+#include "app/viewer/document.h"
+#include "app/viewer/view_state.h"
+
+namespace bfree::viewer {
+
+constexpr int kNumColorModes = 4;
+
+struct HeatmapRanges {
+    // [mode][stage] automatic range of each stage (Checker entries unused).
+    std::array<std::array<ValueRange, kNumStages>, kNumColorModes> automatic;
+};
+
+HeatmapRanges compute_ranges(const Document& doc);
+// One value per face: QC, log area, or the mean corner angle error in degrees.
+std::vector<float> face_values(const FaceDistortion& d, ColorMode mode);
+// The range a pane showing `stage` uses: manual, locked across the visible panes, or its own.
+ValueRange shown_range(const ViewState& view, const HeatmapRanges& ranges, Stage stage);
+render::Colormap colormap_of(ColorMode mode);
+// Position of v in the colorbar, in [0,1].
+float colorbar_position(float v, const ValueRange& range);
+// What the colorbar says: "QC = s1/s2", "log area ratio", "angle error (deg)".
+const char* quantity_label(ColorMode mode);
+// RGBA per corner for the GPU (alpha 1: forced colour, also drawn in checker mode).
+std::vector<glm::vec4> corner_colors(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range);
+
+}  // namespace bfree::viewer
+
+namespace bfree::viewer {
+
+// The paper's Fig. 6: per-face area ratio and angle ratio along the face sequence, averaged in
+// `buckets` consecutive runs of faces so a 1M-face mesh still plots as a readable curve.
+struct FaceSequenceCurves {
+    std::array<std::vector<float>, kNumStages> area_ratio, angle_ratio;  // empty: stage not done
+};
+FaceSequenceCurves face_sequence_curves(const Document& doc, int buckets);
+
+}  // namespace bfree::viewer

@@ -1,0 +1,498 @@
+#include "app/viewer/panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/io/report.h"
+
+namespace bfree::viewer {
+namespace {
+
+constexpr float kSidebarWidth = 330.0f;
+constexpr float kStatsHeight = 196.0f;
+constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
+const ImVec4 kOkColor(0.45f, 0.9f, 0.45f, 1.0f);
+const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh"};
+const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)", "area (log)", "angle error"};
+
+ImU32 to_u32(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
+
+// Stage colours of the Fig. 6 curves and the table's first column.
+glm::vec3 stage_color(int k) {
+    static constexpr glm::vec3 kColors[kNumStages] = {glm::vec3(0.95, 0.55, 0.2), glm::vec3(0.4, 0.75, 1.0),
+                                                      glm::vec3(0.5, 0.9, 0.4), glm::vec3(0.95, 0.4, 0.7)};
+    return kColors[k];
+}
+
+void begin_fixed(const char* name, const Rect& r) {
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h));
+    ImGui::Begin(name, nullptr, kFixedWindow);
+}
+
+// Records the last item's rectangle, so tests can click it with xdotool.
+void remember_widget(ViewState& view, const char* name) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    view.widgets.push_back({name, Rect{a.x, a.y, b.x - a.x, b.y - a.y}});
+}
+
+void button_action(const char* label, Actions& actions, Action::Type type, bool enabled = true) {
+    if (!enabled) ImGui::BeginDisabled();
+    if (ImGui::Button(label)) actions.push_back(make_action(type));
+    if (!enabled) ImGui::EndDisabled();
+}
+
+void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    if (ctx.doc) {
+        const Document& d = *ctx.doc;
+        ImGui::TextUnformatted(std::filesystem::path(d.path).filename().string().c_str());
+        ImGui::TextDisabled("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
+    } else {
+        ImGui::TextDisabled("no mesh loaded");
+    }
+    if (ImGui::Button("Open... (Ctrl+O)")) view.show_open = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot (F12)"))
+        actions.push_back(make_action(Action::Type::Screenshot, view.screenshot_pane, view.screenshot_path));
+    ImGui::SetNextItemWidth(190);
+    ImGui::InputText("##shot", &view.screenshot_path);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    const char* targets[] = {"window", "pane 1", "pane 2", "pane 3", "pane 4"};
+    int target = view.screenshot_pane + 1;
+    if (ImGui::Combo("##target", &target, targets, 1 + view.pane_count)) view.screenshot_pane = target - 1;
+}
+
+void params_controls(const PanelContext& ctx, Actions& actions) {
+    PipelineParams p = ctx.doc ? ctx.doc->params : PipelineParams{};
+    bool changed = false;
+    int holes = int(p.holes), weights = int(p.weights), tensor = int(p.tensor);
+    ImGui::TextUnformatted("holes");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("natural", &holes, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("fill", &holes, 1);
+    ImGui::TextUnformatted("weights");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("cotan", &weights, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("mean-value", &weights, 1);
+    ImGui::TextUnformatted("tensor");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("inverse", &tensor, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("literal", &tensor, 1);
+    changed |= ImGui::Checkbox("fixed-qh stage", &p.fixed_qh);
+    if (!changed) return;
+    p.holes = Holes(holes);
+    p.weights = Weights(weights);
+    p.tensor = Tensor(tensor);
+    Action a = make_action(Action::Type::SetParams);
+    a.params = p;
+    actions.push_back(a);
+}
+
+void stage_list(const Document& d) {
+    if (!ImGui::BeginTable("stages", 3, ImGuiTableFlags_SizingStretchProp)) return;
+    for (int k = 0; k < kNumStages; ++k) {
+        const StageRecord& r = d.records[k];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImVec4(stage_color(k).r, stage_color(k).g, stage_color(k).b, 1), "%d %s", k, kStageNames[k]);
+        ImGui::TableNextColumn();
+        const ImVec4 c = r.state == StageState::Done ? kOkColor
+                         : r.state == StageState::Failed ? kErrorColor
+                                                         : ImVec4(0.7f, 0.7f, 0.7f, 1);
+        ImGui::TextColored(c, "%s", state_name(r.state));
+        ImGui::TableNextColumn();
+        if (r.state == StageState::Done) ImGui::Text("%.3f s", r.result.seconds);
+        if (r.state == StageState::Failed) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+            ImGui::TextWrapped("%s", r.error.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
+    ImGui::EndTable();
+}
+
+void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    params_controls(ctx, actions);
+    ImGui::Checkbox("re-run after edits", &view.auto_run);
+    const bool busy = ctx.runner.busy();
+    button_action("Run (R)", actions, Action::Type::Run, !busy && ctx.doc);
+    remember_widget(view, "run");
+    ImGui::SameLine();
+    button_action("Step (S)", actions, Action::Type::Step, !busy && ctx.doc);
+    remember_widget(view, "step");
+    ImGui::SameLine();
+    button_action("Reset", actions, Action::Type::Reset, !busy && ctx.doc);
+    ImGui::SameLine();
+    button_action("Cancel", actions, Action::Type::Cancel, busy);
+    if (busy) {
+        char label[64];
+        const int s = ctx.runner.running_stage();
+        std::snprintf(label, sizeof label, "running %s", s >= 0 ? kStageNames[s] : "cut");
+        ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
+    } else if (ctx.doc) {
+        ImGui::TextDisabled("last run %.2f s", ctx.doc->last_run_seconds);
+    }
+    if (!ctx.doc) return;
+    stage_list(*ctx.doc);
+    if (!ctx.doc->pipeline_error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("%s", ctx.doc->pipeline_error.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void view_section(ViewState& view, Actions& actions) {
+    ImGui::TextUnformatted("panes");
+    ImGui::SameLine(80);
+    for (int n : {1, 2, 4}) {
+        char label[8];
+        std::snprintf(label, sizeof label, "%d", n);
+        if (ImGui::RadioButton(label, view.pane_count == n)) {
+            view.pane_count = n;
+            for (auto& p : view.panes) p.fit_uv_pending = true;
+        }
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    int color = int(view.color);
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::Combo("colour", &color, kColorNames, kNumColorModes)) view.color = ColorMode(color);
+    if (view.color == ColorMode::Checker) {
+        ImGui::SetNextItemWidth(-90);
+        ImGui::SliderFloat("cells", &view.checker_cells, 4.0f, 120.0f, "%.0f");
+        ImGui::RadioButton("checker", &view.checker_style, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("grid", &view.checker_style, 1);
+    } else {
+        ImGui::Checkbox("same range in all panes", &view.lock_range);
+        ImGui::Checkbox("manual range", &view.manual_range);
+        if (view.manual_range) {
+            ImGui::SetNextItemWidth(-90);
+            ImGui::DragFloat2("range", &view.manual.lo, 0.01f);
+        }
+    }
+    ImGui::Checkbox("wireframe (W)", &view.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("flat (L)", &view.flat_shading);
+    ImGui::Checkbox("seams and picks", &view.show_seams);
+    ImGui::SameLine();
+    button_action("Fit (F)", actions, Action::Type::FitAll);
+}
+
+void cut_status(const Document& d) {
+    const CutCheck& c = d.check;
+    if (c.is_disk) ImGui::TextColored(kOkColor, "%s \xE2\x9C\x93  (%d cut edges)", c.message.c_str(), c.cut_edges);
+    else {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("%s", c.message.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    ImGui::Checkbox("cut tool: click vertices (C)", &view.cut_tool);
+    if (!ctx.doc) return;
+    const Document& d = *ctx.doc;
+    cut_status(d);
+    ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
+                        d.cut.drawing() ? ", drawing" : "");
+    button_action("New path (N)", actions, Action::Type::NewPolyline, d.cut.drawing());
+    ImGui::SameLine();
+    button_action("Undo", actions, Action::Type::Undo, d.cut.can_undo());
+    ImGui::SameLine();
+    button_action("Redo", actions, Action::Type::Redo, d.cut.can_redo());
+    ImGui::SameLine();
+    button_action("Clear", actions, Action::Type::ClearCut);
+    if (ImGui::Button("Auto cut")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-90);
+    ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 2, 12);
+    ImGui::SetNextItemWidth(-112);
+    ImGui::InputText("##cutfile", &view.cut_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) actions.push_back(make_action(Action::Type::SaveCut, -1, view.cut_path));
+    ImGui::SameLine();
+    if (ImGui::Button("Load")) actions.push_back(make_action(Action::Type::LoadCut, -1, view.cut_path));
+}
+
+void log_section(const ViewState& view) {
+    const int n = int(view.messages.size());
+    for (int i = std::max(0, n - 6); i < n; ++i) {
+        const std::string& m = view.messages[i];
+        const bool error = m.rfind("error", 0) == 0;
+        if (error) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("%s", m.c_str());
+        if (error) ImGui::PopStyleColor();
+    }
+}
+
+void metrics_table(const Document& d) {
+    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("metrics", 9, flags)) return;
+    for (const char* h : {"stage", "seconds", "flipped", "qc mean", "qc p95", "|log area|", "angle err", "sym dir", "bnd x"})
+        ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (int k = 0; k < kNumStages; ++k) {
+        const StageRecord& r = d.records[k];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        const glm::vec3 c = stage_color(k);
+        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", kStageNames[k]);
+        if (r.state != StageState::Done) {
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("%s", state_name(r.state));
+            continue;
+        }
+        const DistortionSummary& m = r.metrics;
+        ImGui::TableNextColumn(); ImGui::Text("%.3f", r.result.seconds);
+        ImGui::TableNextColumn();
+        if (m.flipped > 0) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%d", m.flipped);
+        else ImGui::Text("0");
+        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_mean);
+        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_p95);
+        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.area_log_abs_mean);
+        ImGui::TableNextColumn(); ImGui::Text("%.2f deg", m.angle_err_mean_deg);
+        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.sym_dirichlet);
+        ImGui::TableNextColumn(); ImGui::Text("%d", m.boundary_self_intersections);
+    }
+    ImGui::EndTable();
+}
+
+void histogram(const PanelContext& ctx, const ViewState& view, float width) {
+    const ColorMode mode = view.color == ColorMode::Checker ? ColorMode::QC : view.color;
+    const Stage stage = view.panes[view.active_pane].stage;
+    const Document& d = *ctx.doc;
+    ImGui::Text("%s, pane %d (%s)", quantity_label(mode), view.active_pane + 1, kStageNames[int(stage)]);
+    if (d.records[int(stage)].state != StageState::Done) {
+        ImGui::TextDisabled("stage not computed");
+        return;
+    }
+    ViewState as_shown = view;
+    as_shown.color = mode;
+    const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
+    constexpr int kBins = 48;
+    float bins[kBins] = {};
+    for (float v : face_values(d.distortion[int(stage)], mode)) bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "[%.3g, %.3g], last bin includes above", r.lo, r.hi);
+    ImGui::PlotHistogram("##hist", bins, kBins, 0, overlay, 0.0f, FLT_MAX, ImVec2(width, 120));
+}
+
+// Fig. 6 of the paper: one curve per stage along the face sequence.
+void curve_plot(const char* title, const std::array<std::vector<float>, kNumStages>& curves, float lo, float hi,
+                ImVec2 size) {
+    ImGui::TextUnformatted(title);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    dl->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(30, 32, 38, 255));
+    const float y1 = p.y + size.y * (1 - (1 - lo) / (hi - lo));
+    dl->AddLine(ImVec2(p.x, y1), ImVec2(p.x + size.x, y1), IM_COL32(120, 120, 120, 255));
+    for (int k = 0; k < kNumStages; ++k) {
+        const auto& c = curves[k];
+        for (size_t i = 1; i < c.size(); ++i) {
+            auto at = [&](size_t j) {
+                const float t = std::clamp((c[j] - lo) / (hi - lo), 0.0f, 1.0f);
+                return ImVec2(p.x + size.x * float(j) / float(c.size() - 1), p.y + size.y * (1 - t));
+            };
+            dl->AddLine(at(i - 1), at(i), to_u32(stage_color(k)), 1.2f);
+        }
+    }
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2g", hi);
+    dl->AddText(ImVec2(p.x + 2, p.y), IM_COL32(200, 200, 200, 255), label);
+    std::snprintf(label, sizeof label, "%.2g", lo);
+    dl->AddText(ImVec2(p.x + 2, p.y + size.y - ImGui::GetFontSize()), IM_COL32(200, 200, 200, 255), label);
+    ImGui::Dummy(size);
+}
+
+void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const float w = std::min(260.0f, pane.w - 40), h = 14;
+    const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
+    dl->AddRectFilled(ImVec2(p.x - 8, p.y - ImGui::GetFontSize() - 8), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
+                      IM_COL32(20, 20, 24, 200), 4.0f);
+    const render::Colormap map = colormap_of(view.color);
+    constexpr int kSteps = 64;
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
+        dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
+    }
+    const ImU32 text = IM_COL32(235, 235, 235, 255);
+    dl->AddText(ImVec2(p.x, p.y - ImGui::GetFontSize() - 3), text, quantity_label(view.color));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", r.lo);
+    dl->AddText(ImVec2(p.x, p.y + h + 2), text, buf);
+    std::snprintf(buf, sizeof buf, "%.3g", r.hi);
+    dl->AddText(ImVec2(p.x + w - ImGui::CalcTextSize(buf).x, p.y + h + 2), text, buf);
+    if (view.color == ColorMode::Area) {
+        dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
+    }
+    const char* flip = "flipped";
+    const ImVec2 fs = ImGui::CalcTextSize(flip);
+    const float fx = p.x + w * 0.5f - fs.x * 0.5f - (view.color == ColorMode::Area ? w * 0.22f : 0);
+    dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y - 1), ImVec2(fx - 4, p.y - 5), to_u32(render::kFlipColor));
+    dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);
+}
+
+void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
+    PaneState& pane = view.panes[i];
+    char name[16];
+    std::snprintf(name, sizeof name, "##pane%d", i);
+    ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                    ImGuiWindowFlags_NoMove);
+    int stage = int(pane.stage);
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::Combo("##stage", &stage, kStageNames, kNumStages)) {
+        pane.stage = Stage(stage);
+        pane.fit_uv_pending = true;
+    }
+    ImGui::SameLine();
+    int v = int(pane.view);
+    ImGui::RadioButton("3D", &v, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("UV", &v, 1);
+    if (v != int(pane.view)) {
+        pane.view = PaneView(v);
+        pane.fit_uv_pending = true;
+    }
+    if (ctx.doc && ctx.doc->records[stage].state == StageState::Done) {
+        const DistortionSummary& m = ctx.doc->records[stage].metrics;
+        ImGui::Text("QC %.3f  |log A| %.3f  flips %d", m.qc_mean, m.area_log_abs_mean, m.flipped);
+    } else {
+        ImGui::TextDisabled("stage %s", ctx.doc ? state_name(ctx.doc->records[stage].state) : "-");
+    }
+    ImGui::End();
+    if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
+        colorbar(view, shown_range(view, ctx.ranges, pane.stage), pane.rect);
+    if (i == view.active_pane && view.pane_count > 1)
+        ImGui::GetForegroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
+                                                ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),
+                                                IM_COL32(90, 140, 220, 200), 0, 0, 2.0f);
+}
+
+}  // namespace
+
+PanelLayout panel_layout(float width, float height) {
+    PanelLayout l;
+    l.sidebar = {0, 0, kSidebarWidth, height};
+    l.stats = {kSidebarWidth, height - kStatsHeight, width - kSidebarWidth, kStatsHeight};
+    l.panes = {kSidebarWidth, 0, width - kSidebarWidth, height - kStatsHeight};
+    return l;
+}
+
+void layout_panes(const Rect& a, ViewState& view) {
+    const float gap = 2;
+    for (int i = 0; i < view.pane_count; ++i) {
+        Rect& r = view.panes[i].rect;
+        if (view.pane_count == 1) r = a;
+        else if (view.pane_count == 2) r = {a.x + i * (a.w + gap) / 2, a.y, (a.w - gap) / 2, a.h};
+        else r = {a.x + (i % 2) * (a.w + gap) / 2, a.y + (i / 2) * (a.h + gap) / 2, (a.w - gap) / 2, (a.h - gap) / 2};
+    }
+}
+
+void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Actions& actions) {
+    begin_fixed("bfree-view", rect);
+    file_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
+    if (ImGui::CollapsingHeader("Cut", ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) log_section(view);
+    ImGui::TextDisabled("H or F1: help and shortcuts");
+    ImGui::End();
+}
+
+void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
+    begin_fixed("Statistics", rect);
+    if (!ctx.doc) {
+        ImGui::End();
+        return;
+    }
+    const float table_w = 610;
+    ImGui::BeginChild("table", ImVec2(table_w, 0));
+    metrics_table(*ctx.doc);
+    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey");
+    ImGui::EndChild();
+    ImGui::SameLine();
+    const float rest = ImGui::GetContentRegionAvail().x;
+    const float col = std::max((rest - 16) / 3, 60.0f);
+    ImGui::BeginGroup();
+    histogram(ctx, view, col);
+    ImGui::EndGroup();
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    curve_plot("area ratio per face (Fig. 6)", ctx.curves.area_ratio, 0.0f, 3.0f, ImVec2(col, 136));
+    ImGui::EndGroup();
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    curve_plot("largest angle ratio per face", ctx.curves.angle_ratio, 0.8f, 2.0f, ImVec2(col, 136));
+    ImGui::EndGroup();
+    ImGui::End();
+}
+
+void draw_pane_overlays(const PanelContext& ctx, ViewState& view) {
+    for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i);
+}
+
+void draw_help(ViewState& view) {
+    if (!view.show_help) return;
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::Begin("Shortcuts", &view.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    const char* rows[][2] = {
+        {"left drag", "orbit (3D) / pan (UV)"}, {"right or middle drag", "pan"}, {"wheel", "zoom"},
+        {"F", "fit all panes"}, {"1 / 2 / 4", "number of panes"}, {"Tab", "next pane (histogram, stage keys)"},
+        {"[ / ]", "previous / next stage in the active pane"}, {"V", "3D / UV in the active pane"},
+        {"K Q A G", "colour: checker, QC, area, angle"}, {"W / L", "wireframe / flat shading"},
+        {"C", "cut tool on/off"}, {"click (cut tool)", "pick a vertex, path follows the mouse"},
+        {"N", "start a new polyline"}, {"Ctrl+Z / Ctrl+Y", "undo / redo cut"}, {"R / S", "run / step pipeline"},
+        {"Esc", "cancel the run"}, {"Ctrl+O", "open a mesh or cut file"}, {"F12", "screenshot"},
+        {"H or F1", "this help"}, {"drop a file", "open a mesh, or load a cut onto the mesh"}};
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+        for (const auto& r : rows) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s", r[0]);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(r[1]);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+void draw_open_dialog(ViewState& view, Actions& actions) {
+    if (!view.show_open) return;
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+    ImGui::Begin("Open", &view.show_open, ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextDisabled("mesh (.obj .off .ply .stl) or cut file (edge list, .selection.txt)");
+    ImGui::SetNextItemWidth(-70);
+    const bool enter = ImGui::InputText("##path", &view.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open") || enter) && !view.open_path.empty()) {
+        actions.push_back(make_action(Action::Type::OpenMesh, -1, view.open_path));
+        view.show_open = false;
+    }
+    if (!view.recent.empty()) ImGui::TextUnformatted("recent");
+    for (const std::string& r : view.recent)
+        if (ImGui::Selectable(r.c_str())) view.open_path = r;
+    ImGui::End();
+}
+
+}  // namespace bfree::viewer

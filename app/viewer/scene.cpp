@@ -1,0 +1,216 @@
+#include "app/viewer/scene.h"
+
+#include <algorithm>
+
+#include "core/mesh/topology.h"
+
+namespace bfree::viewer {
+namespace {
+
+constexpr glm::vec3 kBoundaryColor(1.0f, 0.92f, 0.25f);
+constexpr glm::vec3 kPickColor(1.0f, 0.2f, 0.1f);
+constexpr glm::vec3 kPreviewColor(1.0f, 1.0f, 1.0f);
+
+glm::vec3 row3(const RowMatrix3d& V, int i) { return glm::vec3(V(i, 0), V(i, 1), V(i, 2)); }
+
+// Area-weighted vertex normals of the original mesh, so shading is smooth across seams.
+std::vector<glm::vec3> vertex_normals(const Mesh& mesh) {
+    std::vector<glm::vec3> n(mesh.num_vertices(), glm::vec3(0));
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const glm::vec3 a = row3(mesh.V, mesh.F(f, 0)), b = row3(mesh.V, mesh.F(f, 1)), c = row3(mesh.V, mesh.F(f, 2));
+        const glm::vec3 fn = glm::cross(b - a, c - a);
+        for (int k = 0; k < 3; ++k) n[mesh.F(f, k)] += fn;
+    }
+    for (auto& v : n) v = glm::length(v) > 0 ? glm::normalize(v) : glm::vec3(0, 0, 1);
+    return n;
+}
+
+void add_segment(std::vector<render::ColoredVertex>& out, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    out.push_back({a, c});
+    out.push_back({b, c});
+}
+
+}  // namespace
+
+void Scene::init() {
+    surface_.load("surface");
+    line_.load("line");
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    for (int k = 0; k < kNumStages; ++k) {
+        stage_mesh_[k] = std::make_unique<render::GpuMesh>();
+        uv_lines_[k] = std::make_unique<render::LineBatch>();
+    }
+    seams_ = std::make_unique<render::LineBatch>();
+    boundary_ = std::make_unique<render::LineBatch>();
+    picks_ = std::make_unique<render::LineBatch>();
+    preview_ = std::make_unique<render::LineBatch>();
+}
+
+void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges& ranges) {
+    if (doc.result_revision != result_revision_) {
+        upload_stages(doc);
+        upload_uv_lines(doc);
+    }
+    if (doc.cut_revision != cut_revision_) {
+        upload_cut_overlay(doc);
+        upload_uv_lines(doc);
+    }
+    result_revision_ = doc.result_revision;
+    cut_revision_ = doc.cut_revision;
+    for (int k = 0; k < kNumStages; ++k) {
+        if (!stage_ready_[k]) continue;
+        const ValueRange r = view.color == ColorMode::Checker ? ValueRange{} : shown_range(view, ranges, Stage(k));
+        const ColorKey key{doc.result_revision, view.color, r.lo, r.hi};
+        if (key == color_key_[k]) continue;
+        stage_mesh_[k]->upload_colors(corner_colors(doc, Stage(k), view.color, r));
+        color_key_[k] = key;
+    }
+}
+
+void Scene::upload_stages(const Document& doc) {
+    const Mesh& disk = doc.disk.mesh;
+    const std::vector<glm::vec3> normals = vertex_normals(doc.mesh);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (int v = 0; v < doc.mesh.num_vertices(); ++v) {
+        lo = glm::min(lo, row3(doc.mesh.V, v));
+        hi = glm::max(hi, row3(doc.mesh.V, v));
+    }
+    center_ = (lo + hi) * 0.5f;
+    radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
+    for (int k = 0; k < kNumStages; ++k) {
+        const StageRecord& rec = doc.records[k];
+        stage_ready_[k] = rec.state == StageState::Done && rec.result.UV.rows() == disk.num_vertices();
+        color_key_[k] = ColorKey{};
+        if (!stage_ready_[k]) continue;
+        const RowMatrix2d& UV = rec.result.UV;
+        std::vector<render::CornerVertex> corners(size_t(disk.num_faces()) * 3);
+        glm::vec2 uv_lo(1e30f), uv_hi(-1e30f);
+        for (int f = 0; f < disk.num_faces(); ++f) {
+            for (int c = 0; c < 3; ++c) {
+                const int v = disk.F(f, c);
+                const glm::vec2 uv(UV(v, 0), UV(v, 1));
+                corners[size_t(f) * 3 + c] = {row3(disk.V, v), normals[doc.disk.to_original[v]], uv};
+                uv_lo = glm::min(uv_lo, uv);
+                uv_hi = glm::max(uv_hi, uv);
+            }
+        }
+        uv_lo_[k] = uv_lo;
+        uv_hi_[k] = uv_hi;
+        stage_mesh_[k]->upload(corners);
+    }
+}
+
+void Scene::upload_cut_overlay(const Document& doc) {
+    std::vector<render::ColoredVertex> seams, boundary, picks;
+    const EdgeList& E = doc.seams.edges();
+    for (int e = 0; e < E.rows(); ++e)
+        add_segment(seams, row3(doc.mesh.V, E(e, 0)), row3(doc.mesh.V, E(e, 1)),
+                    render::seam_color(doc.seams.edge_chain(e)));
+    for (const auto& loop : boundary_loops(doc.mesh.F, doc.mesh.num_vertices()))
+        for (size_t i = 0; i < loop.size(); ++i)
+            add_segment(boundary, row3(doc.mesh.V, loop[i]), row3(doc.mesh.V, loop[(i + 1) % loop.size()]), kBoundaryColor);
+    for (int v : doc.cut.picks()) picks.push_back({row3(doc.mesh.V, v), kPickColor});
+    seams_->upload(seams);
+    boundary_->upload(boundary);
+    picks_->upload(picks);
+}
+
+void Scene::upload_uv_lines(const Document& doc) {
+    const Mesh& disk = doc.disk.mesh;
+    const auto loops = boundary_loops(disk.F, disk.num_vertices());
+    for (int k = 0; k < kNumStages; ++k) {
+        if (!stage_ready_[k]) continue;
+        const RowMatrix2d& UV = doc.records[k].result.UV;
+        std::vector<render::ColoredVertex> lines;
+        for (const auto& loop : loops) {
+            for (size_t i = 0; i < loop.size(); ++i) {
+                const int a = loop[i], b = loop[(i + 1) % loop.size()];
+                const int chain = doc.disk.to_original.empty()
+                                      ? -1
+                                      : doc.seams.chain_of(doc.disk.to_original[a], doc.disk.to_original[b]);
+                const glm::vec3 color = chain >= 0 ? render::seam_color(chain) : kBoundaryColor;
+                add_segment(lines, glm::vec3(UV(a, 0), UV(a, 1), 0), glm::vec3(UV(b, 0), UV(b, 1), 0), color);
+            }
+        }
+        uv_lines_[k]->upload(lines);
+    }
+}
+
+void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
+    std::vector<render::ColoredVertex> lines;
+    for (size_t i = 1; i < path.size(); ++i)
+        add_segment(lines, row3(doc.mesh.V, path[i - 1]), row3(doc.mesh.V, path[i]), kPreviewColor);
+    preview_->upload(lines);
+}
+
+void Scene::fit(PaneState& pane) const {
+    const int k = int(pane.stage);
+    if (!stage_ready_[k]) return;  // stays pending until the stage has results
+    if (pane.fit_pending) pane.camera3d.fit(center_, radius_);
+    const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
+    pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect);
+    pane.fit_pending = pane.fit_uv_pending = false;
+}
+
+void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {
+    const int k = int(pane.stage);
+    const glm::vec2 extent = uv_hi_[k] - uv_lo_[k];
+    surface_.use();
+    surface_.set("mvp", mvp);
+    surface_.set("model_view", mv);
+    surface_.set("uv_mode", pane.view == PaneView::UV ? 1 : 0);
+    surface_.set("use_checker", view.color == ColorMode::Checker ? 1 : 0);
+    surface_.set("checker_style", view.checker_style);
+    surface_.set("checker_freq", view.checker_cells / std::max(std::max(extent.x, extent.y), 1e-9f));
+    surface_.set("checker_origin", uv_lo_[k]);
+    surface_.set("flat_shading", view.flat_shading ? 1 : 0);
+    surface_.set("wireframe", view.wireframe ? 1 : 0);
+    surface_.set("checker_light", glm::vec3(0.93f, 0.92f, 0.88f));
+    surface_.set("checker_dark", glm::vec3(0.22f, 0.36f, 0.62f));
+    stage_mesh_[k]->draw();
+}
+
+void Scene::draw_pane(const Document& doc, const ViewState& view, const PaneState& pane, int framebuffer_height,
+                      float pixel_scale) const {
+    (void)doc;
+    const int x = int(pane.rect.x * pixel_scale), w = int(pane.rect.w * pixel_scale);
+    const int h = int(pane.rect.h * pixel_scale);
+    const int y = framebuffer_height - int((pane.rect.y + pane.rect.h) * pixel_scale);
+    glViewport(x, y, w, h);
+    glScissor(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!stage_ready_[int(pane.stage)]) {
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
+    const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+    const bool uv = pane.view == PaneView::UV;
+    const glm::mat4 mv = uv ? glm::mat4(1) : pane.camera3d.view();
+    const glm::mat4 mvp = uv ? pane.camera2d.matrix(aspect) : pane.camera3d.projection(aspect) * mv;
+    glEnable(GL_DEPTH_TEST);
+    draw_surface(pane, view, mvp, mv);
+    line_.use();
+    line_.set("mvp", mvp);
+    line_.set("round_points", 0);
+    line_.set("depth_bias", uv ? 0.0f : 0.0015f);
+    line_.set("point_size", 1.0f);
+    if (uv) glDisable(GL_DEPTH_TEST);
+    glLineWidth(std::max(2.0f * pixel_scale, 1.0f));
+    if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
+    else boundary_->draw(GL_LINES);
+    if (!uv && view.show_seams) {
+        glLineWidth(3.0f * pixel_scale);
+        seams_->draw(GL_LINES);
+        preview_->draw(GL_LINES);
+        line_.set("round_points", 1);
+        line_.set("point_size", 11.0f * pixel_scale);
+        picks_->draw(GL_POINTS);
+    }
+    glLineWidth(1.0f);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace bfree::viewer

@@ -1,0 +1,57 @@
+#pragma once
+// The GPU side of the viewer: one mesh per stage (3D positions and that stage's UVs), seam,
+// boundary, pick and path overlays, and drawing one pane into its rectangle.
+#include <array>
+#include <memory>
+
+#include "app/render/gpu_mesh.h"
+#include "app/render/line_batch.h"
+#include "app/render/shader.h"
+#include "app/viewer/document.h"
+#include "app/viewer/heatmap.h"
+#include "app/viewer/view_state.h"
+
+namespace bfree::viewer {
+
+class Scene {
+  public:
+    // Compiles the shaders; throws std::runtime_error.
+    void init();
+    // Re-uploads whatever the document or the colour settings changed since the last call.
+    void sync(const Document& doc, const ViewState& view, const HeatmapRanges& ranges);
+    void set_preview(const Document& doc, const std::vector<int>& path);
+    // Draws pane.rect (window pixels) with `pixel_scale` framebuffer pixels per window pixel.
+    void draw_pane(const Document& doc, const ViewState& view, const PaneState& pane, int framebuffer_height,
+                   float pixel_scale) const;
+    // Fits the pane's pending cameras to the mesh and the stage's UV layout.
+    void fit(PaneState& pane) const;
+    bool has_stage(Stage s) const { return stage_ready_[int(s)]; }
+
+  private:
+    void upload_stages(const Document& doc);
+    void upload_cut_overlay(const Document& doc);
+    void upload_uv_lines(const Document& doc);
+    void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
+
+    render::ShaderProgram surface_, line_;
+    std::array<std::unique_ptr<render::GpuMesh>, kNumStages> stage_mesh_;
+    std::array<bool, kNumStages> stage_ready_{};
+    std::array<glm::vec2, kNumStages> uv_lo_{}, uv_hi_{};
+    std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;
+    std::unique_ptr<render::LineBatch> seams_, boundary_, picks_, preview_;
+    glm::vec3 center_ = glm::vec3(0);
+    float radius_ = 1;
+    int result_revision_ = -1, cut_revision_ = -1;
+    // What the colours were made from, per stage.
+    struct ColorKey {
+        int revision = -1;
+        ColorMode mode = ColorMode::Checker;
+        float lo = 0, hi = 0;
+        bool operator==(const ColorKey& o) const {
+            return revision == o.revision && mode == o.mode && lo == o.lo && hi == o.hi;
+        }
+    };
+    std::array<ColorKey, kNumStages> color_key_{};
+};
+
+}  // namespace bfree::viewer

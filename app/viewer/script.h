@@ -1,0 +1,27 @@
+#pragma once
+// Headless scripts: one command per line, words separated by spaces, `#` comments.
+//   pick V...            pick vertices (cut tool); each extends the open polyline
+//   newpath | undo | redo | clear | autocut K
+//   run | step | reset | wait          (wait: until the background pipeline is idle)
+//   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
+//   wireframe on|off | flat on|off | cells N | style checker|grid | lock on|off
+//   orbit PANE YAW PITCH | zoom PANE F | fit
+//   open MESH | loadcut FILE | savecut FILE
+//   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
+//   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
+//   frames N                           render N frames
+//   print                              write the cut check, stage states and messages to stdout
+#include <string>
+#include <vector>
+
+namespace bfree::viewer {
+
+struct ScriptCommand {
+    int line = 0;
+    std::vector<std::string> words;  // non-empty
+};
+
+// Throws std::runtime_error naming the file when it cannot be read.
+std::vector<ScriptCommand> read_script(const std::string& path);
+
+}  // namespace bfree::viewer

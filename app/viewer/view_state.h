@@ -1,0 +1,77 @@
+#pragma once
+// Everything the UI shows and remembers between frames. No UI state lives in `static` locals:
+// widgets edit this struct (pure view settings) or emit Actions (anything with side effects).
+#include <array>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/render/camera.h"
+#include "core/pipeline/pipeline.h"
+
+namespace bfree::viewer {
+
+enum class PaneView { Surface3D = 0, UV = 1 };
+enum class ColorMode { Checker = 0, QC = 1, Area = 2, Angle = 3 };
+const char* color_mode_label(ColorMode mode);  // "checkerboard", "conformal distortion (QC)", ...
+
+struct Rect {
+    float x = 0, y = 0, w = 0, h = 0;  // window pixels, origin top-left
+    bool contains(const glm::vec2& p) const { return p.x >= x && p.y >= y && p.x < x + w && p.y < y + h; }
+};
+
+struct PaneState {
+    Stage stage = Stage::Circle;
+    PaneView view = PaneView::Surface3D;
+    render::Camera3D camera3d;
+    render::Camera2D camera2d;
+    bool fit_pending = true;     // fit both cameras when the stage is ready (new mesh, key F)
+    bool fit_uv_pending = true;  // fit the UV camera (new results, new stage)
+    Rect rect;                // where it was drawn this frame
+};
+
+struct ValueRange {
+    float lo = 0, hi = 1;
+};
+
+struct ViewState {
+    int pane_count = 4;
+    std::array<PaneState, 4> panes;
+    int active_pane = 0;  // the pane the histogram and shortcuts act on
+
+    ColorMode color = ColorMode::Checker;
+    int checker_style = 0;       // 0 checker, 1 grid
+    float checker_cells = 24.0f;  // cells across the UV layout's larger side
+    bool wireframe = false;
+    bool flat_shading = false;
+    bool show_seams = true;
+    bool lock_range = true;       // one colormap range for every pane
+    bool manual_range = false;
+    ValueRange manual;            // when manual_range
+
+    bool cut_tool = false;        // clicks on the surface pick cut vertices
+    bool auto_run = true;         // re-run the pipeline after a cut or option edit
+    int auto_cut_landmarks = 5;
+    int hovered_vertex = -1;
+    std::vector<int> preview_path;  // last pick -> hovered vertex
+
+    bool show_help = false;
+    bool show_open = false;
+    std::string open_path;
+    std::vector<std::string> recent;
+    std::string cut_path = "cut.txt";
+    std::string screenshot_path = "bfree-view.png";
+    int screenshot_pane = -1;  // -1: whole window
+
+    std::vector<std::string> messages;  // newest last; errors start with "error: "
+    // Widget rectangles by name ("run", "step"), printed by the script command `layout`.
+    std::vector<std::pair<std::string, Rect>> widgets;
+
+    // Mouse drag on a pane.
+    int drag_pane = -1, drag_button = -1;
+    glm::vec2 drag_last = glm::vec2(0);
+    bool drag_moved = false;
+};
+
+}  // namespace bfree::viewer

@@ -1,0 +1,61 @@
+#version 330 core
+in vec3 v_view_pos;
+in vec3 v_normal;
+in vec2 v_uv;
+in vec4 v_color;
+in vec3 v_bary;
+
+uniform int uv_mode;
+uniform int use_checker;     // 1: checkerboard through the UVs, 0: per-face heatmap colour
+uniform int checker_style;   // 0: checker, 1: grid lines
+uniform float checker_freq;  // cells per UV unit
+uniform vec2 checker_origin;
+uniform int flat_shading;
+uniform int wireframe;
+uniform vec3 checker_light;
+uniform vec3 checker_dark;
+
+out vec4 frag_color;
+
+// Box-filtered checkerboard: the filter width follows the pixel footprint, so far-away or
+// strongly shrunk cells fade to grey instead of aliasing into moire.
+float checker(vec2 p) {
+    vec2 w = max(fwidth(p), vec2(1e-6));
+    vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
+    return 0.5 - 0.5 * i.x * i.y;
+}
+
+float grid(vec2 p) {
+    vec2 w = max(fwidth(p), vec2(1e-6));
+    vec2 d = abs(fract(p - 0.5) - 0.5) / w;
+    return 1.0 - clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
+}
+
+void main() {
+    vec3 base;
+    if (use_checker == 1 && v_color.a < 0.5) {
+        vec2 p = (v_uv - checker_origin) * checker_freq;
+        if (checker_style == 0) {
+            base = mix(checker_dark, checker_light, checker(p));
+        } else {
+            base = mix(checker_light, checker_dark * 0.6, grid(p));
+        }
+    } else {
+        base = v_color.rgb;
+    }
+    vec3 c = base;
+    if (uv_mode == 0) {
+        vec3 n = flat_shading == 1 ? cross(dFdx(v_view_pos), dFdy(v_view_pos)) : v_normal;
+        n = normalize(n);
+        vec3 l = normalize(vec3(0.3, 0.5, 1.0));
+        float diffuse = abs(dot(n, l));  // two-sided: cut surfaces show their inside
+        c = base * (0.35 + 0.65 * diffuse);
+    }
+    if (wireframe == 1) {
+        vec3 d = fwidth(v_bary);
+        vec3 a = smoothstep(vec3(0.0), d * 1.2, v_bary);
+        float edge = 1.0 - min(min(a.x, a.y), a.z);
+        c = mix(c, vec3(0.08), edge * 0.7);
+    }
+    frag_color = vec4(c, 1.0);
+}
