@@ -33,31 +33,53 @@ std::vector<HalfEdge> half_edges(const RowMatrix3i& F) {
     return h;
 }
 
-std::int64_t undirected_key(int i, int j, std::int64_t n) {
-    return i < j ? i * n + j : j * n + i;
-}
+// Half-edges c = 3 f + k (from F(f,k) to F(f,k+1)) bucketed by their start vertex: a counting
+// sort, so lookups cost the vertex degree instead of a global sort.
+struct Outgoing {
+    std::vector<int> start, corner;
+    const RowMatrix3i* F;
+    Outgoing(const RowMatrix3i& faces, int n) : start(n + 1, 0), corner(3 * faces.rows()), F(&faces) {
+        for (int c = 0; c < int(corner.size()); ++c) ++start[faces(c / 3, c % 3) + 1];
+        for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (int c = 0; c < int(corner.size()); ++c) corner[fill[faces(c / 3, c % 3)]++] = c;
+    }
+    int to(int c) const { return (*F)(c / 3, (c % 3 + 1) % 3); }
+    // The corner of `from` whose half-edge goes to `target`, or -1.
+    int find(int from, int target) const {
+        for (int k = start[from]; k < start[from + 1]; ++k)
+            if (to(corner[k]) == target) return corner[k];
+        return -1;
+    }
+};
+
+int vertex_count(const RowMatrix3i& F) { return F.size() ? F.maxCoeff() + 1 : 0; }
 
 }  // namespace
 
 EdgeIncidence edge_incidence(const RowMatrix3i& F) {
-    std::int64_t n = F.size() ? std::int64_t(F.maxCoeff()) + 1 : 1;
-    std::vector<std::pair<std::int64_t, int>> keys;  // (undirected key, +1 if i<j else -1)
-    keys.reserve(3 * F.rows());
+    // Bucket half-edges by their smaller endpoint (counting sort), then sort each small bucket.
+    const int n = vertex_count(F);
+    std::vector<int> start(n + 1, 0);
+    for (const HalfEdge& h : half_edges(F)) ++start[std::min(h.from, h.to) + 1];
+    for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<std::pair<int, int>> bucket(start[n]);  // (larger endpoint, +1 if min->max else -1)
+    std::vector<int> fill(start.begin(), start.end() - 1);
     for (const HalfEdge& h : half_edges(F))
-        keys.push_back({undirected_key(h.from, h.to, n), h.from < h.to ? 1 : -1});
-    std::sort(keys.begin(), keys.end());
+        bucket[fill[std::min(h.from, h.to)]++] = {std::max(h.from, h.to), h.from < h.to ? 1 : -1};
     EdgeIncidence out;
     std::vector<std::pair<int, int>> edges;
-    for (size_t a = 0; a < keys.size();) {
-        size_t b = a;
-        int forward = 0;
-        while (b < keys.size() && keys[b].first == keys[a].first) forward += keys[b++].second > 0;
-        int count = static_cast<int>(b - a);
-        int backward = count - forward;
-        edges.push_back({int(keys[a].first / n), int(keys[a].first % n)});
-        out.face_count.push_back(count);
-        out.same_winding.push_back(std::max(0, forward - 1) + std::max(0, backward - 1));
-        a = b;
+    for (int v = 0; v < n; ++v) {
+        std::sort(bucket.begin() + start[v], bucket.begin() + start[v + 1]);
+        for (int a = start[v]; a < start[v + 1];) {
+            int b = a, forward = 0;
+            while (b < start[v + 1] && bucket[b].first == bucket[a].first) forward += bucket[b++].second > 0;
+            const int count = b - a, backward = count - forward;
+            edges.push_back({v, bucket[a].first});
+            out.face_count.push_back(count);
+            out.same_winding.push_back(std::max(0, forward - 1) + std::max(0, backward - 1));
+            a = b;
+        }
     }
     out.E.resize(edges.size(), 2);
     for (size_t e = 0; e < edges.size(); ++e) out.E.row(e) << edges[e].first, edges[e].second;
@@ -77,46 +99,35 @@ int find_edge(const EdgeList& E, int i, int j) {
     return (lo < E.rows() && E(lo, 0) == i && E(lo, 1) == j) ? lo : -1;
 }
 
-std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_vertices) {
-    std::vector<HalfEdge> h = half_edges(F);
-    std::int64_t n = std::max(num_vertices, 1);
-    std::vector<std::int64_t> directed(h.size());
-    for (size_t k = 0; k < h.size(); ++k) directed[k] = h[k].from * n + h[k].to;
-    std::vector<std::int64_t> sorted = directed;
-    std::sort(sorted.begin(), sorted.end());
-    // Outgoing boundary half-edges per vertex, in CSR form.
+std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_vertices,
+                                             std::vector<std::vector<int>>* faces) {
+    const Outgoing out(F, num_vertices);
+    // A boundary half-edge has no opposite; per vertex keep its outgoing boundary half-edges.
+    std::vector<char> is_boundary(3 * F.rows(), 0), used(3 * F.rows(), 0);
     std::vector<int> boundary;
-    for (size_t k = 0; k < h.size(); ++k)
-        if (!std::binary_search(sorted.begin(), sorted.end(), h[k].to * n + h[k].from))
-            boundary.push_back(static_cast<int>(k));
-    std::vector<int> start(num_vertices + 1, 0);
-    for (int k : boundary) ++start[h[k].from + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<int> out_edges(boundary.size());
-    std::vector<int> fill = start;
-    for (int k : boundary) out_edges[fill[h[k].from]++] = k;
-    std::vector<char> used(h.size(), 0);
-    std::vector<int> next_slot(start.begin(), start.end() - 1);
-
+    for (int c = 0; c < 3 * int(F.rows()); ++c)
+        if (out.find(out.to(c), F(c / 3, c % 3)) < 0) {
+            is_boundary[c] = 1;
+            boundary.push_back(c);
+        }
     std::vector<std::vector<int>> loops;
     for (int first : boundary) {
         if (used[first]) continue;
-        std::vector<int> loop;
-        int k = first;
-        while (k >= 0 && !used[k]) {
-            used[k] = 1;
-            loop.push_back(h[k].from);
-            int v = h[k].to;
-            k = -1;
-            while (next_slot[v] < start[v + 1]) {
-                int cand = out_edges[next_slot[v]++];
-                if (!used[cand]) {
-                    k = cand;
+        std::vector<int> loop, owners;
+        for (int c = first; c >= 0 && !used[c];) {
+            used[c] = 1;
+            loop.push_back(F(c / 3, c % 3));
+            owners.push_back(c / 3);
+            const int v = out.to(c);
+            c = -1;
+            for (int k = out.start[v]; k < out.start[v + 1]; ++k)
+                if (is_boundary[out.corner[k]] && !used[out.corner[k]]) {
+                    c = out.corner[k];
                     break;
                 }
-            }
         }
         loops.push_back(std::move(loop));
+        if (faces) faces->push_back(std::move(owners));
     }
     return loops;
 }
@@ -150,17 +161,8 @@ CornerVertices split_along_edges(const RowMatrix3i& F, int num_vertices,
                                  const std::vector<char>& is_cut) {
     // Corners c = 3 f + k. Join the corners of the two faces of every manifold, consistently
     // wound, uncut edge at both of its endpoints.
-    std::int64_t n = std::max(num_vertices, 1);
-    std::vector<std::pair<std::int64_t, int>> directed;  // (from*n+to, corner of `from`)
-    directed.reserve(3 * F.rows());
-    for (const HalfEdge& h : half_edges(F))
-        directed.push_back({h.from * n + h.to, 3 * h.face + h.corner});
-    std::sort(directed.begin(), directed.end());
-    auto corner_of = [&](int from, int to) {
-        auto it = std::lower_bound(directed.begin(), directed.end(),
-                                   std::make_pair(from * n + to, -1));
-        return (it != directed.end() && it->first == from * n + to) ? it->second : -1;
-    };
+    const Outgoing outgoing(F, num_vertices);
+    auto corner_of = [&](int from, int to) { return outgoing.find(from, to); };
     UnionFind uf(static_cast<int>(3 * F.rows()));
     for (int e = 0; e < incidence.E.rows(); ++e) {
         if (incidence.face_count[e] != 2 || incidence.same_winding[e] != 0 || is_cut[e]) continue;

@@ -23,7 +23,9 @@ int find_edge(const EdgeList& E, int i, int j);
 // Boundary loops: chains of half-edges that have no opposite, in face-orientation order
 // (counter-clockwise around the outer boundary of a counter-clockwise disk). Robust to
 // non-manifold input (every boundary half-edge lands in exactly one chain).
-std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_vertices);
+// `faces`, when given, receives per loop the face owning each edge loop[i] -> loop[i+1].
+std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_vertices,
+                                             std::vector<std::vector<int>>* faces = nullptr);
 
 // 3D length of a closed vertex loop.
 double loop_length(const RowMatrix3d& V, const std::vector<int>& loop);

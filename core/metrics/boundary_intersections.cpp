@@ -33,22 +33,13 @@ bool segments_intersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, co
 
 std::vector<Segment> boundary_segments(const RowMatrix3i& FUV, const RowMatrix2d& UV) {
     std::vector<Segment> segs;
-    const int nuv = static_cast<int>(UV.rows());
-    for (const auto& loop : boundary_loops(FUV, nuv))
-        for (size_t k = 0; k < loop.size(); ++k) segs.push_back({loop[k], loop[(k + 1) % loop.size()], -1});
-    // Owning face of each boundary edge, for reporting locations.
-    std::vector<std::pair<std::int64_t, int>> owner;
-    for (int f = 0; f < FUV.rows(); ++f)
-        for (int c = 0; c < 3; ++c)
-            owner.push_back({std::int64_t(FUV(f, c)) * nuv + FUV(f, (c + 1) % 3), f});
-    std::sort(owner.begin(), owner.end());
-    for (Segment& s : segs) {
-        auto it = std::lower_bound(owner.begin(), owner.end(), std::make_pair(std::int64_t(s.a) * nuv + s.b, -1));
-        if (it != owner.end() && it->first == std::int64_t(s.a) * nuv + s.b) s.face = it->second;
-    }
-    segs.erase(std::remove_if(segs.begin(), segs.end(),
-                              [&](const Segment& s) { return !UV.row(s.a).allFinite() || !UV.row(s.b).allFinite(); }),
-               segs.end());
+    std::vector<std::vector<int>> owners;
+    const auto loops = boundary_loops(FUV, static_cast<int>(UV.rows()), &owners);
+    for (size_t l = 0; l < loops.size(); ++l)
+        for (size_t k = 0; k < loops[l].size(); ++k) {
+            const int a = loops[l][k], b = loops[l][(k + 1) % loops[l].size()];
+            if (UV.row(a).allFinite() && UV.row(b).allFinite()) segs.push_back({a, b, owners[l][k]});
+        }
     return segs;
 }
 

@@ -1,6 +1,7 @@
 #include "core/ops/stiffness.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace bfree {
@@ -28,14 +29,40 @@ Eigen::Matrix3d tensor_stiffness(const Matrix32d& x, const Eigen::Matrix2d& M) {
 }
 
 SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<Eigen::Matrix3d>& K) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(9 * F.rows());
+    // The pattern by a counting sort of the 9 entries per face into columns (faster than
+    // triplets), then each block added at its entries' positions.
+    const int n = num_vertices;
+    std::vector<int> start(n + 1, 0);
     for (int f = 0; f < F.rows(); ++f)
-        for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) triplets.emplace_back(F(f, a), F(f, b), K[f](a, b));
-    SparseMatrix L(num_vertices, num_vertices);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    L.makeCompressed();
+        for (int b = 0; b < 3; ++b) start[F(f, b) + 1] += 3;
+    for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<int> rows(start[n]);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < F.rows(); ++f)
+        for (int b = 0; b < 3; ++b)
+            for (int a = 0; a < 3; ++a) rows[fill[F(f, b)]++] = F(f, a);
+    SparseMatrix L(n, n);
+    std::vector<int> outer(n + 1, 0), inner;
+    inner.reserve(rows.size() / 2);
+    for (int col = 0; col < n; ++col) {
+        std::sort(rows.begin() + start[col], rows.begin() + start[col + 1]);
+        for (int k = start[col]; k < start[col + 1]; ++k)
+            if (k == start[col] || rows[k] != rows[k - 1]) inner.push_back(rows[k]);
+        outer[col + 1] = static_cast<int>(inner.size());
+    }
+    L.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), L.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), L.innerIndexPtr());
+    std::fill(L.valuePtr(), L.valuePtr() + inner.size(), 0.0);
+    const int* in = L.innerIndexPtr();
+    for (int f = 0; f < F.rows(); ++f)
+        for (int b = 0; b < 3; ++b) {
+            const int col = F(f, b);
+            for (int a = 0; a < 3; ++a) {
+                const int pos = int(std::lower_bound(in + outer[col], in + outer[col + 1], F(f, a)) - in);
+                L.valuePtr()[pos] += K[f](a, b);
+            }
+        }
     return L;
 }
 

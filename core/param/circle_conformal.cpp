@@ -16,7 +16,7 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.UV = solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV);
+    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -28,7 +28,7 @@ StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.UV = solve_pinned(system, UV0, cache, "free-conformal", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV);
+    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -60,7 +60,7 @@ StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
     r.UV = solve_pinned(system, UV1, cache, "free-qh", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV);
+    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = seconds_since(t0);
     return r;
 }
@@ -80,7 +80,7 @@ StageResult fixed_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV2, Tenso
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
     r.UV = solve_with_fixed(L, fixed, fixed_uv, RowMatrix2d(), true, cache, "fixed-qh", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV);
+    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = seconds_since(t0);
     return r;
 }

@@ -5,7 +5,7 @@
 
 namespace bfree {
 
-StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV) {
+StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary) {
     StageDiagnostics d;
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
     for (int f = 0; f < mesh.num_faces(); ++f) {
@@ -14,6 +14,7 @@ StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV) {
     }
     d.boundary_crossings = boundary_self_intersections(mesh.F, UV);
     if (fd.majority_sign < 0) d.notes.push_back("map is mirrored (clockwise majority orientation)");
+    if (summary) *summary = summarize(fd, static_cast<int>(d.boundary_crossings.size()));
     return d;
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/metrics/distortion.h"
 #include "core/solve/linear_solve.h"
 
 namespace bfree {
@@ -19,10 +20,12 @@ struct StageResult {
     RowMatrix2d UV;  // #V by 2, in the map's own units (3D scale for stages 1-3)
     SolveInfo solve;
     StageDiagnostics diagnostics;
-    double seconds = 0.0;  // whole stage, assembly included
+    DistortionSummary metrics;  // METRICS.md summary of UV on the stage's mesh
+    double seconds = 0.0;       // whole stage, assembly and evaluation included
 };
 
-// Flips, degenerate faces and boundary crossings of UV on mesh.
-StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV);
+// Flips, degenerate faces and boundary crossings of UV on mesh; `summary`, when given, receives
+// the METRICS.md summary from the same per-face pass.
+StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);
 
 }  // namespace bfree

@@ -82,11 +82,10 @@ struct Pipeline::Impl {
             // Report on the original mesh only: the fan never reaches the output.
             result.UV = RowMatrix2d(result.UV.topRows(filled->original_vertices));
             const StageDiagnostics notes = result.diagnostics;
-            result.diagnostics = diagnose(mesh, result.UV);
+            result.diagnostics = diagnose(mesh, result.UV, &result.metrics);
             result.diagnostics.notes.insert(result.diagnostics.notes.begin(), notes.notes.begin(), notes.notes.end());
         }
-        rec.metrics = summarize(face_distortion(mesh.V, mesh.F, result.UV, mesh.F),
-                                static_cast<int>(result.diagnostics.boundary_crossings.size()));
+        rec.metrics = result.metrics;
         rec.result = std::move(result);
         rec.state = StageState::Done;
     }

@@ -132,20 +132,22 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
     if (rhs.rows() == n)
         for (int v = 0; v < n; ++v)
             if (index[v] >= 0) B.row(index[v]) = rhs.row(v);
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(A.nonZeros());
+    // The free indices keep the original order, so filtering A column by column yields sorted
+    // columns that can be appended directly.
+    SparseMatrix Aff(nfree, nfree);
+    Aff.reserve(A.nonZeros());
     for (int col = 0; col < n; ++col) {
+        if (index[col] >= 0) Aff.startVec(index[col]);
         for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
             const int row = static_cast<int>(it.row());
             if (index[row] < 0) continue;
             if (index[col] >= 0)
-                triplets.emplace_back(index[row], index[col], it.value());
+                Aff.insertBack(index[row], index[col]) = it.value();
             else
                 B.row(index[row]) -= it.value() * X.row(col);
         }
     }
-    SparseMatrix Aff(nfree, nfree);
-    Aff.setFromTriplets(triplets.begin(), triplets.end());
+    Aff.finalize();
     Aff.makeCompressed();
     if (!B.allFinite()) throw SolverError(stage + ": right-hand side is not finite");
     RowMatrix2d Xf;
