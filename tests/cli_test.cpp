@@ -173,15 +173,38 @@ TEST(Cli, InfoReportsTopologyAndJson) {
 }
 
 TEST(Cli, EveryMeshRunsWithEveryOption) {
+    // Every mesh in tests/data and the default mesh, each option on its own; closed and
+    // higher-genus meshes through their cut file or --auto-cut.
     const char* options[] = {"", "--holes fill", "--weights mean-value", "--tensor literal", "--no-fixed-qh",
                              "--final free-conformal"};
-    for (const std::string mesh : {"nefertiti.off", "mushroom.off", "pig.off", "head.off", "hand.off"}) {
-        const std::string cut = mesh == "hand.off" ? " --cut " + data_path("hand.cut") : "";
+    const std::vector<std::pair<std::string, std::string>> meshes = {
+        {data_path("nefertiti.off"), ""},
+        {data_path("mushroom.off"), ""},
+        {data_path("pig.off"), ""},
+        {data_path("head.off"), ""},
+        {data_path("lion.off"), "--cut " + data_path("lion.selection.txt")},
+        {data_path("hand.off"), "--cut " + data_path("hand.cut")},
+        {data_path("camel.off"), "--auto-cut"},
+        {data_path("3torus.off"), "--auto-cut"},
+        {data_path("elephant.off"), "--auto-cut"},
+        {asset_path("bunny.off"), "--cut " + asset_path("bunny.cut")}};
+    for (const auto& [mesh, cut] : meshes)
         for (const char* opt : options) {
-            const CliResult r = run_cli("param " + data_path(mesh) + cut + " " + opt);
+            const CliResult r = run_cli("param " + mesh + " " + cut + " " + opt);
             EXPECT_EQ(r.code, 0) << mesh << " " << opt << ": " << r.err;
             EXPECT_EQ(r.out.find("nan"), std::string::npos) << mesh << " " << opt;
+            EXPECT_EQ(r.out.find("inf"), std::string::npos) << mesh << " " << opt;
         }
+}
+
+TEST(Cli, DefaultMeshIsFlipFreeInEveryStage) {
+    const std::string report = temp_dir() + "/r.json";
+    const CliResult r = run_cli("param " + asset_path("bunny.off") + " --cut " + asset_path("bunny.cut") + " --report " + report);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(read_text(report));
+    for (const auto& s : j["stages"]) {
+        EXPECT_EQ(s["metrics"]["flipped"], 0) << s["name"];
+        EXPECT_EQ(s["metrics"]["boundary_self_intersections"], 0) << s["name"];
     }
 }
 
