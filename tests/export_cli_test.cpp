@@ -1,0 +1,144 @@
+// `bfree param` export flags: textured OBJ+MTL+PNG that round-trips, the layout picture, the
+// per-face CSV, glTF files the other subcommands read back; bad paths and options exit with
+// the documented code before anything is written.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/io/export_input.h"
+#include "core/mesh/mesh_io.h"
+#include "tests/export_test_util.h"
+
+using namespace bfree;
+using namespace bfree::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kHand = data_path("hand.off") + " --cut " + data_path("hand.cut");
+
+int count_lines(const std::string& text, const std::string& prefix) {
+    int n = text.compare(0, prefix.size(), prefix) == 0 ? 1 : 0;
+    for (size_t p = 0; (p = text.find("\n" + prefix, p)) != std::string::npos; ++p) ++n;
+    return n;
+}
+
+struct Png {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;
+};
+Png read_png(const std::string& path) {
+    Png png;
+    int comp = 0;
+    unsigned char* p = stbi_load(path.c_str(), &png.w, &png.h, &comp, 3);
+    EXPECT_NE(p, nullptr) << path;
+    if (p) png.rgb.assign(p, p + size_t(png.w) * png.h * 3);
+    stbi_image_free(p);
+    return png;
+}
+
+// `param` with `extra` fails with `code` and `message`, writes nothing into the test directory.
+void expect_param_refused(const std::string& extra, int code, const std::string& message) {
+    const std::string d = temp_dir() + "/refused";
+    fs::create_directories(d);
+    const CliResult r = run_cli("param " + kHand + " " + extra);
+    EXPECT_EQ(r.code, code) << extra << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << extra << ": " << r.err;
+    EXPECT_TRUE(fs::is_empty(d)) << extra;
+}
+
+}  // namespace
+
+TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + kHand + " -o " + d + "/hand.obj --texture-size 256 --checkers 8 --layout-png " + d +
+                                "/layout.png --faces-csv " + d + "/faces.csv --bake-heatmap qc");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string obj = read_text(d + "/hand.obj");
+    EXPECT_EQ(count_lines(obj, "v "), 1197);
+    EXPECT_EQ(count_lines(obj, "vn "), 1197);
+    EXPECT_EQ(count_lines(obj, "f "), 2390);
+    EXPECT_GT(count_lines(obj, "vt "), 1197);
+    EXPECT_EQ(count_lines(obj, "mtllib hand.mtl"), 1);
+    EXPECT_EQ(count_lines(obj, "usemtl bfree_checker"), 1);
+    const std::string mtl = read_text(d + "/hand.mtl");
+    EXPECT_NE(mtl.find("newmtl bfree_checker"), std::string::npos);
+    EXPECT_NE(mtl.find("map_Kd -s "), std::string::npos);
+    EXPECT_NE(mtl.find(" hand.png\n"), std::string::npos);
+    const Png tex = read_png(d + "/hand.png");
+    EXPECT_EQ(tex.w, 256);
+    EXPECT_NE(tex.rgb[0], tex.rgb[3 * 32]);  // the next square along the first row differs
+    EXPECT_EQ(tex.rgb[0], tex.rgb[3 * 64]);
+
+    // Round trip: the OBJ reads back to the input's vertices and faces and the map's UVs.
+    const MeshFile in = read_mesh(data_path("hand.off"));
+    const MeshFile back = read_mesh(d + "/hand.obj");
+    const ExportInput expected = hand_export_input();
+    ASSERT_EQ(back.mesh.num_vertices(), in.mesh.num_vertices());
+    EXPECT_LE((back.mesh.V - in.mesh.V).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(back.mesh.F, in.mesh.F);
+    ASSERT_EQ(back.UV.rows(), expected.disk.mesh.num_vertices());
+    EXPECT_LE((back.UV - expected.maps[0].UV).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(back.FUV, expected.disk.mesh.F);
+
+    const Png layout = read_png(d + "/layout.png");
+    EXPECT_EQ(layout.w, 256);
+    EXPECT_EQ(layout.h, 256);
+    int black = 0, white = 0;
+    for (size_t i = 0; i < layout.rgb.size(); i += 3) {
+        black += layout.rgb[i] == 0 && layout.rgb[i + 1] == 0 && layout.rgb[i + 2] == 0;
+        white += layout.rgb[i] == 255 && layout.rgb[i + 1] == 255 && layout.rgb[i + 2] == 255;
+    }
+    EXPECT_GT(black, 256) << "boundary drawn";
+    EXPECT_GT(white, 256 * 16) << "background around the map";
+
+    const std::string csv = read_text(d + "/faces.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              "face,stage,qc,log_area,angle_err_deg_0,angle_err_deg_1,angle_err_deg_2,flipped,degenerate");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 2390);
+    EXPECT_EQ(count_lines(csv, "0,fixed-qh,"), 1);
+    EXPECT_EQ(count_lines(csv, "2389,circle,"), 1);
+    EXPECT_EQ(csv.find("nan"), std::string::npos);
+}
+
+TEST(ExportCli, GltfFilesFeedInfoMetricsAndParam) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + kHand + " -o " + d + "/hand.glb --report " + d + "/r.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto report = nlohmann::json::parse(read_text(d + "/r.json"));
+    const CliResult m = run_cli("metrics " + d + "/hand.glb --json");
+    ASSERT_EQ(m.code, 0) << m.err;
+    const auto metrics = nlohmann::json::parse(m.out);
+    EXPECT_NEAR(metrics["qc_mean"].get<double>(), report["stages"][3]["metrics"]["qc_mean"].get<double>(), 1e-5);
+    EXPECT_EQ(metrics["flipped"], report["stages"][3]["metrics"]["flipped"]);
+    const CliResult info = run_cli("info " + d + "/hand.glb --json");
+    ASSERT_EQ(info.code, 0) << info.err;
+    EXPECT_EQ(nlohmann::json::parse(info.out)["vertices"], 1197);  // seam copies welded again
+    // A disk exported as glTF is parameterized again from the glTF.
+    ASSERT_EQ(run_cli("param " + data_path("nefertiti.off") + " -o " + d + "/nef.gltf").code, 0);
+    const CliResult again = run_cli("param " + d + "/nef.gltf -o " + d + "/nef2.glb");
+    EXPECT_EQ(again.code, 0) << again.err;
+    expect_valid_gltf(d + "/nef2.glb");
+}
+
+TEST(ExportCli, BadOutputsExitBeforeWritingAnything) {
+    const std::string d = temp_dir() + "/refused";
+    expect_param_refused("-o " + d + "/x.fbx", 2, "x.fbx: unknown output extension '.fbx' (expected .glb, .gltf or .obj)");
+    expect_param_refused("-o " + d + "/x", 2, "unknown output extension");
+    expect_param_refused("-o " + d + "/no/such/dir/x.glb", 2, "x.glb: cannot write");
+    expect_param_refused("-o " + d + "/no/such/dir/x.gltf", 2, "x.bin: cannot write");
+    expect_param_refused("-o " + d + "/no/such/dir/x.obj", 2, "x.mtl: cannot write");
+    expect_param_refused("--layout-png " + d + "/no/dir/l.png", 2, "l.png: cannot write");
+    expect_param_refused("--faces-csv " + d + "/no/dir/f.csv", 2, "f.csv: cannot write");
+    expect_param_refused("--layout-png " + d + "/l.jpg", 2, "l.jpg: unknown --layout-png extension (expected .png)");
+    expect_param_refused("--faces-csv " + d + "/f.txt", 2, "expected .csv");
+    expect_param_refused("-o " + d + "/x.glb --texture-size big", 1, "--texture-size takes an integer, got 'big'");
+    expect_param_refused("-o " + d + "/x.glb --texture-size 4", 1, "texture size must be 8..8192");
+    expect_param_refused("-o " + d + "/x.glb --checkers 0", 1, "checkers must be 1..1024");
+    expect_param_refused("-o " + d + "/x.glb --bake-heatmap angle", 1, "--bake-heatmap must be one of qc|area");
+    // Unknown extensions are refused before the solve: no table printed.
+    const CliResult r = run_cli("param " + kHand + " -o " + d + "/x.png");
+    EXPECT_EQ(r.out, "");
+}
