@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "app/io/export_input.h"
 #include "core/mesh/mesh_io.h"
@@ -63,6 +64,10 @@ TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     EXPECT_GT(count_lines(obj, "vt "), 1197);
     EXPECT_EQ(count_lines(obj, "mtllib hand.mtl"), 1);
     EXPECT_EQ(count_lines(obj, "usemtl bfree_checker"), 1);
+    const size_t f0 = obj.find("\nf ") + 1;
+    EXPECT_TRUE(std::regex_match(obj.substr(f0, obj.find('\n', f0) - f0),
+                                 std::regex(R"(f( (\d+)/\d+/\2){3})")))
+        << "f v/vt/vn with vn indexed like v: " << obj.substr(f0, 40);
     const std::string mtl = read_text(d + "/hand.mtl");
     EXPECT_NE(mtl.find("newmtl bfree_checker"), std::string::npos);
     EXPECT_NE(mtl.find("map_Kd -s "), std::string::npos);
@@ -138,6 +143,8 @@ TEST(ExportCli, BadOutputsExitBeforeWritingAnything) {
     expect_param_refused("-o " + d + "/x.glb --texture-size 4", 1, "texture size must be 8..8192");
     expect_param_refused("-o " + d + "/x.glb --checkers 0", 1, "checkers must be 1..1024");
     expect_param_refused("-o " + d + "/x.glb --bake-heatmap angle", 1, "--bake-heatmap must be one of qc|area");
+    expect_param_refused("-o " + d + "/x.obj --layout-png " + d + "/x.png", 2,
+                         "x.png: written by both -o and --layout-png; choose another name");
     // Unknown extensions are refused before the solve: no table printed.
     const CliResult r = run_cli("param " + kHand + " -o " + d + "/x.png");
     EXPECT_EQ(r.out, "");

@@ -16,9 +16,12 @@ commands:
   param MESH [--cut FILE] [-o OUT.obj] [--stages-dir DIR] [--report FILE.json]
              [--final circle|free-conformal|free-qh|fixed-qh] [--holes natural|fill]
              [--weights cotan|mean-value] [--tensor inverse|literal] [--no-fixed-qh]
-      run the boundary-free pipeline and print the per-stage table
-  metrics UVMESH.obj [--json]
-      METRICS.md summary of any OBJ with texture coordinates
+             [--texture-size N] [--checkers N] [--all-stages-uv] [--bake-heatmap qc|area]
+             [--layout-png FILE.png] [--faces-csv FILE.csv]
+      run the boundary-free pipeline and print the per-stage table;
+      -o also takes OUT.glb or OUT.gltf (textured with a checker, like OUT.obj's .mtl/.png)
+  metrics UVMESH.obj|UVMESH.glb|UVMESH.gltf [--json]
+      METRICS.md summary of any OBJ with texture coordinates or glTF with TEXCOORD_0
   cut MESH --through i,j,k[/l,m,...] -o CUTFILE
       cut along shortest paths through picked vertices
 

@@ -1,6 +1,8 @@
 #include "app/cli/outputs.h"
 
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "app/io/export_file.h"
 #include "app/io/face_csv.h"
@@ -32,6 +34,26 @@ void require_suffix(const Args& args, const std::string& name, const std::string
         throw IoError(args.get(name) + ": unknown " + name + " extension (expected " + ext + ")");
 }
 
+// Two outputs under one name would silently overwrite each other (-o x.obj writes x.png).
+void require_distinct_outputs(const Args& args) {
+    struct Output {
+        std::string normal, option, path;
+    };
+    std::vector<Output> outputs;
+    auto add = [&](const std::string& path, const std::string& option) {
+        outputs.push_back({std::filesystem::absolute(path).lexically_normal().string(), option, path});
+    };
+    if (args.has("-o"))
+        for (const std::string& p : export_file_paths(args.get("-o"))) add(p, "-o");
+    for (const char* option : {"--layout-png", "--faces-csv", "--report"})
+        if (args.has(option)) add(args.get(option), option);
+    for (size_t i = 0; i < outputs.size(); ++i)
+        for (size_t j = i + 1; j < outputs.size(); ++j)
+            if (outputs[i].normal == outputs[j].normal)
+                throw IoError(outputs[j].path + ": written by both " + outputs[i].option + " and " + outputs[j].option +
+                              "; choose another name");
+}
+
 }  // namespace
 
 ExportOptions export_options_from(const Args& args) {
@@ -53,6 +75,7 @@ void check_export_args(const Args& args) {
     if (args.has("-o")) export_format_of(args.get("-o"));
     require_suffix(args, "--layout-png", ".png");
     require_suffix(args, "--faces-csv", ".csv");
+    require_distinct_outputs(args);
 }
 
 void write_exports(const Args& args, const Input& in, const Pipeline& pipeline, Stage final_stage) {

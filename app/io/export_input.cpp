@@ -18,32 +18,38 @@ void check_export_options(const ExportOptions& o) {
                                 std::to_string(o.checkers));
 }
 
-static StageMap stage_map(const Pipeline& pipeline, Stage s, int num_vertices) {
-    const StageRecord& rec = pipeline.record(s);
+static StageMap stage_map(const StageRecord& rec, Stage s, int num_vertices) {
     // Rows beyond the cut mesh's vertices would be hole-filling vertices; the pipeline already
     // drops them, the guard keeps the exporters' indexing safe regardless.
     return {stage_name(s), RowMatrix2d(rec.result.UV.topRows(std::min<Eigen::Index>(num_vertices, rec.result.UV.rows()))),
             rec.metrics};
 }
 
-ExportInput export_input(const Mesh& original, const CutMesh& disk, const Pipeline& pipeline, Stage primary,
-                         const nlohmann::json& options, const std::string& source) {
-    const StageRecord& rec = pipeline.record(primary);
+ExportInput export_input(const Mesh& original, const CutMesh& disk, const std::array<StageRecord, kNumStages>& records,
+                         Stage primary, const nlohmann::json& options, const std::string& source) {
+    const StageRecord& rec = records[int(primary)];
     if (rec.state == StageState::Failed)
         throw SolverError(std::string("export: stage ") + stage_name(primary) + " failed: " + rec.error);
     if (rec.state != StageState::Done)
         throw InvalidInputError(std::string("export: stage ") + stage_name(primary) + " is not computed (" +
                                 state_name(rec.state) + ")");
-    if (rec.result.UV.rows() < disk.mesh.num_vertices() || int(disk.to_original.size()) != disk.mesh.num_vertices())
+    const int nv = disk.mesh.num_vertices();
+    if (rec.result.UV.rows() < nv || int(disk.to_original.size()) != nv)
         throw InvalidInputError(std::string("export: stage ") + stage_name(primary) +
                                 " was computed on another mesh than the cut mesh given");
     ExportInput in{original, disk, {}, options, source};
-    in.maps.push_back(stage_map(pipeline, primary, disk.mesh.num_vertices()));
+    in.maps.push_back(stage_map(rec, primary, nv));
     for (int k = 0; k < kNumStages; ++k)
-        if (Stage(k) != primary && pipeline.done(Stage(k)) &&
-            pipeline.record(Stage(k)).result.UV.rows() >= disk.mesh.num_vertices())
-            in.maps.push_back(stage_map(pipeline, Stage(k), disk.mesh.num_vertices()));
+        if (Stage(k) != primary && records[k].state == StageState::Done && records[k].result.UV.rows() >= nv)
+            in.maps.push_back(stage_map(records[k], Stage(k), nv));
     return in;
+}
+
+ExportInput export_input(const Mesh& original, const CutMesh& disk, const Pipeline& pipeline, Stage primary,
+                         const nlohmann::json& options, const std::string& source) {
+    std::array<StageRecord, kNumStages> records;
+    for (int k = 0; k < kNumStages; ++k) records[k] = pipeline.record(Stage(k));
+    return export_input(original, disk, records, primary, options, source);
 }
 
 UvFrame unit_frame(const RowMatrix2d& UV) {

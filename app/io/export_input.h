@@ -2,6 +2,7 @@
 // What every exporter (glTF, GLB, OBJ+MTL, layout picture, face CSV) takes: the mesh as read,
 // the cut mesh the maps live on, and the maps with their metrics. Built from a Pipeline by the
 // CLI and the viewer alike, so the two write the same files.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ void check_export_options(const ExportOptions& options);
 // out.
 ExportInput export_input(const Mesh& original, const CutMesh& disk, const Pipeline& pipeline, Stage primary,
                          const nlohmann::json& options, const std::string& source);
+// Same from stage records kept apart from their Pipeline (the viewer copies them out of its
+// background job): records[k] is stage k's.
+ExportInput export_input(const Mesh& original, const CutMesh& disk, const std::array<StageRecord, kNumStages>& records,
+                         Stage primary, const nlohmann::json& options, const std::string& source);
 
 // A map moved into [0,1]^2 with its aspect ratio kept: unit = (uv - offset) * scale.
 struct UvFrame {
