@@ -16,10 +16,12 @@ glm::vec3 on_sphere(const glm::vec2& p) {
 
 }  // namespace
 
-void Camera3D::fit(const glm::vec3& center, float radius) {
+void Camera3D::fit(const glm::vec3& center, float radius, float aspect) {
     target_ = center;
     radius_ = std::max(radius, 1e-6f);
-    distance_ = radius_ / std::sin(kFovY * 0.5f) * 1.05f;
+    const float half_fov = std::min(kFovY * 0.5f, std::atan(std::tan(kFovY * 0.5f) * std::max(aspect, 0.1f)));
+    // radius is the box's half diagonal, which overestimates most shapes: fit a bit tighter.
+    distance_ = radius_ / std::sin(half_fov) * 0.8f;
 }
 
 void Camera3D::orbit(const glm::vec2& from, const glm::vec2& to) {
@@ -68,10 +70,10 @@ Ray Camera3D::ray(const glm::vec2& ndc, float aspect) const {
     return {glm::vec3(a), glm::normalize(glm::vec3(b - a))};
 }
 
-void Camera2D::fit(const glm::vec2& lo, const glm::vec2& hi, float aspect) {
+void Camera2D::fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill) {
     center_ = (lo + hi) * 0.5f;
     const float half = std::max((hi.y - lo.y) * 0.5f, (hi.x - lo.x) * 0.5f / std::max(aspect, 1e-3f));
-    half_height_ = std::max(half * 1.08f, 1e-6f);
+    half_height_ = std::max(half / std::clamp(fill, 0.1f, 1.0f), 1e-6f);
 }
 
 glm::vec2 Camera2D::to_world(const glm::vec2& ndc, float aspect) const {

@@ -13,7 +13,8 @@ struct Ray {
 
 class Camera3D {
   public:
-    void fit(const glm::vec3& center, float radius);
+    // Shows the sphere (center, radius) whole in a pane of the given aspect (width / height).
+    void fit(const glm::vec3& center, float radius, float aspect);
     // Arcball (Shoemake): rotates as if dragging a sphere from `from` to `to`.
     void orbit(const glm::vec2& from, const glm::vec2& to);
     void pan(const glm::vec2& from, const glm::vec2& to);
@@ -34,8 +35,9 @@ class Camera3D {
 
 class Camera2D {
   public:
-    // Shows the box [lo, hi] with a small margin in a pane of the given aspect (width / height).
-    void fit(const glm::vec2& lo, const glm::vec2& hi, float aspect);
+    // Shows the box [lo, hi] in a pane of the given aspect (width / height), filling at most
+    // `fill` of its height and width (the rest is left to overlays).
+    void fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill = 0.92f);
     void pan(const glm::vec2& from, const glm::vec2& to, float aspect);
     // Zooms about the point under `at` (ndc) so it stays under the mouse.
     void zoom(float factor, const glm::vec2& at, float aspect);

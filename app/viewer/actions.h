@@ -27,7 +27,7 @@ struct Action {
         Screenshot,    // text: PNG path, index: pane or -1 for the window
         FitAll,
     };
-    Type type;
+    Type type = Type::Run;
     int index = -1;
     std::string text;
     PipelineParams params;
@@ -36,7 +36,8 @@ struct Action {
 using Actions = std::vector<Action>;
 
 inline Action make_action(Action::Type type, int index = -1, std::string text = {}) {
-    Action a{type};
+    Action a;
+    a.type = type;
     a.index = index;
     a.text = std::move(text);
     return a;

@@ -84,7 +84,10 @@ void App::init_imgui() {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini in the working directory; the layout is fixed anyway
     ImGui::StyleColorsDark();
-    ImGui::GetStyle().FrameRounding = 3.0f;
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.FrameRounding = 3.0f;
+    style.ItemSpacing.y = 3.0f;  // the sidebar fits 800 pixels without scrolling
+    style.FramePadding.y = 2.0f;
     if (std::filesystem::exists(kFontPath)) {
         ImFontGlyphRangesBuilder builder;
         builder.AddRanges(io.Fonts->GetGlyphRangesDefault());
@@ -316,10 +319,9 @@ void App::handle_keys(Actions& actions) {
     if (ctrl) return;
     if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) view_.show_help = !view_.show_help;
     if (pressed(GLFW_KEY_F)) actions.push_back(make_action(T::FitAll));
-    if (pressed(GLFW_KEY_1)) view_.pane_count = 1;
-    if (pressed(GLFW_KEY_2)) view_.pane_count = 2;
-    if (pressed(GLFW_KEY_4)) view_.pane_count = 4;
-    if (view_.active_pane >= view_.pane_count) view_.active_pane = 0;
+    if (pressed(GLFW_KEY_1)) set_pane_count(view_, 1);
+    if (pressed(GLFW_KEY_2)) set_pane_count(view_, 2);
+    if (pressed(GLFW_KEY_4)) set_pane_count(view_, 4);
     if (pressed(GLFW_KEY_TAB)) view_.active_pane = (view_.active_pane + 1) % view_.pane_count;
     if (pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET)) {
         const int step = pressed(GLFW_KEY_RIGHT_BRACKET) ? 1 : kNumStages - 1;

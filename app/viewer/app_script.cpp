@@ -102,7 +102,12 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     }
     if (w == "pick")
         for (size_t i = 1; i < c.words.size(); ++i) actions.push_back(make_action(T::PickVertex, number(c, i)));
-    else if (w == "newpath") actions.push_back(make_action(T::NewPolyline));
+    else if (w == "preview") {
+        // What the mouse would show hovering vertex V: the path from the last pick.
+        if (!doc_ || !doc_->cut.drawing()) throw std::invalid_argument("no open polyline");
+        view_.preview_path = doc_->graph->shortest_path(doc_->cut.last_pick(), number(c, 1));
+        scene_->set_preview(*doc_, view_.preview_path);
+    } else if (w == "newpath") actions.push_back(make_action(T::NewPolyline));
     else if (w == "undo") actions.push_back(make_action(T::Undo));
     else if (w == "redo") actions.push_back(make_action(T::Redo));
     else if (w == "clear") actions.push_back(make_action(T::ClearCut));
@@ -120,8 +125,7 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "panes") {
         const int n = number(c, 1);
         if (n != 1 && n != 2 && n != 4) throw std::invalid_argument("panes 1|2|4");
-        view_.pane_count = n;
-        for (auto& p : view_.panes) p.fit_uv_pending = true;
+        set_pane_count(view_, n);
     } else if (w == "stage") {
         const int p = pane_index(c, view_.pane_count);
         const auto s = stage_from_name(c.words.at(2));

@@ -59,11 +59,4 @@ void CutEditor::reset() {
     redo_.clear();
 }
 
-std::vector<std::vector<int>> edges_as_polylines(const EdgeList& edges) {
-    std::vector<std::vector<int>> out;
-    out.reserve(edges.rows());
-    for (int e = 0; e < edges.rows(); ++e) out.push_back({edges(e, 0), edges(e, 1)});
-    return out;
-}
-
 }  // namespace bfree::viewer

@@ -42,7 +42,4 @@ class CutEditor {
     std::vector<Snapshot> undo_, redo_;
 };
 
-// An edge list as two-vertex polylines, so a loaded cut file becomes editable.
-std::vector<std::vector<int>> edges_as_polylines(const EdgeList& edges);
-
 }  // namespace bfree::viewer

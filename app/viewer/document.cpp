@@ -40,7 +40,7 @@ void load_cut(Document& doc, const std::string& path) {
     const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
     if (file.edges.rows() > 0) {
         check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
-        doc.cut.set(edges_as_polylines(file.edges), {});
+        doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
     } else if (file.landmarks.size() >= 2) {
         // A selection with landmarks only: the paper's cut joins them in order.
         doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);

@@ -161,10 +161,7 @@ void view_section(ViewState& view, Actions& actions) {
     for (int n : {1, 2, 4}) {
         char label[8];
         std::snprintf(label, sizeof label, "%d", n);
-        if (ImGui::RadioButton(label, view.pane_count == n)) {
-            view.pane_count = n;
-            for (auto& p : view.panes) p.fit_uv_pending = true;
-        }
+        if (ImGui::RadioButton(label, view.pane_count == n)) set_pane_count(view, n);
         ImGui::SameLine();
     }
     ImGui::NewLine();
@@ -231,7 +228,7 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
 
 void log_section(const ViewState& view) {
     const int n = int(view.messages.size());
-    for (int i = std::max(0, n - 6); i < n; ++i) {
+    for (int i = std::max(0, n - 3); i < n; ++i) {
         const std::string& m = view.messages[i];
         const bool error = m.rfind("error", 0) == 0;
         if (error) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
@@ -266,7 +263,7 @@ void metrics_table(const Document& d) {
         ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_p95);
         ImGui::TableNextColumn(); ImGui::Text("%.4f", m.area_log_abs_mean);
         ImGui::TableNextColumn(); ImGui::Text("%.2f deg", m.angle_err_mean_deg);
-        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.sym_dirichlet);
+        ImGui::TableNextColumn(); ImGui::Text("%.5g", m.sym_dirichlet);
         ImGui::TableNextColumn(); ImGui::Text("%d", m.boundary_self_intersections);
     }
     ImGui::EndTable();
@@ -288,8 +285,8 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     float bins[kBins] = {};
     for (float v : face_values(d.distortion[int(stage)], mode)) bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "[%.3g, %.3g], last bin includes above", r.lo, r.hi);
-    ImGui::PlotHistogram("##hist", bins, kBins, 0, overlay, 0.0f, FLT_MAX, ImVec2(width, 120));
+    std::snprintf(overlay, sizeof overlay, "%.3g .. %.3g (ends include outliers)", r.lo, r.hi);
+    ImGui::PlotHistogram("##hist", bins, kBins, 0, overlay, 0.0f, FLT_MAX, ImVec2(width, 104));
 }
 
 // Fig. 6 of the paper: one curve per stage along the face sequence.
@@ -341,16 +338,17 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     if (view.color == ColorMode::Area) {
         dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
     }
+    // Legend of the flip colour, right-aligned above the bar.
     const char* flip = "flipped";
     const ImVec2 fs = ImGui::CalcTextSize(flip);
-    const float fx = p.x + w * 0.5f - fs.x * 0.5f - (view.color == ColorMode::Area ? w * 0.22f : 0);
-    dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y - 1), ImVec2(fx - 4, p.y - 5), to_u32(render::kFlipColor));
+    const float fx = p.x + w - fs.x;
+    dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y + 1), ImVec2(fx - 4, p.y - 7), to_u32(render::kFlipColor));
     dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);
 }
 
 void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
     PaneState& pane = view.panes[i];
-    char name[16];
+    char name[24];
     std::snprintf(name, sizeof name, "##pane%d", i);
     ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
     ImGui::SetNextWindowBgAlpha(0.55f);
@@ -424,25 +422,33 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
         ImGui::End();
         return;
     }
-    const float table_w = 610;
+    const float table_w = 600;
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc);
     ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey");
     ImGui::EndChild();
     ImGui::SameLine();
-    const float rest = ImGui::GetContentRegionAvail().x;
-    const float col = std::max((rest - 16) / 3, 60.0f);
-    ImGui::BeginGroup();
-    histogram(ctx, view, col);
-    ImGui::EndGroup();
-    ImGui::SameLine();
-    ImGui::BeginGroup();
-    curve_plot("area ratio per face (Fig. 6)", ctx.curves.area_ratio, 0.0f, 3.0f, ImVec2(col, 136));
-    ImGui::EndGroup();
-    ImGui::SameLine();
-    ImGui::BeginGroup();
-    curve_plot("largest angle ratio per face", ctx.curves.angle_ratio, 0.8f, 2.0f, ImVec2(col, 136));
-    ImGui::EndGroup();
+    ImGui::BeginChild("plots", ImVec2(0, 0));
+    const float w = ImGui::GetContentRegionAvail().x;
+    if (ImGui::BeginTabBar("plots")) {
+        if (ImGui::BeginTabItem("histogram")) {
+            histogram(ctx, view, w);
+            ImGui::EndTabItem();
+        }
+        // The paper's Fig. 6: per-face ratios along the face sequence, one curve per stage.
+        if (ImGui::BeginTabItem("area ratio")) {
+            curve_plot("UV / 3D area per face (normalized), along the face order", ctx.curves.area_ratio, 0.0f, 3.0f,
+                       ImVec2(w, 118));
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("angle ratio")) {
+            curve_plot("largest UV / 3D corner angle per face, along the face order", ctx.curves.angle_ratio, 0.8f,
+                       2.0f, ImVec2(w, 118));
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    ImGui::EndChild();
     ImGui::End();
 }
 

@@ -9,7 +9,7 @@ namespace {
 
 constexpr glm::vec3 kBoundaryColor(1.0f, 0.92f, 0.25f);
 constexpr glm::vec3 kPickColor(1.0f, 0.2f, 0.1f);
-constexpr glm::vec3 kPreviewColor(1.0f, 1.0f, 1.0f);
+constexpr glm::vec3 kPreviewColor(0.35f, 1.0f, 0.2f);  // stands out on both checker colours
 
 glm::vec3 row3(const RowMatrix3d& V, int i) { return glm::vec3(V(i, 0), V(i, 1), V(i, 2)); }
 
@@ -146,9 +146,11 @@ void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
 void Scene::fit(PaneState& pane) const {
     const int k = int(pane.stage);
     if (!stage_ready_[k]) return;  // stays pending until the stage has results
-    if (pane.fit_pending) pane.camera3d.fit(center_, radius_);
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
-    pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect);
+    if (pane.fit_pending) pane.camera3d.fit(center_, radius_, aspect);
+    // Keep the layout mostly clear of the pane's header (top) and colorbar (bottom).
+    const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - 100.0f) / pane.rect.h, 0.5f, 0.92f) : 0.9f;
+    pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill);
     pane.fit_pending = pane.fit_uv_pending = false;
 }
 

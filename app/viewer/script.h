@@ -1,6 +1,7 @@
 #pragma once
 // Headless scripts: one command per line, words separated by spaces, `#` comments.
 //   pick V...            pick vertices (cut tool); each extends the open polyline
+//   preview V            show the live path from the last pick to V (as when hovering V)
 //   newpath | undo | redo | clear | autocut K
 //   run | step | reset | wait          (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle

@@ -34,6 +34,37 @@ SeamChains::SeamChains(const EdgeList& edges, int num_vertices) : edges_(edges),
     }
 }
 
+std::vector<std::vector<int>> SeamChains::polylines() const {
+    std::vector<std::vector<int>> out(count_);
+    std::vector<std::vector<int>> edges_of(count_);
+    for (int e = 0; e < edges_.rows(); ++e) edges_of[chain_[e]].push_back(e);
+    for (int c = 0; c < count_; ++c) {
+        // Order the chain's edges by walking from an end (a vertex used once), if there is one.
+        std::unordered_map<int, std::vector<int>> at;
+        for (int e : edges_of[c]) {
+            at[edges_(e, 0)].push_back(e);
+            at[edges_(e, 1)].push_back(e);
+        }
+        int v = edges_(edges_of[c][0], 0);
+        for (const auto& [vertex, es] : at)
+            if (es.size() == 1) v = vertex;
+        std::vector<char> used(edges_.rows(), 0);
+        out[c].push_back(v);
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (int e : at[v]) {
+                if (used[e]) continue;
+                used[e] = 1;
+                v = edges_(e, 0) == v ? edges_(e, 1) : edges_(e, 0);
+                out[c].push_back(v);
+                moved = true;
+                break;
+            }
+        }
+    }
+    return out;
+}
+
 int SeamChains::chain_of(int i, int j) const {
     const auto it = index_.find(key(i, j));
     return it == index_.end() ? -1 : chain_[it->second];

@@ -18,6 +18,8 @@ class SeamChains {
     int count() const { return count_; }
     const EdgeList& edges() const { return edges_; }
     int edge_chain(int e) const { return chain_[e]; }
+    // Each chain as a vertex sequence (closed chains repeat their first vertex).
+    std::vector<std::vector<int>> polylines() const;
 
   private:
     static uint64_t key(int i, int j);

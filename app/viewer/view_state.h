@@ -74,4 +74,12 @@ struct ViewState {
     bool drag_moved = false;
 };
 
+// 1, 2 or 4 panes; the pane shapes change, so every camera refits.
+inline void set_pane_count(ViewState& view, int count) {
+    if (count == view.pane_count) return;
+    view.pane_count = count;
+    if (view.active_pane >= count) view.active_pane = 0;
+    for (auto& p : view.panes) p.fit_pending = p.fit_uv_pending = true;
+}
+
 }  // namespace bfree::viewer
