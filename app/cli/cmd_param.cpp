@@ -1,3 +1,5 @@
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -104,6 +106,9 @@ int cmd_param(int argc, char** argv) {
         for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
         j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};
         j["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
         write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
     }
     return kExitOk;
