@@ -75,8 +75,13 @@ RgbImage layout_image(const ExportInput& in, int size, Heatmap heatmap) {
         fill_triangle(img, P.row(m.F(f, 0)), P.row(m.F(f, 1)), P.row(m.F(f, 2)), c);
     }
     const EdgeIncidence inc = edge_incidence(m.F);
+    double mean_length = 0;
+    for (Eigen::Index e = 0; e < inc.E.rows(); ++e) mean_length += (P.row(inc.E(e, 0)) - P.row(inc.E(e, 1))).norm();
+    mean_length /= std::max<Eigen::Index>(1, inc.E.rows());
+    // Edges only a pixel or two long would paint the faces over: fade them with their density.
+    const double edge_alpha = 0.4 * std::min(1.0, mean_length / 6.0);
     for (Eigen::Index e = 0; e < inc.E.rows(); ++e)
-        if (inc.face_count[e] != 1) draw_line(img, P.row(inc.E(e, 0)), P.row(inc.E(e, 1)), kEdge, 0.35, 1);
+        if (inc.face_count[e] != 1) draw_line(img, P.row(inc.E(e, 0)), P.row(inc.E(e, 1)), kEdge, edge_alpha, 1);
     for (Eigen::Index e = 0; e < inc.E.rows(); ++e)
         if (inc.face_count[e] == 1) draw_line(img, P.row(inc.E(e, 0)), P.row(inc.E(e, 1)), kBoundary, 1.0, 2);
     return img;
