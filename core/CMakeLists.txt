@@ -6,3 +6,6 @@ target_include_directories(bfree_core SYSTEM PUBLIC ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(bfree_core PUBLIC Eigen3::Eigen OpenMeshCore
   ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 target_compile_definitions(bfree_core PUBLIC _USE_MATH_DEFINES)
+# Per-face loops run on all cores; each face is independent, so results equal the serial ones.
+find_package(OpenMP REQUIRED)
+target_link_libraries(bfree_core PRIVATE OpenMP::OpenMP_CXX)

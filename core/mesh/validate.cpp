@@ -75,7 +75,9 @@ MeshReport inspect(const Mesh& mesh) {
     count_vertex_defects(mesh, inc, r);
     r.euler_characteristic = (r.vertices - r.unreferenced_vertices) - r.edges + r.faces;
     r.genus = (2 * r.components - r.euler_characteristic - int(r.boundary_loops.size())) / 2;
-    r.openmesh_rejected_faces = static_cast<int>(to_openmesh(mesh).rejected_faces.size());
+    // OpenMesh's add_face fails only on non-manifold or inconsistently wound configurations,
+    // so the (costly) conversion runs only when our own checks found one.
+    if (!r.is_manifold()) r.openmesh_rejected_faces = static_cast<int>(to_openmesh(mesh).rejected_faces.size());
     return r;
 }
 

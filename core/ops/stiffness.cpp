@@ -68,6 +68,7 @@ SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<
 
 std::vector<Eigen::Matrix3d> cot_stiffness_blocks(const Mesh& mesh) {
     std::vector<Eigen::Matrix3d> K(mesh.num_faces());
+#pragma omp parallel for schedule(static)
     for (int f = 0; f < mesh.num_faces(); ++f)
         K[f] = cot_stiffness(mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)), mesh.V.row(mesh.F(f, 2)));
     return K;
