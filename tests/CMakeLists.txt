@@ -8,3 +8,8 @@ target_compile_definitions(bfree_tests PRIVATE
   BFREE_CLI="$<TARGET_FILE:bfree>")
 add_dependencies(bfree_tests bfree)
 gtest_discover_tests(bfree_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# GUI tests under Xvfb, only where the viewer is built (BFREE_BUILD_VIEWER and its packages).
+if(TARGET bfree-view)
+  add_subdirectory(gui)
+endif()

@@ -1,5 +1,6 @@
 #pragma once
 // The viewer application: window, frame loop, input, actions, headless scripts.
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +79,7 @@ class App {
     double timed_ms_ = 0;
     int timed_count_ = 0;
     int wait_frames_ = 0;       // frames spent in the current waiting command
+    std::chrono::steady_clock::time_point wait_start_;
     int exit_code_ = 0;
 };
 

@@ -1,4 +1,5 @@
 // The headless half of App: script commands (script.h lists them).
+#include <chrono>
 #include <iostream>
 
 #include "app/viewer/app.h"
@@ -7,6 +8,7 @@ namespace bfree::viewer {
 namespace {
 
 constexpr int kSettleFrames = 2;  // ImGui sizes auto-resized windows one frame late
+constexpr std::chrono::seconds kWaitLimit(40);  // waitpicks / waitdone give up after this
 
 int number(const ScriptCommand& c, size_t i) {
     if (i >= c.words.size()) throw std::invalid_argument("missing argument");
@@ -55,7 +57,7 @@ void App::script_step(Actions& actions) {
         exit_code_ = 1;
     }
     if (!done) {
-        ++wait_frames_;
+        if (wait_frames_++ == 0) wait_start_ = std::chrono::steady_clock::now();
         return;
     }
     wait_frames_ = 0;
@@ -87,18 +89,21 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     if (w == "layout") {
         for (int i = 0; i < view_.pane_count; ++i) {
             const Rect& r = view_.panes[i].rect;
-            std::cout << "layout pane" << i + 1 << " " << r.x << " " << r.y << " " << r.w << " " << r.h << "\n";
+            std::cout << "layout pane" << i + 1 << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " "
+                      << int(r.h) << "\n";
         }
         for (const auto& [name, r] : view_.widgets)
-            std::cout << "layout " << name << " " << r.x << " " << r.y << " " << r.w << " " << r.h << "\n";
+            std::cout << "layout " << name << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " " << int(r.h)
+                      << "\n";
         std::cout << std::flush;
         return true;
     }
-    if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || wait_frames_ > 60 * 30;
+    const bool waited_enough = wait_frames_ > 0 && std::chrono::steady_clock::now() - wait_start_ > kWaitLimit;
+    if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || waited_enough;
     if (w == "waitdone") {
         const auto s = stage_from_name(c.words.at(1));
         if (!s) throw std::invalid_argument("unknown stage");
-        return (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || wait_frames_ > 60 * 30;
+        return (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || waited_enough;
     }
     if (w == "pick")
         for (size_t i = 1; i < c.words.size(); ++i) actions.push_back(make_action(T::PickVertex, number(c, i)));

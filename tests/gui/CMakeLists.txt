@@ -1,0 +1,29 @@
+# GUI tests: bfree-view under Xvfb (Mesa llvmpipe), screenshots checked pixel by pixel.
+# Included from tests/CMakeLists.txt only when the bfree-view target exists.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GUI_TEST_STB REQUIRED IMPORTED_TARGET stb)
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE PkgConfig::GUI_TEST_STB)
+
+if(NOT XVFB_RUN)
+  message(STATUS "GUI tests skipped: xvfb-run not found (apt-get install xvfb xauth)")
+  return()
+endif()
+
+set(BFREE_GUI_CASES checker heatmap_qc heatmap_area flips_pig panes_differ colorbar cut_script bad_input
+    one_pane_uv)
+if(XDOTOOL)
+  list(APPEND BFREE_GUI_CASES xdotool_pick_run)
+endif()
+foreach(case IN LISTS BFREE_GUI_CASES)
+  add_test(NAME gui_${case}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.sh ${case})
+  set_tests_properties(gui_${case} PROPERTIES
+    TIMEOUT 150
+    # One X server and llvmpipe at a time: parallel GUI runs only slow each other down.
+    RESOURCE_LOCK bfree_gui
+    ENVIRONMENT "BFREE_VIEW=$<TARGET_FILE:bfree-view>;PNG_CHECK=$<TARGET_FILE:png_check>;BFREE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GUI_OUT=${CMAKE_CURRENT_BINARY_DIR}/out;ASAN_OPTIONS=detect_leaks=0")
+endforeach()

@@ -1,0 +1,107 @@
+#!/bin/sh
+# One GUI test case: runs bfree-view headless under Xvfb and checks its screenshot and output.
+# Environment (set by CMakeLists.txt): BFREE_VIEW, PNG_CHECK, BFREE_SOURCE_DIR, GUI_OUT.
+# Window 1280x800: sidebar 330 px, statistics 196 px, so in 4 panes pane 1 is (330,0,474,301),
+# pane 2 (806,0,474,301); one pane is (330,0,950,604).
+set -eu
+case_name=$1
+mkdir -p "$GUI_OUT"
+out="$GUI_OUT/$case_name"
+src=$BFREE_SOURCE_DIR
+# The app has its own timeout, shorter than ctest's.
+view() { timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' "$BFREE_VIEW" --timeout 90 "$@"; }
+script() { printf '%s\n' "$@" > "$out.txt"; }
+check() { "$PNG_CHECK" "$@"; }
+
+case $case_name in
+checker)
+    # The default mesh, 4 panes, checkerboard: many light/dark transitions on the bunny.
+    view --screenshot "$out.png" > "$out.log"
+    check contrast "$out.png" 430 60 280 200 300
+    check contrast "$out.png" 906 363 280 200 300 ;;
+heatmap_qc)
+    script "view 1 uv" "color qc"  "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    # viridis ends: dark purple (68,1,84) for QC near 1, yellow at qc_p95 and above
+    check color "$out.png" 340 60 450 230 68 1 84 40 300
+    check color "$out.png" 340 60 450 230 253 231 37 50 50 ;;
+heatmap_area)
+    script "view 1 uv" "color area" "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    check color "$out.png" 340 60 450 180 178 24 43 45 100
+    check color "$out.png" 340 60 450 180 33 102 172 45 20 ;;
+colorbar)
+    # The colorbar of pane 1 sits at its bottom right: both viridis ends must be in it.
+    view --color qc --screenshot "$out.png" > "$out.log"
+    check color "$out.png" 520 255 275 18 68 1 84 30 15
+    check color "$out.png" 520 255 275 18 253 231 37 30 15 ;;
+flips_pig)
+    # pig.off: stage free-conformal has 166 flipped faces, drawn magenta in 3D (shaded) and UV.
+    script "view 2 uv" "screenshot $out-uv.png" "view 2 3d" "screenshot $out-3d.png"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
+    check color "$out-uv.png" 806 0 474 301 255 0 255 8 200
+    check magenta "$out-3d.png" 806 0 474 301 200
+    # pane 1 (circle, 1 flip) has far fewer magenta pixels than pane 2
+    if check magenta "$out-3d.png" 330 0 474 301 200; then exit 1; fi ;;
+panes_differ)
+    script "view 1 uv" "view 2 uv" "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    check differ "$out.png" 330 60 474 230 806 60 20
+    view --screenshot "$out-3d.png" > "$out-3d.log"
+    check differ "$out-3d.png" 330 60 474 230 806 60 5 ;;
+one_pane_uv)
+    script "view 1 uv" "screenshot $out.png"
+    view --panes 1 --stage free-qh --script "$out.txt" > "$out.log"
+    check contrast "$out.png" 450 100 700 400 600 ;;
+cut_script)
+    # Replace the default cut by one polyline through three picks; the stages re-run on it.
+    script "clear" "pick 17381 1710 5183" "wait" "print" "panes 2" "stage 2 free-qh" "view 2 uv" \
+           "screenshot $out.png" "undo" "print" "redo" "savecut $out.cut" "print"
+    view --script "$out.txt" > "$out.log"
+    grep -q "picks 3 polylines 1 .* disk 1 check 'disk'" "$out.log"
+    grep -q "picks 2 polylines 1" "$out.log"
+    grep -q "stage free-qh done" "$out.log"
+    grep -q "^79 24878$" "$src/assets/bunny.cut"  # the file format we write
+    test "$(grep -cv '^#' "$out.cut")" -gt 100
+    check contrast "$out.png" 800 60 460 500 300 ;;
+bad_input)
+    # A missing mesh: the error is in the window, nothing crashes, the exit code stays 0.
+    view /nonexistent/mesh.off --screenshot "$out-missing.png" > "$out-missing.log"
+    grep -q "error: .*nonexistent" "$out-missing.log"
+    test -s "$out-missing.png"
+    # A broken mesh and a bad cut on top of a loaded mesh: the mesh and its cut stay.
+    printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' > "$out-broken.off"
+    printf '1 2\n3 999999\n' > "$out-bad.cut"
+    script "wait" "open $out-broken.off" "loadcut $out-bad.cut" "loadcut /nonexistent.cut" "print" \
+           "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    test "$(grep -c 'error:' "$out.log")" -ge 3
+    grep -q "state: mesh .*bunny.off .* disk 1" "$out.log"
+    check contrast "$out.png" 430 60 280 200 300 ;;
+xdotool_pick_run)
+    # Real input: a click on the mesh picks a vertex (cut tool on), a click on Run runs stage 0.
+    script "cuttool on" "wait" "layout" "waitpicks 1" "print" "wait" "reset" "print" "layout" \
+           "waitdone circle" "print"
+    cat > "$out-drive.sh" <<EOS
+set -eu
+"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
+app=\$!
+until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
+wid=\$(xdotool search --sync --name bfree-view | head -1)
+set -- \$(grep "layout pane1" "$out.log" | head -1)
+x=\$((\$3 + \$5 / 2)); y=\$((\$4 + \$6 / 2))
+xdotool mousemove --window \$wid \$x \$y; sleep 0.3; xdotool click 1
+until grep -q "stage circle stale" "$out.log" 2>/dev/null; do sleep 0.2; done
+sleep 0.5
+set -- \$(grep "layout run" "$out.log" | tail -1)
+x=\$((\$3 + \$5 / 2)); y=\$((\$4 + \$6 / 2))
+xdotool mousemove --window \$wid \$x \$y; sleep 0.3; xdotool click 1
+wait \$app
+EOS
+    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+    grep -q "picks 1 polylines" "$out.log"
+    tail -4 "$out.log" | grep -q "stage circle done" ;;
+*)
+    echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "PASS $case_name"
