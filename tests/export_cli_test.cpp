@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 
 #include "app/io/export_input.h"
 #include "core/mesh/mesh_io.h"
@@ -68,6 +69,15 @@ TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     EXPECT_TRUE(std::regex_match(obj.substr(f0, obj.find('\n', f0) - f0),
                                  std::regex(R"(f( (\d+)/\d+/\2){3})")))
         << "f v/vt/vn with vn indexed like v: " << obj.substr(f0, 40);
+    // --bake-heatmap: a colour after each vertex, in [0,1].
+    const size_t v0 = obj.find("\nv ") + 1;
+    std::istringstream first_v(obj.substr(v0, obj.find('\n', v0) - v0));
+    std::string key;
+    std::vector<double> values;
+    first_v >> key;
+    for (double x; first_v >> x;) values.push_back(x);
+    ASSERT_EQ(values.size(), 6u) << "v x y z r g b";
+    for (int c = 3; c < 6; ++c) EXPECT_TRUE(values[c] >= 0 && values[c] <= 1) << values[c];
     const std::string mtl = read_text(d + "/hand.mtl");
     EXPECT_NE(mtl.find("newmtl bfree_checker"), std::string::npos);
     EXPECT_NE(mtl.find("map_Kd -s "), std::string::npos);

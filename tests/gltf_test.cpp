@@ -212,6 +212,27 @@ TEST(GltfExport, StageNotComputedOrBadOptionsThrowAndWriteNothing) {
     EXPECT_TRUE(fs::is_empty(d));
 }
 
+TEST(GltfExport, FailedStageIsRefusedWithItsMessage) {
+    const Mesh m = disk(3, 12);
+    const CutMesh cm = cut_along_edges(m, EdgeList(0, 2));
+    Pipeline pipeline(cm.mesh);
+    ASSERT_TRUE(pipeline.run_all());
+    std::array<StageRecord, kNumStages> records;
+    for (int k = 0; k < kNumStages; ++k) records[k] = pipeline.record(Stage(k));
+    records[2].state = StageState::Failed;
+    records[2].error = "factorization failed";
+    try {
+        export_input(m, cm, records, Stage::FreeQH, {}, "disk");
+        FAIL() << "expected SolverError";
+    } catch (const SolverError& e) {
+        EXPECT_NE(std::string(e.what()).find("stage free-qh failed: factorization failed"), std::string::npos) << e.what();
+    }
+    // Another stage's failure only leaves that stage out.
+    const ExportInput in = export_input(m, cm, records, Stage::FixedQH, {}, "disk");
+    ASSERT_EQ(in.maps.size(), 3u);
+    for (const StageMap& map : in.maps) EXPECT_NE(map.name, "free-qh");
+}
+
 TEST(GltfExport, MultiFileGltfIsAllOrNothing) {
     const std::string d = temp_dir();
     const ExportInput in = hand_export_input();

@@ -16,7 +16,7 @@ int cmd_metrics(int argc, char** argv) {
     if (args.positional.size() != 1) throw UsageError("metrics takes one UVMESH.obj");
     const std::string& path = args.positional[0];
     const MeshFile file = load_mesh_file(path);  // glTF/GLB too: TEXCOORD_0 is measured
-    if (file.FUV.rows() == 0) throw IoError(path + ": no texture coordinates (every face needs f v/vt)");
+    if (file.FUV.rows() == 0) throw IoError(path + ": no texture coordinates (OBJ: every face needs f v/vt; glTF: TEXCOORD_0)");
     if (!file.mesh.V.allFinite()) throw IoError(path + ": NaN or infinite vertex coordinates");
     const DistortionSummary s = distortion_summary(file.mesh.V, file.mesh.F, file.UV, file.FUV);
     if (args.has("--json")) {
