@@ -49,7 +49,10 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
     expect_param_fails(write_text(d + "/garbage.off", "OFF\n3 1 0\n0 0 zero\n"), "", 2, "line 3");
     expect_param_fails(write_text(d + "/nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n"), "", 2, "NaN or infinite");
     expect_param_fails(write_text(d + "/inf.off", "OFF\n3 1 0\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n"), "", 2, "NaN or infinite");
-    expect_param_fails(write_text(d + "/idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "", 2, "references vertex 3");
+    expect_param_fails(write_text(d + "/idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "", 2,
+                       "face references vertex 4 but the file has 3 vertices (line 4)");
+    expect_param_fails(write_text(d + "/huge.obj", "v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"), "", 2,
+                       "beyond 1e150");
 }
 
 TEST(Cli, DefectiveMeshesExit2) {

@@ -66,7 +66,8 @@ std::string info_text(const std::string& name, const MeshReport& r) {
         {"non-manifold edges", r.non_manifold_edges},     {"inconsistently wound edges", r.inconsistent_edges},
         {"non-manifold vertices", r.non_manifold_vertices}, {"zero-area faces", r.zero_area_faces},
         {"duplicate faces", r.duplicate_faces},           {"unreferenced vertices", r.unreferenced_vertices},
-        {"non-finite vertices", r.non_finite_vertices},   {"faces OpenMesh rejects", r.openmesh_rejected_faces}};
+        {"non-finite vertices", r.non_finite_vertices},   {"vertices beyond 1e150", r.huge_vertices},
+        {"faces OpenMesh rejects", r.openmesh_rejected_faces}};
     for (const auto& [label, count] : defects) out << "  " << label << ": " << count << "\n";
     return out.str();
 }

@@ -24,6 +24,7 @@ nlohmann::json to_json(const MeshReport& r) {
             {"duplicate_faces", r.duplicate_faces},
             {"unreferenced_vertices", r.unreferenced_vertices},
             {"non_finite_vertices", r.non_finite_vertices},
+            {"huge_vertices", r.huge_vertices},
             {"openmesh_rejected_faces", r.openmesh_rejected_faces}};
 }
 

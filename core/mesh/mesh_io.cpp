@@ -99,12 +99,13 @@ struct FaceBuilder {
     std::vector<std::array<int, 3>> tris;
     std::vector<std::array<int, 3>> uv_tris;
     int polygons = 0;
+    int index_base = 0;  // how the file numbers vertices, for messages (OBJ counts from 1)
     void add(const std::vector<long>& poly, const std::vector<long>& uv, long nv, long line) {
         if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", line);
         for (long v : poly)
             if (v < 0 || v >= nv)
-                fail("face references vertex " + std::to_string(v) + " but there are " +
-                         std::to_string(nv) + " vertices (0-based)", line);
+                fail("face references vertex " + std::to_string(v + index_base) + " but the file has " +
+                         std::to_string(nv) + " vertices", line);
         if (poly.size() > 3) ++polygons;
         for (size_t k = 1; k + 1 < poly.size(); ++k) {
             tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
@@ -138,6 +139,7 @@ MeshFile parse_obj(std::string_view text) {
     std::vector<std::array<double, 3>> verts;
     std::vector<std::array<double, 2>> uvs;
     FaceBuilder faces;
+    faces.index_base = 1;
     bool all_faces_have_uv = true;
     int ignored_elements = 0;
     LineReader reader{text};

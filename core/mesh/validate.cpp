@@ -42,6 +42,7 @@ void count_vertex_defects(const Mesh& mesh, const EdgeIncidence& inc, MeshReport
     for (int i = 0; i < mesh.num_vertices(); ++i) {
         if (!referenced[i]) ++r.unreferenced_vertices;
         if (!mesh.V.row(i).allFinite()) ++r.non_finite_vertices;
+        else if (mesh.V.row(i).cwiseAbs().maxCoeff() > 1e150) ++r.huge_vertices;
     }
     // A vertex with several fans (joined only through manifold edges) is non-manifold.
     CornerVertices fans = split_along_edges(mesh.F, mesh.num_vertices(), inc,
@@ -99,6 +100,9 @@ void require_clean(const MeshReport& r, const std::string& name) {
     if (r.non_finite_vertices > 0)
         throw InvalidInputError(prefix + std::to_string(r.non_finite_vertices) +
                                 " vertices have NaN or infinite coordinates");
+    if (r.huge_vertices > 0)
+        throw InvalidInputError(prefix + std::to_string(r.huge_vertices) +
+                                " vertices have coordinates beyond 1e150, where areas overflow; rescale the mesh");
     if (r.duplicate_faces > 0)
         throw InvalidInputError(prefix + std::to_string(r.duplicate_faces) + " duplicate faces (first: face " +
                                 std::to_string(r.duplicate_face_ids.front()) + ")");

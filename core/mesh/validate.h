@@ -27,6 +27,7 @@ struct MeshReport {
     int duplicate_faces = 0;          // faces on the same vertex set as an earlier face
     int unreferenced_vertices = 0;
     int non_finite_vertices = 0;
+    int huge_vertices = 0;            // |coordinate| > 1e150: areas would overflow
     int openmesh_rejected_faces = 0;  // faces OpenMesh's add_face refused
     std::vector<int> zero_area_face_ids, duplicate_face_ids, non_manifold_vertex_ids;
 
