@@ -57,15 +57,7 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
 
 TEST(Cli, DefectiveMeshesExit2) {
     const std::string d = temp_dir();
-    Mesh fin = grid(2, 2);
-    const int n = int(fin.V.rows()), nf = int(fin.F.rows());
-    fin.V.conservativeResize(n + 2, 3);
-    fin.V.row(n) << 0.5, 0, 1;
-    fin.V.row(n + 1) << 0.5, -1, 0;
-    fin.F.conservativeResize(nf + 2, 3);
-    fin.F.row(nf) << 1, 0, n;
-    fin.F.row(nf + 1) << 1, 0, n + 1;
-    expect_param_fails(write_obj(d + "/fin.obj", fin), "", 2, "non-manifold edges");
+    expect_param_fails(write_obj(d + "/fin.obj", finned_grid()), "", 2, "non-manifold edges");
     expect_param_fails(write_text(d + "/bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n"),
                        "", 2, "non-manifold vertices");
     expect_param_fails(write_text(d + "/dup.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nf 2 3 1\n"), "",

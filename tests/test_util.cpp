@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/mesh/shapes.h"
+
 namespace bfree::test {
 
 std::string data_path(const std::string& name) { return std::string(BFREE_SOURCE_DIR) + "/tests/data/" + name; }
@@ -59,5 +61,17 @@ std::string write_text(const std::string& path, const std::string& text) {
 }
 
 std::string read_text(const std::string& path) { return slurp(path); }
+
+Mesh finned_grid() {
+    Mesh m = grid(2, 2);
+    const int n = int(m.V.rows()), nf = int(m.F.rows());
+    m.V.conservativeResize(n + 2, 3);
+    m.V.row(n) << 0.5, 0.0, 1.0;
+    m.V.row(n + 1) << 0.5, -1.0, 0.0;
+    m.F.conservativeResize(nf + 2, 3);
+    m.F.row(nf) << 1, 0, n;
+    m.F.row(nf + 1) << 1, 0, n + 1;
+    return m;
+}
 
 }  // namespace bfree::test

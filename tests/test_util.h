@@ -18,4 +18,6 @@ namespace bfree::test {
 std::string write_obj(const std::string& path, const Mesh& mesh);
 std::string write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
+// A 2x2 grid with two fins on its boundary edge (0,1): three faces on one edge.
+Mesh finned_grid();
 }  // namespace bfree::test

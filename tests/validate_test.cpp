@@ -3,8 +3,10 @@
 #include "core/error.h"
 #include "core/mesh/shapes.h"
 #include "core/mesh/validate.h"
+#include "tests/test_util.h"
 
 using namespace bfree;
+using bfree::test::finned_grid;
 
 TEST(Validate, AnalyticShapesHaveTheirTopology) {
     const MeshReport d = inspect(disk(4, 12));
@@ -27,15 +29,7 @@ TEST(Validate, AnalyticShapesHaveTheirTopology) {
 }
 
 TEST(Validate, DefectsAreCountedAndRefused) {
-    Mesh m = grid(2, 2);
-    // Two fins on the boundary edge (0,1): three faces on one edge.
-    const int n = int(m.V.rows()), nf = int(m.F.rows());
-    m.V.conservativeResize(n + 2, 3);
-    m.V.row(n) << 0.5, 0.0, 1.0;
-    m.V.row(n + 1) << 0.5, -1.0, 0.0;
-    m.F.conservativeResize(nf + 2, 3);
-    m.F.row(nf) << 1, 0, n;
-    m.F.row(nf + 1) << 1, 0, n + 1;
+    const Mesh m = finned_grid();
     MeshReport r = inspect(m);
     EXPECT_EQ(r.non_manifold_edges, 1);
     EXPECT_GE(r.openmesh_rejected_faces, 1);
