@@ -92,10 +92,8 @@ void App::init_imgui() {
         ImFontGlyphRangesBuilder builder;
         builder.AddRanges(io.Fonts->GetGlyphRangesDefault());
         builder.AddChar(0x2713);  // check mark of "disk ✓"
-        ImVector<ImWchar> ranges;
-        builder.BuildRanges(&ranges);
-        io.Fonts->AddFontFromFileTTF(kFontPath, 15.0f, nullptr, ranges.Data);
-        io.Fonts->Build();  // uses `ranges` now, before it goes out of scope
+        builder.BuildRanges(&font_ranges_);  // the atlas keeps a pointer to it
+        io.Fonts->AddFontFromFileTTF(kFontPath, 15.0f, nullptr, font_ranges_.Data);
     }
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");

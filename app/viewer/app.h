@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
+
 #include "app/render/gl.h"
 #include "app/viewer/actions.h"
 #include "app/viewer/document.h"
@@ -60,6 +62,7 @@ class App {
     ViewerOptions options_;
     GLFWwindow* window_ = nullptr;
     bool imgui_ready_ = false;
+    ImVector<ImWchar> font_ranges_;
     ViewState view_;
     std::unique_ptr<Document> doc_;
     int next_generation_ = 1;
