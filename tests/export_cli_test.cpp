@@ -55,8 +55,9 @@ void expect_param_refused(const std::string& extra, int code, const std::string&
 
 TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     const std::string d = temp_dir();
-    const CliResult r = run_cli("param " + kHand + " -o " + d + "/hand.obj --texture-size 256 --checkers 8 --layout-png " + d +
-                                "/layout.png --faces-csv " + d + "/faces.csv --bake-heatmap qc");
+    const CliResult r =
+        run_cli("param " + kHand + " -o " + d + "/hand.obj --texture-size 256 --checkers 8 --layout-png " + d +
+                "/layout.png --faces-csv " + d + "/faces.csv --bake-heatmap qc");
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string obj = read_text(d + "/hand.obj");
     EXPECT_EQ(count_lines(obj, "v "), 1197);
@@ -66,8 +67,7 @@ TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     EXPECT_EQ(count_lines(obj, "mtllib hand.mtl"), 1);
     EXPECT_EQ(count_lines(obj, "usemtl bfree_checker"), 1);
     const size_t f0 = obj.find("\nf ") + 1;
-    EXPECT_TRUE(std::regex_match(obj.substr(f0, obj.find('\n', f0) - f0),
-                                 std::regex(R"(f( (\d+)/\d+/\2){3})")))
+    EXPECT_TRUE(std::regex_match(obj.substr(f0, obj.find('\n', f0) - f0), std::regex(R"(f( (\d+)/\d+/\2){3})")))
         << "f v/vt/vn with vn indexed like v: " << obj.substr(f0, 40);
     // --bake-heatmap: a colour after each vertex, in [0,1].
     const size_t v0 = obj.find("\nv ") + 1;
@@ -140,7 +140,8 @@ TEST(ExportCli, GltfFilesFeedInfoMetricsAndParam) {
 
 TEST(ExportCli, BadOutputsExitBeforeWritingAnything) {
     const std::string d = temp_dir() + "/refused";
-    expect_param_refused("-o " + d + "/x.fbx", 2, "x.fbx: unknown output extension '.fbx' (expected .glb, .gltf or .obj)");
+    expect_param_refused("-o " + d + "/x.fbx", 2,
+                         "x.fbx: unknown output extension '.fbx' (expected .glb, .gltf or .obj)");
     expect_param_refused("-o " + d + "/x", 2, "unknown output extension");
     expect_param_refused("-o " + d + "/no/such/dir/x.glb", 2, "x.glb: cannot write");
     expect_param_refused("-o " + d + "/no/such/dir/x.gltf", 2, "x.bin: cannot write");

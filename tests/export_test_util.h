@@ -2,9 +2,8 @@
 // Helpers shared by the export/import tests: a finished pipeline on a real mesh, the Khronos
 // validator, and an independent reader (tinygltf) for files bfree wrote.
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
-
 #include <sys/wait.h>
+#include <tiny_gltf.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -59,7 +58,8 @@ inline tinygltf::Model load_gltf_model(const std::string& path) {
     tinygltf::Model model;
     std::string err, warn;
     const bool glb = path.size() > 4 && path.substr(path.size() - 4) == ".glb";
-    const bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    const bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     EXPECT_TRUE(ok) << path << ": " << err;
     return model;
 }

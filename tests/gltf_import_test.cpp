@@ -1,13 +1,14 @@
 // glTF/GLB import: triangle primitives merged (with a note), TEXCOORD_0 kept so `bfree metrics`
 // measures maps made elsewhere, node transforms applied; everything bfree cannot read is refused
 // with one line naming the file and the problem.
+#include "app/io/gltf_import.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "app/io/gltf_import.h"
 #include "app/io/mesh_loader.h"
 #include "core/error.h"
 #include "tests/test_util.h"
@@ -20,9 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Primitive {
-    std::vector<float> pos;    // xyz per vertex
+    std::vector<float> pos;  // xyz per vertex
     std::vector<uint32_t> idx;
-    std::vector<float> uv;     // st per vertex, empty = none
+    std::vector<float> uv;  // st per vertex, empty = none
     int mode = 4;
 };
 
@@ -48,12 +49,15 @@ json make_doc(const std::vector<Primitive>& prims, std::string& bin) {
     json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()}};
     json ps = json::array();
     for (const Primitive& p : prims) {
-        json attrs = {{"POSITION", add_accessor(doc, bin, p.pos.data(), p.pos.size() * 4, 5126, p.pos.size() / 3, "VEC3")}};
+        json attrs = {
+            {"POSITION", add_accessor(doc, bin, p.pos.data(), p.pos.size() * 4, 5126, p.pos.size() / 3, "VEC3")}};
         doc["accessors"].back()["min"] = {0, 0, 0};
         doc["accessors"].back()["max"] = {p.pos[3], 1, 0};
-        if (!p.uv.empty()) attrs["TEXCOORD_0"] = add_accessor(doc, bin, p.uv.data(), p.uv.size() * 4, 5126, p.uv.size() / 2, "VEC2");
+        if (!p.uv.empty())
+            attrs["TEXCOORD_0"] = add_accessor(doc, bin, p.uv.data(), p.uv.size() * 4, 5126, p.uv.size() / 2, "VEC2");
         json prim = {{"attributes", attrs}, {"mode", p.mode}};
-        if (!p.idx.empty()) prim["indices"] = add_accessor(doc, bin, p.idx.data(), p.idx.size() * 4, 5125, p.idx.size(), "SCALAR");
+        if (!p.idx.empty())
+            prim["indices"] = add_accessor(doc, bin, p.idx.data(), p.idx.size() * 4, 5125, p.idx.size(), "SCALAR");
         ps.push_back(prim);
     }
     doc["meshes"] = json::array({{{"primitives", ps}}});
@@ -134,8 +138,9 @@ TEST(GltfImport, NodeTransformsStripsAndGlb) {
     std::string js = doc.dump();
     while (js.size() % 4) js.push_back(' ');
     auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
-    const std::string glb = u32(0x46546C67) + u32(2) + u32(uint32_t(28 + js.size() + bin.size())) + u32(uint32_t(js.size())) +
-                            u32(0x4E4F534A) + js + u32(uint32_t(bin.size())) + u32(0x004E4942) + bin;
+    const std::string glb = u32(0x46546C67) + u32(2) + u32(uint32_t(28 + js.size() + bin.size())) +
+                            u32(uint32_t(js.size())) + u32(0x4E4F534A) + js + u32(uint32_t(bin.size())) +
+                            u32(0x004E4942) + bin;
     const GltfMesh b = read_gltf(write_text(temp_dir() + "/strip.glb", glb));
     EXPECT_EQ(b.V, g.V);
     EXPECT_EQ(b.F, g.F);
@@ -162,9 +167,8 @@ TEST(GltfImport, PointsAndLinesOnlyOrNoTrianglesAreRefused) {
 TEST(GltfImport, SparseDracoAndMissingBuffersAreRefused) {
     std::string bin;
     json doc = make_doc({square()}, bin);
-    doc["accessors"][0]["sparse"] = {{"count", 1},
-                                     {"indices", {{"bufferView", 2}, {"componentType", 5125}}},
-                                     {"values", {{"bufferView", 0}}}};
+    doc["accessors"][0]["sparse"] = {
+        {"count", 1}, {"indices", {{"bufferView", 2}, {"componentType", 5125}}}, {"values", {{"bufferView", 0}}}};
     expect_refused(write_gltf("sparse", doc, bin), "sparse accessors are not supported");
 
     bin.clear();

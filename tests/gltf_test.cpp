@@ -39,7 +39,8 @@ void expect_checker(const std::vector<unsigned char>& png, int size, int checker
             const int x = int((j + 0.5) * cell), y = int((i + 0.5) * cell);
             const Eigen::Vector3d expect = (i + j) % 2 == 0 ? kCheckerLight : kCheckerDark;
             for (int c = 0; c < 3; ++c)
-                ASSERT_NEAR(pixels[(size_t(y) * w + x) * 3 + c] / 255.0, expect[c], 0.5 / 255.0 + 1e-9) << i << "," << j;
+                ASSERT_NEAR(pixels[(size_t(y) * w + x) * 3 + c] / 255.0, expect[c], 0.5 / 255.0 + 1e-9)
+                    << i << "," << j;
         }
     stbi_image_free(pixels);
 }
@@ -111,7 +112,8 @@ TEST(GltfExport, EveryVariantPassesTheValidatorAndRoundTrips) {
             expect_checker(base_color_png(load_gltf_model(path), d), v.options.texture_size, v.options.checkers);
         }
     // Nothing but the requested files: no temporaries left behind.
-    for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+    for (const auto& e : fs::directory_iterator(d))
+        EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
 TEST(GltfExport, ExtrasRecordScaleStagesMetricsAndHeatmap) {
@@ -169,7 +171,8 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
 TEST(GltfExport, ClosedMeshWithAutoCutExportsValidFiles) {
     const std::string d = temp_dir();
     write_obj(d + "/ball.obj", icosphere(2));
-    const CliResult r = run_cli("param " + d + "/ball.obj --auto-cut -o " + d + "/ball.glb --bake-heatmap area --all-stages-uv");
+    const CliResult r =
+        run_cli("param " + d + "/ball.obj --auto-cut -o " + d + "/ball.glb --bake-heatmap area --all-stages-uv");
     ASSERT_EQ(r.code, 0) << r.err;
     expect_valid_gltf(d + "/ball.glb");
     ASSERT_EQ(run_cli("param " + d + "/ball.obj --auto-cut -o " + d + "/ball.gltf").code, 0);
@@ -225,7 +228,8 @@ TEST(GltfExport, FailedStageIsRefusedWithItsMessage) {
         export_input(m, cm, records, Stage::FreeQH, {}, "disk");
         FAIL() << "expected SolverError";
     } catch (const SolverError& e) {
-        EXPECT_NE(std::string(e.what()).find("stage free-qh failed: factorization failed"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("stage free-qh failed: factorization failed"), std::string::npos)
+            << e.what();
     }
     // Another stage's failure only leaves that stage out.
     const ExportInput in = export_input(m, cm, records, Stage::FixedQH, {}, "disk");

@@ -17,15 +17,20 @@ ExportFormat export_format_of(const std::string& path) {
 
 std::vector<std::string> export_file_paths(const std::string& path) {
     switch (export_format_of(path)) {
-        case ExportFormat::Glb: return {path};
-        case ExportFormat::Gltf: return {path, replace_extension(path, ".bin"), replace_extension(path, ".png")};
-        default: return {path, replace_extension(path, ".mtl"), replace_extension(path, ".png")};
+        case ExportFormat::Glb:
+            return {path};
+        case ExportFormat::Gltf:
+            return {path, replace_extension(path, ".bin"), replace_extension(path, ".png")};
+        default:
+            return {path, replace_extension(path, ".mtl"), replace_extension(path, ".png")};
     }
 }
 
 void export_file(const ExportInput& input, const ExportOptions& options, const std::string& path) {
-    if (export_format_of(path) == ExportFormat::Obj) export_obj(input, options, path);
-    else export_gltf(input, options, path);
+    if (export_format_of(path) == ExportFormat::Obj)
+        export_obj(input, options, path);
+    else
+        export_gltf(input, options, path);
 }
 
 }  // namespace bfree

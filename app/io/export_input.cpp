@@ -1,9 +1,8 @@
 #include "app/io/export_input.h"
 
+#include <Eigen/Geometry>  // cross()
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Geometry>  // cross()
 
 #include "app/io/report.h"
 #include "core/error.h"
@@ -21,7 +20,8 @@ void check_export_options(const ExportOptions& o) {
 static StageMap stage_map(const StageRecord& rec, Stage s, int num_vertices) {
     // Rows beyond the cut mesh's vertices would be hole-filling vertices; the pipeline already
     // drops them, the guard keeps the exporters' indexing safe regardless.
-    return {stage_name(s), RowMatrix2d(rec.result.UV.topRows(std::min<Eigen::Index>(num_vertices, rec.result.UV.rows()))),
+    return {stage_name(s),
+            RowMatrix2d(rec.result.UV.topRows(std::min<Eigen::Index>(num_vertices, rec.result.UV.rows()))),
             rec.metrics};
 }
 
@@ -69,14 +69,17 @@ RowMatrix2d to_unit(const RowMatrix2d& UV, const UvFrame& frame) {
 RowMatrix3d vertex_normals(const Mesh& mesh) {
     RowMatrix3d N = RowMatrix3d::Zero(mesh.num_vertices(), 3);
     for (int f = 0; f < mesh.num_faces(); ++f) {
-        const Eigen::RowVector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+        const Eigen::RowVector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
+                                 c = mesh.V.row(mesh.F(f, 2));
         const Eigen::RowVector3d n = (b - a).cross(c - a);  // length = twice the area: area weighting
         for (int k = 0; k < 3; ++k) N.row(mesh.F(f, k)) += n;
     }
     for (int v = 0; v < N.rows(); ++v) {
         const double len = N.row(v).norm();
-        if (len > 0 && std::isfinite(len)) N.row(v) /= len;
-        else N.row(v) << 0, 0, 1;
+        if (len > 0 && std::isfinite(len))
+            N.row(v) /= len;
+        else
+            N.row(v) << 0, 0, 1;
     }
     return N;
 }
@@ -94,18 +97,20 @@ nlohmann::json export_metadata(const ExportInput& in, const ExportOptions& o) {
                         {"uv_offset", {frame.offset[0], frame.offset[1]}},
                         {"metrics", to_json(m.metrics)}});
     }
-    return {{"source", in.source},
-            {"stage", in.maps.empty() ? "" : in.maps[0].name},
-            {"uv_normalization", "unit = (uv - uv_offset) * uv_scale; the map's own units = unit / uv_scale + uv_offset"},
-            {"vertices", in.disk.mesh.num_vertices()},
-            {"original_vertices", in.original.num_vertices()},
-            {"faces", in.disk.mesh.num_faces()},
-            {"options", in.options},
-            {"export", {{"texture_size", o.texture_size},
-                        {"checkers", o.checkers},
-                        {"all_stages_uv", o.all_stages_uv},
-                        {"heatmap", heatmap_name(o.heatmap)}}},
-            {"maps", maps}};
+    return {
+        {"source", in.source},
+        {"stage", in.maps.empty() ? "" : in.maps[0].name},
+        {"uv_normalization", "unit = (uv - uv_offset) * uv_scale; the map's own units = unit / uv_scale + uv_offset"},
+        {"vertices", in.disk.mesh.num_vertices()},
+        {"original_vertices", in.original.num_vertices()},
+        {"faces", in.disk.mesh.num_faces()},
+        {"options", in.options},
+        {"export",
+         {{"texture_size", o.texture_size},
+          {"checkers", o.checkers},
+          {"all_stages_uv", o.all_stages_uv},
+          {"heatmap", heatmap_name(o.heatmap)}}},
+        {"maps", maps}};
 }
 
 }  // namespace bfree

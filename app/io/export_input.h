@@ -3,10 +3,9 @@
 // the cut mesh the maps live on, and the maps with their metrics. Built from a Pipeline by the
 // CLI and the viewer alike, so the two write the same files.
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/io/heatmap.h"
 #include "core/cut/cut_mesh.h"
@@ -30,9 +29,9 @@ struct ExportInput {
 };
 
 struct ExportOptions {
-    int texture_size = 1024;        // checker PNG (and layout picture) width = height in pixels
-    int checkers = 16;              // squares along each side of the checker
-    bool all_stages_uv = false;     // glTF: one TEXCOORD_n per map, not just maps[0]
+    int texture_size = 1024;          // checker PNG (and layout picture) width = height in pixels
+    int checkers = 16;                // squares along each side of the checker
+    bool all_stages_uv = false;       // glTF: one TEXCOORD_n per map, not just maps[0]
     Heatmap heatmap = Heatmap::None;  // baked as COLOR_0 (glTF) / vertex colours (OBJ)
 };
 

@@ -83,7 +83,8 @@ std::vector<float> texcoords(const RowMatrix2d& UV) {
 }
 
 std::vector<float> linear_colors(const ExportInput& in, const HeatmapScale& scale) {
-    const RowMatrix3d srgb = vertex_heat_colors(in.disk.mesh.F, in.disk.mesh.num_vertices(), map_distortion(in, 0), scale);
+    const RowMatrix3d srgb =
+        vertex_heat_colors(in.disk.mesh.F, in.disk.mesh.num_vertices(), map_distortion(in, 0), scale);
     return to_floats(srgb.unaryExpr([](double c) { return srgb_to_linear(c); }));
 }
 
@@ -147,18 +148,22 @@ GltfParts build(const ExportInput& in, const ExportOptions& o, const std::string
     json prim = primitive(g, in, o, texcoord_names);
     g.doc["asset"]["extras"]["bfree"]["texcoords"] = texcoord_names;
     g.doc["nodes"] = json::array({{{"mesh", 0}, {"name", name}}});
-    g.doc["meshes"] = json::array({{{"name", name}, {"primitives", json::array({prim})}, {"extras", {{"texcoords", texcoord_names}}}}});
-    g.doc["materials"] = json::array({{{"name", "bfree checker " + std::to_string(o.checkers) + "x" + std::to_string(o.checkers)},
-                           {"doubleSided", true},
-                           {"pbrMetallicRoughness",
-                            {{"baseColorTexture", {{"index", 0}, {"texCoord", 0}}},
-                             {"metallicFactor", 0.0},
-                             {"roughnessFactor", 1.0}}}}});
-    g.doc["samplers"] = json::array({{{"magFilter", kNearest}, {"minFilter", kLinearMipmapLinear}, {"wrapS", kRepeat}, {"wrapT", kRepeat}}});
+    g.doc["meshes"] = json::array(
+        {{{"name", name}, {"primitives", json::array({prim})}, {"extras", {{"texcoords", texcoord_names}}}}});
+    g.doc["materials"] =
+        json::array({{{"name", "bfree checker " + std::to_string(o.checkers) + "x" + std::to_string(o.checkers)},
+                      {"doubleSided", true},
+                      {"pbrMetallicRoughness",
+                       {{"baseColorTexture", {{"index", 0}, {"texCoord", 0}}},
+                        {"metallicFactor", 0.0},
+                        {"roughnessFactor", 1.0}}}}});
+    g.doc["samplers"] = json::array(
+        {{{"magFilter", kNearest}, {"minFilter", kLinearMipmapLinear}, {"wrapS", kRepeat}, {"wrapT", kRepeat}}});
     g.doc["textures"] = json::array({{{"sampler", 0}, {"source", 0}}});
     g.png = encode_png(checker_texture(o.texture_size, o.checkers));
     if (png_uri.empty()) {
-        g.doc["images"] = json::array({{{"bufferView", add_view(g, g.png.data(), g.png.size(), 0)}, {"mimeType", "image/png"}}});
+        g.doc["images"] =
+            json::array({{{"bufferView", add_view(g, g.png.data(), g.png.size(), 0)}, {"mimeType", "image/png"}}});
     } else {
         g.doc["images"] = json::array({{{"uri", uri_encode(png_uri)}, {"mimeType", "image/png"}}});
     }
@@ -192,7 +197,9 @@ std::string glb_of(const GltfParts& g) {
 
 }  // namespace
 
-std::string glb_bytes(const ExportInput& input, const ExportOptions& options) { return glb_of(build(input, options, "", "")); }
+std::string glb_bytes(const ExportInput& input, const ExportOptions& options) {
+    return glb_of(build(input, options, "", ""));
+}
 
 void export_gltf(const ExportInput& input, const ExportOptions& options, const std::string& path) {
     const std::string ext = lower_extension_of(path);

@@ -1,5 +1,8 @@
 #include "app/io/gltf_import.h"
 
+#include <tiny_gltf.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -7,9 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-
-#include <Eigen/Geometry>
-#include <tiny_gltf.h>
 
 #include "app/io/file_set.h"
 #include "core/error.h"
@@ -39,28 +39,53 @@ void refuse_extensions(const tinygltf::Model& model, const std::string& path) {
         return std::find(u.begin(), u.end(), name) != u.end();
     };
     if (used("KHR_draco_mesh_compression"))
-        throw IoError(path + ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
-                             "decompress the file first");
+        throw IoError(path +
+                      ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
+                      "decompress the file first");
     for (const std::string& ext : model.extensionsRequired)
         if (ext == "EXT_meshopt_compression")
-            throw IoError(path + ": compressed buffers (EXT_meshopt_compression) are not supported; "
-                                 "decompress the file first");
+            throw IoError(path +
+                          ": compressed buffers (EXT_meshopt_compression) are not supported; "
+                          "decompress the file first");
 }
 
 double component(const unsigned char* p, int type, bool normalized) {
     switch (type) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-        default: return 0.0;
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            int8_t v;
+            std::memcpy(&v, p, 1);
+            return normalized ? std::max(v / 127.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalized ? *p / 255.0 : *p;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? std::max(v / 32767.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? v / 65535.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            uint32_t v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        default:
+            return 0.0;
     }
 }
 
 // Accessor `index` as count by components doubles (normalized integers mapped to [0,1] / [-1,1]).
-Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std::string& path, const std::string& what) {
+Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std::string& path,
+                              const std::string& what) {
     const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
     if (index < 0 || index >= int(model.accessors.size())) throw IoError(path + ": " + name + " does not exist");
     const tinygltf::Accessor& acc = model.accessors[index];
@@ -68,7 +93,8 @@ Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std
     if (acc.bufferView < 0 || acc.bufferView >= int(model.bufferViews.size()))
         throw IoError(path + ": " + name + " has no buffer view");
     const tinygltf::BufferView& view = model.bufferViews[acc.bufferView];
-    if (view.buffer < 0 || view.buffer >= int(model.buffers.size())) throw IoError(path + ": " + name + " has no buffer");
+    if (view.buffer < 0 || view.buffer >= int(model.buffers.size()))
+        throw IoError(path + ": " + name + " has no buffer");
     const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
     const int comps = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
     const int size = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
@@ -81,7 +107,8 @@ Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std
     Eigen::MatrixXd out(Eigen::Index(acc.count), comps);
     for (size_t i = 0; i < acc.count; ++i)
         for (int c = 0; c < comps; ++c)
-            out(Eigen::Index(i), c) = component(&data[start + i * stride + size_t(c) * size], acc.componentType, acc.normalized);
+            out(Eigen::Index(i), c) =
+                component(&data[start + i * stride + size_t(c) * size], acc.componentType, acc.normalized);
     return out;
 }
 
@@ -92,9 +119,11 @@ Matrix4 local_matrix(const tinygltf::Node& node) {
         return M;
     }
     Eigen::Affine3d T = Eigen::Affine3d::Identity();
-    if (node.translation.size() == 3) T.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.translation.size() == 3)
+        T.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
     if (node.rotation.size() == 4)
-        T.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized());
+        T.rotate(
+            Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized());
     if (node.scale.size() == 3) T.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
     return T.matrix();
 }
@@ -131,8 +160,9 @@ struct Collector {
 
     void add_primitive(const tinygltf::Primitive& prim, const Matrix4& M) {
         if (prim.extensions.count("KHR_draco_mesh_compression"))
-            throw IoError(path + ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
-                                 "decompress the file first");
+            throw IoError(path +
+                          ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
+                          "decompress the file first");
         if (!is_triangle_mode(prim.mode)) {
             ++ignored;
             return;
@@ -189,7 +219,8 @@ struct Collector {
     }
 
     void add_mesh(int mesh_index, const Matrix4& M) {
-        if (mesh_index >= int(model.meshes.size())) throw IoError(path + ": mesh " + std::to_string(mesh_index) + " does not exist");
+        if (mesh_index >= int(model.meshes.size()))
+            throw IoError(path + ": mesh " + std::to_string(mesh_index) + " does not exist");
         for (const tinygltf::Primitive& prim : model.meshes[mesh_index].primitives) add_primitive(prim, M);
     }
 };
@@ -220,14 +251,16 @@ GltfMesh read_gltf(const std::string& path) {
     refuse_extensions(model, path);
     Collector c{model, path, {}, {}, {}};
     if (!model.scenes.empty()) {
-        const int scene = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
+        const int scene =
+            model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
         for (int node : model.scenes[scene].nodes) c.visit(node, Matrix4::Identity(), 0);
     } else {
         for (int m = 0; m < int(model.meshes.size()); ++m) c.add_mesh(m, Matrix4::Identity());
     }
     if (c.F.empty()) {
         if (c.ignored > 0)
-            throw IoError(path + ": only point or line primitives (" + std::to_string(c.ignored) + "); bfree needs triangles");
+            throw IoError(path + ": only point or line primitives (" + std::to_string(c.ignored) +
+                          "); bfree needs triangles");
         throw IoError(path + ": no triangles (no mesh with a triangle primitive in the scene)");
     }
     GltfMesh out;
@@ -243,7 +276,8 @@ GltfMesh read_gltf(const std::string& path) {
                             " primitives have no TEXCOORD_0; texture coordinates dropped");
     }
     out.primitives = c.primitives;
-    if (c.primitives > 1) out.notes.push_back("merged " + std::to_string(c.primitives) + " triangle primitives into one mesh");
+    if (c.primitives > 1)
+        out.notes.push_back("merged " + std::to_string(c.primitives) + " triangle primitives into one mesh");
     if (c.ignored > 0) out.notes.push_back(std::to_string(c.ignored) + " point/line primitives ignored");
     return out;
 }

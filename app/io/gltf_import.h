@@ -12,11 +12,11 @@
 namespace bfree {
 
 struct GltfMesh {
-    RowMatrix3d V;   // #N by 3 positions of the glTF vertices (seam copies stay separate)
-    RowMatrix3i F;   // #T by 3 into V, counter-clockwise as glTF prescribes
-    RowMatrix2d UV;  // #N by 2 TEXCOORD_0 with v up (1 - t); empty when a primitive has none
-    int primitives = 0;               // triangle primitives merged
-    std::vector<std::string> notes;   // non-fatal findings: merging, ignored primitives, ...
+    RowMatrix3d V;                   // #N by 3 positions of the glTF vertices (seam copies stay separate)
+    RowMatrix3i F;                   // #T by 3 into V, counter-clockwise as glTF prescribes
+    RowMatrix2d UV;                  // #N by 2 TEXCOORD_0 with v up (1 - t); empty when a primitive has none
+    int primitives = 0;              // triangle primitives merged
+    std::vector<std::string> notes;  // non-fatal findings: merging, ignored primitives, ...
 };
 
 // Throws IoError naming `path` and the problem: missing or unreadable file, invalid glTF, a

@@ -33,15 +33,20 @@ Eigen::Vector3d sample(const std::array<std::array<double, 3>, N>& table, double
     return c;
 }
 
-double face_value(const FaceDistortion& d, Heatmap kind, int f) { return kind == Heatmap::Area ? d.log_area[f] : d.qc[f]; }
+double face_value(const FaceDistortion& d, Heatmap kind, int f) {
+    return kind == Heatmap::Area ? d.log_area[f] : d.qc[f];
+}
 
 }  // namespace
 
 const char* heatmap_name(Heatmap heatmap) {
     switch (heatmap) {
-        case Heatmap::Qc: return "qc";
-        case Heatmap::Area: return "area";
-        default: return "none";
+        case Heatmap::Qc:
+            return "qc";
+        case Heatmap::Area:
+            return "area";
+        default:
+            return "none";
     }
 }
 
@@ -75,9 +80,12 @@ RowMatrix3d face_heat_colors(const FaceDistortion& d, const HeatmapScale& scale)
     const int nf = int(d.qc.size());
     RowMatrix3d colors(nf, 3);
     for (int f = 0; f < nf; ++f) {
-        if (d.degenerate[f]) colors.row(f) = kDegenerateColor.transpose();
-        else if (d.flipped[f]) colors.row(f) = kFlippedColor.transpose();
-        else colors.row(f) = heat_color(scale, face_value(d, scale.kind, f)).transpose();
+        if (d.degenerate[f])
+            colors.row(f) = kDegenerateColor.transpose();
+        else if (d.flipped[f])
+            colors.row(f) = kFlippedColor.transpose();
+        else
+            colors.row(f) = heat_color(scale, face_value(d, scale.kind, f)).transpose();
     }
     return colors;
 }
@@ -97,9 +105,12 @@ RowMatrix3d vertex_heat_colors(const RowMatrix3i& F, int num_vertices, const Fac
     }
     RowMatrix3d colors(num_vertices, 3);
     for (int v = 0; v < num_vertices; ++v) {
-        if (flipped[v]) colors.row(v) = kFlippedColor.transpose();
-        else if (weight[v] <= 0) colors.row(v) = kDegenerateColor.transpose();
-        else colors.row(v) = heat_color(scale, sum[v] / weight[v]).transpose();
+        if (flipped[v])
+            colors.row(v) = kFlippedColor.transpose();
+        else if (weight[v] <= 0)
+            colors.row(v) = kDegenerateColor.transpose();
+        else
+            colors.row(v) = heat_color(scale, sum[v] / weight[v]).transpose();
     }
     return colors;
 }

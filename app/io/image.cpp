@@ -1,9 +1,9 @@
 #include "app/io/image.h"
 
+#include <stb/stb_image_write.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <stb/stb_image_write.h>
 
 #include "core/error.h"
 
@@ -43,9 +43,10 @@ Eigen::Vector3d RgbImage::get(int x, int y) const {
 std::string encode_png(const RgbImage& image) {
     std::string bytes;
     if (image.width <= 0 || image.height <= 0 ||
-        !stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 3, image.pixels.data(), image.width * 3))
-        throw IoError("encode_png: cannot encode a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                      " image");
+        !stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 3, image.pixels.data(),
+                                image.width * 3))
+        throw IoError("encode_png: cannot encode a " + std::to_string(image.width) + "x" +
+                      std::to_string(image.height) + " image");
     return bytes;
 }
 

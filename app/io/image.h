@@ -1,10 +1,9 @@
 #pragma once
 // A plain 8-bit RGB raster and its PNG encoding (stb_image_write); what the checker texture and
 // the UV layout picture are drawn into.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace bfree {
 

@@ -30,8 +30,8 @@ double edge_fn(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b, double 
 }
 
 // Pixel centres inside the triangle (either orientation: flipped faces are drawn too).
-void fill_triangle(RgbImage& img, const Eigen::RowVector2d& a, const Eigen::RowVector2d& b,
-                   const Eigen::RowVector2d& c, const Eigen::Vector3d& color) {
+void fill_triangle(RgbImage& img, const Eigen::RowVector2d& a, const Eigen::RowVector2d& b, const Eigen::RowVector2d& c,
+                   const Eigen::Vector3d& color) {
     const double area = edge_fn(a, b, c[0], c[1]);
     if (!(std::abs(area) > 0)) return;
     const int x0 = std::max(0, int(std::floor(std::min({a[0], b[0], c[0]})))),
@@ -54,7 +54,8 @@ void draw_line(RgbImage& img, const Eigen::RowVector2d& a, const Eigen::RowVecto
     for (int s = 0; s <= steps; ++s) {
         const Eigen::RowVector2d p = a + (b - a) * (double(s) / steps);
         for (int dy = 0; dy < width; ++dy)
-            for (int dx = 0; dx < width; ++dx) img.blend(int(p[0]) + dx - width / 2, int(p[1]) + dy - width / 2, color, alpha);
+            for (int dx = 0; dx < width; ++dx)
+                img.blend(int(p[0]) + dx - width / 2, int(p[1]) + dy - width / 2, color, alpha);
     }
 }
 
@@ -62,7 +63,8 @@ void draw_line(RgbImage& img, const Eigen::RowVector2d& a, const Eigen::RowVecto
 
 RgbImage layout_image(const ExportInput& in, int size, Heatmap heatmap) {
     if (in.maps.empty()) throw InvalidInputError("layout_image: no map to draw");
-    if (size < 8 || size > 8192) throw InvalidInputError("layout_image: size must be 8..8192, got " + std::to_string(size));
+    if (size < 8 || size > 8192)
+        throw InvalidInputError("layout_image: size must be 8..8192, got " + std::to_string(size));
     const Mesh& m = in.disk.mesh;
     const RowMatrix2d P = to_pixels(in.maps[0].UV, size);
     const FaceDistortion d = map_distortion(in, 0);
@@ -70,8 +72,9 @@ RgbImage layout_image(const ExportInput& in, int size, Heatmap heatmap) {
         heatmap == Heatmap::None ? RowMatrix3d() : face_heat_colors(d, heatmap_scale(heatmap, in.maps[0].metrics));
     RgbImage img(size, size, kBackground);
     for (int f = 0; f < m.num_faces(); ++f) {
-        const Eigen::Vector3d c = d.flipped[f] ? kFlippedColor : heatmap == Heatmap::None ? kFaceFill
-                                                                                          : Eigen::Vector3d(colors.row(f));
+        const Eigen::Vector3d c = d.flipped[f]               ? kFlippedColor
+                                  : heatmap == Heatmap::None ? kFaceFill
+                                                             : Eigen::Vector3d(colors.row(f));
         fill_triangle(img, P.row(m.F(f, 0)), P.row(m.F(f, 1)), P.row(m.F(f, 2)), c);
     }
     const EdgeIncidence inc = edge_incidence(m.F);

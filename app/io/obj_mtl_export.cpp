@@ -43,7 +43,8 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     if (o.heatmap != Heatmap::None) {
         // Per original vertex: seam copies share one `v` line, so the colour averages both sides.
         const FaceDistortion d = map_distortion(in, 0);
-        colors = vertex_heat_colors(in.original.F, in.original.num_vertices(), d, heatmap_scale(o.heatmap, map.metrics));
+        colors =
+            vertex_heat_colors(in.original.F, in.original.num_vertices(), d, heatmap_scale(o.heatmap, map.metrics));
         comment_lines(out, std::string("vertex colours: ") + heatmap_scale(o.heatmap, map.metrics).quantity() +
                                " heatmap, magenta = flipped");
     }
@@ -76,7 +77,8 @@ std::string mtl_text(const ExportInput& in, const std::string& png_name) {
 
 }  // namespace
 
-ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name, const std::string& png_name) {
+ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name,
+                   const std::string& png_name) {
     check_export_options(o);
     if (in.maps.empty()) throw InvalidInputError("export_obj: no map to export");
     if (in.original.num_faces() != in.disk.mesh.num_faces())
