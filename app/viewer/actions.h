@@ -25,6 +25,7 @@ struct Action {
         ClearCut,
         AutoCut,       // index: landmarks
         Screenshot,    // text: PNG path, index: pane or -1 for the window
+        Export,        // text: .glb/.gltf/.obj path, index: stage (settings from ViewState)
         FitAll,
     };
     Type type = Type::Run;

@@ -9,6 +9,8 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include "app/io/export_file.h"
+#include "app/io/report.h"
 #include "app/render/screenshot.h"
 #include "app/viewer/panels.h"
 #include "core/mesh/mesh_io.h"
@@ -207,12 +209,31 @@ void App::apply(const Action& a) {
         case T::Run: submit(continue_job(*doc_, PipelineJob::Mode::RunAll)); break;
         case T::Step: submit(continue_job(*doc_, PipelineJob::Mode::Step)); break;
         case T::Reset: reset_stages(*doc_); break;
+        case T::Export: export_map(a.text, Stage(a.index)); break;
         case T::SetParams:
             doc_->params = a.params;
             if (doc_->pipeline) doc_->pipeline->set_params(a.params);
             if (view_.auto_run) submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
             break;
         default: apply_cut_action(a); break;
+    }
+}
+
+void App::export_map(const std::string& path, Stage stage) {
+    try {
+        nlohmann::json options = to_json(doc_->params);
+        options["final"] = stage_name(stage);
+        const ExportInput input = export_input(doc_->mesh, doc_->disk, doc_->records, stage, options, doc_->path);
+        ExportOptions o;
+        o.all_stages_uv = view_.export_all_uv;
+        o.heatmap = view_.export_heatmap == 1 ? Heatmap::Qc : view_.export_heatmap == 2 ? Heatmap::Area : Heatmap::None;
+        export_file(input, o, path);
+        std::string files;
+        for (const std::string& f : export_file_paths(path))
+            files += (files.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
+        log(std::string("exported ") + stage_name(stage) + ": " + files);
+    } catch (const std::exception& e) {
+        log(std::string("error: export: ") + e.what());
     }
 }
 

@@ -45,6 +45,7 @@ class App {
     void open_file(const std::string& path);
     void cut_edited();
     void submit(PipelineJob job);
+    void export_map(const std::string& path, Stage stage);
     void poll_runner();
     void refresh_statistics();
     void take_screenshots();

@@ -126,7 +126,13 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     } else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
     else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
     else if (w == "savecut") actions.push_back(make_action(T::SaveCut, -1, c.words.at(1)));
-    else if (w == "fit") actions.push_back(make_action(T::FitAll));
+    else if (w == "export") {
+        // export FILE [STAGE] [none|qc|area]
+        const auto s = c.words.size() > 2 ? stage_from_name(c.words[2]) : std::optional<Stage>(Stage::FixedQH);
+        if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
+        if (c.words.size() > 3) view_.export_heatmap = c.words[3] == "qc" ? 1 : c.words[3] == "area" ? 2 : 0;
+        actions.push_back(make_action(T::Export, int(*s), c.words.at(1)));
+    } else if (w == "fit") actions.push_back(make_action(T::FitAll));
     else if (w == "panes") {
         const int n = number(c, 1);
         if (n != 1 && n != 2 && n != 4) throw std::invalid_argument("panes 1|2|4");

@@ -226,6 +226,26 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Button("Load")) actions.push_back(make_action(Action::Type::LoadCut, -1, view.cut_path));
 }
 
+void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    ImGui::SetNextItemWidth(-90);
+    ImGui::InputText("file", &view.export_path);
+    ImGui::SetNextItemWidth(-90);
+    ImGui::Combo("map", &view.export_stage, kStageNames, kNumStages);
+    ImGui::TextUnformatted("colours");
+    ImGui::SameLine(80);
+    ImGui::RadioButton("none##x", &view.export_heatmap, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("QC##x", &view.export_heatmap, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("area##x", &view.export_heatmap, 2);
+    ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
+    const bool ready = ctx.doc && ctx.doc->records[view.export_stage].state == StageState::Done;
+    if (!ready) ImGui::BeginDisabled();
+    if (ImGui::Button("Export (.glb .gltf .obj)"))
+        actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
+    if (!ready) ImGui::EndDisabled();
+}
+
 void log_section(const ViewState& view) {
     const int n = int(view.messages.size());
     for (int i = std::max(0, n - 3); i < n; ++i) {
@@ -411,6 +431,7 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
     if (ImGui::CollapsingHeader("Cut", ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Export")) export_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) log_section(view);
     ImGui::TextDisabled("H or F1: help and shortcuts");
     ImGui::End();

@@ -9,6 +9,7 @@
 //   orbit PANE YAW PITCH | zoom PANE F | fit
 //   open MESH | loadcut FILE | savecut FILE
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
+//   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
 //   frames N                           render N frames
 //   print                              write the cut check, stage states and messages to stdout

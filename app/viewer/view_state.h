@@ -63,6 +63,10 @@ struct ViewState {
     std::string cut_path = "cut.txt";
     std::string screenshot_path = "bfree-view.png";
     int screenshot_pane = -1;  // -1: whole window
+    std::string export_path = "bfree-export.glb";
+    int export_stage = 3;        // Stage index
+    int export_heatmap = 0;      // 0 none, 1 QC, 2 area (baked as vertex colours)
+    bool export_all_uv = false;  // glTF: one UV set per stage
 
     std::vector<std::string> messages;  // newest last; errors start with "error: "
     // Widget rectangles by name ("run", "step"), printed by the script command `layout`.

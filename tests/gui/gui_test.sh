@@ -78,6 +78,16 @@ bad_input)
     test "$(grep -c 'error:' "$out.log")" -ge 3
     grep -q "state: mesh .*bunny.off .* disk 1" "$out.log"
     check contrast "$out.png" 430 60 280 200 300 ;;
+export)
+    # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
+    script "export $out.glb fixed-qh qc" "export $out.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
+           "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    grep -q "exported fixed-qh: export.glb" "$out.log"
+    grep -q "exported free-qh: export.obj, export.mtl" "$out.log"
+    grep -q "error: export: .*nonexistent" "$out.log"
+    test -s "$out.glb" && test -s "$out.obj" && test -s "$out.mtl"
+    test "$(head -c 4 "$out.glb")" = glTF ;;
 xdotool_pick_run)
     # Real input: a click on the mesh picks a vertex (cut tool on), a click on Run runs stage 0.
     script "cuttool on" "wait" "layout" "waitpicks 1" "print" "wait" "reset" "print" "layout" \
