@@ -161,10 +161,16 @@ TEST(Solver, ReusedAnalysisGivesTheSameResultAsAFreshOne) {
     const StageResult s0 = circle_conformal(m, {}, &cache);
     const StageResult s1 = free_conformal(m, s0.UV, &cache);
     const StageResult s2 = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, &cache);
-    EXPECT_TRUE(s2.solve.reused_analysis);   // same pinned pattern as stage 1
-    EXPECT_FALSE(s1.solve.reused_analysis);  // stage 0's pattern is the interior block
-    EXPECT_EQ(cache.analyses(), 2);
-    EXPECT_EQ(cache.factorizations(), 3);
+    // Stage 0 factors stage 1's matrix (interior first) and solves with its leading block;
+    // stage 1 reuses that factor outright, stage 2 its analysis.
+    EXPECT_TRUE(s1.solve.reused_factor);
+    EXPECT_TRUE(s2.solve.reused_analysis);
+    EXPECT_FALSE(s2.solve.reused_factor);
+    EXPECT_EQ(cache.analyses(), 1);
+    EXPECT_EQ(cache.factorizations(), 2);
+    // The shared path gives stage 0's and stage 1's plain results.
+    EXPECT_LT((circle_conformal(m).UV - s0.UV).norm(), 1e-10 * s0.UV.norm());
+    EXPECT_LT((free_conformal(m, s0.UV).UV - s1.UV).norm(), 1e-10 * s1.UV.norm());
     const StageResult fresh = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, nullptr);
     EXPECT_LT((fresh.UV - s2.UV).norm(), 1e-12 * s2.UV.norm());
     EXPECT_LT(s2.solve.residual, 1e-12);

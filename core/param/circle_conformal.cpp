@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/param/boundary.h"
+#include "core/param/free_conformal.h"
 
 namespace bfree {
 
@@ -15,7 +16,9 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     const SparseMatrix L = cotan ? cotan_laplacian(mesh) : mean_value_laplacian(mesh);
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.UV = solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
+    // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too.
+    r.UV = cotan && cache ? solve_with_fixed_shared(L, outer, circle, {pinned_vertex(mesh)}, *cache, "circle", r.solve)
+                          : solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
     r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

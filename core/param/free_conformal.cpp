@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/ops/tensors.h"
+#include "core/param/boundary.h"
 
 namespace bfree {
 
@@ -16,10 +17,15 @@ PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0) {
     return s;
 }
 
-RowMatrix2d solve_pinned(const PoissonSystem& system, const RowMatrix2d& anchor, SolverCache* cache,
-                         const std::string& stage, SolveInfo& info) {
-    const RowMatrix2d pin = anchor.row(kPinnedVertex);
-    return solve_with_fixed(system.L, {kPinnedVertex}, pin, system.b, true, cache, stage, info);
+int pinned_vertex(const Mesh& mesh) {
+    const Boundary b = find_boundary(mesh);
+    return b.loops[b.outer][0];
+}
+
+RowMatrix2d solve_pinned(const Mesh& mesh, const PoissonSystem& system, const RowMatrix2d& anchor,
+                         SolverCache* cache, const std::string& stage, SolveInfo& info) {
+    const int pin = pinned_vertex(mesh);
+    return solve_with_fixed(system.L, {pin}, anchor.row(pin), system.b, true, cache, stage, info);
 }
 
 StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache) {
@@ -27,7 +33,7 @@ StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache
     const PoissonSystem system = free_conformal_system(mesh, UV0);
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.UV = solve_pinned(system, UV0, cache, "free-conformal", r.solve);
+    r.UV = solve_pinned(mesh, system, UV0, cache, "free-conformal", r.solve);
     r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

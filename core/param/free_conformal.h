@@ -1,6 +1,6 @@
 #pragma once
 // Stage 1: boundary-free conformal map (Poisson). Fragments of stage 0's map give
-// b = sum_t K3_t x'_t; L u = b is solved on all vertices with the 3D cot Laplacian, vertex 0
+// b = sum_t K3_t x'_t; L u = b is solved on all vertices with the 3D cot Laplacian, one vertex
 // pinned at its stage-0 position (sum b = 0 keeps the pinned system consistent).
 #include "core/param/stage_result.h"
 
@@ -17,11 +17,12 @@ PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0);
 
 StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache = nullptr);
 
-// Vertex pinned by the boundary-free stages.
-constexpr int kPinnedVertex = 0;
+// Vertex pinned by the boundary-free stages: the first vertex of the outer loop, so that the
+// pinned system contains stage 0's interior block (its factor then serves stage 0 too).
+int pinned_vertex(const Mesh& mesh);
 
-// Solves a Poisson system with kPinnedVertex fixed at `anchor`'s position; `stage` names errors.
-RowMatrix2d solve_pinned(const PoissonSystem& system, const RowMatrix2d& anchor, SolverCache* cache,
-                         const std::string& stage, SolveInfo& info);
+// Solves a Poisson system with pinned_vertex(mesh) fixed at `anchor`'s position.
+RowMatrix2d solve_pinned(const Mesh& mesh, const PoissonSystem& system, const RowMatrix2d& anchor,
+                         SolverCache* cache, const std::string& stage, SolveInfo& info);
 
 }  // namespace bfree

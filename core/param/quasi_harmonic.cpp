@@ -59,7 +59,7 @@ StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor
     const PoissonSystem system = free_quasi_harmonic_system(mesh, UV1, option);
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
-    r.UV = solve_pinned(system, UV1, cache, "free-qh", r.solve);
+    r.UV = solve_pinned(mesh, system, UV1, cache, "free-qh", r.solve);
     r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = seconds_since(t0);
     return r;

@@ -14,7 +14,11 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-using Cholmod = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
+// Eigen's CHOLMOD wrapper with access to the factor, for solves with its leading block.
+class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+  public:
+    cholmod_factor* factor() { return m_cholmodFactor; }
+};
 
 struct Pattern {
     std::vector<int> outer, inner;
@@ -23,6 +27,8 @@ struct Pattern {
           inner(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()) {}
     bool operator==(const Pattern& o) const { return outer == o.outer && inner == o.inner; }
 };
+
+using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
 void check_solution(const SparseMatrix& A, const Eigen::MatrixXd& X, const Eigen::MatrixXd& B,
                     const std::string& stage, SolveInfo& info) {
@@ -34,15 +40,139 @@ void check_solution(const SparseMatrix& A, const Eigen::MatrixXd& X, const Eigen
                           " exceeds 1e-8 (ill-conditioned system)");
 }
 
+// Elimination tree of symmetric A (Liu's algorithm with path compression): parent per column.
+std::vector<int> elimination_tree(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.cols());
+    std::vector<int> parent(n, -1), ancestor(n, -1);
+    for (int k = 0; k < n; ++k)
+        for (SparseMatrix::InnerIterator it(A, k); it; ++it) {
+            for (int i = static_cast<int>(it.row()); i != -1 && i < k;) {
+                const int next = ancestor[i];
+                ancestor[i] = k;
+                if (next == -1) {
+                    parent[i] = k;
+                    break;
+                }
+                i = next;
+            }
+        }
+    return parent;
+}
+
+// Leading rows first (AMD within them), the rest after (AMD within them), then each part
+// postordered in the elimination tree so that supernodes are contiguous. A postorder within
+// the parts is still a topological order of the tree (parents follow children, and every
+// leading column precedes every trailing one), so fill is unchanged.
+Permutation leading_first_ordering(const SparseMatrix& A, const std::vector<char>& leading) {
+    const int n = static_cast<int>(A.rows());
+    std::vector<int> sets[2];
+    for (int i = 0; i < n; ++i) sets[leading[i] ? 0 : 1].push_back(i);
+    std::vector<int> order;  // order[new] = old
+    order.reserve(n);
+    for (const std::vector<int>& set : sets) {
+        std::vector<int> local(n, -1);
+        for (int k = 0; k < int(set.size()); ++k) local[set[k]] = k;
+        SparseMatrix block(set.size(), set.size());
+        std::vector<Eigen::Triplet<double>> t;
+        for (int col : set)
+            for (SparseMatrix::InnerIterator it(A, col); it; ++it)
+                if (local[it.row()] >= 0) t.emplace_back(local[it.row()], local[col], it.value());
+        block.setFromTriplets(t.begin(), t.end());
+        Eigen::AMDOrdering<int> amd;
+        Permutation local_order;  // indices()[new] = old
+        amd(block, local_order);
+        for (int k = 0; k < int(set.size()); ++k) order.push_back(set[local_order.indices()[k]]);
+    }
+    // Postorder the elimination tree of the permuted matrix, leading part first.
+    Permutation P(n);
+    for (int k = 0; k < n; ++k) P.indices()[order[k]] = k;
+    SparseMatrix Ap;
+    Ap = A.twistedBy(P);
+    const std::vector<int> parent = elimination_tree(Ap);
+    const int m = static_cast<int>(sets[0].size());
+    std::vector<std::vector<int>> children(n);
+    for (int k = n - 1; k >= 0; --k)
+        if (parent[k] >= 0) children[parent[k]].push_back(k);
+    std::vector<int> post;
+    post.reserve(n);
+    std::vector<std::pair<int, size_t>> stack;
+    auto visit = [&](int root, bool leading_part) {
+        stack.push_back({root, 0});
+        while (!stack.empty()) {
+            auto& [node, next] = stack.back();
+            if (next < children[node].size()) {
+                const int child = children[node][next++];
+                if ((child < m) == leading_part) stack.push_back({child, 0});
+            } else {
+                post.push_back(node);
+                stack.pop_back();
+            }
+        }
+    };
+    for (int k = 0; k < m; ++k)  // roots of the leading forest
+        if (parent[k] < 0 || parent[k] >= m) visit(k, true);
+    for (int k = m; k < n; ++k)  // roots of the trailing forest
+        if (parent[k] < 0) visit(k, false);
+    Permutation Q(n);  // final: old -> new
+    for (int k = 0; k < n; ++k) Q.indices()[order[post[k]]] = k;
+    return Q;
+}
+
 }  // namespace
 
 struct SolverCache::Impl {
     struct Entry {
-        Pattern pattern;
+        Pattern pattern;            // of A as given
+        Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
+        std::vector<double> values; // A's values at the last numeric factorization
         std::unique_ptr<Cholmod> solver;
     };
     std::vector<Entry> entries;
     int analyses = 0, factorizations = 0;
+
+    Entry* find(const Pattern& p) {
+        for (auto& e : entries)
+            if (e.pattern == p) return &e;
+        return nullptr;
+    }
+
+    SparseMatrix arranged(const Entry& e, const SparseMatrix& A) const {
+        if (e.perm.size() == 0) return A;
+        SparseMatrix Ap;
+        Ap = A.twistedBy(e.perm);
+        return Ap;
+    }
+
+    Entry& analyze(const SparseMatrix& A, Permutation perm, SolveInfo& info) {
+        const auto t0 = Clock::now();
+        entries.push_back({Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>()});
+        Entry& e = entries.back();
+        e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
+        if (e.perm.size() > 0) {
+            // Keep the given order: no fill-reducing ordering, no etree postordering.
+            e.solver->cholmod().nmethods = 1;
+            e.solver->cholmod().method[0].ordering = CHOLMOD_NATURAL;
+            e.solver->cholmod().postorder = 0;
+        }
+        e.solver->analyzePattern(arranged(e, A));
+        ++analyses;
+        info.analyze_seconds = seconds_since(t0);
+        return e;
+    }
+
+    void factorize(Entry& e, const SparseMatrix& A, const std::string& stage, SolveInfo& info) {
+        const std::vector<double> values(A.valuePtr(), A.valuePtr() + A.nonZeros());
+        info.reused_factor = !e.values.empty() && values == e.values;
+        if (info.reused_factor) return;
+        const auto t0 = Clock::now();
+        e.solver->factorize(arranged(e, A));
+        ++factorizations;
+        info.factor_seconds = seconds_since(t0);
+        e.values.clear();
+        if (e.solver->info() != Eigen::Success)
+            throw SolverError(stage + ": CHOLMOD factorization failed (matrix not positive definite)");
+        e.values = values;
+    }
 };
 
 SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) {}
@@ -52,31 +182,56 @@ int SolverCache::factorizations() const { return impl_->factorizations; }
 
 RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B,
                                           const std::string& stage, SolveInfo& info) {
-    Pattern pattern(A);
-    Cholmod* solver = nullptr;
-    for (auto& e : impl_->entries)
-        if (e.pattern == pattern) solver = e.solver.get();
-    info.reused_analysis = solver != nullptr;
-    if (!solver) {
-        auto t0 = Clock::now();
-        impl_->entries.push_back({std::move(pattern), std::make_unique<Cholmod>()});
-        solver = impl_->entries.back().solver.get();
-        solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
-        solver->analyzePattern(A);
-        ++impl_->analyses;
-        info.analyze_seconds = seconds_since(t0);
+    Impl::Entry* e = impl_->find(Pattern(A));
+    info.reused_analysis = e != nullptr;
+    if (!e) e = &impl_->analyze(A, Permutation(), info);
+    impl_->factorize(*e, A, stage, info);
+    const auto t0 = Clock::now();
+    Eigen::MatrixXd X;
+    if (e->perm.size() == 0) {
+        X = e->solver->solve(Eigen::MatrixXd(B));
+    } else {
+        const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
+        X = e->perm.inverse() * e->solver->solve(Bp);
     }
-    auto t1 = Clock::now();
-    solver->factorize(A);
-    ++impl_->factorizations;
-    info.factor_seconds = seconds_since(t1);
-    if (solver->info() != Eigen::Success)
-        throw SolverError(stage + ": CHOLMOD factorization failed (matrix not positive definite)");
-    auto t2 = Clock::now();
-    Eigen::MatrixXd X = solver->solve(Eigen::MatrixXd(B));
-    info.solve_seconds = seconds_since(t2);
+    info.solve_seconds = seconds_since(t0);
     info.method = "cholmod-supernodal";
     check_solution(A, X, B, stage, info);
+    return X;
+}
+
+RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading,
+                                             const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
+    Impl::Entry* e = impl_->find(Pattern(A));
+    info.reused_analysis = e != nullptr && e->perm.size() > 0;
+    if (!info.reused_analysis) e = &impl_->analyze(A, leading_first_ordering(A, leading), info);
+    impl_->factorize(*e, A, stage, info);
+    const auto t0 = Clock::now();
+    // Rows of the leading block are 0..m-1 after the permutation; pad with zeros, forward
+    // substitute, drop the trailing part, back substitute.
+    const int n = static_cast<int>(A.rows());
+    int m = 0;
+    for (char c : leading) m += c != 0;
+    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, 2);
+    for (int i = 0, k = 0; i < n; ++i)
+        if (leading[i]) full.row(e->perm.indices()[i]) = B.row(k++);
+    cholmod_common& c = e->solver->cholmod();
+    cholmod_dense rhs = Eigen::viewAsCholmod(full);
+    cholmod_dense* y = cholmod_solve(CHOLMOD_L, e->solver->factor(), &rhs, &c);
+    if (!y) throw SolverError(stage + ": CHOLMOD forward substitution failed");
+    Eigen::Map<Eigen::MatrixXd> Y(static_cast<double*>(y->x), n, 2);
+    Y.bottomRows(n - m).setZero();
+    cholmod_dense* x = cholmod_solve(CHOLMOD_Lt, e->solver->factor(), y, &c);
+    cholmod_free_dense(&y, &c);
+    if (!x) throw SolverError(stage + ": CHOLMOD back substitution failed");
+    const Eigen::Map<Eigen::MatrixXd> Xp(static_cast<double*>(x->x), n, 2);
+    RowMatrix2d X(m, 2);
+    for (int i = 0, k = 0; i < n; ++i)
+        if (leading[i]) X.row(k++) = Xp.row(e->perm.indices()[i]);
+    cholmod_free_dense(&x, &c);
+    info.solve_seconds = seconds_since(t0);
+    info.method = "cholmod-supernodal (leading block)";
+    if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
     return X;
 }
 
@@ -114,54 +269,97 @@ RowMatrix2d solve_umfpack(const SparseMatrix& A, const RowMatrix2d& B, const std
 
 }  // namespace
 
+namespace {
+
+// A_FF and B_F = rhs_F - A_FB X_B for the free rows F, plus X with the fixed rows set.
+struct Reduced {
+    std::vector<int> index;  // per vertex: its free index, -1 when fixed
+    SparseMatrix A;          // #F by #F
+    RowMatrix2d B;           // #F by 2
+    RowMatrix2d X;           // #V by 2, fixed rows filled
+};
+
+Reduced reduce(const SparseMatrix& A, const std::vector<int>& fixed, const RowMatrix2d& X_fixed,
+               const RowMatrix2d& rhs, const std::string& stage) {
+    const int n = static_cast<int>(A.rows());
+    Reduced r;
+    r.index = free_index(n, fixed, stage);
+    r.X.resize(n, 2);
+    for (size_t k = 0; k < fixed.size(); ++k) r.X.row(fixed[k]) = X_fixed.row(k);
+    const int nfree = n - static_cast<int>(fixed.size());
+    r.B = RowMatrix2d::Zero(nfree, 2);
+    if (rhs.rows() == n)
+        for (int v = 0; v < n; ++v)
+            if (r.index[v] >= 0) r.B.row(r.index[v]) = rhs.row(v);
+    // The free indices keep the original order, so filtering A column by column yields sorted
+    // columns that can be appended directly.
+    r.A.resize(nfree, nfree);
+    r.A.reserve(A.nonZeros());
+    for (int col = 0; col < n; ++col) {
+        if (r.index[col] >= 0) r.A.startVec(r.index[col]);
+        for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
+            const int row = static_cast<int>(it.row());
+            if (r.index[row] < 0) continue;
+            if (r.index[col] >= 0)
+                r.A.insertBack(r.index[row], r.index[col]) = it.value();
+            else
+                r.B.row(r.index[row]) -= it.value() * r.X.row(col);
+        }
+    }
+    r.A.finalize();
+    r.A.makeCompressed();
+    if (!r.B.allFinite()) throw SolverError(stage + ": right-hand side is not finite");
+    return r;
+}
+
+void scatter_free(Reduced& r, const RowMatrix2d& Xf) {
+    for (size_t v = 0; v < r.index.size(); ++v)
+        if (r.index[v] >= 0) r.X.row(v) = Xf.row(r.index[v]);
+}
+
+}  // namespace
+
 RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed,
                              const RowMatrix2d& X_fixed, const RowMatrix2d& rhs, bool symmetric,
                              SolverCache* cache, const std::string& stage, SolveInfo& info) {
-    const int n = static_cast<int>(A.rows());
-    const std::vector<int> index = free_index(n, fixed, stage);
-    RowMatrix2d X(n, 2);
-    for (size_t k = 0; k < fixed.size(); ++k) X.row(fixed[k]) = X_fixed.row(k);
-    const int nfree = n - static_cast<int>(fixed.size());
-    info.unknowns = nfree;
-    if (nfree == 0) {
+    Reduced r = reduce(A, fixed, X_fixed, rhs, stage);
+    info.unknowns = static_cast<int>(r.A.rows());
+    if (info.unknowns == 0) {
         info.method = "none";
-        return X;
+        return r.X;
     }
-    // B_F = rhs_F - A_FB X_B, A_FF gathered column by column.
-    RowMatrix2d B = RowMatrix2d::Zero(nfree, 2);
-    if (rhs.rows() == n)
-        for (int v = 0; v < n; ++v)
-            if (index[v] >= 0) B.row(index[v]) = rhs.row(v);
-    // The free indices keep the original order, so filtering A column by column yields sorted
-    // columns that can be appended directly.
-    SparseMatrix Aff(nfree, nfree);
-    Aff.reserve(A.nonZeros());
-    for (int col = 0; col < n; ++col) {
-        if (index[col] >= 0) Aff.startVec(index[col]);
-        for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
-            const int row = static_cast<int>(it.row());
-            if (index[row] < 0) continue;
-            if (index[col] >= 0)
-                Aff.insertBack(index[row], index[col]) = it.value();
-            else
-                B.row(index[row]) -= it.value() * X.row(col);
-        }
-    }
-    Aff.finalize();
-    Aff.makeCompressed();
-    if (!B.allFinite()) throw SolverError(stage + ": right-hand side is not finite");
     RowMatrix2d Xf;
     if (!symmetric) {
-        Xf = solve_umfpack(Aff, B, stage, info);
+        Xf = solve_umfpack(r.A, r.B, stage, info);
     } else if (cache) {
-        Xf = cache->factor_and_solve(Aff, B, stage, info);
+        Xf = cache->factor_and_solve(r.A, r.B, stage, info);
     } else {
         SolverCache local;
-        Xf = local.factor_and_solve(Aff, B, stage, info);
+        Xf = local.factor_and_solve(r.A, r.B, stage, info);
     }
-    for (int v = 0; v < n; ++v)
-        if (index[v] >= 0) X.row(v) = Xf.row(index[v]);
-    return X;
+    scatter_free(r, Xf);
+    return r.X;
+}
+
+RowMatrix2d solve_with_fixed_shared(const SparseMatrix& A, const std::vector<int>& fixed,
+                                    const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info) {
+    Reduced r = reduce(A, fixed, X_fixed, RowMatrix2d(), stage);
+    info.unknowns = static_cast<int>(r.A.rows());
+    if (info.unknowns == 0) {
+        info.method = "none";
+        return r.X;
+    }
+    // The larger system: only `pinned` fixed. Its free vertices in order; F's come first.
+    const std::vector<int> larger = free_index(static_cast<int>(A.rows()), pinned, stage);
+    const Reduced big = reduce(A, pinned, RowMatrix2d::Zero(pinned.size(), 2), RowMatrix2d(), stage);
+    std::vector<char> leading(big.A.rows(), 0);
+    for (size_t v = 0; v < larger.size(); ++v)
+        if (larger[v] >= 0 && r.index[v] >= 0) leading[larger[v]] = 1;
+    const RowMatrix2d Xf = cache.leading_block_solve(big.A, leading, r.B, stage, info);
+    check_solution(r.A, Xf, r.B, stage, info);
+    scatter_free(r, Xf);
+    return r.X;
 }
 
 }  // namespace bfree

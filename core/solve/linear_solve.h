@@ -20,6 +20,7 @@ struct SolveInfo {
     double factor_seconds = 0.0;
     double solve_seconds = 0.0;
     bool reused_analysis = false;
+    bool reused_factor = false;  // an identical matrix was factored before (no numeric work)
     std::string method;          // "cholmod-supernodal", "umfpack" or "none" (no unknowns)
 };
 
@@ -31,11 +32,18 @@ class SolverCache {
     SolverCache(const SolverCache&) = delete;
     SolverCache& operator=(const SolverCache&) = delete;
 
-    // Numeric factorization of SPD A, reusing the analysis of an earlier matrix with the same
-    // pattern. Throws SolverError naming `stage` when A is not positive definite.
-    // Solves A X = B for #rows(A) by 2 B.
+    // Solves SPD A X = B (#rows(A) by 2): no numeric work when the same matrix was factored
+    // before, a numeric factorization on the kept analysis when only the pattern matches, else
+    // analysis and factorization. Throws SolverError naming `stage` when A is not positive definite.
     RowMatrix2d factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B, const std::string& stage,
                                  SolveInfo& info);
+
+    // Solves A_LL X = B for the leading block L = {i : leading[i]} of SPD A (B: #L by 2) by
+    // factoring all of A with L ordered first: the factor's leading block is A_LL's factor, so
+    // one forward and one back substitution restricted to it give A_LL^{-1} B. The factor of A
+    // is kept, and a later factor_and_solve(A) reuses it without numeric work.
+    RowMatrix2d leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading, const RowMatrix2d& B,
+                                    const std::string& stage, SolveInfo& info);
 
     int analyses() const;        // how many symbolic analyses were made
     int factorizations() const;  // how many numeric factorizations were made
@@ -53,5 +61,12 @@ class SolverCache {
 RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed,
                              const RowMatrix2d& X_fixed, const RowMatrix2d& rhs, bool symmetric,
                              SolverCache* cache, const std::string& stage, SolveInfo& info);
+
+// The same system A_FF x_F = -A_FB x_B (symmetric A, zero rhs), solved through the factor of the
+// larger system that fixes only `pinned` (a subset of `fixed`), which stays in `cache` for the
+// next stage (METHOD.md "Solving": stage 0's matrix is the interior block of stage 1's).
+RowMatrix2d solve_with_fixed_shared(const SparseMatrix& A, const std::vector<int>& fixed,
+                                    const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info);
 
 }  // namespace bfree
