@@ -140,22 +140,29 @@ TEST(ExportCli, GltfFilesFeedInfoMetricsAndParam) {
 
 TEST(ExportCli, BadOutputsExitBeforeWritingAnything) {
     const std::string d = temp_dir() + "/refused";
-    expect_param_refused("-o " + d + "/x.fbx", 2,
-                         "x.fbx: unknown output extension '.fbx' (expected .glb, .gltf or .obj)");
-    expect_param_refused("-o " + d + "/x", 2, "unknown output extension");
-    expect_param_refused("-o " + d + "/no/such/dir/x.glb", 2, "x.glb: cannot write");
-    expect_param_refused("-o " + d + "/no/such/dir/x.gltf", 2, "x.bin: cannot write");
-    expect_param_refused("-o " + d + "/no/such/dir/x.obj", 2, "x.mtl: cannot write");
-    expect_param_refused("--layout-png " + d + "/no/dir/l.png", 2, "l.png: cannot write");
-    expect_param_refused("--faces-csv " + d + "/no/dir/f.csv", 2, "f.csv: cannot write");
-    expect_param_refused("--layout-png " + d + "/l.jpg", 2, "l.jpg: unknown --layout-png extension (expected .png)");
-    expect_param_refused("--faces-csv " + d + "/f.txt", 2, "expected .csv");
-    expect_param_refused("-o " + d + "/x.glb --texture-size big", 1, "--texture-size takes an integer, got 'big'");
-    expect_param_refused("-o " + d + "/x.glb --texture-size 4", 1, "texture size must be 8..8192");
-    expect_param_refused("-o " + d + "/x.glb --checkers 0", 1, "checkers must be 1..1024");
-    expect_param_refused("-o " + d + "/x.glb --bake-heatmap angle", 1, "--bake-heatmap must be one of qc|area");
-    expect_param_refused("-o " + d + "/x.obj --layout-png " + d + "/x.png", 2,
-                         "x.png: written by both -o and --layout-png; choose another name");
+    struct Case {
+        std::string args;  // D stands for the (empty) output directory
+        int code;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {"-o D/x.fbx", 2, "x.fbx: unknown output extension '.fbx' (expected .glb, .gltf or .obj)"},
+        {"-o D/x", 2, "unknown output extension"},
+        {"-o D/no/such/dir/x.glb", 2, "x.glb: cannot write"},
+        {"-o D/no/such/dir/x.gltf", 2, "x.bin: cannot write"},
+        {"-o D/no/such/dir/x.obj", 2, "x.mtl: cannot write"},
+        {"--layout-png D/no/dir/l.png", 2, "l.png: cannot write"},
+        {"--faces-csv D/no/dir/f.csv", 2, "f.csv: cannot write"},
+        {"--layout-png D/l.jpg", 2, "l.jpg: unknown --layout-png extension (expected .png)"},
+        {"--faces-csv D/f.txt", 2, "expected .csv"},
+        {"-o D/x.glb --texture-size big", 1, "--texture-size takes an integer, got 'big'"},
+        {"-o D/x.glb --texture-size 4", 1, "texture size must be 8..8192"},
+        {"-o D/x.glb --checkers 0", 1, "checkers must be 1..1024"},
+        {"-o D/x.glb --bake-heatmap angle", 1, "--bake-heatmap must be one of qc|area"},
+        {"-o D/x.obj --layout-png D/x.png", 2, "x.png: written by both -o and --layout-png; choose another name"},
+    };
+    for (const Case& c : cases)
+        expect_param_refused(std::regex_replace(c.args, std::regex("\\bD/"), d + "/"), c.code, c.message);
     // Unknown extensions are refused before the solve: no table printed.
     const CliResult r = run_cli("param " + kHand + " -o " + d + "/x.png");
     EXPECT_EQ(r.out, "");
