@@ -5,7 +5,8 @@ add_executable(bfree_tests ${BFREE_TEST_SOURCES} test_util.cpp)
 target_link_libraries(bfree_tests PRIVATE bfree_io GTest::gtest_main)
 target_compile_definitions(bfree_tests PRIVATE
   BFREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BFREE_CLI="$<TARGET_FILE:bfree>")
+  BFREE_CLI="$<TARGET_FILE:bfree>"
+  BFREE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(bfree_tests bfree)
 gtest_discover_tests(bfree_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

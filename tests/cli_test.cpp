@@ -147,11 +147,10 @@ TEST(Cli, ParamWritesObjStagesAndReport) {
     EXPECT_EQ(report["mesh"]["vertices"], 1197);
 }
 
-TEST(Cli, SingleTriangleWorks) {
+TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
-    const CliResult r = run_cli("param " + write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n") + " -o " + d + "/o.obj");
-    EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(fs::exists(d + "/o.obj"));
+    expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,
+                       "t.obj: mesh is a single triangle");
 }
 
 TEST(Cli, InfoReportsTopologyAndJson) {

@@ -17,7 +17,8 @@ std::string asset_path(const std::string& name) { return std::string(BFREE_SOURC
 
 std::string temp_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string dir = (std::filesystem::temp_directory_path() / "bfree_tests" /
+    // Under the build tree, so runs from different build directories never collide.
+    std::string dir = (std::filesystem::path(BFREE_TEST_TMP) /
                        (std::string(info->test_suite_name()) + "." + info->name())).string();
     static std::string last_wiped;  // wipe once per test, so helpers can share the directory
     if (last_wiped != dir) {

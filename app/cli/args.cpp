@@ -1,10 +1,22 @@
 #include "app/cli/args.h"
 
+#include <charconv>
+
 namespace bfree::cli {
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
     auto it = values.find(name);
     return it == values.end() ? fallback : it->second;
+}
+
+int Args::integer(const std::string& name, int fallback, int minimum) const {
+    if (!values.count(name)) return fallback;
+    const std::string& text = values.at(name);
+    int v = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || ptr != text.data() + text.size() || v < minimum)
+        throw UsageError(name + " needs an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+    return v;
 }
 
 std::string Args::choice(const std::string& name, const std::vector<std::string>& allowed) const {

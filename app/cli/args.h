@@ -21,6 +21,8 @@ struct Args {
 
     bool has(const std::string& name) const { return values.count(name) || flags.count(name); }
     std::string get(const std::string& name, const std::string& fallback = "") const;
+    // The integer value of `name` (whole argument, >= minimum), else UsageError.
+    int integer(const std::string& name, int fallback, int minimum) const;
     // The value of `name` if it is one of `allowed`, else UsageError listing them.
     std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;
 };

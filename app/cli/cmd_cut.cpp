@@ -45,6 +45,8 @@ int cmd_cut(int argc, char** argv) {
     const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes"});
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
     if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
+    if (args.has("--through") && (args.has("--landmarks") || args.has("--cut-holes")))
+        throw UsageError("--landmarks and --cut-holes go with --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
     const Input in = load_input(args.positional[0]);
     require_clean(in.report, in.path);
@@ -52,13 +54,7 @@ int cmd_cut(int argc, char** argv) {
     std::string how;
     try {
         if (args.has("--auto")) {
-            int k = 0;
-            try {
-                k = std::stoi(args.get("--landmarks", "0"));
-            } catch (const std::exception&) {
-                throw UsageError("--landmarks needs a number");
-            }
-            const AutoCut cut = auto_cut(in.file.mesh, {k, args.has("--cut-holes")});
+            const AutoCut cut = auto_cut(in.file.mesh, {args.integer("--landmarks", 0, 2), args.has("--cut-holes")});
             paths = picks = cut.paths;
             how = cut.method;
             if (!cut.landmarks.empty()) how += ": landmarks";
@@ -77,7 +73,10 @@ int cmd_cut(int argc, char** argv) {
     const EdgeList edges = polyline_edges(paths);
     const CutCheck check = check_cut(in.file.mesh, edges);
     std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
-              << edges.rows() << " cut edges)" << (check.is_disk ? "" : "; not a disk: " + check.message) << "\n";
+              << edges.rows() << " cut edges)\n";
+    if (!check.is_disk)
+        throw TopologyError(in.path + ": the cut leaves no disk: " + check.message + "; nothing written (try --auto)");
+    if (check.message != check.after.topology()) std::cout << "note:   " << check.message << "\n";
     const std::string comment = "bfree cut of " + in.path + ", " + how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
         switch (cut_format(args.get("-o"))) {

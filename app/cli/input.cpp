@@ -42,14 +42,7 @@ CutRequest cut_request(const Args& args) {
     if ((args.has("--landmarks") || args.has("--cut-holes")) && !r.automatic)
         throw UsageError("--landmarks and --cut-holes go with --auto-cut");
     r.auto_options.cut_holes = args.has("--cut-holes");
-    if (args.has("--landmarks")) {
-        try {
-            r.auto_options.landmarks = std::stoi(args.get("--landmarks"));
-        } catch (const std::exception&) {
-            throw UsageError("--landmarks needs a number");
-        }
-        if (r.auto_options.landmarks < 2) throw UsageError("--landmarks needs at least 2");
-    }
+    r.auto_options.landmarks = args.integer("--landmarks", 0, 2);
     return r;
 }
 

@@ -11,9 +11,10 @@ namespace {
 const char* kUsage = R"(usage: bfree <command> [options]
 
 commands:
-  info MESH [--json] [--cut FILE]
-      validation report: counts, components, boundary loops, genus, defects
-  param MESH [--cut FILE] [-o OUT.obj] [--stages-dir DIR] [--report FILE.json]
+  info MESH [--json] [--cut FILE | --auto-cut [--landmarks N] [--cut-holes]]
+      validation report: counts, components, boundary loops, genus, defects (and after the cut)
+  param MESH [--cut FILE | --auto-cut [--landmarks N] [--cut-holes]]
+             [-o OUT.obj] [--stages-dir DIR] [--report FILE.json]
              [--final circle|free-conformal|free-qh|fixed-qh] [--holes natural|fill]
              [--weights cotan|mean-value] [--tensor inverse|literal] [--no-fixed-qh]
              [--texture-size N] [--checkers N] [--all-stages-uv] [--bake-heatmap qc|area]
@@ -22,8 +23,9 @@ commands:
       -o also takes OUT.glb or OUT.gltf (textured with a checker, like OUT.obj's .mtl/.png)
   metrics UVMESH.obj|UVMESH.glb|UVMESH.gltf [--json]
       METRICS.md summary of any OBJ with texture coordinates or glTF with TEXCOORD_0
-  cut MESH --through i,j,k[/l,m,...] -o CUTFILE
-      cut along shortest paths through picked vertices
+  cut MESH (--through i,j,k[/l,m,...] | --auto [--landmarks N] [--cut-holes]) -o CUTFILE
+      cut along shortest paths through picked vertices, or automatically into a disk;
+      CUTFILE: edge list, *.selection.txt (CGAL) or *.paths (picked vertices)
 
 exit codes: 0 ok, 1 usage, 2 bad input or I/O, 3 topology or solver failure
 )";

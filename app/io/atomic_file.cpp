@@ -1,6 +1,8 @@
 #include "app/io/atomic_file.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -13,7 +15,7 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
     const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
     {
         std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw IoError(path + ": cannot write (directory missing or not writable)");
+        if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
         write(out);
         out.flush();
         if (!out) {

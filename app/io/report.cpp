@@ -63,7 +63,8 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"analyze_seconds", r.solve.analyze_seconds},
                   {"factor_seconds", r.solve.factor_seconds},
                   {"solve_seconds", r.solve.solve_seconds},
-                  {"reused_analysis", r.solve.reused_analysis}};
+                  {"reused_analysis", r.solve.reused_analysis},
+                  {"reused_factor", r.solve.reused_factor}};
     j["metrics"] = to_json(rec.metrics);
     nlohmann::json diags = nlohmann::json::array();
     const StageDiagnostics& d = r.diagnostics;

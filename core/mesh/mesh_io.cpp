@@ -131,6 +131,9 @@ void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, cons
 long obj_index(std::string_view s, long count, long line, const char* what) {
     long i = need_long(s, line, what);
     if (i == 0) fail(std::string(what) + " index 0 (OBJ indices start at 1)", line);
+    if (i < 0 && count + i < 0)
+        fail("relative " + std::string(what) + " index " + std::to_string(i) + " reaches before the first of " +
+                 std::to_string(count) + " defined so far", line);
     return i > 0 ? i - 1 : count + i;
 }
 

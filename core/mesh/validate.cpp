@@ -119,6 +119,8 @@ void require_clean(const MeshReport& r, const std::string& name) {
         throw InvalidInputError(prefix + std::to_string(r.non_manifold_vertices) +
                                 " non-manifold vertices (first: vertex " +
                                 std::to_string(r.non_manifold_vertex_ids.front()) + ")");
+    if (r.faces == 1)
+        throw InvalidInputError(prefix + "mesh is a single triangle: there is nothing to parameterize");
 }
 
 void require_disk(const MeshReport& r, const std::string& name, bool allow_annulus) {
@@ -139,7 +141,7 @@ void require_disk(const MeshReport& r, const std::string& name, bool allow_annul
                             std::to_string(r.boundary_loops[0].length) + " and " +
                             std::to_string(r.boundary_loops[1].length) +
                             "); its map collapses unless the hole is cut to the outer loop "
-                            "(--cut FILE) or filled (--holes fill)");
+                            "(--auto-cut, or --cut FILE) or filled (--holes fill)");
 }
 
 }  // namespace bfree

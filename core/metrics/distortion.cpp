@@ -61,13 +61,15 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
         singular_values(DU * DQ.inverse(), d.s1(f), d.s2(f));
         d.qc(f) = d.degenerate[f] ? INFINITY : d.s1(f) / d.s2(f);
     }
-    // Majority orientation by 3D area; then normalized log area ratios.
+    // Majority orientation by 3D area (over faces with a sign); areas normalized over the whole
+    // map (every face with finite UV), as METRICS.md defines them.
     double positive = 0, negative = 0, sum2 = 0, sum3 = 0;
     for (int f = 0; f < nf; ++f) {
-        if (d.degenerate[f]) continue;
-        (d.area2(f) > 0 ? positive : negative) += d.area3(f);
-        sum2 += std::abs(d.area2(f));
-        sum3 += d.area3(f);
+        if (std::isfinite(d.area2(f))) {
+            sum2 += std::abs(d.area2(f));
+            sum3 += d.area3(f);
+        }
+        if (!d.degenerate[f]) (d.area2(f) > 0 ? positive : negative) += d.area3(f);
     }
     d.majority_sign = positive >= negative ? 1 : -1;
     for (int f = 0; f < nf; ++f) {
@@ -103,18 +105,21 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
     s.faces = nf;
     s.boundary_self_intersections = boundary_self_intersections;
     std::vector<char> valid(nf);
-    double weight = 0, sum2 = 0;
+    double weight = 0, sum2 = 0, sum3 = 0;  // weight: 3D area of the faces in the statistics
     for (int f = 0; f < nf; ++f) {
         valid[f] = !d.degenerate[f];
         s.flipped += d.flipped[f];
         s.degenerate += d.degenerate[f];
-        if (!valid[f]) continue;
-        weight += d.area3(f);
-        sum2 += std::abs(d.area2(f));
+        if (std::isfinite(d.area2(f))) {
+            sum2 += std::abs(d.area2(f));
+            sum3 += d.area3(f);
+        }
+        if (valid[f]) weight += d.area3(f);
     }
     const Eigen::VectorXd log_abs = d.log_area.cwiseAbs();
-    // Scale making sum|A2| = sum A3: singular values scale by sqrt of the area ratio.
-    const double k = sum2 > 0 ? std::sqrt(weight / sum2) : 1.0;
+    // Scale making sum|A2| = sum A3 over the whole map: singular values scale by the square
+    // root of the area ratio.
+    const double k = sum2 > 0 ? std::sqrt(sum3 / sum2) : 1.0;
     for (int f = 0; f < nf; ++f) {
         if (!valid[f]) continue;
         const double w = d.area3(f);
