@@ -6,7 +6,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BFREE_STB REQUIRED IMPORTED_TARGET stb)
 add_library(bfree_io STATIC
   io/atomic_file.cpp
-  io/obj_export.cpp
   io/report.cpp
   io/checker_texture.cpp
   io/export_file.cpp

@@ -147,6 +147,25 @@ TEST(Cli, ParamWritesObjStagesAndReport) {
     EXPECT_EQ(report["mesh"]["vertices"], 1197);
 }
 
+TEST(Cli, UnwritableOutputsFailBeforeAnythingIsWritten) {
+    const std::string d = temp_dir();
+    fs::create_directories(d + "/taken.json");
+    const std::string mesh = data_path("nefertiti.off");
+    for (const std::string& outputs :
+         {"-o " + d + "/missing/x.obj --stages-dir " + d + "/st1 --report " + d + "/r1.json",
+          "--report " + d + "/taken.json --stages-dir " + d + "/st2 -o " + d + "/ok.obj"}) {
+        const CliResult r = run_cli("param " + mesh + " " + outputs);
+        EXPECT_EQ(r.code, 2) << r.err;
+    }
+    for (const char* left : {"/st1", "/st2", "/r1.json", "/ok.obj", "/ok.mtl", "/ok.png"})
+        EXPECT_FALSE(fs::exists(d + left)) << left;
+    // --stages-dir writes the same form as -o OUT.obj.
+    ASSERT_EQ(run_cli("param " + mesh + " --stages-dir " + d + "/st3 -o " + d + "/o.obj").code, 0);
+    const std::string stage = read_text(d + "/st3/fixed-qh.obj"), out = read_text(d + "/o.obj");
+    EXPECT_EQ(stage.substr(stage.find("\nf ")), out.substr(out.find("\nf ")));
+    EXPECT_TRUE(fs::exists(d + "/st3/fixed-qh.mtl"));
+}
+
 TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,

@@ -1,7 +1,6 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
 #include "app/cli/args.h"
@@ -10,7 +9,6 @@
 #include "app/cli/outputs.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
-#include "app/io/obj_export.h"
 #include "app/io/report.h"
 #include "core/error.h"
 
@@ -34,20 +32,6 @@ Stage final_from(const Args& args, const PipelineParams& p) {
     return *stage;
 }
 
-void require_extension(const std::string& path, const std::string& ext) {
-    if (path.size() < ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0)
-        throw IoError(path + ": unknown output extension (expected " + ext + ")");
-}
-
-std::string obj_header(const Input& in, Stage s, const PipelineParams& p) {
-    return "bfree " + std::string(stage_name(s)) + " map of " + in.path + "\noptions: " + to_json(p).dump();
-}
-
-void save_stage(const std::string& path, const Input& in, const Pipeline& pipe, Stage s) {
-    save_uv_obj(path, in.file.mesh.V, in.file.mesh.F, pipe.record(s).result.UV, in.disk.mesh.F,
-                obj_header(in, s, pipe.params()));
-}
-
 }  // namespace
 
 int cmd_param(int argc, char** argv) {
@@ -62,7 +46,6 @@ int cmd_param(int argc, char** argv) {
     const PipelineParams params = params_from(args);
     const Stage final_stage = final_from(args, params);
     check_export_args(args);
-    if (args.has("--report")) require_extension(args.get("--report"), ".json");
 
     const Input in = load_input(args.positional[0], cut_request(args));
     require_clean(in.report, in.path);
@@ -85,15 +68,7 @@ int cmd_param(int argc, char** argv) {
                 throw SolverError(in.path + ": stage " + stage_name(Stage(k)) + " failed: " + pipeline.record(Stage(k)).error);
         throw SolverError(in.path + ": pipeline stopped before " + stage_name(final_stage));
     }
-    // Everything is computed; now write, each file atomically.
-    if (args.has("--stages-dir")) {
-        const std::string dir = args.get("--stages-dir");
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (ec) throw IoError(dir + ": cannot create directory: " + ec.message());
-        for (int k = 0; k < kNumStages; ++k)
-            if (pipeline.done(Stage(k))) save_stage(dir + "/" + stage_name(Stage(k)) + ".obj", in, pipeline, Stage(k));
-    }
+    // Everything is computed and every output was checked writable; now write, each atomically.
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) {
         nlohmann::json j;

@@ -1,6 +1,11 @@
 #include "app/cli/outputs.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <vector>
 
@@ -34,24 +39,52 @@ void require_suffix(const Args& args, const std::string& name, const std::string
         throw IoError(args.get(name) + ": unknown " + name + " extension (expected " + ext + ")");
 }
 
-// Two outputs under one name would silently overwrite each other (-o x.obj writes x.png).
-void require_distinct_outputs(const Args& args) {
-    struct Output {
-        std::string normal, option, path;
-    };
+struct Output {
+    std::string option, path;
+};
+
+// Every file this run will write, with the option that asks for it.
+std::vector<Output> planned_outputs(const Args& args) {
     std::vector<Output> outputs;
-    auto add = [&](const std::string& path, const std::string& option) {
-        outputs.push_back({std::filesystem::absolute(path).lexically_normal().string(), option, path});
-    };
+    if (args.has("--stages-dir"))
+        for (int k = 0; k < kNumStages; ++k)
+            for (const std::string& p : export_file_paths(stage_file(args.get("--stages-dir"), Stage(k))))
+                outputs.push_back({"--stages-dir", p});
     if (args.has("-o"))
-        for (const std::string& p : export_file_paths(args.get("-o"))) add(p, "-o");
+        for (const std::string& p : export_file_paths(args.get("-o"))) outputs.push_back({"-o", p});
     for (const char* option : {"--layout-png", "--faces-csv", "--report"})
-        if (args.has(option)) add(args.get(option), option);
+        if (args.has(option)) outputs.push_back({option, args.get(option)});
+    return outputs;
+}
+
+// Two outputs under one name would silently overwrite each other (-o x.obj writes x.png).
+void require_distinct_outputs(const std::vector<Output>& outputs) {
+    auto normal = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); };
     for (size_t i = 0; i < outputs.size(); ++i)
         for (size_t j = i + 1; j < outputs.size(); ++j)
-            if (outputs[i].normal == outputs[j].normal)
+            if (normal(outputs[i].path) == normal(outputs[j].path))
                 throw IoError(outputs[j].path + ": written by both " + outputs[i].option + " and " + outputs[j].option +
                               "; choose another name");
+}
+
+// Fails now, before the solve and before any file is written, when an output cannot be
+// written: its folder is missing or not writable, or the name is taken by a folder.
+void require_writable(const std::vector<Output>& outputs, const std::string& stages_dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!stages_dir.empty() && fs::exists(stages_dir, ec) && !fs::is_directory(stages_dir, ec))
+        throw IoError(stages_dir + ": --stages-dir names a file, not a folder");
+    for (const Output& o : outputs) {
+        if (fs::is_directory(o.path, ec)) throw IoError(o.path + ": is a folder; give a file name");
+        fs::path folder = fs::path(o.path).parent_path();
+        if (folder.empty()) folder = ".";
+        if (o.option == "--stages-dir" && !fs::exists(folder, ec)) folder = folder.parent_path().empty() ? "." : folder.parent_path();
+        if (!fs::is_directory(folder, ec)) throw IoError(o.path + ": folder " + folder.string() + " does not exist");
+        const fs::path probe = folder / (".bfree-write-test-" + std::to_string(::getpid()));
+        { std::ofstream test(probe); if (!test) throw IoError(o.path + ": cannot write in " + folder.string() + ": " + std::strerror(errno)); }
+        fs::remove(probe, ec);
+        if (file_name_of(o.path).size() > 255) throw IoError(o.path + ": file name longer than 255 characters");
+    }
 }
 
 }  // namespace
@@ -75,16 +108,32 @@ void check_export_args(const Args& args) {
     if (args.has("-o")) export_format_of(args.get("-o"));
     require_suffix(args, "--layout-png", ".png");
     require_suffix(args, "--faces-csv", ".csv");
-    require_distinct_outputs(args);
+    if (args.has("--report") && lower_extension_of(args.get("--report")) != ".json")
+        throw IoError(args.get("--report") + ": unknown --report extension (expected .json)");
+    const std::vector<Output> outputs = planned_outputs(args);
+    require_distinct_outputs(outputs);
+    require_writable(outputs, args.get("--stages-dir"));
 }
 
+std::string stage_file(const std::string& dir, Stage stage) { return dir + "/" + stage_name(stage) + ".obj"; }
+
 void write_exports(const Args& args, const Input& in, const Pipeline& pipeline, Stage final_stage) {
-    if (!args.has("-o") && !args.has("--layout-png") && !args.has("--faces-csv")) return;
     nlohmann::json options = to_json(pipeline.params());
     options["final"] = stage_name(final_stage);
     if (in.has_cut) options["cut"] = in.cut_source;
-    const ExportInput input = export_input(in.file.mesh, in.disk, pipeline, final_stage, options, in.path);
     const ExportOptions o = export_options_from(args);
+    if (args.has("--stages-dir")) {
+        const std::string dir = args.get("--stages-dir");
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw IoError(dir + ": cannot create folder: " + ec.message());
+        for (int k = 0; k < kNumStages; ++k)
+            if (pipeline.done(Stage(k)))
+                export_file(export_input(in.file.mesh, in.disk, pipeline, Stage(k), options, in.path), o,
+                            stage_file(dir, Stage(k)));
+    }
+    if (!args.has("-o") && !args.has("--layout-png") && !args.has("--faces-csv")) return;
+    const ExportInput input = export_input(in.file.mesh, in.disk, pipeline, final_stage, options, in.path);
     if (args.has("-o")) {
         export_file(input, o, args.get("-o"));
         std::cout << "wrote " << args.get("-o") << " (" << stage_name(final_stage) << ")\n";

@@ -20,12 +20,17 @@ inline const std::set<std::string> kExportFlags = {"--all-stages-uv"};
 // --texture-size N --checkers N --all-stages-uv --bake-heatmap qc|area; UsageError when bad.
 ExportOptions export_options_from(const Args& args);
 
-// Before the run, so a typo costs no solve: the options parse, -o has a known extension
-// (IoError, exit 2), --layout-png ends in .png and --faces-csv in .csv.
+// Before the run, so a typo costs no solve and a failure leaves no file: the options parse,
+// -o has a known extension (IoError, exit 2), --layout-png ends in .png, --faces-csv in .csv,
+// --report in .json, no two outputs share a name, and every output's folder is writable.
 void check_export_args(const Args& args);
 
-// After a successful run: writes each requested file (each all-or-nothing) and prints one
-// "wrote ..." line per output. Throws IoError naming a file that cannot be written.
+// DIR/<stage>.obj, the --stages-dir file of a stage.
+std::string stage_file(const std::string& dir, Stage stage);
+
+// After a successful run: writes the --stages-dir files (same form as -o OUT.obj), -o, the
+// layout picture and the CSV (each all-or-nothing) and prints one "wrote ..." line per output.
+// Throws IoError naming a file that cannot be written.
 void write_exports(const Args& args, const Input& input, const Pipeline& pipeline, Stage final_stage);
 
 }  // namespace bfree::cli
