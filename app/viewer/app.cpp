@@ -416,7 +416,7 @@ void App::frame(Actions& actions) {
     glClearColor(0.09f, 0.09f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (doc_)
-        for (int i = 0; i < view_.pane_count; ++i) scene_->draw_pane(*doc_, view_, view_.panes[i], fb_h, scale);
+        for (int i = 0; i < view_.pane_count; ++i) scene_->draw_pane(view_, view_.panes[i], fb_h, scale);
     glViewport(0, 0, fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -455,6 +455,9 @@ int App::run() {
         refresh_statistics();
         Actions actions;
         if (options_.headless()) script_step(actions);
+        if (timed_frames_ > 0 && spin_pane_ != kSpinNone)
+            for (int i = 0; i < view_.pane_count; ++i)
+                if (spin_pane_ == kSpinAll || spin_pane_ == i) view_.panes[i].camera3d.rotate(2.0f, 0.0f);
         frame(actions);
         take_screenshots();
         if (timed_frames_ > 0) glFinish();
@@ -464,7 +467,7 @@ int App::run() {
         if (timed_frames_ > 0) {
             timed_ms_ += seconds * 1000.0;
             ++timed_count_;
-            --timed_frames_;
+            if (--timed_frames_ == 0) spin_pane_ = kSpinNone;
         }
         if (options_.headless()) {
             if (!script_running() && timed_frames_ == 0 && settle_frames_ == 0) break;

@@ -80,6 +80,8 @@ class App {
     size_t script_pos_ = 0;
     int settle_frames_ = 0;     // frames to render before the next command
     int timed_frames_ = 0;      // `frames N` left to render
+    static constexpr int kSpinAll = 4, kSpinNone = -1;
+    int spin_pane_ = kSpinNone;  // `spin`: the pane turning during timed frames
     double timed_ms_ = 0;
     int timed_count_ = 0;
     int wait_frames_ = 0;       // frames spent in the current waiting command

@@ -75,6 +75,12 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         timed_frames_ = number(c, 1);
         return true;
     }
+    if (w == "spin") {
+        // spin PANE|all N: orbit 2 degrees per frame for N timed frames (frame timings while moving)
+        spin_pane_ = c.words.at(1) == "all" ? kSpinAll : pane_index(c, view_.pane_count);
+        timed_frames_ = number(c, 2);
+        return true;
+    }
     if (w == "screenshot") {
         if (!idle) return false;
         if (c.words.size() < 2) throw std::invalid_argument("screenshot FILE [PANE]");

@@ -172,22 +172,25 @@ void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm
     stage_mesh_[k]->draw();
 }
 
-void Scene::draw_pane(const Document& doc, const ViewState& view, const PaneState& pane, int framebuffer_height,
-                      float pixel_scale) const {
-    (void)doc;
+void Scene::draw_pane(const ViewState& view, const PaneState& pane, int framebuffer_height, float pixel_scale) const {
+    // Straight into the back buffer: per-pane offscreen caches were tried and are 2-3x slower
+    // on llvmpipe (every framebuffer switch is a sync point).
     const int x = int(pane.rect.x * pixel_scale), w = int(pane.rect.w * pixel_scale);
     const int h = int(pane.rect.h * pixel_scale);
     const int y = framebuffer_height - int((pane.rect.y + pane.rect.h) * pixel_scale);
+    if (w <= 0 || h <= 0) return;
     glViewport(x, y, w, h);
     glScissor(x, y, w, h);
     glEnable(GL_SCISSOR_TEST);
+    render_pane(view, pane, w, h, pixel_scale);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const {
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!stage_ready_[int(pane.stage)]) {
-        glDisable(GL_SCISSOR_TEST);
-        return;
-    }
-    const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+    if (!stage_ready_[int(pane.stage)]) return;
+    const float aspect = float(w) / float(h);
     const bool uv = pane.view == PaneView::UV;
     const glm::mat4 mv = uv ? glm::mat4(1) : pane.camera3d.view();
     const glm::mat4 mvp = uv ? pane.camera2d.matrix(aspect) : pane.camera3d.projection(aspect) * mv;
@@ -212,7 +215,6 @@ void Scene::draw_pane(const Document& doc, const ViewState& view, const PaneStat
     }
     glLineWidth(1.0f);
     glDisable(GL_DEPTH_TEST);
-    glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace bfree::viewer

@@ -21,8 +21,7 @@ class Scene {
     void sync(const Document& doc, const ViewState& view, const HeatmapRanges& ranges);
     void set_preview(const Document& doc, const std::vector<int>& path);
     // Draws pane.rect (window pixels) with `pixel_scale` framebuffer pixels per window pixel.
-    void draw_pane(const Document& doc, const ViewState& view, const PaneState& pane, int framebuffer_height,
-                   float pixel_scale) const;
+    void draw_pane(const ViewState& view, const PaneState& pane, int framebuffer_height, float pixel_scale) const;
     // Fits the pane's pending cameras to the mesh and the stage's UV layout.
     void fit(PaneState& pane) const;
     bool has_stage(Stage s) const { return stage_ready_[int(s)]; }
@@ -32,6 +31,7 @@ class Scene {
     void upload_cut_overlay(const Document& doc);
     void upload_uv_lines(const Document& doc);
     void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
+    void render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const;
 
     render::ShaderProgram surface_, line_;
     std::array<std::unique_ptr<render::GpuMesh>, kNumStages> stage_mesh_;
@@ -42,6 +42,7 @@ class Scene {
     glm::vec3 center_ = glm::vec3(0);
     float radius_ = 1;
     int result_revision_ = -1, cut_revision_ = -1;
+
     // What the colours were made from, per stage.
     struct ColorKey {
         int revision = -1;
