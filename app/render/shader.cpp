@@ -17,19 +17,29 @@ std::string read_text(const std::string& path) {
     return ss.str();
 }
 
+// Throws with the info log when `status` of the shader or program `id` is not set.
+using GetIv = void (*)(GLuint, GLenum, GLint*);
+using GetLog = void (*)(GLuint, GLsizei, GLsizei*, GLchar*);
+void require_status(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, const std::string& what) {
+    GLint ok = 0;
+    get_iv(id, status, &ok);
+    if (ok) return;
+    char log[2048] = {};
+    get_log(id, sizeof log, nullptr, log);
+    throw std::runtime_error(what + ": " + log);
+}
+
 GLuint compile(GLenum type, const std::string& path) {
     const std::string src = read_text(path);
     const char* text = src.c_str();
     const GLuint id = glCreateShader(type);
     glShaderSource(id, 1, &text, nullptr);
     glCompileShader(id);
-    GLint ok = 0;
-    glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetShaderInfoLog(id, sizeof log, nullptr, log);
+    try {
+        require_status(id, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, path);
+    } catch (...) {
         glDeleteShader(id);
-        throw std::runtime_error(path + ": " + log);
+        throw;
     }
     return id;
 }
@@ -50,13 +60,7 @@ void ShaderProgram::load(const std::string& name) {
     glLinkProgram(id_);
     glDeleteShader(vs);
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-        throw std::runtime_error(name + ": link failed: " + log);
-    }
+    require_status(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, name + ": link failed");
 }
 
 void ShaderProgram::set(const char* name, const glm::mat4& m) const {

@@ -148,10 +148,11 @@ void App::open_file(const std::string& path) {
         doc_ = std::move(doc);
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true;
-        log("opened " + path + " (" + doc_->report.topology() + ", " + doc_->check.message + ")");
+        log("opened " + path + " (" + doc_->check.message + ")");
         if (std::find(view_.recent.begin(), view_.recent.end(), path) == view_.recent.end())
             view_.recent.insert(view_.recent.begin(), path);
-        submit(rebuild_job(*doc_));
+        if (doc_->check.is_disk) submit(rebuild_job(*doc_));
+        else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what() + (doc_ ? " (the current mesh stays loaded)" : ""));
     }

@@ -138,6 +138,11 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
         if (c.words.size() > 3) view_.export_heatmap = c.words[3] == "qc" ? 1 : c.words[3] == "area" ? 2 : 0;
         actions.push_back(make_action(T::Export, int(*s), c.words.at(1)));
+    } else if (w == "drop") {
+        // The path a file dropped on the window takes (glfwSetDropCallback).
+        std::vector<const char*> paths;
+        for (size_t i = 1; i < c.words.size(); ++i) paths.push_back(c.words[i].c_str());
+        on_drop(int(paths.size()), paths.data());
     } else if (w == "fit") actions.push_back(make_action(T::FitAll));
     else if (w == "panes") {
         const int n = number(c, 1);

@@ -37,19 +37,11 @@ void CutEditor::set(std::vector<std::vector<int>> polylines, std::vector<int> pi
     now_ = {std::move(polylines), std::move(picks), false};
 }
 
-bool CutEditor::undo() {
-    if (undo_.empty()) return false;
-    redo_.push_back(now_);
-    now_ = undo_.back();
-    undo_.pop_back();
-    return true;
-}
-
-bool CutEditor::redo() {
-    if (redo_.empty()) return false;
-    undo_.push_back(now_);
-    now_ = redo_.back();
-    redo_.pop_back();
+bool CutEditor::step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+    if (from.empty()) return false;
+    to.push_back(now_);
+    now_ = from.back();
+    from.pop_back();
     return true;
 }
 

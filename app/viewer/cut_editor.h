@@ -22,8 +22,8 @@ class CutEditor {
     // Replaces everything (a loaded file, an auto cut); undoable.
     void set(std::vector<std::vector<int>> polylines, std::vector<int> picks);
     void clear() { set({}, {}); }
-    bool undo();
-    bool redo();
+    bool undo() { return step_history(undo_, redo_); }
+    bool redo() { return step_history(redo_, undo_); }
     bool can_undo() const { return !undo_.empty(); }
     bool can_redo() const { return !redo_.empty(); }
     // Forgets the history too (a new mesh).
@@ -38,6 +38,8 @@ class CutEditor {
         bool open = false;
     };
     void push();
+    // Moves the current state onto `to` and the last of `from` into place.
+    bool step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
     Snapshot now_;
     std::vector<Snapshot> undo_, redo_;
 };

@@ -96,7 +96,8 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_seconds = out.seconds;
     doc.pipeline_error = out.error;
-    if (!out.pipeline) return "error: " + out.error + " (the previous results stay on screen)";
+    if (!out.pipeline)
+        return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");
     doc.pipeline = std::move(out.pipeline);
     doc.disk = std::move(out.disk);
     doc.records = std::move(out.records);

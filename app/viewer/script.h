@@ -7,7 +7,7 @@
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
 //   wireframe on|off | flat on|off | cells N | style checker|grid | lock on|off
 //   orbit PANE YAW PITCH | zoom PANE F | fit
-//   open MESH | loadcut FILE | savecut FILE
+//   open MESH | loadcut FILE | savecut FILE | drop FILE...   (drop: as if dropped on the window)
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
 //   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)

@@ -78,6 +78,15 @@ bad_input)
     test "$(grep -c 'error:' "$out.log")" -ge 3
     grep -q "state: mesh .*bunny.off .* disk 1" "$out.log"
     check contrast "$out.png" 430 60 280 200 300 ;;
+drop_files)
+    # Files dropped on the window: a mesh replaces the mesh, a cut file applies to it.
+    script "drop $src/tests/data/pig.off" "wait" "print" "drop $src/assets/bunny.off" "wait" \
+           "drop $src/assets/bunny.cut" "wait" "print" "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    grep -q "state: mesh .*pig.off picks 0 polylines 0 cut_edges 0 disk 1" "$out.log"
+    grep -q "state: mesh .*bunny.off .* cut_edges 337 disk 1" "$out.log"
+    tail -5 "$out.log" | grep -q "stage fixed-qh done"
+    check contrast "$out.png" 430 60 280 200 300 ;;
 export)
     # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
     script "export $out.glb fixed-qh qc" "export $out.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
