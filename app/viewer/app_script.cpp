@@ -88,6 +88,11 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         screenshots_.push_back({c.words[1], pane});
         return true;
     }
+    if (w == "screenshot-now") {
+        // Without waiting for the pipeline: shows the progress bar and the UI while it runs.
+        screenshots_.push_back({c.words.at(1), -1});
+        return true;
+    }
     if (w == "print") {
         print_state();
         return true;
@@ -170,6 +175,10 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "lock") view_.lock_range = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);
     else if (w == "help") view_.show_help = on_off(c);
+    else if (w == "openui") {
+        view_.show_open = true;
+        if (c.words.size() > 1) view_.open_path = c.words[1];
+    }
     else if (w == "cells") view_.checker_cells = float(number(c, 1));
     else if (w == "style") view_.checker_style = c.words.at(1) == "grid" ? 1 : 0;
     else if (w == "orbit") {
