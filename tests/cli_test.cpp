@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/cut/cut_io.h"
 #include "core/mesh/shapes.h"
 #include "tests/test_util.h"
 
@@ -228,6 +229,11 @@ TEST(CliCut, ThroughAutoAndFormats) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("before: closed genus 0"), std::string::npos);
     EXPECT_NE(read_text(d + "/a.paths").find("path 0 100 200"), std::string::npos);
+    // A torus: a meridian loop plus a dangling branch; --prune keeps the loop only.
+    const std::string ring = write_obj(d + "/torus.obj", torus(16, 8));
+    r = run_cli("cut " + ring + " --through 0,1,2,3,4,5,6,7,0/0,8,16 --prune -o " + d + "/pruned.cut");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(parse_cut_file("p.cut", read_text(d + "/pruned.cut"), 128).edges.rows(), 8);
     r = run_cli("cut " + ball + " --auto -o " + d + "/auto.selection.txt");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("after:  disk"), std::string::npos);

@@ -42,7 +42,7 @@ std::vector<std::vector<int>> parse_through(const std::string& text) {
 }  // namespace
 
 int cmd_cut(int argc, char** argv) {
-    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes"});
+    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes", "--prune"});
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
     if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
     if (args.has("--through") && (args.has("--landmarks") || args.has("--cut-holes")))
@@ -70,7 +70,8 @@ int cmd_cut(int argc, char** argv) {
     } catch (const TopologyError& e) {
         throw TopologyError(in.path + ": " + e.what());
     }
-    const EdgeList edges = polyline_edges(paths);
+    // --prune drops branches that end inside the surface (slits that open nothing needed).
+    const EdgeList edges = args.has("--prune") ? prune_dangling(in.file.mesh, polyline_edges(paths)) : polyline_edges(paths);
     const CutCheck check = check_cut(in.file.mesh, edges);
     std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
               << edges.rows() << " cut edges)\n";

@@ -23,8 +23,9 @@ commands:
       -o also takes OUT.glb or OUT.gltf (textured with a checker, like OUT.obj's .mtl/.png)
   metrics UVMESH.obj|UVMESH.glb|UVMESH.gltf [--json]
       METRICS.md summary of any OBJ with texture coordinates or glTF with TEXCOORD_0
-  cut MESH (--through i,j,k[/l,m,...] | --auto [--landmarks N] [--cut-holes]) -o CUTFILE
+  cut MESH (--through i,j,k[/l,m,...] | --auto [--landmarks N] [--cut-holes]) [--prune] -o CUTFILE
       cut along shortest paths through picked vertices, or automatically into a disk;
+      --prune drops branches that end inside the surface;
       CUTFILE: edge list, *.selection.txt (CGAL) or *.paths (picked vertices)
 
 exit codes: 0 ok, 1 usage, 2 bad input or I/O, 3 topology or solver failure
