@@ -2,8 +2,10 @@
 in vec3 v_view_pos;
 in vec3 v_normal;
 in vec2 v_uv;
-in vec4 v_color;
-in vec3 v_bary;
+
+uniform samplerBuffer face_colors;  // RGBA per face; alpha 1: forced (flipped, degenerate)
+uniform int solid;                  // 1: wireframe pass, every fragment `solid_color`
+uniform vec3 solid_color;
 
 uniform int uv_mode;
 uniform int use_checker;     // 1: checkerboard through the UVs, 0: per-face heatmap colour
@@ -11,7 +13,6 @@ uniform int checker_style;   // 0: checker, 1: grid lines
 uniform float checker_freq;  // cells per UV unit
 uniform vec2 checker_origin;
 uniform int flat_shading;
-uniform int wireframe;
 uniform vec3 checker_light;
 uniform vec3 checker_dark;
 
@@ -32,8 +33,13 @@ float grid(vec2 p) {
 }
 
 void main() {
+    if (solid == 1) {
+        frag_color = vec4(solid_color, 1.0);
+        return;
+    }
+    vec4 face = texelFetch(face_colors, gl_PrimitiveID);
     vec3 base;
-    if (use_checker == 1 && v_color.a < 0.5) {
+    if (use_checker == 1 && face.a < 0.5) {
         vec2 p = (v_uv - checker_origin) * checker_freq;
         if (checker_style == 0) {
             base = mix(checker_dark, checker_light, checker(p));
@@ -41,7 +47,7 @@ void main() {
             base = mix(checker_light, checker_dark * 0.6, grid(p));
         }
     } else {
-        base = v_color.rgb;
+        base = face.rgb;
     }
     vec3 c = base;
     if (uv_mode == 0) {
@@ -50,12 +56,6 @@ void main() {
         vec3 l = normalize(vec3(0.3, 0.5, 1.0));
         float diffuse = abs(dot(n, l));  // two-sided: cut surfaces show their inside
         c = base * (0.35 + 0.65 * diffuse);
-    }
-    if (wireframe == 1) {
-        vec3 d = fwidth(v_bary);
-        vec3 a = smoothstep(vec3(0.0), d * 1.2, v_bary);
-        float edge = 1.0 - min(min(a.x, a.y), a.z);
-        c = mix(c, vec3(0.08), edge * 0.7);
     }
     frag_color = vec4(c, 1.0);
 }

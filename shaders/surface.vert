@@ -1,10 +1,8 @@
 #version 330 core
-// One corner per vertex (glDrawArrays on unindexed triangles), so gl_VertexID % 3 is the corner
-// and per-face colours need no provoking-vertex tricks.
+// Indexed cut-mesh vertices; per-face colours come from a buffer texture in the fragment shader.
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
-layout(location = 3) in vec4 color;
 
 uniform mat4 mvp;
 uniform mat4 model_view;
@@ -13,8 +11,6 @@ uniform int uv_mode;  // 1: lay the mesh out at its UVs (2D view)
 out vec3 v_view_pos;
 out vec3 v_normal;
 out vec2 v_uv;
-out vec4 v_color;
-out vec3 v_bary;
 
 void main() {
     vec3 p = uv_mode == 1 ? vec3(uv, 0.0) : position;
@@ -22,7 +18,4 @@ void main() {
     v_view_pos = (model_view * vec4(p, 1.0)).xyz;
     v_normal = mat3(model_view) * normal;
     v_uv = uv;
-    v_color = color;
-    int c = gl_VertexID % 3;
-    v_bary = vec3(c == 0, c == 1, c == 2);
 }

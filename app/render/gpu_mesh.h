@@ -1,6 +1,8 @@
 #pragma once
-// A triangle mesh on the GPU, one vertex per corner (unindexed) so faces can carry their own
-// colour and the UV layout can differ from the 3D connectivity along seams.
+// A triangle mesh on the GPU: indexed vertices of the cut mesh (so the UV layout differs from the
+// 3D connectivity only along seams) and one RGBA colour per face in a buffer texture, read with
+// gl_PrimitiveID. Indexed drawing shades each vertex once instead of once per corner, which is
+// most of a frame on llvmpipe.
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -9,7 +11,7 @@
 
 namespace bfree::render {
 
-struct CornerVertex {
+struct MeshVertex {
     glm::vec3 position;
     glm::vec3 normal;
     glm::vec2 uv;
@@ -22,16 +24,16 @@ class GpuMesh {
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    // corners: 3 per triangle.
-    void upload(const std::vector<CornerVertex>& corners);
-    // colors: one RGBA per corner (alpha 1 forces the colour even in checker mode).
+    // triangles: 3 vertex indices per face.
+    void upload(const std::vector<MeshVertex>& vertices, const std::vector<unsigned>& triangles);
+    // colors: one RGBA per face (alpha 1 forces the colour even in checker mode).
     void upload_colors(const std::vector<glm::vec4>& colors);
-    void draw() const;
-    int corner_count() const { return count_; }
+    // Binds the face colours to texture unit `unit` and draws.
+    void draw(int unit) const;
 
   private:
-    GLuint vao_ = 0, vbo_ = 0, color_vbo_ = 0;
-    int count_ = 0;
+    GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, color_buffer_ = 0, color_texture_ = 0;
+    int index_count_ = 0;
 };
 
 }  // namespace bfree::render

@@ -82,19 +82,18 @@ float colorbar_position(float v, const ValueRange& range) {
     return std::clamp((v - range.lo) / (range.hi - range.lo), 0.0f, 1.0f);
 }
 
-std::vector<glm::vec4> corner_colors(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range) {
+std::vector<glm::vec4> face_rgba(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range) {
     const FaceDistortion& d = doc.distortion[int(stage)];
     const int faces = doc.disk.mesh.num_faces();
-    std::vector<glm::vec4> out(size_t(faces) * 3, glm::vec4(0.8f, 0.8f, 0.8f, 0.0f));
+    std::vector<glm::vec4> out(size_t(faces), glm::vec4(0.8f, 0.8f, 0.8f, 0.0f));
     if (int(d.qc.size()) != faces) return out;
     const std::vector<float> values = face_values(d, mode);
     const render::Colormap map = colormap_of(mode);
     for (int f = 0; f < faces; ++f) {
-        glm::vec4 c(0.8f, 0.8f, 0.8f, 0.0f);
-        if (d.flipped[f]) c = glm::vec4(render::kFlipColor, 1.0f);
-        else if (d.degenerate[f]) c = glm::vec4(render::kDegenerateColor, 1.0f);
-        else if (mode != ColorMode::Checker) c = glm::vec4(render::colormap(map, colorbar_position(values[f], range)), 0.0f);
-        for (int k = 0; k < 3; ++k) out[size_t(f) * 3 + k] = c;
+        if (d.flipped[f]) out[f] = glm::vec4(render::kFlipColor, 1.0f);
+        else if (d.degenerate[f]) out[f] = glm::vec4(render::kDegenerateColor, 1.0f);
+        else if (mode != ColorMode::Checker)
+            out[f] = glm::vec4(render::colormap(map, colorbar_position(values[f], range)), 0.0f);
     }
     return out;
 }

@@ -29,8 +29,8 @@ render::Colormap colormap_of(ColorMode mode);
 float colorbar_position(float v, const ValueRange& range);
 // What the colorbar says: "QC = s1/s2", "log area ratio", "angle error (deg)".
 const char* quantity_label(ColorMode mode);
-// RGBA per corner for the GPU (alpha 1: forced colour, also drawn in checker mode).
-std::vector<glm::vec4> corner_colors(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range);
+// RGBA per face for the GPU (alpha 1: forced colour, also drawn in checker mode).
+std::vector<glm::vec4> face_rgba(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range);
 
 }  // namespace bfree::viewer
 

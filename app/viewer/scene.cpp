@@ -62,7 +62,7 @@ void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges
         const ValueRange r = view.color == ColorMode::Checker ? ValueRange{} : shown_range(view, ranges, Stage(k));
         const ColorKey key{doc.result_revision, view.color, r.lo, r.hi};
         if (key == color_key_[k]) continue;
-        stage_mesh_[k]->upload_colors(corner_colors(doc, Stage(k), view.color, r));
+        stage_mesh_[k]->upload_colors(face_rgba(doc, Stage(k), view.color, r));
         color_key_[k] = key;
     }
 }
@@ -77,26 +77,26 @@ void Scene::upload_stages(const Document& doc) {
     }
     center_ = (lo + hi) * 0.5f;
     radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
+    std::vector<unsigned> triangles(size_t(disk.num_faces()) * 3);
+    for (int f = 0; f < disk.num_faces(); ++f)
+        for (int c = 0; c < 3; ++c) triangles[size_t(f) * 3 + c] = unsigned(disk.F(f, c));
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& rec = doc.records[k];
         stage_ready_[k] = rec.state == StageState::Done && rec.result.UV.rows() == disk.num_vertices();
         color_key_[k] = ColorKey{};
         if (!stage_ready_[k]) continue;
         const RowMatrix2d& UV = rec.result.UV;
-        std::vector<render::CornerVertex> corners(size_t(disk.num_faces()) * 3);
+        std::vector<render::MeshVertex> vertices(disk.num_vertices());
         glm::vec2 uv_lo(1e30f), uv_hi(-1e30f);
-        for (int f = 0; f < disk.num_faces(); ++f) {
-            for (int c = 0; c < 3; ++c) {
-                const int v = disk.F(f, c);
-                const glm::vec2 uv(UV(v, 0), UV(v, 1));
-                corners[size_t(f) * 3 + c] = {row3(disk.V, v), normals[doc.disk.to_original[v]], uv};
-                uv_lo = glm::min(uv_lo, uv);
-                uv_hi = glm::max(uv_hi, uv);
-            }
+        for (int v = 0; v < disk.num_vertices(); ++v) {
+            const glm::vec2 uv(UV(v, 0), UV(v, 1));
+            vertices[v] = {row3(disk.V, v), normals[doc.disk.to_original[v]], uv};
+            uv_lo = glm::min(uv_lo, uv);
+            uv_hi = glm::max(uv_hi, uv);
         }
         uv_lo_[k] = uv_lo;
         uv_hi_[k] = uv_hi;
-        stage_mesh_[k]->upload(corners);
+        stage_mesh_[k]->upload(vertices, triangles);
     }
 }
 
@@ -166,10 +166,23 @@ void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm
     surface_.set("checker_freq", view.checker_cells / std::max(std::max(extent.x, extent.y), 1e-9f));
     surface_.set("checker_origin", uv_lo_[k]);
     surface_.set("flat_shading", view.flat_shading ? 1 : 0);
-    surface_.set("wireframe", view.wireframe ? 1 : 0);
     surface_.set("checker_light", glm::vec3(0.93f, 0.92f, 0.88f));
     surface_.set("checker_dark", glm::vec3(0.22f, 0.36f, 0.62f));
-    stage_mesh_[k]->draw();
+    surface_.set("face_colors", 0);
+    surface_.set("solid", 0);
+    // The wireframe pass draws edges as lines; the fill is pushed back so they win the depth test.
+    if (view.wireframe) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);
+    }
+    stage_mesh_[k]->draw(0);
+    if (!view.wireframe) return;
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    surface_.set("solid", 1);
+    surface_.set("solid_color", glm::vec3(0.1f, 0.1f, 0.12f));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    stage_mesh_[k]->draw(0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
 void Scene::draw_pane(const ViewState& view, const PaneState& pane, int framebuffer_height, float pixel_scale) const {
