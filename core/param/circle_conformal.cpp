@@ -16,9 +16,12 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     const SparseMatrix L = cotan ? cotan_laplacian(mesh) : mean_value_laplacian(mesh);
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too.
-    r.UV = cotan && cache ? solve_with_fixed_shared(L, outer, circle, {pinned_vertex(mesh)}, *cache, "circle", r.solve)
-                          : solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
+    // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too,
+    // when the outer loop is short: ordered last, its vertices form a dense block of the factor
+    // (measured: 5,008 boundary vertices at 1.25M faces cost 7 s more than they save).
+    const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary;
+    r.UV = share ? solve_with_fixed_shared(L, outer, circle, {pinned_vertex(mesh)}, *cache, "circle", r.solve)
+                 : solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
     r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

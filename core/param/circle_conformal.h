@@ -11,6 +11,10 @@ struct CircleParams {
     Weights weights = Weights::Cotan;
 };
 
+// Longest outer loop for which stage 0 solves with the leading block of stage 1's factor
+// (METHOD.md "Solving"); its dense trailing block costs about n_B^3 / 3 flops.
+constexpr size_t kMaxSharedBoundary = 1500;
+
 // mesh: a disk (holes allowed). Throws TopologyError without boundary, SolverError on failure.
 StageResult circle_conformal(const Mesh& mesh, const CircleParams& params = {}, SolverCache* cache = nullptr);
 

@@ -204,7 +204,13 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
                                              const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
     Impl::Entry* e = impl_->find(Pattern(A));
     info.reused_analysis = e != nullptr && e->perm.size() > 0;
-    if (!info.reused_analysis) e = &impl_->analyze(A, leading_first_ordering(A, leading), info);
+    if (!info.reused_analysis) {
+        const auto t0 = Clock::now();
+        Permutation order = leading_first_ordering(A, leading);
+        const double ordering = seconds_since(t0);
+        e = &impl_->analyze(A, std::move(order), info);
+        info.analyze_seconds += ordering;  // the constrained ordering is part of the analysis
+    }
     impl_->factorize(*e, A, stage, info);
     const auto t0 = Clock::now();
     // Rows of the leading block are 0..m-1 after the permutation; pad with zeros, forward

@@ -4,6 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/CholmodSupport>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <map>
 #include <memory>
 #include <random>
@@ -87,6 +92,63 @@ void BM_CholmodFloor(benchmark::State& state) {
     state.counters["faces"] = m.num_faces();
 }
 BENCHMARK(BM_CholmodFloor)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The pipeline's solve time (analyses + factorizations + solves of all stages) against one
+// analyze + factorize + two-column solve of the same mesh's pinned cotangent Laplacian, in the
+// same run; the ratio is the issue-6 target (<= 2.5).
+void BM_SolveRatio(benchmark::State& state) {
+    const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
+    const SparseMatrix L = cotan_laplacian(m);
+    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
+    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
+    double solve = 0, floor = 0;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
+        llt.compute(A);
+        Eigen::MatrixXd X = llt.solve(B);
+        benchmark::DoNotOptimize(X.data());
+        floor = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Pipeline p(m);
+        if (!p.run_all()) state.SkipWithError("pipeline failed");
+        solve = 0;
+        for (int k = 0; k < kNumStages; ++k) {
+            const SolveInfo& s = p.record(Stage(k)).result.solve;
+            solve += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
+        }
+    }
+    state.counters["faces"] = m.num_faces();
+    state.counters["floor_s"] = floor;
+    state.counters["pipeline_solve_s"] = solve;
+    state.counters["ratio"] = solve / floor;
+}
+BENCHMARK(BM_SolveRatio)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The whole `bfree param` process on the 1.25M-face camel disk (written to an OBJ first):
+// wall seconds, and the peak RSS the report records.
+void BM_CliMillionFaces(benchmark::State& state) {
+    const Mesh& m = camel_disk(3);
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    const std::string mesh = dir + "/bfree_bench_camel_1m.obj", report = dir + "/bfree_bench_report.json";
+    {
+        std::ofstream out(mesh);
+        out.precision(17);
+        for (int i = 0; i < m.num_vertices(); ++i) out << "v " << m.V(i, 0) << ' ' << m.V(i, 1) << ' ' << m.V(i, 2) << '\n';
+        for (int f = 0; f < m.num_faces(); ++f)
+            out << "f " << m.F(f, 0) + 1 << ' ' << m.F(f, 1) + 1 << ' ' << m.F(f, 2) + 1 << '\n';
+    }
+    double rss = 0;
+    for (auto _ : state) {
+        const std::string cmd = std::string(BFREE_CLI) + " param " + mesh + " -o " + dir + "/bfree_bench_out.obj --report " +
+                                report + " > /dev/null";
+        if (std::system(cmd.c_str()) != 0) state.SkipWithError("bfree param failed");
+        std::ifstream in(report);
+        rss = nlohmann::json::parse(in)["peak_rss_mb"].get<double>();
+    }
+    state.counters["faces"] = m.num_faces();
+    state.counters["peak_rss_mb"] = rss;
+}
+BENCHMARK(BM_CliMillionFaces)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // A cut edit on the 78K-face camel: every stage recomputed (what the viewer does live).
 void BM_CutEditRerun(benchmark::State& state) {
