@@ -71,6 +71,7 @@ if(BFREE_BUILD_VIEWER)
       viewer/panels.cpp
       viewer/picker.cpp
       viewer/pipeline_runner.cpp
+      viewer/recent_files.cpp
       viewer/scene.cpp
       viewer/script.cpp
       viewer/seams.cpp)

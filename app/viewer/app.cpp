@@ -13,6 +13,7 @@
 #include "app/io/report.h"
 #include "app/render/screenshot.h"
 #include "app/viewer/panels.h"
+#include "app/viewer/recent_files.h"
 #include "core/mesh/mesh_io.h"
 
 namespace bfree::viewer {
@@ -122,18 +123,27 @@ void App::load_initial() {
         mesh = std::string(BFREE_ASSET_DIR) + "/bunny.off";
         if (cut.empty()) cut = std::string(BFREE_ASSET_DIR) + "/bunny.cut";
     }
+    if (!options_.headless()) view_.recent = load_recent_files();
     try {
         doc_ = load_document(mesh, "");
         doc_->generation = next_generation_++;
-        view_.recent.push_back(mesh);
+        add_recent(mesh);
         if (!cut.empty()) {
             load_cut(*doc_, cut);
-            view_.recent.push_back(cut);
+            add_recent(cut);
         }
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
     }
     if (doc_) submit(rebuild_job(*doc_));
+}
+
+void App::add_recent(const std::string& path) {
+    const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+    remember_recent(view_.recent, absolute);
+    if (options_.headless()) return;  // tests leave the user's config alone
+    const std::string error = save_recent_files(view_.recent);
+    if (!error.empty()) log("error: " + error);
 }
 
 void App::open_file(const std::string& path) {
@@ -149,8 +159,7 @@ void App::open_file(const std::string& path) {
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true;
         log("opened " + path + " (" + doc_->check.message + ")");
-        if (std::find(view_.recent.begin(), view_.recent.end(), path) == view_.recent.end())
-            view_.recent.insert(view_.recent.begin(), path);
+        add_recent(path);
         if (doc_->check.is_disk) submit(rebuild_job(*doc_));
         else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
     } catch (const std::exception& e) {
@@ -173,7 +182,11 @@ void App::apply_cut_action(const Action& a) {
     Document& d = *doc_;
     try {
         switch (a.type) {
-            case Action::Type::LoadCut: load_cut(d, a.text); log("loaded cut " + a.text); break;
+            case Action::Type::LoadCut:
+                load_cut(d, a.text);
+                log("loaded cut " + a.text);
+                add_recent(a.text);
+                break;
             case Action::Type::SaveCut: save_cut(d, a.text); log("saved cut to " + a.text); return;
             case Action::Type::PickVertex:
                 if (a.index < 0 || a.index >= d.mesh.num_vertices()) throw std::invalid_argument("no vertex " + std::to_string(a.index));

@@ -43,6 +43,7 @@ class App {
     void apply(const Action& action);
     void apply_cut_action(const Action& action);
     void open_file(const std::string& path);
+    void add_recent(const std::string& path);
     void cut_edited();
     void submit(PipelineJob job);
     void export_map(const std::string& path, Stage stage);
