@@ -44,8 +44,9 @@ SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<
     SparseMatrix L(n, n);
     std::vector<int> outer(n + 1, 0), inner;
     inner.reserve(rows.size() / 2);
+#pragma omp parallel for schedule(static)
+    for (int col = 0; col < n; ++col) std::sort(rows.begin() + start[col], rows.begin() + start[col + 1]);
     for (int col = 0; col < n; ++col) {
-        std::sort(rows.begin() + start[col], rows.begin() + start[col + 1]);
         for (int k = start[col]; k < start[col + 1]; ++k)
             if (k == start[col] || rows[k] != rows[k - 1]) inner.push_back(rows[k]);
         outer[col + 1] = static_cast<int>(inner.size());

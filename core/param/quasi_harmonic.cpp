@@ -1,5 +1,6 @@
 #include "core/param/quasi_harmonic.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/error.h"
@@ -13,27 +14,37 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// First face whose block is not finite, or -1; the loop runs on all cores (exceptions cannot
+// leave an OpenMP loop, so the check is a reduction).
+template <typename Block>
+int first_non_finite(const std::vector<Block>& blocks) {
+    int first = static_cast<int>(blocks.size());
+#pragma omp parallel for reduction(min : first) schedule(static)
+    for (int f = 0; f < int(blocks.size()); ++f)
+        if (!blocks[f].allFinite()) first = std::min(first, f);
+    return first == int(blocks.size()) ? -1 : first;
+}
+
 std::vector<Eigen::Matrix2d> tensors_of(const Mesh& mesh, const FaceTensors& t, Tensor option,
                                         const std::string& stage) {
     std::vector<Eigen::Matrix2d> M(mesh.num_faces());
-    for (int f = 0; f < mesh.num_faces(); ++f) {
+#pragma omp parallel for schedule(static)
+    for (int f = 0; f < mesh.num_faces(); ++f)
         M[f] = option == Tensor::Inverse ? tensor_inverse(t, f) : tensor_literal(t, f);
-        if (!M[f].allFinite())
-            throw SolverError(stage + ": tensor of face " + std::to_string(f) +
-                              " is not finite (its triangle in the previous map is degenerate)");
-    }
+    if (const int f = first_non_finite(M); f >= 0)
+        throw SolverError(stage + ": tensor of face " + std::to_string(f) +
+                          " is not finite (its triangle in the previous map is degenerate)");
     return M;
 }
 
 std::vector<Eigen::Matrix3d> stiffness_blocks(const Mesh& mesh, const FaceTensors& t,
                                               const std::vector<Eigen::Matrix2d>& M, const std::string& stage) {
     std::vector<Eigen::Matrix3d> K(mesh.num_faces());
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-        K[f] = tensor_stiffness(t.planar[f], M[f]);
-        if (!K[f].allFinite())
-            throw SolverError(stage + ": stiffness of face " + std::to_string(f) +
-                              " is not finite (zero-area triangle in the previous map)");
-    }
+#pragma omp parallel for schedule(static)
+    for (int f = 0; f < mesh.num_faces(); ++f) K[f] = tensor_stiffness(t.planar[f], M[f]);
+    if (const int f = first_non_finite(K); f >= 0)
+        throw SolverError(stage + ": stiffness of face " + std::to_string(f) +
+                          " is not finite (zero-area triangle in the previous map)");
     return K;
 }
 
