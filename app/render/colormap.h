@@ -19,7 +19,8 @@ glm::vec3 viridis(float t);
 glm::vec3 diverging(float t);
 glm::vec3 colormap(Colormap map, float t);
 
-// Distinct colours for seams (cut chains); index wraps around.
+// Distinct colours for seams (cut chains), none yellow (boundary loops) or magenta (flips);
+// index wraps around.
 glm::vec3 seam_color(int index);
 
 }  // namespace bfree::render

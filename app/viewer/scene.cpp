@@ -212,14 +212,14 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     line_.use();
     line_.set("mvp", mvp);
     line_.set("round_points", 0);
-    line_.set("depth_bias", uv ? 0.0f : 0.0015f);
+    line_.set("depth_bias", uv ? 0.0f : 0.003f);
     line_.set("point_size", 1.0f);
     if (uv) glDisable(GL_DEPTH_TEST);
     glLineWidth(std::max(2.0f * pixel_scale, 1.0f));
     if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
     else boundary_->draw(GL_LINES);
     if (!uv && view.show_seams) {
-        glLineWidth(3.0f * pixel_scale);
+        glLineWidth(4.0f * pixel_scale);
         seams_->draw(GL_LINES);
         preview_->draw(GL_LINES);
         line_.set("round_points", 1);
