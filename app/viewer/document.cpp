@@ -7,7 +7,7 @@
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/error.h"
-#include "core/mesh/mesh_io.h"
+#include "app/io/mesh_loader.h"
 
 namespace bfree::viewer {
 namespace {
@@ -25,7 +25,7 @@ std::string job_name(const Document& doc) {
 std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path) {
     auto doc = std::make_unique<Document>();
     doc->path = mesh_path;
-    MeshFile file = read_mesh(mesh_path);
+    MeshFile file = load_mesh_file(mesh_path);  // OBJ/OFF/PLY/STL and glTF/GLB
     doc->mesh = std::move(file.mesh);
     doc->report = inspect(doc->mesh);
     require_clean(doc->report, mesh_path);
@@ -56,7 +56,9 @@ void save_cut(const Document& doc, const std::string& path) {
 }
 
 void auto_cut(Document& doc, int landmarks) {
-    const AutoCut cut = landmark_tree_cut(doc.mesh, landmarks);
+    // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles,
+    // an annulus's hole joined to the outer loop.
+    const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, false});
     doc.cut.set(cut.paths, cut.landmarks);
     cut_changed(doc);
 }
