@@ -163,6 +163,20 @@ void BM_CutEditRerun(benchmark::State& state) {
 }
 BENCHMARK(BM_CutEditRerun)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The viewer's re-run after a cut edit near 50K faces: CGAL's lion (a disk with 4 holes)
+// Loop-subdivided once (59K faces), cut along a new path, every stage recomputed.
+void BM_CutEditRerun59K(benchmark::State& state) {
+    const Mesh lion = loop_subdivide(load("tests/data/lion.off"));
+    const EdgeGraph graph(lion);
+    const EdgeList edges = polyline_edges({graph.shortest_path(0, lion.num_vertices() / 2)});
+    for (auto _ : state) {
+        Pipeline p(cut_along_edges(lion, edges).mesh);
+        if (!p.run_all()) state.SkipWithError("pipeline failed");
+    }
+    state.counters["faces"] = lion.num_faces();
+}
+BENCHMARK(BM_CutEditRerun59K)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();
