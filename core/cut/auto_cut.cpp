@@ -115,8 +115,9 @@ AutoCut landmark_tree_cut(const Mesh& mesh, int k) {
     return cut;
 }
 
-EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges) {
-    const std::vector<char> on_boundary = boundary_mask(mesh);
+EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges, bool keep_boundary_ends) {
+    const std::vector<char> on_boundary =
+        keep_boundary_ends ? boundary_mask(mesh) : std::vector<char>(mesh.num_vertices(), 0);
     std::vector<std::vector<int>> incident(mesh.num_vertices());
     for (int e = 0; e < edges.rows(); ++e)
         for (int c = 0; c < 2; ++c) incident[edges(e, c)].push_back(e);
@@ -144,18 +145,6 @@ EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges) {
         if (!removed[e]) kept.push_back({edges(e, 0), edges(e, 1)});
     return polyline_edges(kept);
 }
-
-namespace {
-
-// Prunes dangling branches; with `keep_boundary_ends` branches ending on the boundary stay.
-EdgeList prune(const Mesh& mesh, const EdgeList& edges, bool keep_boundary_ends) {
-    if (keep_boundary_ends) return prune_dangling(mesh, edges);
-    Mesh closed_view = mesh;  // prune_dangling treats boundary vertices as ends; hide the boundary
-    closed_view.F.resize(0, 3);
-    return prune_dangling(closed_view, edges);
-}
-
-}  // namespace
 
 EdgeList handle_cut(const Mesh& mesh) {
     // Tree-cotree on the surface with boundary: the shortest-path tree runs along each boundary
@@ -193,9 +182,9 @@ EdgeList handle_cut(const Mesh& mesh) {
     // Cutting only the loops keeps holes as holes; where a loop touches a hole boundary twice
     // that can split the surface, and the branches joining the holes are kept instead.
     const EdgeList all = polyline_edges(loops);
-    const EdgeList loops_only = prune(mesh, all, false);
+    const EdgeList loops_only = prune_dangling(mesh, all, false);
     if (check_cut(mesh, loops_only).is_disk) return loops_only;
-    return prune(mesh, all, true);
+    return prune_dangling(mesh, all, true);
 }
 
 AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {

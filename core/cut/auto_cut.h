@@ -39,8 +39,9 @@ AutoCut landmark_tree_cut(const Mesh& mesh, int k);
 // samples is at least 40% of the first sample distance (a diameter estimate), clamped to [2, 12].
 int default_landmark_count(const Mesh& mesh);
 
-// Removes cut edges that end at a vertex of cut degree 1 not on the mesh boundary, repeatedly.
-EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges);
+// Removes cut edges that end at a vertex of cut degree 1, repeatedly; with keep_boundary_ends,
+// ends on the mesh boundary stay (a path to the boundary is not dangling there).
+EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges, bool keep_boundary_ends = true);
 
 // The 2g-loop cut graph of a genus-g mesh (see above), pruned; empty for genus 0.
 EdgeList handle_cut(const Mesh& mesh);
