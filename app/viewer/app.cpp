@@ -135,7 +135,8 @@ void App::load_initial() {
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
     }
-    if (doc_) submit(rebuild_job(*doc_));
+    if (doc_ && !doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
+    else if (doc_) submit(rebuild_job(*doc_));
 }
 
 void App::add_recent(const std::string& path) {
@@ -160,7 +161,8 @@ void App::open_file(const std::string& path) {
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true;
         log("opened " + path + " (" + doc_->check.message + ")");
         add_recent(path);
-        if (doc_->check.is_disk) submit(rebuild_job(*doc_));
+        if (!doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
+        else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
         else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what() + (doc_ ? " (the current mesh stays loaded)" : ""));

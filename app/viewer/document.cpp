@@ -7,6 +7,7 @@
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/error.h"
+#include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
 
 namespace bfree::viewer {
@@ -20,19 +21,44 @@ std::string job_name(const Document& doc) {
     return file_name(doc.path) + " cut by " + std::to_string(lines) + (lines == 1 ? " polyline" : " polylines");
 }
 
+// The file's own map as what is on screen: its UV vertices become the disk's vertices (seams
+// where the file has them), measured like a stage.
+void show_file_map(Document& doc, const MeshFile& file) {
+    if (file.FUV.rows() != doc.mesh.num_faces() || !file.UV.allFinite()) return;
+    doc.disk.mesh.F = file.FUV;
+    doc.disk.to_original.assign(file.UV.rows(), 0);
+    for (int f = 0; f < file.FUV.rows(); ++f)
+        for (int c = 0; c < 3; ++c) doc.disk.to_original[file.FUV(f, c)] = doc.mesh.F(f, c);
+    doc.disk.mesh.V.resize(file.UV.rows(), 3);
+    for (int u = 0; u < file.UV.rows(); ++u) doc.disk.mesh.V.row(u) = doc.mesh.V.row(doc.disk.to_original[u]);
+    StageRecord rec;
+    rec.state = StageState::Done;
+    rec.result.UV = file.UV;
+    rec.result.diagnostics = diagnose(doc.disk.mesh, file.UV, &rec.result.metrics);
+    rec.metrics = rec.result.metrics;
+    const FaceDistortion d = face_distortion(doc.disk.mesh.V, doc.disk.mesh.F, file.UV, doc.disk.mesh.F);
+    for (int k = 0; k < kNumStages; ++k) {
+        doc.records[k] = rec;
+        doc.distortion[k] = d;
+    }
+    doc.file_map = "texture coordinates of " + file_name(doc.path);
+    ++doc.result_revision;
+}
+
 }  // namespace
 
 std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path) {
     auto doc = std::make_unique<Document>();
     doc->path = mesh_path;
     MeshFile file = load_mesh_file(mesh_path);  // OBJ/OFF/PLY/STL and glTF/GLB
-    doc->mesh = std::move(file.mesh);
+    doc->mesh = file.mesh;
     doc->report = inspect(doc->mesh);
     require_clean(doc->report, mesh_path);
     doc->graph = std::make_unique<EdgeGraph>(doc->mesh);
     doc->picker = std::make_unique<Picker>(doc->mesh);
     if (!cut_path.empty()) load_cut(*doc, cut_path);
     else cut_changed(*doc);
+    show_file_map(*doc, file);
     return doc;
 }
 
@@ -101,6 +127,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     if (!out.pipeline)
         return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");
     doc.pipeline = std::move(out.pipeline);
+    doc.file_map.clear();
     doc.disk = std::move(out.disk);
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);

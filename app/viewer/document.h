@@ -36,9 +36,13 @@ struct Document {
     int result_revision = 0;             // bumps when disk or records change
     std::string pipeline_error;          // last failure, shown in the pipeline panel
     double last_run_seconds = 0;
+    // Non-empty while the screen shows the texture coordinates the file came with (an exported
+    // glTF/OBJ re-imported, or a map made elsewhere) instead of stages; a run replaces them.
+    std::string file_map;
 };
 
-// Reads and checks the mesh and (optionally) a cut. Throws bfree::Error naming the file.
+// Reads and checks the mesh and (optionally) a cut; a file with texture coordinates on every
+// face shows them (Document::file_map) until the pipeline runs. Throws bfree::Error naming the file.
 std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path);
 // Replaces the cut by a file's (edge list or CGAL selection). Throws, leaving the cut as it was.
 void load_cut(Document& doc, const std::string& path);

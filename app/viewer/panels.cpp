@@ -101,6 +101,10 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
 }
 
 void stage_list(const Document& d) {
+    if (!d.file_map.empty()) {
+        ImGui::TextWrapped("Showing the %s. Run computes the stages.", d.file_map.c_str());
+        return;
+    }
     if (!ImGui::BeginTable("stages", 3, ImGuiTableFlags_SizingStretchProp)) return;
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = d.records[k];
@@ -263,12 +267,13 @@ void metrics_table(const Document& d) {
     for (const char* h : {"stage", "seconds", "flipped", "qc mean", "qc p95", "|log area|", "angle err", "sym dir", "bnd x"})
         ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
-    for (int k = 0; k < kNumStages; ++k) {
+    const int rows = d.file_map.empty() ? kNumStages : 1;  // the file's own map: one row
+    for (int k = 0; k < rows; ++k) {
         const StageRecord& r = d.records[k];
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         const glm::vec3 c = stage_color(k);
-        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", kStageNames[k]);
+        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", d.file_map.empty() ? kStageNames[k] : "file map");
         if (r.state != StageState::Done) {
             ImGui::TableNextColumn();
             ImGui::TextDisabled("%s", state_name(r.state));
@@ -390,7 +395,10 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         pane.view = PaneView(v);
         pane.fit_uv_pending = true;
     }
-    if (ctx.doc && ctx.doc->records[stage].state == StageState::Done) {
+    if (ctx.doc && !ctx.doc->file_map.empty()) {
+        const DistortionSummary& m = ctx.doc->records[stage].metrics;
+        ImGui::Text("file map  QC %.3f  |log A| %.3f  flips %d", m.qc_mean, m.area_log_abs_mean, m.flipped);
+    } else if (ctx.doc && ctx.doc->records[stage].state == StageState::Done) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
         ImGui::Text("QC %.3f  |log A| %.3f  flips %d", m.qc_mean, m.area_log_abs_mean, m.flipped);
     } else {

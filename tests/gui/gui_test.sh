@@ -97,6 +97,15 @@ export)
     grep -q "error: export: .*nonexistent" "$out.log"
     test -s "$out.glb" && test -s "$out.obj" && test -s "$out.mtl"
     test "$(head -c 4 "$out.glb")" = glTF ;;
+reimport)
+    # Issue 5: the viewer's own re-import of its GLB shows the checker through the file's UVs.
+    script "panes 1" "stage 1 fixed-qh" "export $out.glb fixed-qh" "screenshot $out-original.png"
+    view --script "$out.txt" > "$out.log"
+    script "panes 1" "screenshot $out.png"
+    view "$out.glb" --script "$out.txt" > "$out-reimport.log"
+    grep -q "showing the texture coordinates of reimport.glb" "$out-reimport.log"
+    check contrast "$out-original.png" 450 100 700 400 600
+    check contrast "$out.png" 450 100 700 400 600 ;;
 xdotool_pick_run)
     # Real input: a click on the mesh picks a vertex (cut tool on), a click on Run runs stage 0.
     script "cuttool on" "wait" "layout" "waitpicks 1" "print" "wait" "reset" "print" "layout" \
