@@ -104,6 +104,9 @@ reimport)
     script "panes 1" "screenshot $out.png"
     view "$out.glb" --script "$out.txt" > "$out-reimport.log"
     grep -q "showing the texture coordinates of reimport.glb" "$out-reimport.log"
+    # The Export panel's file passes the Khronos validator like the CLI's.
+    node "$src/tests/gltf_validator/validate.js" "$out.glb" > "$out-validator.txt"
+    grep -q "errors=0 warnings=0" "$out-validator.txt"
     check contrast "$out-original.png" 450 100 700 400 600
     check contrast "$out.png" 450 100 700 400 600 ;;
 xdotool_pick_run)
