@@ -8,6 +8,14 @@ find_program(XDOTOOL xdotool)
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE PkgConfig::GUI_TEST_STB)
 
+# The cut tool's ray picking, as a plain unit test (no display needed).
+find_package(GTest REQUIRED CONFIG)
+find_package(glm CONFIG REQUIRED)
+add_executable(bfree_picker_tests picker_test.cpp ${PROJECT_SOURCE_DIR}/app/viewer/picker.cpp)
+target_link_libraries(bfree_picker_tests PRIVATE bfree_core glm::glm GTest::gtest_main)
+target_compile_definitions(bfree_picker_tests PRIVATE BFREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bfree_picker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 if(NOT XVFB_RUN)
   message(STATUS "GUI tests skipped: xvfb-run not found (apt-get install xvfb xauth)")
   return()
