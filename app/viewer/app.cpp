@@ -297,6 +297,18 @@ void App::update_hover(const PaneState& pane, const glm::vec2& mouse) {
     view_.preview_path.clear();
     if (v >= 0 && doc_->cut.drawing()) view_.preview_path = doc_->graph->shortest_path(doc_->cut.last_pick(), v);
     scene_->set_preview(*doc_, view_.preview_path);
+    view_.preview_rest_frames = 0;
+    view_.preview_checked = false;
+}
+
+void App::check_preview() {
+    if (!doc_ || view_.preview_path.size() < 2 || view_.preview_checked || ++view_.preview_rest_frames < 6) return;
+    std::vector<std::vector<int>> lines = doc_->cut.polylines();
+    lines.push_back(view_.preview_path);
+    const CutCheck check = check_cut(doc_->mesh, polyline_edges(lines));
+    view_.preview_checked = true;
+    view_.preview_is_disk = check.is_disk;
+    view_.preview_message = check.message;
 }
 
 void App::handle_mouse(Actions& actions) {
@@ -426,6 +438,7 @@ void App::frame(Actions& actions) {
     draw_help(view_);
     handle_mouse(actions);
     handle_keys(actions);
+    check_preview();
     ImGui::Render();
 
     glViewport(0, 0, fb_w, fb_h);

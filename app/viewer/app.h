@@ -40,6 +40,7 @@ class App {
     void handle_mouse(Actions& actions);
     void handle_keys(Actions& actions);
     void update_hover(const PaneState& pane, const glm::vec2& mouse);
+    void check_preview();  // topology with the hovered path, once the mouse rests
     void apply(const Action& action);
     void apply_cut_action(const Action& action);
     void open_file(const std::string& path);

@@ -36,6 +36,8 @@ void App::print_state() const {
     std::cout << "state: mesh " << doc_->path << " picks " << doc_->cut.picks().size() << " polylines "
               << doc_->cut.polylines().size() << " cut_edges " << doc_->check.cut_edges << " disk "
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
+    if (view_.preview_checked && !view_.preview_path.empty())
+        std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     for (int k = 0; k < kNumStages; ++k)
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(doc_->records[k].state) << " flipped "
                   << doc_->records[k].metrics.flipped << "\n";
@@ -123,6 +125,8 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         if (!doc_ || !doc_->cut.drawing()) throw std::invalid_argument("no open polyline");
         view_.preview_path = doc_->graph->shortest_path(doc_->cut.last_pick(), number(c, 1));
         scene_->set_preview(*doc_, view_.preview_path);
+        view_.preview_rest_frames = 0;
+        view_.preview_checked = false;
     } else if (w == "newpath") actions.push_back(make_action(T::NewPolyline));
     else if (w == "undo") actions.push_back(make_action(T::Undo));
     else if (w == "redo") actions.push_back(make_action(T::Redo));

@@ -55,6 +55,12 @@ struct ViewState {
     int auto_cut_landmarks = 5;
     int hovered_vertex = -1;
     std::vector<int> preview_path;  // last pick -> hovered vertex
+    // Topology the cut would have with the preview committed, checked once the mouse rests
+    // (a check costs ~60 ms at 75K faces, too much for every mouse move).
+    int preview_rest_frames = 0;
+    bool preview_checked = false;
+    bool preview_is_disk = false;
+    std::string preview_message;
 
     bool show_help = false;
     bool show_open = false;

@@ -22,7 +22,7 @@ if(NOT XVFB_RUN)
 endif()
 
 set(BFREE_GUI_CASES checker heatmap_qc heatmap_area flips_pig panes_differ colorbar cut_script bad_input
-    one_pane_uv export reimport drop_files)
+    one_pane_uv export reimport hover_check drop_files)
 if(XDOTOOL)
   list(APPEND BFREE_GUI_CASES xdotool_pick_run)
 endif()

@@ -97,6 +97,13 @@ export)
     grep -q "error: export: .*nonexistent" "$out.log"
     test -s "$out.glb" && test -s "$out.obj" && test -s "$out.mtl"
     test "$(head -c 4 "$out.glb")" = glTF ;;
+hover_check)
+    # The topology check of the hovered preview: one pick on the closed bunny is not a disk; with
+    # the path to a second vertex it would be.
+    script "clear" "pick 17381" "preview 1710" "frames 10" "print"
+    view --script "$out.txt" > "$out.log"
+    grep -q "check 'closed genus 0: draw a cut'" "$out.log"
+    grep -q "preview: disk 1 'disk'" "$out.log" ;;
 reimport)
     # Issue 5: the viewer's own re-import of its GLB shows the checker through the file's UVs.
     script "panes 1" "stage 1 fixed-qh" "export $out.glb fixed-qh" "screenshot $out-original.png"
