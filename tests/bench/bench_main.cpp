@@ -177,6 +177,19 @@ void BM_CutEditRerun59K(benchmark::State& state) {
 }
 BENCHMARK(BM_CutEditRerun59K)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same on CGAL's head (a disk with 2 holes) subdivided twice: 46.7K faces.
+void BM_CutEditRerun47K(benchmark::State& state) {
+    const Mesh head = loop_subdivide(loop_subdivide(load("tests/data/head.off")));
+    const EdgeGraph graph(head);
+    const EdgeList edges = polyline_edges({graph.shortest_path(0, head.num_vertices() / 2)});
+    for (auto _ : state) {
+        Pipeline p(cut_along_edges(head, edges).mesh);
+        if (!p.run_all()) state.SkipWithError("pipeline failed");
+    }
+    state.counters["faces"] = head.num_faces();
+}
+BENCHMARK(BM_CutEditRerun47K)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();
