@@ -163,32 +163,22 @@ void BM_CutEditRerun(benchmark::State& state) {
 }
 BENCHMARK(BM_CutEditRerun)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// The viewer's re-run after a cut edit near 50K faces: CGAL's lion (a disk with 4 holes)
-// Loop-subdivided once (59K faces), cut along a new path, every stage recomputed.
-void BM_CutEditRerun59K(benchmark::State& state) {
-    const Mesh lion = loop_subdivide(load("tests/data/lion.off"));
-    const EdgeGraph graph(lion);
-    const EdgeList edges = polyline_edges({graph.shortest_path(0, lion.num_vertices() / 2)});
+// The viewer's re-run after a cut edit near 50K faces: a CGAL disk Loop-subdivided, cut along a
+// new path, every stage recomputed.
+void cut_edit_rerun(benchmark::State& state, const char* file, int levels) {
+    Mesh m = load(file);
+    for (int k = 0; k < levels; ++k) m = loop_subdivide(m);
+    const EdgeGraph graph(m);
+    const EdgeList edges = polyline_edges({graph.shortest_path(0, m.num_vertices() / 2)});
     for (auto _ : state) {
-        Pipeline p(cut_along_edges(lion, edges).mesh);
+        Pipeline p(cut_along_edges(m, edges).mesh);
         if (!p.run_all()) state.SkipWithError("pipeline failed");
     }
-    state.counters["faces"] = lion.num_faces();
+    state.counters["faces"] = m.num_faces();
 }
-BENCHMARK(BM_CutEditRerun59K)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-// The same on CGAL's head (a disk with 2 holes) subdivided twice: 46.7K faces.
-void BM_CutEditRerun47K(benchmark::State& state) {
-    const Mesh head = loop_subdivide(loop_subdivide(load("tests/data/head.off")));
-    const EdgeGraph graph(head);
-    const EdgeList edges = polyline_edges({graph.shortest_path(0, head.num_vertices() / 2)});
-    for (auto _ : state) {
-        Pipeline p(cut_along_edges(head, edges).mesh);
-        if (!p.run_all()) state.SkipWithError("pipeline failed");
-    }
-    state.counters["faces"] = head.num_faces();
-}
-BENCHMARK(BM_CutEditRerun47K)->Unit(benchmark::kMillisecond)->Iterations(3);
+// lion (a disk with 4 holes) subdivided once: 59K faces; head (2 holes) twice: 46.7K faces.
+BENCHMARK_CAPTURE(cut_edit_rerun, lion_59K, "tests/data/lion.off", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(cut_edit_rerun, head_47K, "tests/data/head.off", 2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
