@@ -1,5 +1,7 @@
 #include "core/metrics/distortion.h"
 
+#include "core/parallel.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -39,7 +41,7 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
     d.angle_err_deg.resize(nf, 3);
     d.flipped.assign(nf, 0);
     d.degenerate.assign(nf, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nf >= kParallelMinFaces)
     for (int f = 0; f < nf; ++f) {
         const Matrix32d q = flatten_triangle(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
         Matrix32d u;

@@ -1,5 +1,7 @@
 #include "core/ops/stiffness.h"
 
+#include "core/parallel.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -44,7 +46,7 @@ SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<
     SparseMatrix L(n, n);
     std::vector<int> outer(n + 1, 0), inner;
     inner.reserve(rows.size() / 2);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinFaces / 2)
     for (int col = 0; col < n; ++col) std::sort(rows.begin() + start[col], rows.begin() + start[col + 1]);
     for (int col = 0; col < n; ++col) {
         for (int k = start[col]; k < start[col + 1]; ++k)
@@ -69,7 +71,7 @@ SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<
 
 std::vector<Eigen::Matrix3d> cot_stiffness_blocks(const Mesh& mesh) {
     std::vector<Eigen::Matrix3d> K(mesh.num_faces());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (mesh.num_faces() >= kParallelMinFaces)
     for (int f = 0; f < mesh.num_faces(); ++f)
         K[f] = cot_stiffness(mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)), mesh.V.row(mesh.F(f, 2)));
     return K;

@@ -1,5 +1,7 @@
 #include "core/ops/tensors.h"
 
+#include "core/parallel.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -50,7 +52,7 @@ FaceTensors face_tensors(const Mesh& mesh, const RowMatrix2d& UV) {
     t.flat.resize(nf);
     t.fragment.resize(nf);
     t.planar.resize(nf);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nf >= kParallelMinFaces)
     for (int f = 0; f < nf; ++f) {
         t.flat[f] = flatten_triangle(mesh.V.row(mesh.F(f, 0)), mesh.V.row(mesh.F(f, 1)), mesh.V.row(mesh.F(f, 2)));
         for (int a = 0; a < 3; ++a) t.planar[f].row(a) = UV.row(mesh.F(f, a));

@@ -1,5 +1,7 @@
 #include "core/param/quasi_harmonic.h"
 
+#include "core/parallel.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -19,7 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 template <typename Block>
 int first_non_finite(const std::vector<Block>& blocks) {
     int first = static_cast<int>(blocks.size());
-#pragma omp parallel for reduction(min : first) schedule(static)
+#pragma omp parallel for reduction(min : first) schedule(static) if (first >= kParallelMinFaces)
     for (int f = 0; f < int(blocks.size()); ++f)
         if (!blocks[f].allFinite()) first = std::min(first, f);
     return first == int(blocks.size()) ? -1 : first;
@@ -28,7 +30,7 @@ int first_non_finite(const std::vector<Block>& blocks) {
 std::vector<Eigen::Matrix2d> tensors_of(const Mesh& mesh, const FaceTensors& t, Tensor option,
                                         const std::string& stage) {
     std::vector<Eigen::Matrix2d> M(mesh.num_faces());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (mesh.num_faces() >= kParallelMinFaces)
     for (int f = 0; f < mesh.num_faces(); ++f)
         M[f] = option == Tensor::Inverse ? tensor_inverse(t, f) : tensor_literal(t, f);
     if (const int f = first_non_finite(M); f >= 0)
@@ -40,7 +42,7 @@ std::vector<Eigen::Matrix2d> tensors_of(const Mesh& mesh, const FaceTensors& t, 
 std::vector<Eigen::Matrix3d> stiffness_blocks(const Mesh& mesh, const FaceTensors& t,
                                               const std::vector<Eigen::Matrix2d>& M, const std::string& stage) {
     std::vector<Eigen::Matrix3d> K(mesh.num_faces());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (mesh.num_faces() >= kParallelMinFaces)
     for (int f = 0; f < mesh.num_faces(); ++f) K[f] = tensor_stiffness(t.planar[f], M[f]);
     if (const int f = first_non_finite(K); f >= 0)
         throw SolverError(stage + ": stiffness of face " + std::to_string(f) +
