@@ -1,3 +1,4 @@
+#include <cmath>
 #include "app/cli/args.h"
 
 #include <charconv>
@@ -16,6 +17,16 @@ int Args::integer(const std::string& name, int fallback, int minimum) const {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec != std::errc() || ptr != text.data() + text.size() || v < minimum)
         throw UsageError(name + " needs an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+    return v;
+}
+
+double Args::positive(const std::string& name, double fallback) const {
+    if (!values.count(name)) return fallback;
+    const std::string& text = values.at(name);
+    double v = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v) || v <= 0)
+        throw UsageError(name + " needs a positive number, got '" + text + "'");
     return v;
 }
 

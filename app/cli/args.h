@@ -23,6 +23,8 @@ struct Args {
     std::string get(const std::string& name, const std::string& fallback = "") const;
     // The integer value of `name` (whole argument, >= minimum), else UsageError.
     int integer(const std::string& name, int fallback, int minimum) const;
+    // The number value of `name` (finite, > 0), else UsageError.
+    double positive(const std::string& name, double fallback) const;
     // The value of `name` if it is one of `allowed`, else UsageError listing them.
     std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;
 };

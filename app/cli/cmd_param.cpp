@@ -21,14 +21,42 @@ PipelineParams params_from(const Args& args) {
     p.weights = args.choice("--weights", {"cotan", "mean-value"}) == "mean-value" ? Weights::MeanValue : Weights::Cotan;
     p.tensor = args.choice("--tensor", {"inverse", "literal"}) == "literal" ? Tensor::Literal : Tensor::Inverse;
     p.fixed_qh = !args.has("--no-fixed-qh");
+    const std::string spacing = args.choice("--spacing", {"arc-length", "uniform", "sqrt-length"});
+    p.spacing = spacing == "uniform" ? Spacing::Uniform : spacing == "sqrt-length" ? Spacing::SqrtLength : Spacing::ArcLength;
+    p.refine_iterations = args.integer("--refine", 0, 1);
+    if ((args.has("--refine-from") || args.has("--refine-tol")) && !args.has("--refine"))
+        throw UsageError("--refine-from and --refine-tol go with --refine N");
+    p.refine_from = args.choice("--refine-from", {"free-conformal", "free-qh"}) == "free-qh" ? Stage::FreeQH
+                                                                                            : Stage::FreeConformal;
+    p.refine_tolerance = args.positive("--refine-tol", p.refine_tolerance);
+    p.repair = args.has("--repair");
+    if (args.has("--repair-from")) {
+        if (!p.repair) throw UsageError("--repair-from goes with --repair");
+        const std::string name = args.get("--repair-from");
+        const auto from = stage_from_name(name);
+        if (!from || int(*from) >= int(Stage::Repaired))
+            throw UsageError("--repair-from must be circle|free-conformal|free-qh|fixed-qh|refined, got '" + name + "'");
+        if (*from == Stage::FixedQH && !p.fixed_qh) throw UsageError("--repair-from fixed-qh contradicts --no-fixed-qh");
+        if (*from == Stage::Refined && !p.refine_iterations) throw UsageError("--repair-from refined needs --refine N");
+        p.repair_from = *from;
+    }
     return p;
 }
 
+// The stage -o writes by default: the last one that runs.
+Stage default_final(const PipelineParams& p) {
+    if (p.repair) return Stage::Repaired;
+    if (p.refine_iterations > 0) return Stage::Refined;
+    return p.fixed_qh ? Stage::FixedQH : Stage::FreeQH;
+}
+
 Stage final_from(const Args& args, const PipelineParams& p) {
-    const std::string name = args.get("--final", p.fixed_qh ? "fixed-qh" : "free-qh");
+    const std::string name = args.get("--final", stage_name(default_final(p)));
     const auto stage = stage_from_name(name);
-    if (!stage) throw UsageError("--final must be circle|free-conformal|free-qh|fixed-qh, got '" + name + "'");
+    if (!stage) throw UsageError("--final must be circle|free-conformal|free-qh|fixed-qh|refined|repaired, got '" + name + "'");
     if (*stage == Stage::FixedQH && !p.fixed_qh) throw UsageError("--final fixed-qh contradicts --no-fixed-qh");
+    if (*stage == Stage::Refined && !p.refine_iterations) throw UsageError("--final refined needs --refine N");
+    if (*stage == Stage::Repaired && !p.repair) throw UsageError("--final repaired needs --repair");
     return *stage;
 }
 
@@ -37,8 +65,9 @@ Stage final_from(const Args& args, const PipelineParams& p) {
 int cmd_param(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     std::set<std::string> values = kCutValueOptions, flags = kCutFlags;
-    values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor"});
-    flags.insert("--no-fixed-qh");
+    values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor", "--spacing",
+                   "--refine", "--refine-from", "--refine-tol", "--repair-from"});
+    flags.insert({"--no-fixed-qh", "--repair"});
     values.insert(kExportValueOptions.begin(), kExportValueOptions.end());
     flags.insert(kExportFlags.begin(), kExportFlags.end());
     const Args args = parse_args(argc, argv, 2, values, flags);

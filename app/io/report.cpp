@@ -5,6 +5,9 @@ namespace bfree {
 const char* holes_name(Holes h) { return h == Holes::Natural ? "natural" : "fill"; }
 const char* weights_name(Weights w) { return w == Weights::Cotan ? "cotan" : "mean-value"; }
 const char* tensor_name(Tensor t) { return t == Tensor::Inverse ? "inverse" : "literal"; }
+const char* spacing_name(Spacing s) {
+    return s == Spacing::ArcLength ? "arc-length" : s == Spacing::Uniform ? "uniform" : "sqrt-length";
+}
 
 nlohmann::json to_json(const MeshReport& r) {
     nlohmann::json loops = nlohmann::json::array();
@@ -46,7 +49,12 @@ nlohmann::json to_json(const PipelineParams& p) {
     return {{"holes", holes_name(p.holes)},
             {"weights", weights_name(p.weights)},
             {"tensor", tensor_name(p.tensor)},
-            {"fixed_qh", p.fixed_qh}};
+            {"spacing", spacing_name(p.spacing)},
+            {"fixed_qh", p.fixed_qh},
+            {"refine", {{"iterations", p.refine_iterations},
+                        {"from", stage_name(p.refine_from)},
+                        {"tolerance", p.refine_tolerance}}},
+            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}} : nlohmann::json(false)}};
 }
 
 nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
@@ -66,6 +74,7 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"reused_analysis", r.solve.reused_analysis},
                   {"reused_factor", r.solve.reused_factor}};
     j["metrics"] = to_json(rec.metrics);
+    for (const auto& [name, value] : r.values) j["values"][name] = value;
     nlohmann::json diags = nlohmann::json::array();
     const StageDiagnostics& d = r.diagnostics;
     if (!d.flipped_faces.empty())

@@ -17,5 +17,6 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage);
 const char* holes_name(Holes h);
 const char* weights_name(Weights w);
 const char* tensor_name(Tensor t);
+const char* spacing_name(Spacing s);
 
 }  // namespace bfree

@@ -28,15 +28,21 @@ Boundary find_boundary(const Mesh& mesh) {
     return b;
 }
 
-RowMatrix2d circle_by_arc_length(const RowMatrix3d& V, const std::vector<int>& loop) {
+RowMatrix2d circle_boundary(const RowMatrix3d& V, const std::vector<int>& loop, Spacing spacing) {
     const int n = static_cast<int>(loop.size());
-    const double total = loop_length(V, loop);
+    std::vector<double> step(n);
+    for (int k = 0; k < n; ++k) {
+        const double length = (V.row(loop[(k + 1) % n]) - V.row(loop[k])).norm();
+        step[k] = spacing == Spacing::Uniform ? 1.0 : spacing == Spacing::SqrtLength ? std::sqrt(length) : length;
+    }
+    double total = 0.0;
+    for (double s : step) total += s;
     RowMatrix2d P(n, 2);
     double s = 0.0;
     for (int k = 0; k < n; ++k) {
         const double t = 2.0 * M_PI * s / total;
         P.row(k) << std::cos(t), std::sin(t);
-        s += (V.row(loop[(k + 1) % n]) - V.row(loop[k])).norm();
+        s += step[k];
     }
     return P;
 }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/param/options.h"
 
 namespace bfree {
 
@@ -15,8 +16,8 @@ struct Boundary {
 // Throws TopologyError when the mesh has no boundary.
 Boundary find_boundary(const Mesh& mesh);
 
-// Positions on the unit circle by 3D arc length, loop[0] at angle 0, counter-clockwise.
-// Returns #loop by 2.
-RowMatrix2d circle_by_arc_length(const RowMatrix3d& V, const std::vector<int>& loop);
+// Positions on the unit circle, loop[0] at angle 0, counter-clockwise, spaced by 3D arc
+// length or another Spacing. Returns #loop by 2.
+RowMatrix2d circle_boundary(const RowMatrix3d& V, const std::vector<int>& loop, Spacing spacing);
 
 }  // namespace bfree

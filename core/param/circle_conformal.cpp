@@ -11,7 +11,7 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     const auto t0 = std::chrono::steady_clock::now();
     const Boundary boundary = find_boundary(mesh);
     const std::vector<int>& outer = boundary.loops[boundary.outer];
-    const RowMatrix2d circle = circle_by_arc_length(mesh.V, outer);
+    const RowMatrix2d circle = circle_boundary(mesh.V, outer, params.spacing);
     const bool cotan = params.weights == Weights::Cotan;
     const SparseMatrix L = cotan ? cotan_laplacian(mesh) : mean_value_laplacian(mesh);
     StageResult r;

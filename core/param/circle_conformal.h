@@ -9,6 +9,7 @@ namespace bfree {
 
 struct CircleParams {
     Weights weights = Weights::Cotan;
+    Spacing spacing = Spacing::ArcLength;
 };
 
 // Longest outer loop for which stage 0 solves with the leading block of stage 1's factor

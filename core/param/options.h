@@ -13,4 +13,10 @@ enum class Weights { Cotan, MeanValue };
 // Tensor weighting the quasi-harmonic operator: M = C^{-1} (default) or M = C (paper read literally).
 enum class Tensor { Inverse, Literal };
 
+// Stage-0 placement of the outer loop on the circle: by 3D arc length (the paper), one equal
+// step per vertex, or by the square root of each edge's length (between the two: long edges
+// of a cut through a thin part get less of the circle; the paper's "re-parameterization of
+// the initial convex boundary curve" against overreaction).
+enum class Spacing { ArcLength, Uniform, SqrtLength };
+
 }  // namespace bfree

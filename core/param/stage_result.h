@@ -22,6 +22,9 @@ struct StageResult {
     StageDiagnostics diagnostics;
     DistortionSummary metrics;  // METRICS.md summary of UV on the stage's mesh
     double seconds = 0.0;       // whole stage, assembly and evaluation included
+    // Named numbers a stage reports besides the summary (e.g. the repair's before/after on the
+    // faces it did not have to fix), in the order they were added.
+    std::vector<std::pair<std::string, double>> values;
 };
 
 // Flips, degenerate faces and boundary crossings of UV on mesh; `summary`, when given, receives

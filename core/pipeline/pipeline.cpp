@@ -6,6 +6,8 @@
 #include "core/param/free_conformal.h"
 #include "core/param/hole_fill.h"
 #include "core/param/quasi_harmonic.h"
+#include "core/param/refine.h"
+#include "core/repair/repair.h"
 
 namespace bfree {
 
@@ -15,6 +17,8 @@ const char* stage_name(Stage stage) {
         case Stage::FreeConformal: return "free-conformal";
         case Stage::FreeQH: return "free-qh";
         case Stage::FixedQH: return "fixed-qh";
+        case Stage::Refined: return "refined";
+        case Stage::Repaired: return "repaired";
     }
     return "?";
 }
@@ -35,6 +39,12 @@ const char* state_name(StageState state) {
     return "?";
 }
 
+Stage PipelineParams::repair_source() const {
+    if (repair_from) return *repair_from;
+    if (refine_iterations > 0) return Stage::Refined;
+    return fixed_qh ? Stage::FixedQH : Stage::FreeQH;
+}
+
 struct Pipeline::Impl {
     Mesh mesh;
     PipelineParams params;
@@ -47,8 +57,22 @@ struct Pipeline::Impl {
     std::unique_ptr<SolverCache> cache = std::make_unique<SolverCache>();
     bool cancelled = false;
 
-    const Mesh& work_mesh(Stage s) const {
-        return (filled && s != Stage::FixedQH) ? filled->mesh : mesh;
+    // Stages 0-2 see the filled mesh; stage 3 and those beyond the paper the real one.
+    bool on_work_mesh(Stage s) const { return filled && int(s) < int(Stage::FixedQH); }
+    const Mesh& work_mesh(Stage s) const { return on_work_mesh(s) ? filled->mesh : mesh; }
+    RowMatrix2d original_uv(Stage s) const { return work_uv[int(s)].topRows(mesh.num_vertices()); }
+
+    bool switched_off(Stage s) const {
+        return (s == Stage::FixedQH && !params.fixed_qh) || (s == Stage::Refined && params.refine_iterations <= 0) ||
+               (s == Stage::Repaired && !params.repair);
+    }
+
+    void check_source(Stage s, Stage source) const {
+        if (int(source) >= int(s)) throw InvalidInputError(std::string(stage_name(s)) + ": its source stage '" +
+                                                         stage_name(source) + "' does not come before it");
+        if (records[int(source)].state != StageState::Done)
+            throw InvalidInputError(std::string(stage_name(s)) + ": its source stage '" + stage_name(source) +
+                                    "' did not run (" + state_name(records[int(source)].state) + ")");
     }
 
     void mark_stale_from(int first) {
@@ -66,11 +90,20 @@ struct Pipeline::Impl {
         switch (s) {
             case Stage::Circle:
                 prepare_work_mesh();
-                return circle_conformal(work_mesh(s), CircleParams{params.weights}, cache.get());
+                return circle_conformal(work_mesh(s), CircleParams{params.weights, params.spacing}, cache.get());
             case Stage::FreeConformal: return free_conformal(work_mesh(s), work_uv[0], cache.get());
             case Stage::FreeQH: return free_quasi_harmonic(work_mesh(s), work_uv[1], params.tensor, cache.get());
-            case Stage::FixedQH:
-                return fixed_quasi_harmonic(mesh, work_uv[2].topRows(mesh.num_vertices()), params.tensor, cache.get());
+            case Stage::FixedQH: return fixed_quasi_harmonic(mesh, original_uv(Stage::FreeQH), params.tensor, cache.get());
+            case Stage::Refined:
+                if (params.refine_from != Stage::FreeConformal && params.refine_from != Stage::FreeQH)
+                    throw InvalidInputError("refined: starts from free-conformal or free-qh, not " +
+                                            std::string(stage_name(params.refine_from)));
+                check_source(s, params.refine_from);
+                return refine_arap(mesh, original_uv(params.refine_from),
+                                   RefineParams{params.refine_iterations, params.refine_tolerance}, cache.get());
+            case Stage::Repaired:
+                check_source(s, params.repair_source());
+                return repair_map(mesh, original_uv(params.repair_source()));
         }
         throw InvalidInputError("Pipeline: unknown stage");
     }
@@ -78,7 +111,7 @@ struct Pipeline::Impl {
     void record_result(Stage s, StageResult result) {
         StageRecord& rec = records[int(s)];
         work_uv[int(s)] = result.UV;
-        if (filled && s != Stage::FixedQH) {
+        if (on_work_mesh(s)) {
             // Report on the original mesh only: the fan never reaches the output.
             result.UV = RowMatrix2d(result.UV.topRows(filled->original_vertices));
             const StageDiagnostics notes = result.diagnostics;
@@ -109,9 +142,13 @@ void Pipeline::set_mesh(Mesh disk) {
 void Pipeline::set_params(const PipelineParams& p) {
     const PipelineParams& old = impl_->params;
     int first = kNumStages;
-    if (p.holes != old.holes || p.weights != old.weights) first = 0;
+    if (p.holes != old.holes || p.weights != old.weights || p.spacing != old.spacing) first = 0;
     else if (p.tensor != old.tensor) first = 2;
     else if (p.fixed_qh != old.fixed_qh) first = 3;
+    else if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
+             p.refine_tolerance != old.refine_tolerance)
+        first = 4;
+    else if (p.repair != old.repair || p.repair_source() != old.repair_source()) first = 5;
     impl_->params = p;
     impl_->mark_stale_from(first);
 }
@@ -131,7 +168,7 @@ bool Pipeline::step() {
         if (rec.state == StageState::Done || rec.state == StageState::Skipped) continue;
         if (rec.state == StageState::Failed) return false;
         const Stage s = Stage(k);
-        if (s == Stage::FixedQH && !impl_->params.fixed_qh) {
+        if (impl_->switched_off(s)) {
             rec.state = StageState::Skipped;
             return true;
         }

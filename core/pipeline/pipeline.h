@@ -1,5 +1,5 @@
 #pragma once
-// Orchestration of the four stages of METHOD.md. Keeps every stage's result side by side,
+// Orchestration of the four stages of METHOD.md and the two beyond it (refined, repaired). Keeps every stage's result side by side,
 // marks later stages stale when the mesh or a parameter changes, runs step() / run_to(),
 // never throws from running (a failure is recorded with its message), reports progress and
 // honours cancel. The CLI and the viewer share this class.
@@ -15,10 +15,14 @@
 
 namespace bfree {
 
-enum class Stage { Circle = 0, FreeConformal = 1, FreeQH = 2, FixedQH = 3 };
-constexpr int kNumStages = 4;
+// The paper's four stages, then two beyond it: `Refined` (more local/global steps from stage 1
+// or 2, core/param/refine.h) and `Repaired` (foldover and overlap repair of any stage's map,
+// core/repair/repair.h). Both are Skipped unless asked for, and never feed the paper's stages.
+enum class Stage { Circle = 0, FreeConformal = 1, FreeQH = 2, FixedQH = 3, Refined = 4, Repaired = 5 };
+constexpr int kNumStages = 6;
+constexpr int kNumPaperStages = 4;
 
-// "circle", "free-conformal", "free-qh", "fixed-qh"
+// "circle", "free-conformal", "free-qh", "fixed-qh", "refined", "repaired"
 const char* stage_name(Stage stage);
 std::optional<Stage> stage_from_name(const std::string& name);
 
@@ -26,7 +30,16 @@ struct PipelineParams {
     Holes holes = Holes::Natural;
     Weights weights = Weights::Cotan;
     Tensor tensor = Tensor::Inverse;
+    Spacing spacing = Spacing::ArcLength;
     bool fixed_qh = true;  // run stage 3
+    int refine_iterations = 0;           // 0: no Refined stage
+    Stage refine_from = Stage::FreeConformal;  // FreeConformal or FreeQH
+    double refine_tolerance = 1e-3;
+    bool repair = false;
+    std::optional<Stage> repair_from;    // default: the last stage before Repaired that runs
+
+    // The stage whose map the repair takes.
+    Stage repair_source() const;
 };
 
 enum class StageState { Stale, Done, Failed, Skipped };
@@ -65,7 +78,7 @@ class Pipeline {
     bool step();
     // Runs stages up to `last`. True when `last` ends Done or Skipped.
     bool run_to(Stage last);
-    bool run_all() { return run_to(Stage::FixedQH); }
+    bool run_all() { return run_to(Stage::Repaired); }
 
     // Last stage that is Done, if any.
     std::optional<Stage> last_done() const;

@@ -1,0 +1,301 @@
+#include "core/repair/repair.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/SparseCholesky>
+
+#include "core/metrics/distortion.h"
+#include "core/ops/tensors.h"
+#include "core/param/boundary.h"
+#include "core/repair/scaffold.h"
+#include "core/repair/untangle.h"
+
+namespace bfree {
+namespace {
+
+struct Faults {
+    std::vector<char> bad_face;       // #F
+    std::vector<char> loop_involved;  // #loops: an inner loop to close by a fan
+    bool outer_crossing = false;      // the outer loop crosses something: scaffold needed
+};
+
+int fault_count(const StageDiagnostics& d) {
+    return int(d.flipped_faces.size() + d.degenerate_faces.size() + d.boundary_crossings.size());
+}
+
+std::vector<int> loop_of_vertices(const Boundary& b, int num_vertices) {
+    std::vector<int> loop_of(num_vertices, -1);
+    for (int k = 0; k < int(b.loops.size()); ++k)
+        for (int v : b.loops[k]) loop_of[v] = k;
+    return loop_of;
+}
+
+// Adds the faults of `d` to `faults`.
+void add_faults(const Mesh& mesh, const StageDiagnostics& d, const Boundary& b, const std::vector<int>& loop_of,
+                Faults& faults) {
+    auto involve = [&](int f, bool crossing) {
+        faults.bad_face[f] = 1;
+        for (int c = 0; c < 3; ++c) {
+            const int loop = loop_of[mesh.F(f, c)];
+            if (loop < 0) continue;
+            if (loop != b.outer) faults.loop_involved[loop] = 1;
+            else if (crossing) faults.outer_crossing = true;
+        }
+    };
+    for (int f : d.flipped_faces) involve(f, false);
+    for (int f : d.degenerate_faces) involve(f, false);
+    for (const auto& [f, g] : d.boundary_crossings) {
+        involve(f, true);
+        involve(g, true);
+    }
+}
+
+// Vertices of the bad faces and of the involved holes, and `rings` face rings around them: a
+// hole fan can only open when the whole hole may move.
+std::vector<char> grow_region(const RowMatrix3i& F, int num_vertices, const Faults& faults, const Boundary& b,
+                              int rings) {
+    std::vector<char> in(num_vertices, 0);
+    for (int f = 0; f < F.rows(); ++f)
+        if (faults.bad_face[f])
+            for (int c = 0; c < 3; ++c) in[F(f, c)] = 1;
+    for (int k = 0; k < int(b.loops.size()); ++k)
+        if (faults.loop_involved[k])
+            for (int v : b.loops[k]) in[v] = 1;
+    for (int r = 0; r < rings; ++r) {
+        std::vector<char> next = in;
+        for (int f = 0; f < F.rows(); ++f)
+            if (in[F(f, 0)] || in[F(f, 1)] || in[F(f, 2)])
+                for (int c = 0; c < 3; ++c) next[F(f, c)] = 1;
+        in.swap(next);
+    }
+    return in;
+}
+
+// Map scale (UV length per 3D length) per vertex, from the good faces around it and spread
+// into the bad areas from their neighbours.
+std::vector<double> vertex_scales(const Mesh& mesh, const RowMatrix2d& X, const std::vector<char>& bad_face) {
+    const int n = mesh.num_vertices();
+    std::vector<double> sum(n, 0.0), weight(n, 0.0);
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        if (bad_face[f]) continue;
+        const Eigen::RowVector2d a = X.row(mesh.F(f, 1)) - X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 2)) - X.row(mesh.F(f, 0));
+        const double a2 = 0.5 * std::abs(a.x() * b.y() - a.y() * b.x()), a3 = face_area(mesh, f);
+        if (!(a3 > 0) || !std::isfinite(a2)) continue;
+        for (int c = 0; c < 3; ++c) {
+            sum[mesh.F(f, c)] += a2;
+            weight[mesh.F(f, c)] += a3;
+        }
+    }
+    std::vector<double> s(n, -1.0);
+    for (int v = 0; v < n; ++v)
+        if (weight[v] > 0 && sum[v] > 0) s[v] = std::sqrt(sum[v] / weight[v]);
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int f = 0; f < mesh.num_faces(); ++f) {
+            double total = 0.0;
+            int known = 0;
+            for (int c = 0; c < 3; ++c)
+                if (s[mesh.F(f, c)] > 0) total += s[mesh.F(f, c)], ++known;
+            if (known == 0 || known == 3) continue;
+            for (int c = 0; c < 3; ++c)
+                if (s[mesh.F(f, c)] <= 0) s[mesh.F(f, c)] = total / known, changed = true;
+        }
+    }
+    for (double& x : s)
+        if (x <= 0) x = 1.0;  // no good face anywhere: 3D scale
+    return s;
+}
+
+// A triangle's reference: its 3D shape laid flat at scale s.
+void add_3d_reference(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double s,
+                      double weight, std::vector<Eigen::Matrix2d>& ref_inverse, std::vector<double>& w) {
+    const Eigen::Matrix2d E = s * edge_matrix(flatten_triangle(p0, p1, p2));
+    ref_inverse.push_back(E.inverse());
+    w.push_back(weight * 0.5 * std::abs(E.determinant()));
+}
+
+struct Augmented {
+    UntangleProblem problem;
+    RowMatrix2d X;  // chart vertices, fan centres, scaffold vertices
+    int fans = 0, scaffold_vertices = 0, free_chart = 0;
+};
+
+Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, const Faults& faults,
+                  const std::vector<char>& free_chart, const RepairParams& params) {
+    const int n = mesh.num_vertices();
+    const std::vector<double> scale = vertex_scales(mesh, X0, faults.bad_face);
+    Augmented a;
+    std::vector<Eigen::RowVector3i> tris;
+    std::vector<Eigen::Matrix2d> ref;
+    std::vector<double> w;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const Eigen::Vector3i t = mesh.F.row(f).transpose();
+        tris.push_back(t.transpose());
+        if (faults.bad_face[f]) {
+            const double s = (scale[t[0]] + scale[t[1]] + scale[t[2]]) / 3.0;
+            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), mesh.V.row(t[2]), s, 1.0, ref, w);
+        } else {  // its current shape: untouched where nothing pulls
+            Eigen::Matrix2d E;
+            E.col(0) = (X0.row(t[1]) - X0.row(t[0])).transpose();
+            E.col(1) = (X0.row(t[2]) - X0.row(t[0])).transpose();
+            ref.push_back(E.inverse());
+            w.push_back(0.5 * E.determinant());
+        }
+    }
+    std::vector<Eigen::RowVector2d> extra;
+    for (int k = 0; k < int(b.loops.size()); ++k) {
+        if (k == b.outer || !faults.loop_involved[k]) continue;
+        const std::vector<int>& loop = b.loops[k];
+        const int centre = n + int(extra.size());
+        Eigen::RowVector2d c2 = Eigen::RowVector2d::Zero();
+        Eigen::Vector3d c3 = Eigen::Vector3d::Zero();
+        double s = 0.0;
+        for (int v : loop) c2 += X0.row(v), c3 += mesh.V.row(v).transpose(), s += scale[v];
+        extra.push_back(c2 / double(loop.size()));
+        c3 /= double(loop.size());
+        s /= double(loop.size());
+        for (size_t j = 0; j < loop.size(); ++j) {  // the loop runs a->b along chart faces; the fan uses b->a
+            const int va = loop[j], vb = loop[(j + 1) % loop.size()];
+            tris.emplace_back(vb, va, centre);
+            add_3d_reference(mesh.V.row(vb), mesh.V.row(va), c3, s, params.fan_weight, ref, w);
+        }
+        ++a.fans;
+    }
+    Scaffold sc;
+    if (faults.outer_crossing) {
+        sc = build_scaffold(X0, b.loops[b.outer], n + a.fans, params.scaffold_rings);
+        for (int t = 0; t < sc.F.rows(); ++t) {
+            tris.push_back(sc.F.row(t));
+            ref.push_back(sc.ref_inverse[t]);
+            w.push_back(params.scaffold_weight * sc.ref_area[t]);
+        }
+        a.scaffold_vertices = int(sc.X.rows());
+    }
+    const int total = n + a.fans + a.scaffold_vertices;
+    a.X.resize(total, 2);
+    a.X.topRows(n) = X0;
+    for (int i = 0; i < a.fans; ++i) a.X.row(n + i) = extra[i];
+    if (a.scaffold_vertices) a.X.bottomRows(a.scaffold_vertices) = sc.X;
+    a.problem.F.resize(int(tris.size()), 3);
+    for (int t = 0; t < int(tris.size()); ++t) a.problem.F.row(t) = tris[t];
+    a.problem.ref_inverse = std::move(ref);
+    a.problem.weight = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
+    a.problem.free.assign(total, 1);
+    for (int v = 0; v < n; ++v) a.problem.free[v] = free_chart[v], a.free_chart += free_chart[v];
+    for (int s = 0; s < a.scaffold_vertices; ++s) a.problem.free[n + a.fans + s] = !sc.fixed[s];
+    return a;
+}
+
+// Tutte's barycentric embedding of the movable vertices (each at the mean of its neighbours),
+// the others fixed: a start without folds wherever the fixed ring around a region is roughly
+// convex (Tutte 1963; Floater 1997), so the untangler mostly polishes instead of untangling.
+// `movable` rows with no path to a fixed row keep their place.
+void tutte_start(const RowMatrix3i& F, const std::vector<char>& movable, RowMatrix2d& X) {
+    const int n = int(X.rows());
+    std::vector<int> slot(n, -1);
+    int m = 0;
+    for (int v = 0; v < n; ++v)
+        if (movable[v]) slot[v] = m++;
+    if (m == 0) return;
+    std::vector<Eigen::Triplet<double>> triplets;
+    RowMatrix2d rhs = RowMatrix2d::Zero(m, 2);
+    for (int t = 0; t < F.rows(); ++t)
+        for (int c = 0; c < 3; ++c) {
+            const int i = F(t, c), j = F(t, (c + 1) % 3);  // each edge once per incident face
+            for (const auto& [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
+                if (slot[a] < 0) continue;
+                triplets.emplace_back(slot[a], slot[a], 1.0);
+                if (slot[b] >= 0) triplets.emplace_back(slot[a], slot[b], -1.0);
+                else rhs.row(slot[a]) += X.row(b);
+            }
+        }
+    Eigen::SparseMatrix<double> L(m, m);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    if (solver.info() != Eigen::Success) return;
+    const RowMatrix2d Y = solver.solve(rhs);
+    if (!Y.allFinite()) return;
+    for (int v = 0; v < n; ++v)
+        if (slot[v] >= 0) X.row(v) = Y.row(slot[v]);
+}
+
+// METRICS.md summary of UV over the faces with mask = 1 only (the others count as degenerate,
+// which summarize() leaves out of every mean).
+DistortionSummary summary_on(const Mesh& mesh, const RowMatrix2d& UV, const std::vector<char>& mask) {
+    FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+        if (!mask[f]) fd.degenerate[f] = 1;
+    return summarize(fd, 0);
+}
+
+}  // namespace
+
+StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StageResult r;
+    r.solve.method = "none";
+    r.diagnostics = diagnose(mesh, UV, &r.metrics);
+    r.UV = UV;
+    if (fault_count(r.diagnostics) == 0) {
+        r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+    }
+    // Work counter-clockwise: mirror a clockwise map and mirror the result back.
+    const double sign = face_distortion(mesh.V, mesh.F, UV, mesh.F).majority_sign;
+    RowMatrix2d X0 = UV;
+    X0.col(0) *= sign;
+    const Boundary b = find_boundary(mesh);
+    const std::vector<int> loop_of = loop_of_vertices(b, mesh.num_vertices());
+    Faults faults{std::vector<char>(mesh.num_faces(), 0), std::vector<char>(b.loops.size(), 0), false};
+    add_faults(mesh, r.diagnostics, b, loop_of, faults);
+
+    const StageDiagnostics input = r.diagnostics;
+    const int before = fault_count(input);
+    int best = before, rings = params.rings;
+    std::ostringstream log;
+    for (int round = 1; round <= params.max_rounds && best > 0; ++round, rings *= 2) {
+        const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
+        Augmented a = augment(mesh, X0, b, faults, region, params);
+        std::vector<char> movable = a.problem.free;
+        if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
+            for (int v : b.loops[b.outer]) movable[v] = 0;
+        tutte_start(a.problem.F, movable, a.X);
+        const UntangleResult u = untangle(a.problem, a.X);
+        RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
+        candidate.col(0) *= sign;
+        DistortionSummary summary;
+        StageDiagnostics d = diagnose(mesh, candidate, &summary);
+        log << "round " << round << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
+            << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
+            << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
+        add_faults(mesh, d, b, loop_of, faults);  // the next round also frees what this one broke
+        if (fault_count(d) < best) {
+            best = fault_count(d);
+            r.UV = candidate;
+            r.diagnostics = std::move(d);
+            r.metrics = summary;
+            r.solve.unknowns = a.free_chart + a.fans + a.scaffold_vertices;
+        }
+    }
+    // How much the faces that needed no repair changed (issue target: within 10%).
+    std::vector<char> kept(mesh.num_faces(), 1);
+    for (int f : input.flipped_faces) kept[f] = 0;
+    for (int f : input.degenerate_faces) kept[f] = 0;
+    const DistortionSummary was = summary_on(mesh, UV, kept), now = summary_on(mesh, r.UV, kept);
+    r.values = {{"faults_before", before},
+                {"faults_after", best},
+                {"unflipped_qc_mean_before", was.qc_mean},
+                {"unflipped_qc_mean_after", now.qc_mean},
+                {"unflipped_area_log_abs_mean_before", was.area_log_abs_mean},
+                {"unflipped_area_log_abs_mean_after", now.area_log_abs_mean}};
+    r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
+                                  std::to_string(best) + "; " + log.str());
+    if (best > 0) r.diagnostics.notes.push_back("repair incomplete: " + std::to_string(best) + " faults remain");
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace bfree

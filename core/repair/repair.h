@@ -1,0 +1,30 @@
+#pragma once
+// Foldover repair (beyond the paper, METHOD.md): takes any stage's map and removes flipped and
+// degenerate triangles and UV boundary self-intersections, moving only a region around them.
+//
+// How: the bad faces grow by a few rings into a free region; everything else is fixed. The
+// region is untangled (Garanzha et al. 2021, core/repair/untangle.h) with each good triangle's
+// own current shape as its reference (so the energy's minimum is "unchanged") and each bad
+// triangle's 3D shape at the local map scale. Inner loops that take part are closed by a fan
+// around a free centre, so a collapsed hole must reopen (fan triangles positive) and cannot
+// overlap anything; outer-loop crossings get a scaffold to a fixed circle around the chart
+// (core/repair/scaffold.h), so the outer boundary cannot overlap itself either. A round that
+// leaves anything invalid is redone from the input with a region twice as wide.
+#include "core/param/stage_result.h"
+
+namespace bfree {
+
+struct RepairParams {
+    int rings = 2;            // first free region: this many vertex rings around each bad face
+    int max_rounds = 6;       // each failed round doubles the rings
+    int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
+    double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
+    double scaffold_weight = 1e-3;
+};
+
+// UV: #V by 2, a map of the disk-like mesh (holes allowed). Returns the repaired map with its
+// diagnostics; a map with nothing to repair comes back unchanged. When some fault survives all
+// rounds the best round is returned, its remaining faults in diagnostics and a note.
+StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params = {});
+
+}  // namespace bfree

@@ -1,0 +1,239 @@
+#include "core/repair/untangle.h"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+
+namespace bfree {
+namespace {
+
+double chi(double D, double eps) { return 0.5 * (D + std::sqrt(eps * eps + D * D)); }
+
+Eigen::Matrix2d edges(const RowMatrix2d& X, const Eigen::Vector3i& t) {
+    Eigen::Matrix2d E;
+    E.col(0) = (X.row(t[1]) - X.row(t[0])).transpose();
+    E.col(1) = (X.row(t[2]) - X.row(t[0])).transpose();
+    return E;
+}
+
+// The variables are the free rows of X, packed two by two.
+struct Packing {
+    std::vector<int> index;  // #X variable slot, -1 for fixed rows
+    std::vector<int> active;  // triangles with at least one free vertex
+    int size = 0;
+};
+
+Packing pack(const UntangleProblem& p, int rows) {
+    Packing k;
+    k.index.assign(rows, -1);
+    for (int v = 0; v < rows; ++v)
+        if (p.free[v]) k.index[v] = k.size++;
+    for (int t = 0; t < p.F.rows(); ++t)
+        for (int c = 0; c < 3; ++c)
+            if (p.free[p.F(t, c)]) {
+                k.active.push_back(t);
+                break;
+            }
+    return k;
+}
+
+// f_eps of one triangle's Jacobian and its derivative with respect to J.
+double density(const Eigen::Matrix2d& J, double lambda, double eps, Eigen::Matrix2d& dJ) {
+    const double D = J.determinant();
+    const double root = std::sqrt(eps * eps + D * D);
+    const double c = 0.5 * (D + root);
+    const double num = J.squaredNorm() + lambda * (D * D + 1.0);
+    Eigen::Matrix2d cof;  // d det / dJ
+    cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
+    const double dchi = 0.5 * (1.0 + D / root);
+    dJ = (2.0 * J + 2.0 * lambda * D * cof) / c - num / (c * c) * dchi * cof;
+    return num / c;
+}
+
+// Hessian of f_eps in J (entries J00, J01, J10, J11) by central differences of the exact
+// gradient, projected onto the positive semi-definite cone (Teran, Sifakis, Irving, Fedkiw,
+// "Robust quasistatic finite elements", SCA 2005), so that Newton steps always descend.
+Eigen::Matrix4d projected_hessian(const Eigen::Matrix2d& J, double lambda, double eps) {
+    Eigen::Matrix4d H;
+    const double h = 1e-6 * std::max(1.0, J.cwiseAbs().maxCoeff());
+    for (int e = 0; e < 4; ++e) {
+        Eigen::Matrix2d Jp = J, Jm = J, gp, gm;
+        Jp(e / 2, e % 2) += h;
+        Jm(e / 2, e % 2) -= h;
+        density(Jp, lambda, eps, gp);
+        density(Jm, lambda, eps, gm);
+        for (int r = 0; r < 4; ++r) H(r, e) = (gp(r / 2, r % 2) - gm(r / 2, r % 2)) / (2.0 * h);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(0.5 * (H + H.transpose()));
+    return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+}
+
+// d vec(J) / d (x0, x1, x2) for J = [x1 - x0, x2 - x0] S: 4 by 6.
+Eigen::Matrix<double, 4, 6> jacobian_map(const Eigen::Matrix2d& S) {
+    Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            const int row = 2 * i + j;
+            B(row, i) = -(S(0, j) + S(1, j));
+            B(row, 2 + i) = S(0, j);
+            B(row, 4 + i) = S(1, j);
+        }
+    return B;
+}
+
+struct Energy {
+    const UntangleProblem& p;
+    const Packing& k;
+    RowMatrix2d& X;  // fixed rows read from here, free rows written from x
+    double lambda, eps;
+
+    void unpack(const Eigen::VectorXd& x) const {
+        for (int v = 0; v < X.rows(); ++v)
+            if (k.index[v] >= 0) X.row(v) << x[2 * k.index[v]], x[2 * k.index[v] + 1];
+    }
+
+    // Energy at x; gradient and projected Hessian (as triplets) when asked for.
+    double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g, std::vector<Eigen::Triplet<double>>* H) const {
+        unpack(x);
+        if (g) g->setZero(x.size());
+        if (H) H->clear();
+        double e = 0.0;
+        for (int t : k.active) {
+            const Eigen::Vector3i tri = p.F.row(t).transpose();
+            const Eigen::Matrix2d& S = p.ref_inverse[t];
+            const Eigen::Matrix2d J = edges(X, tri) * S;
+            Eigen::Matrix2d dJ;
+            e += p.weight[t] * density(J, lambda, eps, dJ);
+            if (!g) continue;
+            const Eigen::Matrix<double, 4, 6> B = jacobian_map(S);
+            const Eigen::Vector4d dj(dJ(0, 0), dJ(0, 1), dJ(1, 0), dJ(1, 1));
+            const Eigen::Matrix<double, 6, 1> gt = p.weight[t] * B.transpose() * dj;
+            Eigen::Matrix<double, 6, 6> Ht;
+            if (H) Ht = p.weight[t] * B.transpose() * projected_hessian(J, lambda, eps) * B;
+            for (int a = 0; a < 3; ++a) {
+                const int sa = k.index[tri[a]];
+                if (sa < 0) continue;
+                g->segment<2>(2 * sa) += gt.segment<2>(2 * a);
+                if (!H) continue;
+                for (int b2 = 0; b2 < 3; ++b2) {
+                    const int sb = k.index[tri[b2]];
+                    if (sb < 0) continue;
+                    for (int i = 0; i < 2; ++i)
+                        for (int j = 0; j < 2; ++j) H->emplace_back(2 * sa + i, 2 * sb + j, Ht(2 * a + i, 2 * b2 + j));
+                }
+            }
+        }
+        return e;
+    }
+};
+
+// Projected Newton with a backtracking line search on f_eps at fixed eps.
+struct NewtonResult {
+    double energy;
+    int iterations;
+};
+
+NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations) {
+    Eigen::VectorXd g(x.size());
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::SparseMatrix<double> H(x.size(), x.size());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    NewtonResult r{energy.evaluate(x, nullptr, nullptr), 0};
+    for (; r.iterations < max_iterations; ++r.iterations) {
+        energy.evaluate(x, &g, &triplets);
+        H.setFromTriplets(triplets.begin(), triplets.end());
+        // A tiny ridge keeps the projected (semi-definite) Hessian factorable.
+        const double ridge = 1e-9 * std::max(1e-300, H.diagonal().cwiseAbs().maxCoeff());
+        for (int i = 0; i < H.rows(); ++i) H.coeffRef(i, i) += ridge;
+        if (r.iterations == 0) solver.analyzePattern(H);
+        solver.factorize(H);
+        if (solver.info() != Eigen::Success) break;
+        const Eigen::VectorXd d = solver.solve(-g);
+        const double slope = d.dot(g);
+        if (!(slope < 0) || !d.allFinite()) break;
+        double step = 1.0, e_new = r.energy;
+        Eigen::VectorXd x_new;
+        bool accepted = false;
+        for (int tries = 0; tries < 40 && !accepted; ++tries, step *= 0.5) {
+            x_new = x + step * d;
+            e_new = energy.evaluate(x_new, nullptr, nullptr);
+            accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope;
+        }
+        if (!accepted) break;
+        const double decrease = r.energy - e_new;
+        x.swap(x_new);
+        r.energy = e_new;
+        if (decrease <= 1e-9 * std::abs(e_new)) {
+            ++r.iterations;
+            break;
+        }
+    }
+    energy.unpack(x);
+    return r;
+}
+
+struct Orientation {
+    double min_det = std::numeric_limits<double>::infinity();
+    int inverted = 0;  // det <= 0
+};
+
+Orientation orientation(const UntangleProblem& p, const Packing& k, const RowMatrix2d& X) {
+    Orientation o;
+    for (int t : k.active) {
+        const double d = (edges(X, p.F.row(t).transpose()) * p.ref_inverse[t]).determinant();
+        o.min_det = std::min(o.min_det, d);
+        o.inverted += d <= 0;
+    }
+    return o;
+}
+
+}  // namespace
+
+Eigen::VectorXd jacobian_determinants(const UntangleProblem& p, const RowMatrix2d& X) {
+    Eigen::VectorXd d(p.F.rows());
+    for (int t = 0; t < p.F.rows(); ++t) d[t] = (edges(X, p.F.row(t).transpose()) * p.ref_inverse[t]).determinant();
+    return d;
+}
+
+UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const UntangleParams& params) {
+    const Packing k = pack(p, int(X.rows()));
+    UntangleResult r;
+    if (k.size == 0) {
+        r.min_det = orientation(p, k, X).min_det;
+        r.untangled = r.min_det > 0;
+        return r;
+    }
+    Eigen::VectorXd x(2 * k.size);
+    for (int v = 0; v < X.rows(); ++v)
+        if (k.index[v] >= 0) x.segment<2>(2 * k.index[v]) = X.row(v).transpose();
+    Energy energy{p, k, X, params.lambda, 1.0};
+    Orientation o = orientation(p, k, X);
+    // First eps from the update rule with the smallest decrease (sigma = 0.1).
+    const double mu0 = 0.9 * chi(o.min_det, 1.0);
+    energy.eps = o.min_det < mu0 ? 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)) : 1e-8;
+    int fewest = o.inverted, stalled = 0, positive_rounds = 0;
+    for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
+        const double e_prev = energy.evaluate(x, nullptr, nullptr);
+        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations);
+        r.inner_iterations += inner.iterations;
+        energy.unpack(x);
+        o = orientation(p, k, X);
+        // Done once every triangle is positive and the energy has settled; given up when the
+        // number of inverted triangles stops falling (the fixed rest leaves no room).
+        if (o.inverted == 0 && (e_prev - inner.energy <= 1e-4 * e_prev || ++positive_rounds >= params.polish_rounds))
+            break;
+        stalled = o.inverted < fewest ? 0 : stalled + 1;
+        fewest = std::min(fewest, o.inverted);
+        if (stalled >= params.stall_rounds) break;
+        const double sigma = std::max(1.0 - inner.energy / e_prev, 0.1);
+        const double mu = (1.0 - sigma) * chi(o.min_det, energy.eps);
+        energy.eps = o.min_det < mu ? 2.0 * std::sqrt(mu * (mu - o.min_det)) : 1e-8;
+    }
+    energy.unpack(x);
+    r.min_det = orientation(p, k, X).min_det;
+    r.untangled = r.min_det > 0;
+    return r;
+}
+
+}  // namespace bfree

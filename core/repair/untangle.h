@@ -1,0 +1,46 @@
+#pragma once
+// Untangling a planar triangle map: Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov,
+// "Foldover-free maps in 50 lines of code", ACM TOG 40(4), 2021. Each triangle's Jacobian J
+// (from its reference shape to the map) is scored by
+//   f_eps(J) = (tr(J^T J) + lambda (det J^2 + 1)) / chi(det J, eps),
+//   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
+// which is finite for inverted triangles, so the minimization may start folded; eps shrinks
+// from outer iteration to outer iteration and f_eps tends to a barrier that keeps det J > 0.
+// A triangle whose map already equals its reference scores the minimum, so untouched parts
+// stay put.
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace bfree {
+
+struct UntangleProblem {
+    RowMatrix3i F;                             // #T by 3 triangles, counter-clockwise when valid
+    std::vector<Eigen::Matrix2d> ref_inverse;  // #T inverse of the reference edge matrix [r1-r0, r2-r0]
+    Eigen::VectorXd weight;                    // #T reference area times the triangle's weight
+    std::vector<char> free;                    // #X 1 where the vertex may move
+};
+
+struct UntangleParams {
+    double lambda = 1.0;     // weight of the area term against the angle term
+    int max_outer = 60;
+    int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
+    int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
+    int newton_iterations = 20;  // projected Newton steps per eps
+};
+
+struct UntangleResult {
+    bool untangled = false;  // every triangle with a free vertex ends with det J > 0
+    double min_det = 0.0;    // smallest det J over those triangles
+    int outer_iterations = 0;
+    int inner_iterations = 0;  // Newton steps in all
+};
+
+// Moves the free rows of X (#X by 2) so that every triangle touching one is positively oriented,
+// as close to its reference shape as the rest allows. Fixed rows are not changed.
+UntangleResult untangle(const UntangleProblem& problem, RowMatrix2d& X, const UntangleParams& params = {});
+
+// det of each triangle's Jacobian against its reference (#T).
+Eigen::VectorXd jacobian_determinants(const UntangleProblem& problem, const RowMatrix2d& X);
+
+}  // namespace bfree

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Before/after table of the foldover repair (issue 7, README "Valid layouts") on real meshes
+# from Debian's libcgal-demo: closed and higher-genus meshes are cut with --auto-cut, disks with
+# holes are taken as they are. "before" is the stage the repair starts from (fixed-qh).
+#   apt-get install libcgal-demo && mkdir -p /tmp/cgal && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal
+#   tests/bench/repair_table.sh build/app/bfree /tmp/cgal/data/meshes [extra bfree options]
+set -euo pipefail
+bfree=${1:?bfree binary} dir=${2:?mesh folder}
+shift 2
+meshes=(bunny00 cow camel man hand elephant double-torus-example knot1 eight pipe blade elk homer bull
+        pig head lion mech-holes-shark holes mannequin-devil elephant-with-holes)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+echo "| mesh | faces | cut | flipped before → after | crossings before → after | qc_mean on unflipped faces before → after | area_log_abs_mean on unflipped faces before → after | pipeline s | repair s | free vertices (last round) |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+for m in "${meshes[@]}"; do
+  f="$dir/$m.off"
+  [ -f "$f" ] || continue
+  cut=""
+  "$bfree" info "$f" | grep -q "topology: disk" || cut="--auto-cut"
+  if ! out=$("$bfree" param "$f" $cut --repair --report "$tmp/r.json" "$@" 2>&1); then
+    echo "| $m | | ${cut:-none} | failed: $(echo "$out" | tail -1 | cut -c1-80) | | | | | | |"
+    continue
+  fi
+  python3 - "$tmp/r.json" "$m" "${cut:-none}" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+st = {s["name"]: s for s in j["stages"]}
+src, rep = st[j["options"]["repair"]["from"]], st["repaired"]
+v = rep.get("values", {})
+pipe = sum(s.get("seconds", 0) for s in j["stages"] if s["name"] in ("circle", "free-conformal", "free-qh", "fixed-qh"))
+free = rep["solve"]["unknowns"]
+g = lambda k: v.get(k, float("nan"))
+print(f"| {sys.argv[2]} | {j['mesh']['faces']} | {sys.argv[3]} | {src['metrics']['flipped']} → {rep['metrics']['flipped']} | "
+      f"{src['metrics']['boundary_self_intersections']} → {rep['metrics']['boundary_self_intersections']} | "
+      f"{g('unflipped_qc_mean_before'):.4f} → {g('unflipped_qc_mean_after'):.4f} | "
+      f"{g('unflipped_area_log_abs_mean_before'):.4f} → {g('unflipped_area_log_abs_mean_after'):.4f} | "
+      f"{pipe:.2f} | {rep['seconds']:.2f} | {free if v else 0} |")
+PY
+done
