@@ -265,3 +265,54 @@ TEST(CliCut, BadCutsGetClearErrors) {
     expect_param_fails(ball, "--cut " + write_text(d + "/q.paths", "nonsense\n"), 2, "expected 'path v0 v1 ...'");
     expect_param_fails(write_obj(d + "/torus2.obj", torus(16, 8)), "", 3, "closed (genus 1)");
 }
+
+TEST(Cli, RefineRepairAndSpacingRoundTrip) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + data_path("head.off") +
+                                " --spacing sqrt-length --refine 3 --refine-from free-qh --refine-tol 1e-4 --repair -o " +
+                                d + "/out.obj --stages-dir " + d + "/stages --report " + d + "/r.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("(repaired)"), std::string::npos) << r.out;  // -o takes the last stage
+    for (const char* s : {"refined", "repaired"}) EXPECT_TRUE(fs::exists(d + "/stages/" + s + ".obj")) << s;
+    const auto j = nlohmann::json::parse(read_text(d + "/r.json"));
+    EXPECT_EQ(j["options"]["spacing"], "sqrt-length");
+    EXPECT_EQ(j["options"]["refine"]["iterations"], 3);
+    EXPECT_EQ(j["options"]["refine"]["from"], "free-qh");
+    EXPECT_DOUBLE_EQ(j["options"]["refine"]["tolerance"].get<double>(), 1e-4);
+    EXPECT_EQ(j["options"]["repair"]["from"], "refined");
+    EXPECT_EQ(j["options"]["final"], "repaired");
+    EXPECT_EQ(j["stages"][4]["name"], "refined");
+    EXPECT_EQ(j["stages"][4]["state"], "done");
+    EXPECT_EQ(j["stages"][5]["name"], "repaired");
+    EXPECT_EQ(j["stages"][5]["metrics"]["flipped"], 0);
+    EXPECT_EQ(j["stages"][5]["metrics"]["boundary_self_intersections"], 0);
+    EXPECT_TRUE(j["stages"][5]["values"].contains("unflipped_qc_mean_after"));
+    // The OBJ written is the repaired map: its metrics equal the report's.
+    const CliResult m = run_cli("metrics " + d + "/out.obj --json");
+    ASSERT_EQ(m.code, 0) << m.err;
+    const auto metrics = nlohmann::json::parse(m.out);
+    EXPECT_NEAR(metrics["qc_mean"].get<double>(), j["stages"][5]["metrics"]["qc_mean"].get<double>(), 1e-9);
+    EXPECT_EQ(metrics["flipped"], 0);
+
+    const CliResult plain = run_cli("param " + data_path("head.off") + " --repair --repair-from fixed-qh --report " + d +
+                                    "/r2.json");
+    ASSERT_EQ(plain.code, 0) << plain.err;
+    const auto j2 = nlohmann::json::parse(read_text(d + "/r2.json"));
+    EXPECT_EQ(j2["options"]["repair"]["from"], "fixed-qh");
+    EXPECT_EQ(j2["options"]["spacing"], "arc-length");
+    EXPECT_EQ(j2["stages"][4]["state"], "skipped");
+    EXPECT_GT(j2["stages"][3]["metrics"]["flipped"].get<int>(), 0);  // head's free holes collapse...
+    EXPECT_EQ(j2["stages"][5]["metrics"]["flipped"], 0);              // ...and the repair opens them
+}
+
+TEST(Cli, BeyondPaperUsageErrorsExit1) {
+    const std::string mesh = data_path("head.off");
+    for (const char* bad : {"--refine 0", "--refine x", "--refine 2 --refine-tol -1", "--refine 2 --refine-tol nan",
+                            "--refine 2 --refine-from circle", "--refine-from free-qh", "--repair --repair-from repaired",
+                            "--repair-from fixed-qh", "--repair --repair-from refined", "--final repaired",
+                            "--final refined", "--spacing bogus", "--repair --no-fixed-qh --repair-from fixed-qh"}) {
+        const CliResult r = run_cli("param " + mesh + " " + bad);
+        EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
+        EXPECT_FALSE(r.err.empty()) << bad;
+    }
+}

@@ -200,7 +200,12 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else if (key == "weights") p.weights = v == "mean-value" ? Weights::MeanValue : Weights::Cotan;
         else if (key == "tensor") p.tensor = v == "literal" ? Tensor::Literal : Tensor::Inverse;
         else if (key == "fixed-qh") p.fixed_qh = v == "on";
-        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh VALUE");
+        else if (key == "spacing")
+            p.spacing = v == "uniform" ? Spacing::Uniform : v == "sqrt-length" ? Spacing::SqrtLength : Spacing::ArcLength;
+        else if (key == "refine") p.refine_iterations = std::stoi(v);
+        else if (key == "refine-from") p.refine_from = v == "free-qh" ? Stage::FreeQH : Stage::FreeConformal;
+        else if (key == "repair") p.repair = v == "on";
+        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair VALUE");
         Action a = make_action(T::SetParams);
         a.params = p;
         actions.push_back(a);

@@ -20,7 +20,7 @@ constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowF
                                           ImGuiWindowFlags_NoBringToFrontOnFocus;
 const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kOkColor(0.45f, 0.9f, 0.45f, 1.0f);
-const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh"};
+const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh", "refined", "repaired"};
 const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)", "area (log)", "angle error"};
 
 ImU32 to_u32(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
@@ -28,7 +28,8 @@ ImU32 to_u32(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(
 // Stage colours of the Fig. 6 curves and the table's first column.
 glm::vec3 stage_color(int k) {
     static constexpr glm::vec3 kColors[kNumStages] = {glm::vec3(0.95, 0.55, 0.2), glm::vec3(0.4, 0.75, 1.0),
-                                                      glm::vec3(0.5, 0.9, 0.4), glm::vec3(0.95, 0.4, 0.7)};
+                                                      glm::vec3(0.5, 0.9, 0.4),   glm::vec3(0.95, 0.4, 0.7),
+                                                      glm::vec3(0.75, 0.6, 1.0),  glm::vec3(1.0, 0.9, 0.35)};
     return kColors[k];
 }
 
@@ -91,10 +92,22 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     ImGui::SameLine();
     changed |= ImGui::RadioButton("literal", &tensor, 1);
     changed |= ImGui::Checkbox("fixed-qh stage", &p.fixed_qh);
+    int spacing = int(p.spacing);
+    changed |= ImGui::Combo("circle spacing", &spacing, "arc-length\0uniform\0sqrt-length\0");
+    ImGui::Separator();
+    ImGui::TextDisabled("beyond the paper");
+    changed |= ImGui::SliderInt("refine steps", &p.refine_iterations, 0, 50);
+    if (p.refine_iterations > 0) {
+        int from = p.refine_from == Stage::FreeQH ? 1 : 0;
+        changed |= ImGui::Combo("refine from", &from, "free-conformal\0free-qh\0");
+        p.refine_from = from ? Stage::FreeQH : Stage::FreeConformal;
+    }
+    changed |= ImGui::Checkbox("repair flips and overlaps", &p.repair);
     if (!changed) return;
     p.holes = Holes(holes);
     p.weights = Weights(weights);
     p.tensor = Tensor(tensor);
+    p.spacing = Spacing(spacing);
     Action a = make_action(Action::Type::SetParams);
     a.params = p;
     actions.push_back(a);

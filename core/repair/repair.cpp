@@ -108,10 +108,16 @@ std::vector<double> vertex_scales(const Mesh& mesh, const RowMatrix2d& X, const 
     return s;
 }
 
-// A triangle's reference: its 3D shape laid flat at scale s.
+// A triangle's reference: its 3D shape laid flat at scale s; an equilateral triangle of the
+// same perimeter when the 3D triangle itself is degenerate (no shape to aim for).
 void add_3d_reference(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double s,
                       double weight, std::vector<Eigen::Matrix2d>& ref_inverse, std::vector<double>& w) {
-    const Eigen::Matrix2d E = s * edge_matrix(flatten_triangle(p0, p1, p2));
+    Eigen::Matrix2d E = s * edge_matrix(flatten_triangle(p0, p1, p2));
+    const double perimeter = s * ((p1 - p0).norm() + (p2 - p1).norm() + (p0 - p2).norm());
+    if (!(std::abs(E.determinant()) > 1e-6 * perimeter * perimeter)) {
+        const double a = std::max(perimeter / 3.0, 1e-300);
+        E << a, 0.5 * a, 0.0, 0.5 * std::sqrt(3.0) * a;
+    }
     ref_inverse.push_back(E.inverse());
     w.push_back(weight * 0.5 * std::abs(E.determinant()));
 }
@@ -239,6 +245,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     r.diagnostics = diagnose(mesh, UV, &r.metrics);
     r.UV = UV;
     if (fault_count(r.diagnostics) == 0) {
+        r.values = {{"faults_before", 0}, {"faults_after", 0}};
         r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return r;

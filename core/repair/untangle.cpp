@@ -143,22 +143,27 @@ NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_i
     for (; r.iterations < max_iterations; ++r.iterations) {
         energy.evaluate(x, &g, &triplets);
         H.setFromTriplets(triplets.begin(), triplets.end());
-        // A tiny ridge keeps the projected (semi-definite) Hessian factorable.
-        const double ridge = 1e-9 * std::max(1e-300, H.diagonal().cwiseAbs().maxCoeff());
-        for (int i = 0; i < H.rows(); ++i) H.coeffRef(i, i) += ridge;
         if (r.iterations == 0) solver.analyzePattern(H);
-        solver.factorize(H);
-        if (solver.info() != Eigen::Success) break;
-        const Eigen::VectorXd d = solver.solve(-g);
-        const double slope = d.dot(g);
-        if (!(slope < 0) || !d.allFinite()) break;
-        double step = 1.0, e_new = r.energy;
-        Eigen::VectorXd x_new;
+        const double scale = std::max(1e-300, H.diagonal().cwiseAbs().maxCoeff());
+        // A ridge keeps the projected (semi-definite) Hessian factorable; it grows when the
+        // step fails (badly scaled meshes), ending near scaled gradient descent.
         bool accepted = false;
-        for (int tries = 0; tries < 40 && !accepted; ++tries, step *= 0.5) {
-            x_new = x + step * d;
-            e_new = energy.evaluate(x_new, nullptr, nullptr);
-            accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope;
+        double e_new = r.energy;
+        Eigen::VectorXd x_new;
+        for (double ridge = 1e-8; ridge < 1e4 && !accepted; ridge *= 1e3) {
+            Eigen::SparseMatrix<double> A = H;
+            for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += ridge * scale;
+            solver.factorize(A);
+            if (solver.info() != Eigen::Success) continue;
+            const Eigen::VectorXd d = solver.solve(-g);
+            const double slope = d.dot(g);
+            if (!(slope < 0) || !d.allFinite()) continue;
+            double step = 1.0;
+            for (int tries = 0; tries < 30 && !accepted; ++tries, step *= 0.5) {
+                x_new = x + step * d;
+                e_new = energy.evaluate(x_new, nullptr, nullptr);
+                accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope;
+            }
         }
         if (!accepted) break;
         const double decrease = r.energy - e_new;

@@ -31,10 +31,14 @@ v = rep.get("values", {})
 pipe = sum(s.get("seconds", 0) for s in j["stages"] if s["name"] in ("circle", "free-conformal", "free-qh", "fixed-qh"))
 free = rep["solve"]["unknowns"]
 g = lambda k: v.get(k, float("nan"))
+if "unflipped_qc_mean_before" not in v:  # nothing to repair: the map came back unchanged
+    v = {"unflipped_qc_mean_before": src["metrics"]["qc_mean"], "unflipped_qc_mean_after": rep["metrics"]["qc_mean"],
+         "unflipped_area_log_abs_mean_before": src["metrics"]["area_log_abs_mean"],
+         "unflipped_area_log_abs_mean_after": rep["metrics"]["area_log_abs_mean"]}
 print(f"| {sys.argv[2]} | {j['mesh']['faces']} | {sys.argv[3]} | {src['metrics']['flipped']} → {rep['metrics']['flipped']} | "
       f"{src['metrics']['boundary_self_intersections']} → {rep['metrics']['boundary_self_intersections']} | "
       f"{g('unflipped_qc_mean_before'):.4f} → {g('unflipped_qc_mean_after'):.4f} | "
       f"{g('unflipped_area_log_abs_mean_before'):.4f} → {g('unflipped_area_log_abs_mean_after'):.4f} | "
-      f"{pipe:.2f} | {rep['seconds']:.2f} | {free if v else 0} |")
+      f"{pipe:.2f} | {rep['seconds']:.2f} | {free} |")
 PY
 done

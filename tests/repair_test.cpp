@@ -1,0 +1,239 @@
+// Beyond the paper (issue 7): refinement, boundary spacing, foldover and overlap repair.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/mesh/shapes.h"
+#include "core/metrics/boundary_intersections.h"
+#include "core/ops/tensors.h"
+#include "core/param/boundary.h"
+#include "core/param/circle_conformal.h"
+#include "core/param/free_conformal.h"
+#include "core/param/refine.h"
+#include "core/pipeline/pipeline.h"
+#include "core/repair/repair.h"
+#include "core/repair/untangle.h"
+
+using namespace bfree;
+
+namespace {
+
+RowMatrix2d planar_uv(const Mesh& m) { return m.V.leftCols(2); }
+
+// Grid vertex (i, j) of grid(n, n).
+int grid_vertex(int n, int i, int j) { return j * (n + 1) + i; }
+
+// A strip [0, 2 pi * 1.15] x [1, 1.3] wound around the origin: the planar map of a flat
+// rectangle whose two ends overlap by 15% of a turn, with no flipped triangle.
+struct WoundStrip {
+    Mesh mesh;
+    RowMatrix2d UV;
+};
+WoundStrip wound_strip() {
+    WoundStrip s;
+    s.mesh = grid(120, 3, 2.0 * M_PI * 1.15, 0.3);
+    s.UV.resize(s.mesh.num_vertices(), 2);
+    for (int v = 0; v < s.mesh.num_vertices(); ++v) {
+        const double t = s.mesh.V(v, 0), r = 1.0 + s.mesh.V(v, 1);
+        s.UV.row(v) << r * std::cos(t), -r * std::sin(t);  // clockwise keeps the strip counter-clockwise
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST(Untangle, FoldedGridBecomesPositive) {
+    const Mesh g = grid(6, 6);
+    UntangleProblem p;
+    p.F = g.F;
+    RowMatrix2d X = planar_uv(g);
+    for (int f = 0; f < g.num_faces(); ++f) {
+        Eigen::Matrix2d E;
+        E.col(0) = (X.row(g.F(f, 1)) - X.row(g.F(f, 0))).transpose();
+        E.col(1) = (X.row(g.F(f, 2)) - X.row(g.F(f, 0))).transpose();
+        p.ref_inverse.push_back(E.inverse());
+    }
+    p.weight = Eigen::VectorXd::Constant(g.num_faces(), 1.0);
+    p.free.assign(g.num_vertices(), 0);
+    for (int i = 1; i < 6; ++i)
+        for (int j = 1; j < 6; ++j) p.free[grid_vertex(6, i, j)] = 1;
+    X.row(grid_vertex(6, 3, 3)) << 0.95, 0.9;  // far across its neighbours: a fold
+    ASSERT_LT(jacobian_determinants(p, X).minCoeff(), 0.0);
+    const UntangleResult r = untangle(p, X);
+    EXPECT_TRUE(r.untangled);
+    EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0);
+    // With every reference the original grid, the minimum is the grid itself.
+    EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Repair, KnownFoldIsRepairedLocally) {
+    const int n = 16;
+    const Mesh g = grid(n, n);
+    RowMatrix2d UV = planar_uv(g);
+    const int v = grid_vertex(n, 8, 8);
+    UV.row(v) += Eigen::RowVector2d(2.5 / n, 1.5 / n);  // over two neighbours: several faces flip
+    const StageDiagnostics before = diagnose(g, UV);
+    ASSERT_GT(before.flipped_faces.size(), 0u);
+    const StageResult r = repair_map(g, UV);
+    EXPECT_EQ(r.metrics.flipped, 0);
+    EXPECT_EQ(r.metrics.degenerate, 0);
+    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+    // Local: a vertex far from the fold has not moved at all.
+    EXPECT_EQ(r.UV.row(grid_vertex(n, 1, 1)), UV.row(grid_vertex(n, 1, 1)));
+    EXPECT_EQ(r.UV.row(grid_vertex(n, 15, 2)), UV.row(grid_vertex(n, 15, 2)));
+    // And the repaired grid is close to the undisturbed one.
+    EXPECT_LT((r.UV - planar_uv(g)).rowwise().norm().maxCoeff(), 1.0 / n);  // back inside its cell
+}
+
+TEST(Repair, ValidMapIsReturnedUnchanged) {
+    const Mesh h = hemisphere(8, 24);
+    Pipeline p(h);
+    ASSERT_TRUE(p.run_to(Stage::FixedQH));
+    const RowMatrix2d& UV = p.record(Stage::FixedQH).result.UV;
+    const StageResult r = repair_map(h, UV);
+    EXPECT_EQ(r.UV, UV);  // bit for bit
+    EXPECT_EQ(r.metrics.qc_mean, p.record(Stage::FixedQH).metrics.qc_mean);
+}
+
+TEST(Repair, MirroredMapKeepsItsOrientation) {
+    const int n = 12;
+    const Mesh g = grid(n, n);
+    RowMatrix2d UV = planar_uv(g);
+    UV.col(0) *= -1.0;  // clockwise majority
+    UV.row(grid_vertex(n, 6, 6)) += Eigen::RowVector2d(-2.5 / n, 1.5 / n);
+    ASSERT_GT(diagnose(g, UV).flipped_faces.size(), 0u);
+    const StageResult r = repair_map(g, UV);
+    EXPECT_EQ(r.metrics.flipped, 0);
+    EXPECT_EQ(face_distortion(g.V, g.F, r.UV, g.F).majority_sign, -1);
+}
+
+TEST(Repair, OverlappingBoundaryIsDetectedAndSeparated) {
+    const WoundStrip s = wound_strip();
+    const StageDiagnostics d = diagnose(s.mesh, s.UV);
+    EXPECT_EQ(d.flipped_faces.size(), 0u);
+    ASSERT_GT(d.boundary_crossings.size(), 0u);  // the two ends overlap
+    const StageResult r = repair_map(s.mesh, s.UV);
+    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+    EXPECT_EQ(r.metrics.flipped, 0);
+    EXPECT_EQ(r.metrics.degenerate, 0);
+}
+
+TEST(Repair, CollapsedHoleReopens) {
+    // A disk with a hole turned inside out in UV (the loop reflected through its centre and
+    // shrunk), as a collapsing free hole leaves it: the faces along the hole flip.
+    Mesh d = disk(10, 32);
+    std::vector<int> keep;
+    for (int f = 0; f < d.num_faces(); ++f) {
+        const Eigen::RowVector3d c = (d.V.row(d.F(f, 0)) + d.V.row(d.F(f, 1)) + d.V.row(d.F(f, 2))) / 3.0;
+        if (c.norm() > 0.35) keep.push_back(f);
+    }
+    Mesh holed;
+    holed.V = d.V;
+    holed.F.resize(keep.size(), 3);
+    for (size_t k = 0; k < keep.size(); ++k) holed.F.row(k) = d.F.row(keep[k]);
+    // drop the vertices the hole removed
+    std::vector<int> used(holed.num_vertices(), -1);
+    int next = 0;
+    for (int f = 0; f < holed.num_faces(); ++f)
+        for (int c = 0; c < 3; ++c)
+            if (used[holed.F(f, c)] < 0) used[holed.F(f, c)] = next++;
+    Mesh m;
+    m.V.resize(next, 3);
+    for (int v = 0; v < holed.num_vertices(); ++v)
+        if (used[v] >= 0) m.V.row(used[v]) = holed.V.row(v);
+    m.F = holed.F.unaryExpr([&](int v) { return used[v]; });
+    RowMatrix2d UV = planar_uv(m);
+    const Boundary b = find_boundary(m);
+    ASSERT_EQ(b.loops.size(), 2u);
+    for (int v : b.loops[1 - b.outer]) UV.row(v) *= -0.5;
+    ASSERT_GT(diagnose(m, UV).flipped_faces.size() + diagnose(m, UV).boundary_crossings.size(), 0u);
+    const StageResult r = repair_map(m, UV);
+    EXPECT_EQ(r.metrics.flipped, 0);
+    EXPECT_EQ(r.metrics.degenerate, 0);
+    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+}
+
+TEST(Refine, ArapEnergyTwoWaysAndItFalls) {
+    const Mesh h = hemisphere(10, 32);
+    Pipeline p(h);
+    ASSERT_TRUE(p.run_to(Stage::FreeConformal));
+    const RowMatrix2d& UV1 = p.record(Stage::FreeConformal).result.UV;
+    // Directly: sum over faces of |A_t| |J - R|^2 with J from the flat triangle to UV.
+    const FaceTensors t = face_tensors(h, UV1);
+    double direct = 0.0;
+    for (int f = 0; f < h.num_faces(); ++f) {
+        const Eigen::Matrix2d D3 = edge_matrix(t.flat[f]), D2 = edge_matrix(t.planar[f]);
+        const Eigen::Matrix2d J = D2 * D3.inverse();
+        direct += face_area(h, f) * (J - polar_orthogonal(J)).squaredNorm();
+    }
+    EXPECT_NEAR(arap_energy(h, UV1), direct, 1e-9 * direct);
+    SolverCache cache;
+    const StageResult r = refine_arap(h, UV1, RefineParams{5, 1e-12}, &cache);
+    EXPECT_LT(arap_energy(h, r.UV), arap_energy(h, UV1));
+    const StageResult one = refine_arap(h, UV1, RefineParams{1, 1e-12}, &cache);
+    EXPECT_LE(arap_energy(h, r.UV), arap_energy(h, one.UV));
+    EXPECT_TRUE(one.solve.reused_factor || r.solve.reused_factor);  // the same matrix every step
+}
+
+TEST(Spacing, UniformAndSqrtLength) {
+    Mesh m = grid(4, 1, 4.0, 0.25);  // long bottom edges, short sides
+    const Boundary b = find_boundary(m);
+    const std::vector<int>& loop = b.loops[b.outer];
+    const int n = int(loop.size());
+    const RowMatrix2d U = circle_boundary(m.V, loop, Spacing::Uniform);
+    for (int k = 0; k < n; ++k) EXPECT_NEAR(std::atan2(U(k, 1), U(k, 0)), std::remainder(2 * M_PI * k / n, 2 * M_PI), 1e-12);
+    // The short side edges (length 0.25 against 1.0) get a quarter of an edge's arc by arc
+    // length, half by sqrt-length, a full share uniformly.
+    auto arc = [&](const RowMatrix2d& P, int k) {
+        return std::acos(std::clamp(P.row(k).dot(P.row((k + 1) % n)), -1.0, 1.0));
+    };
+    const RowMatrix2d A = circle_boundary(m.V, loop, Spacing::ArcLength), S = circle_boundary(m.V, loop, Spacing::SqrtLength);
+    auto length = [&](int k) { return (m.V.row(loop[(k + 1) % n]) - m.V.row(loop[k])).norm(); };
+    int long_edge = 0;
+    while (std::abs(length(long_edge) - 1.0) > 1e-12) ++long_edge;
+    int short_edges = 0;
+    for (int k = 0; k < n; ++k) {
+        if (std::abs(length(k) - 0.25) > 1e-12) continue;
+        ++short_edges;
+        EXPECT_NEAR(arc(A, k) / arc(A, long_edge), 0.25, 1e-9);
+        EXPECT_NEAR(arc(S, k) / arc(S, long_edge), 0.5, 1e-9);
+        EXPECT_NEAR(arc(U, k) / arc(U, long_edge), 1.0, 1e-9);
+    }
+    EXPECT_EQ(short_edges, 2);
+}
+
+TEST(PipelineBeyondPaper, OffByDefaultAndStaleOnlyWhereChanged) {
+    const Mesh h = hemisphere(6, 20);
+    Pipeline p(h);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(p.record(Stage::Refined).state, StageState::Skipped);
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Skipped);
+    PipelineParams params = p.params();
+    params.repair = true;
+    p.set_params(params);
+    EXPECT_EQ(p.record(Stage::FixedQH).state, StageState::Done);
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(p.record(Stage::Repaired).result.UV, p.record(Stage::FixedQH).result.UV);  // nothing to repair
+    params.refine_iterations = 3;
+    p.set_params(params);
+    EXPECT_EQ(p.record(Stage::Refined).state, StageState::Stale);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(params.repair_source(), Stage::Refined);
+    EXPECT_EQ(p.record(Stage::Repaired).result.UV, p.record(Stage::Refined).result.UV);
+    params.spacing = Spacing::Uniform;
+    p.set_params(params);
+    EXPECT_EQ(p.record(Stage::Circle).state, StageState::Stale);
+}
+
+TEST(PipelineBeyondPaper, RepairFromASkippedStageFailsWithItsName) {
+    const Mesh h = hemisphere(6, 20);
+    PipelineParams params;
+    params.fixed_qh = false;
+    params.repair = true;
+    params.repair_from = Stage::FixedQH;
+    Pipeline p(h, params);
+    EXPECT_FALSE(p.run_all());
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Failed);
+    EXPECT_NE(p.record(Stage::Repaired).error.find("fixed-qh"), std::string::npos) << p.record(Stage::Repaired).error;
+}
