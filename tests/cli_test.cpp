@@ -216,10 +216,14 @@ TEST(Cli, DefaultMeshIsFlipFreeInEveryStage) {
     const CliResult r = run_cli("param " + asset_path("bunny.off") + " --cut " + asset_path("bunny.cut") + " --report " + report);
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(read_text(report));
+    int done = 0;
     for (const auto& s : j["stages"]) {
+        if (s["state"] != "done") continue;
+        ++done;
         EXPECT_EQ(s["metrics"]["flipped"], 0) << s["name"];
         EXPECT_EQ(s["metrics"]["boundary_self_intersections"], 0) << s["name"];
     }
+    EXPECT_EQ(done, 4);  // the paper's stages; refined and repaired are off by default
 }
 
 TEST(CliCut, ThroughAutoAndFormats) {

@@ -40,7 +40,8 @@ std::string with_data(std::string options) {
 
 json stage_metrics(const json& report) {
     json out = json::object();
-    for (const auto& s : report["stages"]) out[s["name"].get<std::string>()] = s["metrics"];
+    for (const auto& s : report["stages"])
+        if (s.contains("metrics")) out[s["name"].get<std::string>()] = s["metrics"];  // skipped stages have none
     return out;
 }
 

@@ -224,7 +224,7 @@ TEST(Pipeline, HoleFillKeepsOnlyOriginalVertices) {
     params.holes = Holes::Fill;
     Pipeline p(tube, params);
     ASSERT_TRUE(p.run_all());
-    for (int k = 0; k < kNumStages; ++k) {
+    for (int k = 0; k < kNumPaperStages; ++k) {
         EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), tube.num_vertices());
         EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
     }

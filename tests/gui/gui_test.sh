@@ -138,7 +138,7 @@ wait \$app
 EOS
     timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
     grep -q "picks 1 polylines" "$out.log"
-    tail -4 "$out.log" | grep -q "stage circle done" ;;
+    tail -6 "$out.log" | grep -q "stage circle done" ;;
 *)
     echo "unknown case $case_name"; exit 2 ;;
 esac
