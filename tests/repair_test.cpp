@@ -40,6 +40,13 @@ WoundStrip wound_strip() {
     return s;
 }
 
+// A valid texture layout: nothing flipped, degenerate or overlapping.
+void expect_valid(const StageResult& r) {
+    EXPECT_EQ(r.metrics.flipped, 0);
+    EXPECT_EQ(r.metrics.degenerate, 0);
+    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+}
+
 }  // namespace
 
 TEST(Untangle, FoldedGridBecomesPositive) {
@@ -75,9 +82,7 @@ TEST(Repair, KnownFoldIsRepairedLocally) {
     const StageDiagnostics before = diagnose(g, UV);
     ASSERT_GT(before.flipped_faces.size(), 0u);
     const StageResult r = repair_map(g, UV);
-    EXPECT_EQ(r.metrics.flipped, 0);
-    EXPECT_EQ(r.metrics.degenerate, 0);
-    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+    expect_valid(r);
     // Local: a vertex far from the fold has not moved at all.
     EXPECT_EQ(r.UV.row(grid_vertex(n, 1, 1)), UV.row(grid_vertex(n, 1, 1)));
     EXPECT_EQ(r.UV.row(grid_vertex(n, 15, 2)), UV.row(grid_vertex(n, 15, 2)));
@@ -113,9 +118,7 @@ TEST(Repair, OverlappingBoundaryIsDetectedAndSeparated) {
     EXPECT_EQ(d.flipped_faces.size(), 0u);
     ASSERT_GT(d.boundary_crossings.size(), 0u);  // the two ends overlap
     const StageResult r = repair_map(s.mesh, s.UV);
-    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
-    EXPECT_EQ(r.metrics.flipped, 0);
-    EXPECT_EQ(r.metrics.degenerate, 0);
+    expect_valid(r);
 }
 
 TEST(Repair, CollapsedHoleReopens) {
@@ -148,9 +151,7 @@ TEST(Repair, CollapsedHoleReopens) {
     for (int v : b.loops[1 - b.outer]) UV.row(v) *= -0.5;
     ASSERT_GT(diagnose(m, UV).flipped_faces.size() + diagnose(m, UV).boundary_crossings.size(), 0u);
     const StageResult r = repair_map(m, UV);
-    EXPECT_EQ(r.metrics.flipped, 0);
-    EXPECT_EQ(r.metrics.degenerate, 0);
-    EXPECT_EQ(r.metrics.boundary_self_intersections, 0);
+    expect_valid(r);
 }
 
 TEST(Refine, ArapEnergyTwoWaysAndItFalls) {
