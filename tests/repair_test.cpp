@@ -126,9 +126,9 @@ TEST(Repair, CollapsedHoleReopens) {
     // shrunk), as a collapsing free hole leaves it: the faces along the hole flip.
     Mesh d = disk(10, 32);
     std::vector<int> keep;
-    for (int f = 0; f < d.num_faces(); ++f) {
-        const Eigen::RowVector3d c = (d.V.row(d.F(f, 0)) + d.V.row(d.F(f, 1)) + d.V.row(d.F(f, 2))) / 3.0;
-        if (c.norm() > 0.35) keep.push_back(f);
+    for (int f = 0; f < d.num_faces(); ++f) {  // a round hole: the faces outside ring 3
+        const double inner = std::min({d.V.row(d.F(f, 0)).norm(), d.V.row(d.F(f, 1)).norm(), d.V.row(d.F(f, 2)).norm()});
+        if (inner > 0.35) keep.push_back(f);
     }
     Mesh holed;
     holed.V = d.V;

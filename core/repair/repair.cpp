@@ -32,6 +32,17 @@ std::vector<int> loop_of_vertices(const Boundary& b, int num_vertices) {
     return loop_of;
 }
 
+// +1 when more faces are counter-clockwise in UV than clockwise, else -1.
+double orientation_by_count(const Mesh& mesh, const RowMatrix2d& UV) {
+    int balance = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const Eigen::RowVector2d a = UV.row(mesh.F(f, 1)) - UV.row(mesh.F(f, 0)), c = UV.row(mesh.F(f, 2)) - UV.row(mesh.F(f, 0));
+        const double twice = a.x() * c.y() - a.y() * c.x();
+        balance += (twice > 0) - (twice < 0);
+    }
+    return balance >= 0 ? 1.0 : -1.0;
+}
+
 // Adds the faults of `d` to `faults`.
 void add_faults(const Mesh& mesh, const StageDiagnostics& d, const Boundary& b, const std::vector<int>& loop_of,
                 Faults& faults) {
@@ -129,7 +140,7 @@ struct Augmented {
 };
 
 Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, const Faults& faults,
-                  const std::vector<char>& free_chart, const RepairParams& params) {
+                  const std::vector<char>& free_chart, bool scaffold, const RepairParams& params) {
     const int n = mesh.num_vertices();
     const std::vector<double> scale = vertex_scales(mesh, X0, faults.bad_face);
     Augmented a;
@@ -170,7 +181,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, co
         ++a.fans;
     }
     Scaffold sc;
-    if (faults.outer_crossing) {
+    if (scaffold) {
         sc = build_scaffold(X0, b.loops[b.outer], n + a.fans, params.scaffold_rings);
         for (int t = 0; t < sc.F.rows(); ++t) {
             tris.push_back(sc.F.row(t));
@@ -250,11 +261,12 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return r;
     }
-    // Work counter-clockwise: mirror a clockwise map and mirror the result back.
-    const double sign = face_distortion(mesh.V, mesh.F, UV, mesh.F).majority_sign;
+    // Work counter-clockwise: mirror a clockwise map and mirror the result back. Counting
+    // faces tells the map's orientation even where a fold covers more area than the rest.
+    const Boundary b = find_boundary(mesh);
+    const double sign = orientation_by_count(mesh, UV);
     RowMatrix2d X0 = UV;
     X0.col(0) *= sign;
-    const Boundary b = find_boundary(mesh);
     const std::vector<int> loop_of = loop_of_vertices(b, mesh.num_vertices());
     Faults faults{std::vector<char>(mesh.num_faces(), 0), std::vector<char>(b.loops.size(), 0), false};
     add_faults(mesh, r.diagnostics, b, loop_of, faults);
@@ -265,8 +277,16 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     std::ostringstream log;
     for (int round = 1; round <= params.max_rounds && best > 0; ++round, rings *= 2) {
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
-        Augmented a = augment(mesh, X0, b, faults, region, params);
+        // Outer crossings often come from folds at the boundary, which a first round without
+        // the (costly) scaffold removes; later rounds add it.
+        const bool scaffold = faults.outer_crossing && round > 1;
+        Augmented a = augment(mesh, X0, b, faults, region, scaffold, params);
+        // The chart's free part starts from Tutte. The scaffold keeps its outward strips while
+        // part of the chart is fixed (Tutte would drag it across the fixed part); with the whole
+        // chart free only the circle is fixed, and Tutte's theorem makes the start valid.
         std::vector<char> movable = a.problem.free;
+        if (a.free_chart < mesh.num_vertices())
+            std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
         if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
             for (int v : b.loops[b.outer]) movable[v] = 0;
         tutte_start(a.problem.F, movable, a.X);

@@ -1,20 +1,33 @@
 #include "core/repair/scaffold.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bfree {
 namespace {
 
-// Angle of each loop vertex on the circle, by arc length in X, starting at loop[0]'s direction.
+// Angle of each loop vertex's scaffold strip: its own direction from the centre, made to grow
+// monotonically along the loop (the annulus needs that), blended with a little of the arc-length
+// angle so that no two strips share a direction. Strips then run outward where the chart is
+// star-shaped around the centre instead of across its arms.
 std::vector<double> loop_angles(const RowMatrix2d& X, const std::vector<int>& loop, const Eigen::RowVector2d& centre) {
     const int m = int(loop.size());
     std::vector<double> s(m, 0.0);
     for (int j = 1; j < m; ++j) s[j] = s[j - 1] + (X.row(loop[j]) - X.row(loop[j - 1])).norm();
     const double total = s[m - 1] + (X.row(loop[0]) - X.row(loop[m - 1])).norm();
-    const Eigen::RowVector2d d0 = X.row(loop[0]) - centre;
-    const double start = std::atan2(d0.y(), d0.x());
+    auto direction = [&](int j) {
+        const Eigen::RowVector2d d = X.row(loop[j]) - centre;
+        return std::atan2(d.y(), d.x());
+    };
+    const double start = direction(0), end = start + 2.0 * M_PI;
     std::vector<double> theta(m);
-    for (int j = 0; j < m; ++j) theta[j] = start + 2.0 * M_PI * (total > 0 ? s[j] / total : double(j) / m);
+    double unwrapped = start, highest = start;
+    for (int j = 0; j < m; ++j) {
+        if (j > 0) unwrapped += std::remainder(direction(j) - direction(j - 1), 2.0 * M_PI);
+        highest = std::clamp(std::max(highest, unwrapped), start, end);
+        const double arc = start + 2.0 * M_PI * (total > 0 ? s[j] / total : double(j) / m);
+        theta[j] = 0.95 * highest + 0.05 * arc;
+    }
     return theta;
 }
 

@@ -216,7 +216,9 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     Orientation o = orientation(p, k, X);
     // First eps from the update rule with the smallest decrease (sigma = 0.1).
     const double mu0 = 0.9 * chi(o.min_det, 1.0);
-    energy.eps = o.min_det < mu0 ? 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)) : 1e-8;
+    // A start without folds is kept without folds: eps tiny makes f_eps a barrier at once.
+    constexpr double kBarrier = 1e-8;
+    energy.eps = o.inverted == 0 ? kBarrier : o.min_det < mu0 ? 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)) : kBarrier;
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
@@ -233,7 +235,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         if (stalled >= params.stall_rounds) break;
         const double sigma = std::max(1.0 - inner.energy / e_prev, 0.1);
         const double mu = (1.0 - sigma) * chi(o.min_det, energy.eps);
-        energy.eps = o.min_det < mu ? 2.0 * std::sqrt(mu * (mu - o.min_det)) : 1e-8;
+        energy.eps = o.inverted == 0 || o.min_det >= mu ? kBarrier : 2.0 * std::sqrt(mu * (mu - o.min_det));
     }
     energy.unpack(x);
     r.min_det = orientation(p, k, X).min_det;
