@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/SparseCholesky>
@@ -139,7 +140,8 @@ struct Augmented {
     int fans = 0, scaffold_vertices = 0, free_chart = 0;
 };
 
-Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, const Faults& faults,
+// X0: the input map (references of the good faces), start: where this round begins.
+Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
                   const std::vector<char>& free_chart, bool scaffold, const RepairParams& params) {
     const int n = mesh.num_vertices();
     const std::vector<double> scale = vertex_scales(mesh, X0, faults.bad_face);
@@ -169,7 +171,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, co
         Eigen::RowVector2d c2 = Eigen::RowVector2d::Zero();
         Eigen::Vector3d c3 = Eigen::Vector3d::Zero();
         double s = 0.0;
-        for (int v : loop) c2 += X0.row(v), c3 += mesh.V.row(v).transpose(), s += scale[v];
+        for (int v : loop) c2 += start.row(v), c3 += mesh.V.row(v).transpose(), s += scale[v];
         extra.push_back(c2 / double(loop.size()));
         c3 /= double(loop.size());
         s /= double(loop.size());
@@ -182,7 +184,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, co
     }
     Scaffold sc;
     if (scaffold) {
-        sc = build_scaffold(X0, b.loops[b.outer], n + a.fans, params.scaffold_rings);
+        sc = build_scaffold(start, b.loops[b.outer], n + a.fans, params.scaffold_rings);
         for (int t = 0; t < sc.F.rows(); ++t) {
             tris.push_back(sc.F.row(t));
             ref.push_back(sc.ref_inverse[t]);
@@ -192,7 +194,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const Boundary& b, co
     }
     const int total = n + a.fans + a.scaffold_vertices;
     a.X.resize(total, 2);
-    a.X.topRows(n) = X0;
+    a.X.topRows(n) = start;
     for (int i = 0; i < a.fans; ++i) a.X.row(n + i) = extra[i];
     if (a.scaffold_vertices) a.X.bottomRows(a.scaffold_vertices) = sc.X;
     a.problem.F.resize(int(tris.size()), 3);
@@ -274,23 +276,33 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const StageDiagnostics input = r.diagnostics;
     const int before = fault_count(input);
     int best = before, rings = params.rings;
+    RowMatrix2d start = X0;  // the best map so far, counter-clockwise
+    // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that did
+    // not, the next ones use the paper's full eps, which badly folded starts (a fresh scaffold
+    // around a wound strip) need.
+    UntangleParams untangle_params;
+    int rounds_without_gain = 0;
     std::ostringstream log;
     for (int round = 1; round <= params.max_rounds && best > 0; ++round, rings *= 2) {
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
         const bool scaffold = faults.outer_crossing && round > 1;
-        Augmented a = augment(mesh, X0, b, faults, region, scaffold, params);
-        // The chart's free part starts from Tutte. The scaffold keeps its outward strips while
-        // part of the chart is fixed (Tutte would drag it across the fixed part); with the whole
-        // chart free only the circle is fixed, and Tutte's theorem makes the start valid.
-        std::vector<char> movable = a.problem.free;
-        if (a.free_chart < mesh.num_vertices())
-            std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
-        if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
-            for (int v : b.loops[b.outer]) movable[v] = 0;
-        tutte_start(a.problem.F, movable, a.X);
-        const UntangleResult u = untangle(a.problem, a.X);
+        Augmented a = augment(mesh, X0, start, b, faults, region, scaffold, params);
+        // Until a round improves on the input, the chart's free part starts from Tutte; later
+        // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
+        // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
+        // part); with the whole chart free only the circle is fixed, and Tutte's theorem makes
+        // the start valid.
+        if (best == before) {
+            std::vector<char> movable = a.problem.free;
+            if (a.free_chart < mesh.num_vertices())
+                std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
+            if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
+                for (int v : b.loops[b.outer]) movable[v] = 0;
+            tutte_start(a.problem.F, movable, a.X);
+        }
+        const UntangleResult u = untangle(a.problem, a.X, untangle_params);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= sign;
         DistortionSummary summary;
@@ -299,8 +311,12 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
             << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
             << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
         add_faults(mesh, d, b, loop_of, faults);  // the next round also frees what this one broke
-        if (fault_count(d) < best) {
+        const bool improved = fault_count(d) < best;
+        rounds_without_gain = improved ? 0 : rounds_without_gain + 1;
+        if (rounds_without_gain >= 2) untangle_params.max_eps = std::numeric_limits<double>::infinity();
+        if (improved) {
             best = fault_count(d);
+            start = a.X.topRows(mesh.num_vertices());
             r.UV = candidate;
             r.diagnostics = std::move(d);
             r.metrics = summary;

@@ -218,7 +218,9 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     const double mu0 = 0.9 * chi(o.min_det, 1.0);
     // A start without folds is kept without folds: eps tiny makes f_eps a barrier at once.
     constexpr double kBarrier = 1e-8;
-    energy.eps = o.inverted == 0 ? kBarrier : o.min_det < mu0 ? 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)) : kBarrier;
+    energy.eps = o.inverted == 0 ? kBarrier
+                 : o.min_det < mu0 ? std::min(params.max_eps, 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)))
+                                   : kBarrier;
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
@@ -235,7 +237,8 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         if (stalled >= params.stall_rounds) break;
         const double sigma = std::max(1.0 - inner.energy / e_prev, 0.1);
         const double mu = (1.0 - sigma) * chi(o.min_det, energy.eps);
-        energy.eps = o.inverted == 0 || o.min_det >= mu ? kBarrier : 2.0 * std::sqrt(mu * (mu - o.min_det));
+        energy.eps = o.inverted == 0 || o.min_det >= mu ? kBarrier
+                                                        : std::min(params.max_eps, 2.0 * std::sqrt(mu * (mu - o.min_det)));
     }
     energy.unpack(x);
     r.min_det = orientation(p, k, X).min_det;

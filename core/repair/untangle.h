@@ -24,6 +24,11 @@ struct UntangleProblem {
 struct UntangleParams {
     double lambda = 1.0;     // weight of the area term against the angle term
     int max_outer = 60;
+    // Upper bound of eps. The paper's first eps (near 1 for a badly inverted sliver) makes f_eps
+    // almost blind to orientation, and a start that is nearly valid then folds further
+    // (measured on bull: 9 faults became 18 in the next round; capped at 0.1 the map is valid
+    // in 0.13 s, and man, lion, pig, head, mannequin-devil become valid too).
+    double max_eps = 0.1;
     int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
