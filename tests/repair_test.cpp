@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/mesh/shapes.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/ops/tensors.h"
@@ -48,6 +50,31 @@ void expect_valid(const StageResult& r) {
 }
 
 }  // namespace
+
+TEST(Untangle, AnalyticHessianMatchesFiniteDifferences) {
+    const Eigen::Matrix2d cases[] = {(Eigen::Matrix2d() << 1.3, 0.2, -0.4, 0.7).finished(),
+                                     (Eigen::Matrix2d() << 0.1, 2.0, 1.5, -0.3).finished(),  // inverted
+                                     (Eigen::Matrix2d() << 1.0, 0.0, 0.0, 1.0).finished(),
+                                     (Eigen::Matrix2d() << 0.0, 1e-3, -2.0, 0.5).finished()};
+    for (const double eps : {1e-1, 1e-3}) {
+        for (const Eigen::Matrix2d& J : cases) {
+            Eigen::Matrix4d fd;
+            const double h = 1e-6;
+            for (int e = 0; e < 4; ++e) {
+                Eigen::Matrix2d Jp = J, Jm = J, gp, gm;
+                Jp(e / 2, e % 2) += h;
+                Jm(e / 2, e % 2) -= h;
+                untangle_density(Jp, 1.0, eps, &gp);
+                untangle_density(Jm, 1.0, eps, &gm);
+                for (int r = 0; r < 4; ++r) fd(r, e) = (gp(r / 2, r % 2) - gm(r / 2, r % 2)) / (2 * h);
+            }
+            const Eigen::Matrix4d H = untangle_density_hessian(J, 1.0, eps, false);
+            EXPECT_LT((H - fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << J << "\neps " << eps;
+            const Eigen::Matrix4d P = untangle_density_hessian(J, 1.0, eps, true);
+            EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(P).eigenvalues().minCoeff(), -1e-9 * P.norm());
+        }
+    }
+}
 
 TEST(Untangle, FoldedGridBecomesPositive) {
     const Mesh g = grid(6, 6);

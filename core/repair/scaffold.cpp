@@ -9,7 +9,9 @@ namespace {
 // Angle of each loop vertex's scaffold strip: its own direction from the centre, made to grow
 // monotonically along the loop (the annulus needs that), blended with a little of the arc-length
 // angle so that no two strips share a direction. Strips then run outward where the chart is
-// star-shaped around the centre instead of across its arms.
+// star-shaped around the centre instead of across its arms. Where the loop runs backwards around
+// the centre for a quarter of its length or more (a chart wound on itself), the directions say
+// little and the angle is the arc length alone.
 std::vector<double> loop_angles(const RowMatrix2d& X, const std::vector<int>& loop, const Eigen::RowVector2d& centre) {
     const int m = int(loop.size());
     std::vector<double> s(m, 0.0);
@@ -20,14 +22,18 @@ std::vector<double> loop_angles(const RowMatrix2d& X, const std::vector<int>& lo
         return std::atan2(d.y(), d.x());
     };
     const double start = direction(0), end = start + 2.0 * M_PI;
-    std::vector<double> theta(m);
-    double unwrapped = start, highest = start;
+    std::vector<double> polar(m), arc(m);
+    double unwrapped = start, highest = start, backwards = 0.0;
     for (int j = 0; j < m; ++j) {
         if (j > 0) unwrapped += std::remainder(direction(j) - direction(j - 1), 2.0 * M_PI);
+        if (j > 0 && unwrapped < highest) backwards += s[j] - s[j - 1];
         highest = std::clamp(std::max(highest, unwrapped), start, end);
-        const double arc = start + 2.0 * M_PI * (total > 0 ? s[j] / total : double(j) / m);
-        theta[j] = 0.95 * highest + 0.05 * arc;
+        polar[j] = highest;
+        arc[j] = start + 2.0 * M_PI * (total > 0 ? s[j] / total : double(j) / m);
     }
+    const double w = backwards < 0.25 * total ? 0.95 : 0.0;
+    std::vector<double> theta(m);
+    for (int j = 0; j < m; ++j) theta[j] = w * polar[j] + (1.0 - w) * arc[j];
     return theta;
 }
 

@@ -3,12 +3,23 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 
 namespace bfree {
 namespace {
 
-double chi(double D, double eps) { return 0.5 * (D + std::sqrt(eps * eps + D * D)); }
+// chi and its first two derivatives in D. For D < 0, D + sqrt(eps^2 + D^2) cancels; the
+// product form eps^2 / (sqrt(eps^2 + D^2) - D) keeps full precision on inverted triangles.
+struct Chi {
+    double value, d1, d2;
+};
+Chi chi_of(double D, double eps) {
+    const double root = std::sqrt(eps * eps + D * D);
+    const double plus = D >= 0 ? D + root : eps * eps / (root - D);  // D + root, stably
+    return {0.5 * plus, 0.5 * plus / root, 0.5 * eps * eps / (root * root * root)};
+}
+double chi(double D, double eps) { return chi_of(D, eps).value; }
 
 Eigen::Matrix2d edges(const RowMatrix2d& X, const Eigen::Vector3i& t) {
     Eigen::Matrix2d E;
@@ -38,36 +49,72 @@ Packing pack(const UntangleProblem& p, int rows) {
     return k;
 }
 
-// f_eps of one triangle's Jacobian and its derivative with respect to J.
-double density(const Eigen::Matrix2d& J, double lambda, double eps, Eigen::Matrix2d& dJ) {
+// Row-major vec of a 2x2 matrix, the order of the Hessian's rows and columns.
+Eigen::Vector4d vec(const Eigen::Matrix2d& M) { return Eigen::Vector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1)); }
+
+}  // namespace
+
+double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eigen::Matrix2d* dJ) {
     const double D = J.determinant();
-    const double root = std::sqrt(eps * eps + D * D);
-    const double c = 0.5 * (D + root);
+    const Chi x = chi_of(D, eps);
+    const double c = x.value;
     const double num = J.squaredNorm() + lambda * (D * D + 1.0);
-    Eigen::Matrix2d cof;  // d det / dJ
-    cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
-    const double dchi = 0.5 * (1.0 + D / root);
-    dJ = (2.0 * J + 2.0 * lambda * D * cof) / c - num / (c * c) * dchi * cof;
+    if (dJ) {
+        Eigen::Matrix2d cof;  // d det / dJ
+        cof << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
+        *dJ = (2.0 * J + 2.0 * lambda * D * cof) / c - num / (c * c) * x.d1 * cof;
+    }
     return num / c;
 }
 
-// Hessian of f_eps in J (entries J00, J01, J10, J11) by central differences of the exact
-// gradient, projected onto the positive semi-definite cone (Teran, Sifakis, Irving, Fedkiw,
-// "Robust quasistatic finite elements", SCA 2005), so that Newton steps always descend.
-Eigen::Matrix4d projected_hessian(const Eigen::Matrix2d& J, double lambda, double eps) {
-    Eigen::Matrix4d H;
-    const double h = 1e-6 * std::max(1.0, J.cwiseAbs().maxCoeff());
-    for (int e = 0; e < 4; ++e) {
-        Eigen::Matrix2d Jp = J, Jm = J, gp, gm;
-        Jp(e / 2, e % 2) += h;
-        Jm(e / 2, e % 2) -= h;
-        density(Jp, lambda, eps, gp);
-        density(Jm, lambda, eps, gm);
-        for (int r = 0; r < 4; ++r) H(r, e) = (gp(r / 2, r % 2) - gm(r / 2, r % 2)) / (2.0 * h);
+// f_eps is a function g(I2, I3) of I2 = |J|^2 and I3 = det J, so its Hessian has the analytic
+// eigensystem of Smith, De Goes, Kim, "Analytic Eigensystems for Isotropic Distortion
+// Energies", ACM TOG 2019: with J = U diag(s1, s2) V^T (s2 signed), the twist and flip
+// directions U [0 -1; 1 0] V^T / sqrt 2 and U [0 1; 1 0] V^T / sqrt 2 are eigenvectors with
+// eigenvalues 2 g_2 + g_3 and 2 g_2 - g_3; the other two lie in the plane of U e_i e_i^T V^T
+// and come from a 2x2 matrix. Clamping negative eigenvalues gives the projection onto the
+// positive semi-definite cone (Teran et al. 2005) without a numerical 4x4 eigensolver.
+Eigen::Matrix4d untangle_density_hessian(const Eigen::Matrix2d& J, double lambda, double eps, bool project) {
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix2d U = svd.matrixU(), V = svd.matrixV();
+    Eigen::Vector2d s = svd.singularValues();
+    if (U.determinant() < 0) U.col(1) *= -1.0, s[1] *= -1.0;  // rotations only; the sign goes to s2
+    if (V.determinant() < 0) V.col(1) *= -1.0, s[1] *= -1.0;
+    const double D = s[0] * s[1];
+    const Chi x = chi_of(D, eps);
+    const double c = x.value, c1 = x.d1, c2 = x.d2;
+    const double num = s.squaredNorm() + lambda * (D * D + 1.0), num3 = 2.0 * lambda * D;
+    const double g2 = 1.0 / c, g3 = num3 / c - num * c1 / (c * c);
+    const double g23 = -c1 / (c * c);
+    const double g33 = 2.0 * lambda / c - 2.0 * num3 * c1 / (c * c) - num * c2 / (c * c) + 2.0 * num * c1 * c1 / (c * c * c);
+    // The scaling plane, coordinates (a, b) of a U diag(a, b) V^T: grad I2 = 2 (s1, s2),
+    // grad I3 = (s2, s1), Hessian of I3 = [0 1; 1 0].
+    const Eigen::Vector2d d2(2.0 * s[0], 2.0 * s[1]), d3(s[1], s[0]);
+    Eigen::Matrix2d A = g23 * (d2 * d3.transpose() + d3 * d2.transpose()) + g33 * d3 * d3.transpose();
+    A += 2.0 * g2 * Eigen::Matrix2d::Identity();
+    A(0, 1) += g3;
+    A(1, 0) += g3;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(A);
+    auto clamp = [&](double x) { return project ? std::max(x, 0.0) : x; };
+    auto direction = [&](double a, double b, double c01, double c10) {
+        Eigen::Matrix2d M;
+        M << a, c01, c10, b;
+        return vec(U * M * V.transpose());
+    };
+    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    const double r = std::sqrt(0.5);
+    const Eigen::Vector4d twist = direction(0, 0, -r, r), flip = direction(0, 0, r, r);
+    H += clamp(2.0 * g2 + g3) * twist * twist.transpose();
+    H += clamp(2.0 * g2 - g3) * flip * flip.transpose();
+    for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector2d e = es.eigenvectors().col(k);
+        const Eigen::Vector4d q = direction(e[0], e[1], 0, 0);
+        H += clamp(es.eigenvalues()[k]) * q * q.transpose();
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(0.5 * (H + H.transpose()));
-    return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+    return H;
 }
+
+namespace {
 
 // d vec(J) / d (x0, x1, x2) for J = [x1 - x0, x2 - x0] S: 4 by 6.
 Eigen::Matrix<double, 4, 6> jacobian_map(const Eigen::Matrix2d& S) {
@@ -104,13 +151,13 @@ struct Energy {
             const Eigen::Matrix2d& S = p.ref_inverse[t];
             const Eigen::Matrix2d J = edges(X, tri) * S;
             Eigen::Matrix2d dJ;
-            e += p.weight[t] * density(J, lambda, eps, dJ);
+            e += p.weight[t] * untangle_density(J, lambda, eps, g ? &dJ : nullptr);
             if (!g) continue;
             const Eigen::Matrix<double, 4, 6> B = jacobian_map(S);
             const Eigen::Vector4d dj(dJ(0, 0), dJ(0, 1), dJ(1, 0), dJ(1, 1));
             const Eigen::Matrix<double, 6, 1> gt = p.weight[t] * B.transpose() * dj;
             Eigen::Matrix<double, 6, 6> Ht;
-            if (H) Ht = p.weight[t] * B.transpose() * projected_hessian(J, lambda, eps) * B;
+            if (H) Ht = p.weight[t] * B.transpose() * untangle_density_hessian(J, lambda, eps, true) * B;
             for (int a = 0; a < 3; ++a) {
                 const int sa = k.index[tri[a]];
                 if (sa < 0) continue;

@@ -45,6 +45,13 @@ struct UntangleResult {
 // as close to its reference shape as the rest allows. Fixed rows are not changed.
 UntangleResult untangle(const UntangleProblem& problem, RowMatrix2d& X, const UntangleParams& params = {});
 
+// f_eps(J) and, when dJ is given, its gradient with respect to J.
+double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eigen::Matrix2d* dJ = nullptr);
+
+// Hessian of f_eps in row-major vec(J) (4 by 4), in closed form; `project` clamps its negative
+// eigenvalues (the positive semi-definite part Newton needs).
+Eigen::Matrix4d untangle_density_hessian(const Eigen::Matrix2d& J, double lambda, double eps, bool project);
+
 // det of each triangle's Jacobian against its reference (#T).
 Eigen::VectorXd jacobian_determinants(const UntangleProblem& problem, const RowMatrix2d& X);
 
