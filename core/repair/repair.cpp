@@ -16,8 +16,11 @@
 namespace bfree {
 namespace {
 
+constexpr double kSliverQC = 20.0;
+
 struct Faults {
     std::vector<char> bad_face;       // #F
+    std::vector<char> sliver;         // #F not a fault, but too distorted in UV to aim for
     std::vector<char> loop_involved;  // #loops: an inner loop to close by a fan
     bool outer_crossing = false;      // the outer loop crosses something: scaffold needed
 };
@@ -152,7 +155,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
     for (int f = 0; f < mesh.num_faces(); ++f) {
         const Eigen::Vector3i t = mesh.F.row(f).transpose();
         tris.push_back(t.transpose());
-        if (faults.bad_face[f]) {
+        if (faults.bad_face[f] || faults.sliver[f]) {
             const double s = (scale[t[0]] + scale[t[1]] + scale[t[2]]) / 3.0;
             add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), mesh.V.row(t[2]), s, 1.0, ref, w);
         } else {  // its current shape: untouched where nothing pulls
@@ -249,6 +252,84 @@ DistortionSummary summary_on(const Mesh& mesh, const RowMatrix2d& UV, const std:
     return summarize(fd, 0);
 }
 
+// The input of a repair, counter-clockwise, and what every attempt shares.
+struct Setup {
+    const Mesh& mesh;
+    const RepairParams& params;
+    Boundary boundary;
+    std::vector<int> loop_of;
+    double sign;       // the input's orientation: X0 = UV mirrored by it
+    RowMatrix2d X0;
+    StageDiagnostics input;
+    std::vector<char> sliver;  // #F faces above kSliverQC in the input
+};
+
+struct Attempt {
+    int faults;
+    RowMatrix2d UV;  // in the input's orientation
+    StageDiagnostics diagnostics;
+    DistortionSummary metrics;
+    int unknowns = 0;
+    std::string log;
+};
+
+// Rounds of growing regions (see repair.h). `sliver_targets`: UV slivers aim for their 3D shape.
+Attempt run_rounds(const Setup& in, bool sliver_targets) {
+    const Mesh& mesh = in.mesh;
+    const Boundary& b = in.boundary;
+    Faults faults{std::vector<char>(mesh.num_faces(), 0),
+                  sliver_targets ? in.sliver : std::vector<char>(mesh.num_faces(), 0),
+                  std::vector<char>(b.loops.size(), 0), false};
+    add_faults(mesh, in.input, b, in.loop_of, faults);
+    const int before = fault_count(in.input);
+    Attempt best{before, RowMatrix2d(), in.input, {}, 0, ""};
+    RowMatrix2d start = in.X0;  // the best map so far, counter-clockwise
+    // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that did
+    // not, the next ones use the paper's full eps, which badly folded starts (a fresh scaffold
+    // around a wound strip) need.
+    UntangleParams untangle_params;
+    int rounds_without_gain = 0, rings = in.params.rings;
+    std::ostringstream log;
+    for (int round = 1; round <= in.params.max_rounds && best.faults > 0; ++round, rings *= 2) {
+        const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
+        // Outer crossings often come from folds at the boundary, which a first round without
+        // the (costly) scaffold removes; later rounds add it.
+        const bool scaffold = faults.outer_crossing && round > 1;
+        Augmented a = augment(mesh, in.X0, start, b, faults, region, scaffold, in.params);
+        // Until a round improves on the input, the chart's free part starts from Tutte; later
+        // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
+        // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
+        // part); with the whole chart free only the circle is fixed, and Tutte's theorem makes
+        // the start valid.
+        if (best.faults == before) {
+            std::vector<char> movable = a.problem.free;
+            if (a.free_chart < mesh.num_vertices())
+                std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
+            if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
+                for (int v : b.loops[b.outer]) movable[v] = 0;
+            tutte_start(a.problem.F, movable, a.X);
+        }
+        const UntangleResult u = untangle(a.problem, a.X, untangle_params);
+        RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
+        candidate.col(0) *= in.sign;
+        DistortionSummary summary;
+        StageDiagnostics d = diagnose(mesh, candidate, &summary);
+        log << "round " << round << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
+            << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
+            << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
+        add_faults(mesh, d, b, in.loop_of, faults);  // the next round also frees what this one broke
+        const bool improved = fault_count(d) < best.faults;
+        rounds_without_gain = improved ? 0 : rounds_without_gain + 1;
+        if (rounds_without_gain >= 2) untangle_params.max_eps = std::numeric_limits<double>::infinity();
+        if (improved) {
+            start = a.X.topRows(mesh.num_vertices());
+            best = {fault_count(d), candidate, std::move(d), summary, a.free_chart + a.fans + a.scaffold_vertices, ""};
+        }
+    }
+    best.log = log.str();
+    return best;
+}
+
 }  // namespace
 
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
@@ -265,78 +346,44 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     }
     // Work counter-clockwise: mirror a clockwise map and mirror the result back. Counting
     // faces tells the map's orientation even where a fold covers more area than the rest.
-    const Boundary b = find_boundary(mesh);
-    const double sign = orientation_by_count(mesh, UV);
-    RowMatrix2d X0 = UV;
-    X0.col(0) *= sign;
-    const std::vector<int> loop_of = loop_of_vertices(b, mesh.num_vertices());
-    Faults faults{std::vector<char>(mesh.num_faces(), 0), std::vector<char>(b.loops.size(), 0), false};
-    add_faults(mesh, r.diagnostics, b, loop_of, faults);
-
-    const StageDiagnostics input = r.diagnostics;
-    const int before = fault_count(input);
-    int best = before, rings = params.rings;
-    RowMatrix2d start = X0;  // the best map so far, counter-clockwise
-    // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that did
-    // not, the next ones use the paper's full eps, which badly folded starts (a fresh scaffold
-    // around a wound strip) need.
-    UntangleParams untangle_params;
-    int rounds_without_gain = 0;
-    std::ostringstream log;
-    for (int round = 1; round <= params.max_rounds && best > 0; ++round, rings *= 2) {
-        const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
-        // Outer crossings often come from folds at the boundary, which a first round without
-        // the (costly) scaffold removes; later rounds add it.
-        const bool scaffold = faults.outer_crossing && round > 1;
-        Augmented a = augment(mesh, X0, start, b, faults, region, scaffold, params);
-        // Until a round improves on the input, the chart's free part starts from Tutte; later
-        // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
-        // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
-        // part); with the whole chart free only the circle is fixed, and Tutte's theorem makes
-        // the start valid.
-        if (best == before) {
-            std::vector<char> movable = a.problem.free;
-            if (a.free_chart < mesh.num_vertices())
-                std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
-            if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
-                for (int v : b.loops[b.outer]) movable[v] = 0;
-            tutte_start(a.problem.F, movable, a.X);
-        }
-        const UntangleResult u = untangle(a.problem, a.X, untangle_params);
-        RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
-        candidate.col(0) *= sign;
-        DistortionSummary summary;
-        StageDiagnostics d = diagnose(mesh, candidate, &summary);
-        log << "round " << round << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
-            << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
-            << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
-        add_faults(mesh, d, b, loop_of, faults);  // the next round also frees what this one broke
-        const bool improved = fault_count(d) < best;
-        rounds_without_gain = improved ? 0 : rounds_without_gain + 1;
-        if (rounds_without_gain >= 2) untangle_params.max_eps = std::numeric_limits<double>::infinity();
-        if (improved) {
-            best = fault_count(d);
-            start = a.X.topRows(mesh.num_vertices());
-            r.UV = candidate;
-            r.diagnostics = std::move(d);
-            r.metrics = summary;
-            r.solve.unknowns = a.free_chart + a.fans + a.scaffold_vertices;
-        }
+    Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, r.diagnostics, {}};
+    in.loop_of = loop_of_vertices(in.boundary, mesh.num_vertices());
+    in.X0.col(0) *= in.sign;
+    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+    in.sliver.assign(mesh.num_faces(), 0);
+    for (int f = 0; f < mesh.num_faces(); ++f) in.sliver[f] = fd.qc[f] > kSliverQC;
+    // First every valid face aims for its own shape; when that leaves faults, a second attempt
+    // from the input lets UV slivers aim for their 3D shape, and the better attempt is kept
+    // (measured: bull needs the second, lion and man are broken by it).
+    Attempt best = run_rounds(in, false);
+    std::string log = "attempt 1: " + best.log;
+    if (best.faults > 0) {
+        Attempt second = run_rounds(in, true);
+        log += "attempt 2 (slivers aim for 3D): " + second.log;
+        if (second.faults < best.faults) best = std::move(second);
+    }
+    const int before = fault_count(in.input);
+    if (best.faults < before) {
+        r.UV = best.UV;
+        r.diagnostics = best.diagnostics;
+        r.metrics = best.metrics;
+        r.solve.unknowns = best.unknowns;
     }
     // How much the faces that needed no repair changed (issue target: within 10%).
     std::vector<char> kept(mesh.num_faces(), 1);
-    for (int f : input.flipped_faces) kept[f] = 0;
-    for (int f : input.degenerate_faces) kept[f] = 0;
+    for (int f : in.input.flipped_faces) kept[f] = 0;
+    for (int f : in.input.degenerate_faces) kept[f] = 0;
     const DistortionSummary was = summary_on(mesh, UV, kept), now = summary_on(mesh, r.UV, kept);
+    const int after = std::min(best.faults, before);
     r.values = {{"faults_before", before},
-                {"faults_after", best},
+                {"faults_after", after},
                 {"unflipped_qc_mean_before", was.qc_mean},
                 {"unflipped_qc_mean_after", now.qc_mean},
                 {"unflipped_area_log_abs_mean_before", was.area_log_abs_mean},
                 {"unflipped_area_log_abs_mean_after", now.area_log_abs_mean}};
     r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
-                                  std::to_string(best) + "; " + log.str());
-    if (best > 0) r.diagnostics.notes.push_back("repair incomplete: " + std::to_string(best) + " faults remain");
+                                  std::to_string(after) + "; " + log);
+    if (after > 0) r.diagnostics.notes.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

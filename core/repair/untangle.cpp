@@ -181,7 +181,10 @@ struct NewtonResult {
     int iterations;
 };
 
-NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations) {
+// Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
+// relative energy test would stop early where a few tiny inverted triangles carry a negligible
+// share of the energy.
+NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length) {
     Eigen::VectorXd g(x.size());
     std::vector<Eigen::Triplet<double>> triplets;
     Eigen::SparseMatrix<double> H(x.size(), x.size());
@@ -213,10 +216,10 @@ NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_i
             }
         }
         if (!accepted) break;
-        const double decrease = r.energy - e_new;
+        const double moved = (x_new - x).lpNorm<Eigen::Infinity>();
         x.swap(x_new);
         r.energy = e_new;
-        if (decrease <= 1e-9 * std::abs(e_new)) {
+        if (moved <= 1e-12 * length) {
             ++r.iterations;
             break;
         }
@@ -260,6 +263,9 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (int v = 0; v < X.rows(); ++v)
         if (k.index[v] >= 0) x.segment<2>(2 * k.index[v]) = X.row(v).transpose();
     Energy energy{p, k, X, params.lambda, 1.0};
+    double area = 0.0;
+    for (int t : k.active) area += p.weight[t];
+    const double length = std::sqrt(area / std::max<size_t>(1, k.active.size()));
     Orientation o = orientation(p, k, X);
     // First eps from the update rule with the smallest decrease (sigma = 0.1).
     const double mu0 = 0.9 * chi(o.min_det, 1.0);
@@ -271,7 +277,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
-        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations);
+        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
         o = orientation(p, k, X);
