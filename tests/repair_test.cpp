@@ -5,6 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/cut/cut_io.h"
+#include "core/cut/cut_mesh.h"
+#include "core/mesh/mesh_io.h"
 #include "core/mesh/shapes.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/ops/tensors.h"
@@ -15,6 +18,7 @@
 #include "core/pipeline/pipeline.h"
 #include "core/repair/repair.h"
 #include "core/repair/untangle.h"
+#include "tests/test_util.h"
 
 using namespace bfree;
 
@@ -179,6 +183,25 @@ TEST(Repair, CollapsedHoleReopens) {
     ASSERT_GT(diagnose(m, UV).flipped_faces.size() + diagnose(m, UV).boundary_crossings.size(), 0u);
     const StageResult r = repair_map(m, UV);
     expect_valid(r);
+}
+
+TEST(Repair, RealMeshesEndValid) {
+    // Free holes collapse (pig: 222 flips, head: 26 in fixed-qh); the hand's cut gives 1 flip.
+    struct Case {
+        const char* mesh;
+        const char* cut;
+    };
+    for (const Case& c : {Case{"pig.off", nullptr}, Case{"head.off", nullptr}, Case{"hand.off", "hand.cut"}}) {
+        Mesh m = read_mesh(test::data_path(c.mesh)).mesh;
+        if (c.cut) m = cut_along_edges(m, read_cut_file(test::data_path(c.cut), m.num_vertices()).edges).mesh;
+        PipelineParams params;
+        params.repair = true;
+        Pipeline p(m, params);
+        ASSERT_TRUE(p.run_all()) << c.mesh;
+        ASSERT_GT(p.record(Stage::FixedQH).metrics.flipped, 0) << c.mesh;
+        expect_valid(p.record(Stage::Repaired).result);
+        EXPECT_EQ(p.record(Stage::Repaired).result.values.front().first, "faults_before");
+    }
 }
 
 TEST(Refine, ArapEnergyTwoWaysAndItFalls) {
