@@ -274,7 +274,7 @@ struct Attempt {
 };
 
 // Rounds of growing regions (see repair.h). `sliver_targets`: UV slivers aim for their 3D shape.
-Attempt run_rounds(const Setup& in, bool sliver_targets) {
+Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clock::time_point deadline) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     Faults faults{std::vector<char>(mesh.num_faces(), 0),
@@ -291,6 +291,10 @@ Attempt run_rounds(const Setup& in, bool sliver_targets) {
     int rounds_without_gain = 0, rings = in.params.rings;
     std::ostringstream log;
     for (int round = 1; round <= in.params.max_rounds && best.faults > 0; ++round, rings *= 2) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            log << "time limit reached; ";
+            break;
+        }
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
@@ -355,10 +359,14 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     // First every valid face aims for its own shape; when that leaves faults, a second attempt
     // from the input lets UV slivers aim for their 3D shape, and the better attempt is kept
     // (measured: bull needs the second, lion and man are broken by it).
-    Attempt best = run_rounds(in, false);
+    const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(params.max_seconds));
+    Attempt best = run_rounds(in, false, deadline);
     std::string log = "attempt 1: " + best.log;
-    if (best.faults > 0) {
-        Attempt second = run_rounds(in, true);
+    // Slivers matter for flips; crossings alone are the scaffold's work.
+    const bool flips_left = best.faults > int(best.diagnostics.boundary_crossings.size());
+    if (flips_left && std::chrono::steady_clock::now() < deadline) {
+        Attempt second = run_rounds(in, true, deadline);
         log += "attempt 2 (slivers aim for 3D): " + second.log;
         if (second.faults < best.faults) best = std::move(second);
     }

@@ -20,6 +20,8 @@ struct RepairParams {
     int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
     double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
     double scaffold_weight = 1e-3;
+    // No new round starts after this many seconds; the best map so far is returned (a note says so).
+    double max_seconds = 120.0;
 };
 
 // UV: #V by 2, a map of the disk-like mesh (holes allowed). Returns the repaired map with its
