@@ -8,8 +8,10 @@
 // triangle's 3D shape at the local map scale. Inner loops that take part are closed by a fan
 // around a free centre, so a collapsed hole must reopen (fan triangles positive) and cannot
 // overlap anything; outer-loop crossings get a scaffold to a fixed circle around the chart
-// (core/repair/scaffold.h), so the outer boundary cannot overlap itself either. A round that
-// leaves anything invalid is redone from the input with a region twice as wide.
+// (core/repair/scaffold.h, from the second round on), so the outer boundary cannot overlap
+// itself either. A round that leaves anything invalid is followed by one with a region twice as
+// wide, started from the best map so far. If faults remain, a second attempt from the input
+// also lets UV slivers aim for their 3D shape; the better attempt is returned.
 #include "core/param/stage_result.h"
 
 namespace bfree {
