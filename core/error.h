@@ -34,4 +34,10 @@ class IoError : public Error {
     using Error::Error;
 };
 
+// A long computation stopped because its caller asked it to (not a failure).
+class CancelledError : public Error {
+  public:
+    using Error::Error;
+};
+
 }  // namespace bfree

@@ -204,6 +204,23 @@ TEST(Repair, RealMeshesEndValid) {
     }
 }
 
+TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
+    Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(pig, params);
+    int repair_calls = 0;  // the first call comes before the stage, the next ones from its rounds
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++repair_calls < 2; });
+    EXPECT_FALSE(p.run_all());
+    EXPECT_TRUE(p.cancelled());
+    EXPECT_EQ(repair_calls, 2);
+    EXPECT_EQ(p.record(Stage::FixedQH).state, StageState::Done);
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);  // not Failed: it may run again
+    p.set_progress(nullptr);
+    EXPECT_TRUE(p.run_all());
+    EXPECT_EQ(p.record(Stage::Repaired).metrics.flipped, 0);
+}
+
 TEST(Refine, ArapEnergyTwoWaysAndItFalls) {
     const Mesh h = hemisphere(10, 32);
     Pipeline p(h);

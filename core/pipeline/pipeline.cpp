@@ -62,6 +62,13 @@ struct Pipeline::Impl {
     const Mesh& work_mesh(Stage s) const { return on_work_mesh(s) ? filled->mesh : mesh; }
     RowMatrix2d original_uv(Stage s) const { return work_uv[int(s)].topRows(mesh.num_vertices()); }
 
+    // The repair can run for seconds: it asks the progress callback between its rounds.
+    RepairParams repair_params() const {
+        RepairParams r;
+        if (progress) r.keep_going = [this] { return progress(Stage::Repaired, double(kNumStages - 1) / kNumStages); };
+        return r;
+    }
+
     bool switched_off(Stage s) const {
         return (s == Stage::FixedQH && !params.fixed_qh) || (s == Stage::Refined && params.refine_iterations <= 0) ||
                (s == Stage::Repaired && !params.repair);
@@ -103,7 +110,7 @@ struct Pipeline::Impl {
                                    RefineParams{params.refine_iterations, params.refine_tolerance}, cache.get());
             case Stage::Repaired:
                 check_source(s, params.repair_source());
-                return repair_map(mesh, original_uv(params.repair_source()));
+                return repair_map(mesh, original_uv(params.repair_source()), repair_params());
         }
         throw InvalidInputError("Pipeline: unknown stage");
     }
@@ -179,6 +186,10 @@ bool Pipeline::step() {
         try {
             impl_->record_result(s, impl_->run_stage(s));
             return true;
+        } catch (const CancelledError&) {
+            rec = StageRecord{};
+            impl_->cancelled = true;
+            return false;
         } catch (const std::exception& e) {
             rec = StageRecord{};
             rec.state = StageState::Failed;

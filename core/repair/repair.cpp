@@ -7,6 +7,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include "core/error.h"
 #include "core/metrics/distortion.h"
 #include "core/ops/tensors.h"
 #include "core/param/boundary.h"
@@ -291,6 +292,7 @@ Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clo
     int rounds_without_gain = 0, rings = in.params.rings;
     std::ostringstream log;
     for (int round = 1; round <= in.params.max_rounds && best.faults > 0; ++round, rings *= 2) {
+        if (in.params.keep_going && !in.params.keep_going()) throw CancelledError("repaired: cancelled");
         if (std::chrono::steady_clock::now() > deadline) {
             log << "time limit reached; ";
             break;

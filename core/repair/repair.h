@@ -12,6 +12,8 @@
 // itself either. A round that leaves anything invalid is followed by one with a region twice as
 // wide, started from the best map so far. If faults remain, a second attempt from the input
 // also lets UV slivers aim for their 3D shape; the better attempt is returned.
+#include <functional>
+
 #include "core/param/stage_result.h"
 
 namespace bfree {
@@ -24,11 +26,14 @@ struct RepairParams {
     double scaffold_weight = 1e-3;
     // No new round starts after this many seconds; the best map so far is returned (a note says so).
     double max_seconds = 120.0;
+    // Asked between rounds; returning false stops the repair with CancelledError.
+    std::function<bool()> keep_going;
 };
 
 // UV: #V by 2, a map of the disk-like mesh (holes allowed). Returns the repaired map with its
 // diagnostics; a map with nothing to repair comes back unchanged. When some fault survives all
-// rounds the best round is returned, its remaining faults in diagnostics and a note.
+// rounds the best round is returned, its remaining faults in diagnostics and a note. Throws
+// CancelledError when params.keep_going returns false.
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params = {});
 
 }  // namespace bfree
