@@ -135,7 +135,8 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "run" || w == "step") {
         if (!idle) return false;
         actions.push_back(make_action(w == "run" ? T::Run : T::Step));
-    } else if (w == "reset") {
+    } else if (w == "cancel") actions.push_back(make_action(T::Cancel));
+    else if (w == "reset") {
         if (!idle) return false;
         actions.push_back(make_action(T::Reset));
     } else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));

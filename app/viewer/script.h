@@ -3,12 +3,14 @@
 //   pick V...            pick vertices (cut tool); each extends the open polyline
 //   preview V            show the live path from the last pick to V (as when hovering V)
 //   newpath | undo | redo | clear | autocut K
-//   run | step | reset | wait          (wait: until the background pipeline is idle)
+//   run | step | reset | wait | cancel (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
 //   wireframe on|off | flat on|off | cells N | style checker|grid | lock on|off
 //   orbit PANE YAW PITCH | zoom PANE F | fit
 //   open MESH | loadcut FILE | savecut FILE | drop FILE...   (drop: as if dropped on the window)
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
+//   set spacing arc-length|uniform|sqrt-length | set refine N | set refine-from free-conformal|free-qh
+//   set repair on|off
 //   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
 //   screenshot-now FILE                the window at once, even while the pipeline runs
