@@ -43,6 +43,14 @@ flips_pig)
     check magenta "$out-3d.png" 806 0 474 301 200
     # pane 1 (circle, 1 flip) has far fewer magenta pixels than pane 2
     if check magenta "$out-3d.png" 330 0 474 301 200; then exit 1; fi ;;
+repair_pig)
+    # Repair on: pane 1 shows fixed-qh (222 flips, magenta), pane 2 the repaired map (none).
+    script "set repair on" "wait" "stage 1 fixed-qh" "view 1 uv" "stage 2 repaired" "view 2 uv" \
+           "screenshot $out.png" "print"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
+    grep -q "stage repaired done flipped 0" "$out.log"
+    check magenta "$out.png" 330 0 474 301 200
+    if check magenta "$out.png" 806 0 474 301 1; then exit 1; fi ;;
 panes_differ)
     script "view 1 uv" "view 2 uv" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
