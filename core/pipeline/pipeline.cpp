@@ -207,6 +207,10 @@ bool Pipeline::run_to(Stage last) {
     };
     while (!finished())
         if (!step()) break;
+    // Stages after `last` that are switched off say so instead of staying stale.
+    for (int k = int(last) + 1; k < kNumStages; ++k)
+        if (impl_->switched_off(Stage(k)) && impl_->records[k].state == StageState::Stale)
+            impl_->records[k].state = StageState::Skipped;
     if (finished() && impl_->progress) impl_->progress(last, 1.0);
     return finished();
 }

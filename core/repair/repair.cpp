@@ -144,6 +144,39 @@ struct Augmented {
     int fans = 0, scaffold_vertices = 0, free_chart = 0;
 };
 
+// Which scaffold vertices move: those near the moving chart boundary or near a scaffold triangle
+// that starts inverted, grown by two rings through the scaffold. The rest keep their outward
+// strips, whose triangles are positive already, so the result stays injective at less cost (the
+// scaffold can have more vertices than the chart: anchor, 525 chart and 3,344 scaffold
+// vertices). With the whole chart free, everything moves (Tutte's start needs it).
+std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int first, const std::vector<char>& free_chart,
+                                  bool everything) {
+    const int m = int(sc.X.rows());
+    std::vector<char> moving(m, everything ? 1 : 0);
+    if (everything) return moving;
+    auto local = [&](int v) { return v >= first ? v - first : -1; };
+    for (int t = 0; t < sc.F.rows(); ++t) {
+        const Eigen::RowVector2d e1 = X.row(sc.F(t, 1)) - X.row(sc.F(t, 0)), e2 = X.row(sc.F(t, 2)) - X.row(sc.F(t, 0));
+        bool seed = !(e1.x() * e2.y() - e1.y() * e2.x() > 0);
+        for (int c = 0; c < 3 && !seed; ++c) seed = local(sc.F(t, c)) < 0 && free_chart[sc.F(t, c)];
+        if (!seed) continue;
+        for (int c = 0; c < 3; ++c)
+            if (local(sc.F(t, c)) >= 0) moving[local(sc.F(t, c))] = 1;
+    }
+    for (int ring = 0; ring < 2; ++ring) {
+        std::vector<char> next = moving;
+        for (int t = 0; t < sc.F.rows(); ++t) {
+            bool touches = false;
+            for (int c = 0; c < 3; ++c) touches |= local(sc.F(t, c)) >= 0 && moving[local(sc.F(t, c))];
+            if (touches)
+                for (int c = 0; c < 3; ++c)
+                    if (local(sc.F(t, c)) >= 0) next[local(sc.F(t, c))] = 1;
+        }
+        moving.swap(next);
+    }
+    return moving;
+}
+
 // X0: the input map (references of the good faces), start: where this round begins.
 Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
                   const std::vector<char>& free_chart, bool scaffold, const RepairParams& params) {
@@ -207,7 +240,10 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
     a.problem.weight = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
     a.problem.free.assign(total, 1);
     for (int v = 0; v < n; ++v) a.problem.free[v] = free_chart[v], a.free_chart += free_chart[v];
-    for (int s = 0; s < a.scaffold_vertices; ++s) a.problem.free[n + a.fans + s] = !sc.fixed[s];
+    if (a.scaffold_vertices) {
+        const std::vector<char> moving = moving_scaffold(sc, a.X, n + a.fans, free_chart, a.free_chart == n);
+        for (int s = 0; s < a.scaffold_vertices; ++s) a.problem.free[n + a.fans + s] = moving[s] && !sc.fixed[s];
+    }
     return a;
 }
 
@@ -289,6 +325,9 @@ Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clo
     // not, the next ones use the paper's full eps, which badly folded starts (a fresh scaffold
     // around a wound strip) need.
     UntangleParams untangle_params;
+    untangle_params.keep_going = [&] {
+        return std::chrono::steady_clock::now() < deadline && (!in.params.keep_going || in.params.keep_going());
+    };
     int rounds_without_gain = 0, rings = in.params.rings;
     std::ostringstream log;
     for (int round = 1; round <= in.params.max_rounds && best.faults > 0; ++round, rings *= 2) {

@@ -24,9 +24,10 @@ struct RepairParams {
     int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
     double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
     double scaffold_weight = 1e-3;
-    // No new round starts after this many seconds; the best map so far is returned (a note says so).
+    // The repair stops after about this many seconds (checked between untangling iterations);
+    // the best map so far is returned, and a note says so.
     double max_seconds = 120.0;
-    // Asked between rounds; returning false stops the repair with CancelledError.
+    // Asked between untangling iterations and rounds; false stops the repair with CancelledError.
     std::function<bool()> keep_going;
 };
 

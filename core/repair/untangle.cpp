@@ -276,6 +276,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
                                    : kBarrier;
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
+        if (params.keep_going && !params.keep_going()) break;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
         const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length);
         r.inner_iterations += inner.iterations;

@@ -8,6 +8,7 @@
 // from outer iteration to outer iteration and f_eps tends to a barrier that keeps det J > 0.
 // A triangle whose map already equals its reference scores the minimum, so untouched parts
 // stay put.
+#include <functional>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -32,6 +33,8 @@ struct UntangleParams {
     int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
+    // Asked before each outer iteration; false stops at once (time limit, cancel).
+    std::function<bool()> keep_going;
 };
 
 struct UntangleResult {
