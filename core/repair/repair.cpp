@@ -179,7 +179,7 @@ std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int 
 
 // X0: the input map (references of the good faces), start: where this round begins.
 Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
-                  const std::vector<char>& free_chart, bool scaffold, const RepairParams& params) {
+                  const std::vector<char>& free_chart, bool scaffold, bool whole_scaffold, const RepairParams& params) {
     const int n = mesh.num_vertices();
     const std::vector<double> scale = vertex_scales(mesh, X0, faults.bad_face);
     Augmented a;
@@ -241,7 +241,7 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
     a.problem.free.assign(total, 1);
     for (int v = 0; v < n; ++v) a.problem.free[v] = free_chart[v], a.free_chart += free_chart[v];
     if (a.scaffold_vertices) {
-        const std::vector<char> moving = moving_scaffold(sc, a.X, n + a.fans, free_chart, a.free_chart == n);
+        const std::vector<char> moving = moving_scaffold(sc, a.X, n + a.fans, free_chart, whole_scaffold || a.free_chart == n);
         for (int s = 0; s < a.scaffold_vertices; ++s) a.problem.free[n + a.fans + s] = moving[s] && !sc.fixed[s];
     }
     return a;
@@ -340,7 +340,8 @@ Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clo
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
         const bool scaffold = faults.outer_crossing && round > 1;
-        Augmented a = augment(mesh, in.X0, start, b, faults, region, scaffold, in.params);
+        // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
+        Augmented a = augment(mesh, in.X0, start, b, faults, region, scaffold, rounds_without_gain >= 1, in.params);
         // Until a round improves on the input, the chart's free part starts from Tutte; later
         // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
         // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
