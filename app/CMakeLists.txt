@@ -23,6 +23,12 @@ add_library(bfree_io STATIC
 target_link_libraries(bfree_io PUBLIC bfree_core nlohmann_json::nlohmann_json
   TinyGLTF::TinyGLTF PkgConfig::BFREE_STB)
 
+# jemalloc on transparent huge pages for every executable (app/common/allocator.cpp says why).
+find_library(JEMALLOC_LIBRARY jemalloc REQUIRED)
+add_library(bfree_allocator INTERFACE)
+target_sources(bfree_allocator INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/allocator.cpp)
+target_link_libraries(bfree_allocator INTERFACE ${JEMALLOC_LIBRARY})
+
 add_executable(bfree
   cli/main.cpp
   cli/args.cpp
@@ -33,7 +39,7 @@ add_executable(bfree
   cli/table.cpp
   cli/input.cpp
   cli/outputs.cpp)
-target_link_libraries(bfree PRIVATE bfree_io)
+target_link_libraries(bfree PRIVATE bfree_io bfree_allocator)
 
 # bfree-view: the desktop viewer (GLFW + OpenGL 3.3 core + Dear ImGui + GLM, loader libepoxy).
 # Optional so that a machine without the GUI packages still builds the core, CLI and tests.
@@ -76,7 +82,7 @@ if(BFREE_BUILD_VIEWER)
       viewer/script.cpp
       viewer/seams.cpp)
     find_package(Threads REQUIRED)
-    target_link_libraries(bfree-view PRIVATE bfree_io bfree_render PkgConfig::IMGUI ${CMAKE_DL_LIBS} Threads::Threads)
+    target_link_libraries(bfree-view PRIVATE bfree_io bfree_render bfree_allocator PkgConfig::IMGUI ${CMAKE_DL_LIBS} Threads::Threads)
     target_compile_definitions(bfree-view PRIVATE BFREE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   else()
     message(STATUS "bfree-view skipped: needs libglfw3-dev, libglm-dev, libimgui-dev, libstb-dev, libepoxy-dev")

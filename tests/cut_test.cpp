@@ -40,6 +40,18 @@ TEST(Cut, EmptyCutIsTheIdentityAndDropsUnreferencedVertices) {
     EXPECT_EQ(cut_along_edges(d, EdgeList(0, 2)).mesh.num_vertices(), d.num_vertices() - 1);
 }
 
+// The loader's shortcut for meshes with nothing to cut must give exactly what the cut gives.
+TEST(Cut, IdentityCutEqualsTheEmptyCutOnACleanMesh) {
+    const Mesh lion = read_mesh(std::string(BFREE_SOURCE_DIR) + "/tests/data/lion.off").mesh;
+    const MeshReport r = inspect(lion);
+    ASSERT_TRUE(r.is_manifold());
+    ASSERT_EQ(r.unreferenced_vertices, 0);
+    const CutMesh cut = cut_along_edges(lion, EdgeList(0, 2)), same = identity_cut(lion);
+    EXPECT_EQ(same.mesh.F, cut.mesh.F);
+    EXPECT_EQ(same.mesh.V, cut.mesh.V);
+    EXPECT_EQ(same.to_original, cut.to_original);
+}
+
 TEST(Cut, NonEdgeIsRefused) {
     EdgeList e(1, 2);
     e << 0, 12;

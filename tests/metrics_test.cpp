@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
+#include <random>
 
 #include "core/mesh/shapes.h"
 #include "core/metrics/boundary_intersections.h"
@@ -92,4 +94,34 @@ TEST(Metrics, WeightedPercentileUsesAreas) {
     w << 10, 1, 1, 1;
     EXPECT_EQ(weighted_percentile(v, w, std::vector<char>(4, 1), 0.5), 1.0);
     EXPECT_EQ(weighted_percentile(v, w, std::vector<char>(4, 1), 0.95), 4.0);
+}
+
+// The quickselect must give what a full sort gives, ties and masked entries included.
+TEST(Metrics, WeightedPercentileMatchesASortedScan) {
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int n = 1 + trial * 7 % 300;
+        Eigen::VectorXd v(n), w(n);
+        std::vector<char> mask(n);
+        for (int i = 0; i < n; ++i) {
+            v(i) = double(rng() % 40) / 4.0;  // many ties
+            w(i) = double(1 + rng() % 16) / 8.0;
+            mask[i] = rng() % 5 != 0;
+        }
+        mask[0] = 1;
+        std::vector<int> order;
+        double total = 0;
+        for (int i = 0; i < n; ++i)
+            if (mask[i]) order.push_back(i), total += w(i);
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return v(a) < v(b); });
+        for (double q : {0.0, 0.05, 0.5, 0.95, 1.0}) {
+            double cumulative = 0, expected = v(order.back());
+            for (int i : order)
+                if ((cumulative += w(i)) >= q * total) {
+                    expected = v(i);
+                    break;
+                }
+            EXPECT_EQ(weighted_percentile(v, w, mask, q), expected) << "n " << n << " q " << q;
+        }
+    }
 }

@@ -66,8 +66,13 @@ Input load_input(const std::string& path, const CutRequest& request) {
             throw TopologyError(path + ": " + e.what());
         }
     }
-    in.disk = cut_along_edges(in.file.mesh, in.cut_edges);
-    in.disk_report = inspect(in.disk.mesh);
+    if (in.cut_edges.rows() == 0 && in.report.is_manifold() && in.report.unreferenced_vertices == 0) {
+        in.disk = identity_cut(in.file.mesh);  // nothing to split: skip a second edge pass
+        in.disk_report = in.report;
+    } else {
+        in.disk = cut_along_edges(in.file.mesh, in.cut_edges);
+        in.disk_report = inspect(in.disk.mesh);
+    }
     return in;
 }
 

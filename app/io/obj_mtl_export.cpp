@@ -1,5 +1,6 @@
 #include "app/io/obj_mtl_export.h"
 
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 
@@ -19,23 +20,49 @@ void comment_lines(std::string& out, const std::string& text) {
     while (std::getline(lines, line)) out += "# " + line + "\n";
 }
 
-// Appends "key x y [z]" lines, shortest exact form of each double.
+// Number formatting with std::to_chars: the shortest form that reads back to the same double
+// (snprintf's %.17g took 2.7 s for a 1.25M-face OBJ).
+class LineWriter {
+  public:
+    explicit LineWriter(std::string& out) : out_(out) {}
+    void text(const char* s) { out_ += s; }
+    void number(double v) {
+        char* end = std::to_chars(buf_, buf_ + sizeof buf_, v).ptr;
+        out_.push_back(' ');
+        out_.append(buf_, end);
+    }
+    void number(double v, int precision) {
+        char* end = std::to_chars(buf_, buf_ + sizeof buf_, v, std::chars_format::general, precision).ptr;
+        out_.push_back(' ');
+        out_.append(buf_, end);
+    }
+    void integer(int v) { out_.append(buf_, std::to_chars(buf_, buf_ + sizeof buf_, v).ptr); }
+    void end_line() { out_.push_back('\n'); }
+
+  private:
+    std::string& out_;
+    char buf_[64];
+};
+
+// Appends "key x y [z] [r g b]" lines.
 template <class Matrix>
 void rows(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors = nullptr) {
-    char buf[160];
+    LineWriter w(out);
     for (Eigen::Index i = 0; i < M.rows(); ++i) {
-        int n = std::snprintf(buf, sizeof buf, "%s", key);
-        for (Eigen::Index j = 0; j < M.cols(); ++j) n += std::snprintf(buf + n, sizeof buf - n, " %.17g", M(i, j));
+        w.text(key);
+        for (Eigen::Index j = 0; j < M.cols(); ++j) w.number(M(i, j));
         if (colors)
-            for (int c = 0; c < 3; ++c) n += std::snprintf(buf + n, sizeof buf - n, " %.6g", (*colors)(i, c));
-        out.append(buf, size_t(n));
-        out.push_back('\n');
+            for (int c = 0; c < 3; ++c) w.number((*colors)(i, c), 6);
+        w.end_line();
     }
 }
 
 std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name) {
     const StageMap& map = in.maps.at(0);
     std::string out;
+    // About 70 bytes per v/vn line, 45 per vt line, 40 per face.
+    out.reserve(size_t(in.original.num_vertices()) * 140 + size_t(map.UV.rows()) * 45 +
+                size_t(in.original.num_faces()) * 40 + 4096);
     comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + in.options.dump() +
                            "\nvt are in the map's own units; the material maps their bounding square onto the texture");
     out += "mtllib " + mtl_name + "\n";
@@ -52,15 +79,19 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     rows(out, "vn", vertex_normals(in.original));
     rows(out, "vt", map.UV);
     out += std::string("usemtl ") + kMaterial + "\n";
-    char buf[128];
+    LineWriter w(out);
     for (int f = 0; f < in.original.num_faces(); ++f) {
-        int n = std::snprintf(buf, sizeof buf, "f");
+        w.text("f");
         for (int k = 0; k < 3; ++k) {
             const int v = in.original.F(f, k) + 1;
-            n += std::snprintf(buf + n, sizeof buf - n, " %d/%d/%d", v, in.disk.mesh.F(f, k) + 1, v);
+            w.text(" ");
+            w.integer(v);
+            w.text("/");
+            w.integer(in.disk.mesh.F(f, k) + 1);
+            w.text("/");
+            w.integer(v);
         }
-        out.append(buf, size_t(n));
-        out.push_back('\n');
+        w.end_line();
     }
     return out;
 }
@@ -90,7 +121,12 @@ void export_obj(const ExportInput& in, const ExportOptions& o, const std::string
     if (lower_extension_of(path) != ".obj") throw IoError(path + ": unknown OBJ extension (expected .obj)");
     const std::string mtl = replace_extension(path, ".mtl"), png = replace_extension(path, ".png");
     ObjFiles files = obj_files(in, o, file_name_of(mtl), file_name_of(png));
-    write_files_atomic({{mtl, std::move(files.mtl)}, {png, std::move(files.png)}, {path, std::move(files.obj)}});
+    // Moved into the vector: an initializer list would copy the (large) OBJ text.
+    std::vector<FilePart> parts(3);
+    parts[0] = {mtl, std::move(files.mtl)};
+    parts[1] = {png, std::move(files.png)};
+    parts[2] = {path, std::move(files.obj)};
+    write_files_atomic(parts);
 }
 
 }  // namespace bfree

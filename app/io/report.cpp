@@ -72,7 +72,8 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"factor_seconds", r.solve.factor_seconds},
                   {"solve_seconds", r.solve.solve_seconds},
                   {"reused_analysis", r.solve.reused_analysis},
-                  {"reused_factor", r.solve.reused_factor}};
+                  {"reused_factor", r.solve.reused_factor},
+                  {"factored_during_previous_stage", r.solve.factored_ahead}};
     j["metrics"] = to_json(rec.metrics);
     for (const auto& [name, value] : r.values) j["values"][name] = value;
     nlohmann::json diags = nlohmann::json::array();

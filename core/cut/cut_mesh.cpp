@@ -1,5 +1,7 @@
 #include "core/cut/cut_mesh.h"
 
+#include <numeric>
+
 #include "core/error.h"
 
 namespace bfree {
@@ -20,6 +22,14 @@ CutMesh cut_along_edges(const Mesh& mesh, const EdgeList& edges) {
     out.mesh.F = split.corner_vertex;
     out.mesh.V.resize(split.origin.size(), 3);
     for (size_t i = 0; i < split.origin.size(); ++i) out.mesh.V.row(i) = mesh.V.row(split.origin[i]);
+    return out;
+}
+
+CutMesh identity_cut(const Mesh& mesh) {
+    CutMesh out;
+    out.mesh = mesh;
+    out.to_original.resize(mesh.num_vertices());
+    std::iota(out.to_original.begin(), out.to_original.end(), 0);
     return out;
 }
 

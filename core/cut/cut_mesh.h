@@ -18,4 +18,8 @@ struct CutMesh {
 // Paths ending in the interior open a slit; edges on the boundary change nothing.
 CutMesh cut_along_edges(const Mesh& mesh, const EdgeList& edges);
 
+// The mesh as it is, with the identity map: what cut_along_edges(mesh, {}) returns when the
+// mesh is manifold and has no unreferenced vertex (inspect() tells), without its edge pass.
+CutMesh identity_cut(const Mesh& mesh);
+
 }  // namespace bfree

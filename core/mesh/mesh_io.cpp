@@ -519,10 +519,23 @@ MeshFile read_mesh(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open file (missing or unreadable)");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
+    // One read into a buffer of the file's size (a stringstream copied 68 MB twice).
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    std::string content;
+    if (size >= 0 && in) {
+        content.resize(size_t(size));
+        in.read(content.data(), size);
+        if (in.gcount() != size) throw IoError(path + ": read error");
+    } else {  // not seekable (a pipe)
+        in.clear();
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        content = buffer.str();
+    }
     if (in.bad()) throw IoError(path + ": read error");
-    return read_mesh_from_string(path, buffer.str());
+    return read_mesh_from_string(path, content);
 }
 
 }  // namespace bfree

@@ -21,34 +21,28 @@ struct UnionFind {
     }
 };
 
-struct HalfEdge {
-    int from, to, face, corner;  // corner = index of `from` in its face
-};
-
-std::vector<HalfEdge> half_edges(const RowMatrix3i& F) {
-    std::vector<HalfEdge> h;
-    h.reserve(3 * F.rows());
-    for (int f = 0; f < F.rows(); ++f)
-        for (int k = 0; k < 3; ++k) h.push_back({F(f, k), F(f, (k + 1) % 3), f, k});
-    return h;
-}
-
 // Half-edges c = 3 f + k (from F(f,k) to F(f,k+1)) bucketed by their start vertex: a counting
 // sort, so lookups cost the vertex degree instead of a global sort.
 struct Outgoing {
-    std::vector<int> start, corner;
+    std::vector<int> start, corner, target;  // target[k]: where corner[k]'s half-edge goes
     const RowMatrix3i* F;
-    Outgoing(const RowMatrix3i& faces, int n) : start(n + 1, 0), corner(3 * faces.rows()), F(&faces) {
+    Outgoing(const RowMatrix3i& faces, int n)
+        : start(n + 1, 0), corner(3 * faces.rows()), target(3 * faces.rows()), F(&faces) {
         for (int c = 0; c < int(corner.size()); ++c) ++start[faces(c / 3, c % 3) + 1];
         for (int v = 0; v < n; ++v) start[v + 1] += start[v];
         std::vector<int> fill(start.begin(), start.end() - 1);
-        for (int c = 0; c < int(corner.size()); ++c) corner[fill[faces(c / 3, c % 3)]++] = c;
+        for (int f = 0; f < faces.rows(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const int slot = fill[faces(f, k)]++;
+                corner[slot] = 3 * f + k;
+                target[slot] = faces(f, (k + 1) % 3);
+            }
     }
     int to(int c) const { return (*F)(c / 3, (c % 3 + 1) % 3); }
-    // The corner of `from` whose half-edge goes to `target`, or -1.
-    int find(int from, int target) const {
+    // The corner of `from` whose half-edge goes to `target`, or -1. Scans a contiguous run.
+    int find(int from, int to_vertex) const {
         for (int k = start[from]; k < start[from + 1]; ++k)
-            if (to(corner[k]) == target) return corner[k];
+            if (target[k] == to_vertex) return corner[k];
         return -1;
     }
 };
@@ -59,30 +53,40 @@ int vertex_count(const RowMatrix3i& F) { return F.size() ? F.maxCoeff() + 1 : 0;
 
 EdgeIncidence edge_incidence(const RowMatrix3i& F) {
     // Bucket half-edges by their smaller endpoint (counting sort), then sort each small bucket.
-    const int n = vertex_count(F);
+    // A key packs the larger endpoint with the direction, so buckets sort as plain integers.
+    const int n = vertex_count(F), m = static_cast<int>(F.rows());
     std::vector<int> start(n + 1, 0);
-    for (const HalfEdge& h : half_edges(F)) ++start[std::min(h.from, h.to) + 1];
+    for (int f = 0; f < m; ++f)
+        for (int k = 0; k < 3; ++k) ++start[std::min(F(f, k), F(f, (k + 1) % 3)) + 1];
     for (int v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<std::pair<int, int>> bucket(start[n]);  // (larger endpoint, +1 if min->max else -1)
+    std::vector<int64_t> key(start[n]);  // 2 * larger endpoint + (1 if min -> max)
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const HalfEdge& h : half_edges(F))
-        bucket[fill[std::min(h.from, h.to)]++] = {std::max(h.from, h.to), h.from < h.to ? 1 : -1};
+    for (int f = 0; f < m; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = F(f, k), b = F(f, (k + 1) % 3);
+            key[fill[std::min(a, b)]++] = 2 * int64_t(std::max(a, b)) + (a < b ? 1 : 0);
+        }
     EdgeIncidence out;
-    std::vector<std::pair<int, int>> edges;
+    std::vector<int> first, second;
+    const size_t guess = size_t(start[n]) / 2 + 16;  // manifold: each edge twice
+    for (std::vector<int>* v : {&first, &second, &out.face_count, &out.same_winding}) v->reserve(guess);
     for (int v = 0; v < n; ++v) {
-        std::sort(bucket.begin() + start[v], bucket.begin() + start[v + 1]);
-        for (int a = start[v]; a < start[v + 1];) {
-            int b = a, forward = 0;
-            while (b < start[v + 1] && bucket[b].first == bucket[a].first) forward += bucket[b++].second > 0;
-            const int count = b - a, backward = count - forward;
-            edges.push_back({v, bucket[a].first});
+        const auto lo = key.begin() + start[v], hi = key.begin() + start[v + 1];
+        std::sort(lo, hi);
+        for (auto a = lo; a != hi;) {
+            auto b = a;
+            int forward = 0;
+            while (b != hi && (*b >> 1) == (*a >> 1)) forward += int(*b++ & 1);
+            const int count = int(b - a), backward = count - forward;
+            first.push_back(v);
+            second.push_back(int(*a >> 1));
             out.face_count.push_back(count);
             out.same_winding.push_back(std::max(0, forward - 1) + std::max(0, backward - 1));
             a = b;
         }
     }
-    out.E.resize(edges.size(), 2);
-    for (size_t e = 0; e < edges.size(); ++e) out.E.row(e) << edges[e].first, edges[e].second;
+    out.E.resize(first.size(), 2);
+    for (size_t e = 0; e < first.size(); ++e) out.E.row(e) << first[e], second[e];
     return out;
 }
 

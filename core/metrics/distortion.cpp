@@ -84,21 +84,37 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
 
 double weighted_percentile(const Eigen::VectorXd& values, const Eigen::VectorXd& weights,
                            const std::vector<char>& mask, double q) {
-    std::vector<int> order;
+    // The first value in ascending order whose cumulative weight reaches q * total, found by
+    // weighted quickselect: expected O(n), where sorting 1.25M faces took 0.4 s per call. Ties
+    // share one value, so the answer does not depend on how they are ordered.
+    std::vector<std::pair<double, double>> vw;  // (value, weight)
+    vw.reserve(values.size());
     double total = 0.0;
     for (int i = 0; i < values.size(); ++i)
         if (mask[i]) {
-            order.push_back(i);
+            vw.push_back({values(i), weights(i)});
             total += weights(i);
         }
-    if (order.empty()) return 0.0;
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return values(a) < values(b); });
-    double cumulative = 0.0;
-    for (int i : order) {
-        cumulative += weights(i);
-        if (cumulative >= q * total) return values(i);
+    if (vw.empty()) return 0.0;
+    const double target = q * total;
+    auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
+    size_t lo = 0, hi = vw.size();
+    double below = 0.0;  // weight of the elements before lo
+    while (hi - lo > 1) {
+        const size_t mid = lo + (hi - lo) / 2;
+        std::nth_element(vw.begin() + lo, vw.begin() + mid, vw.begin() + hi, by_value);
+        double left = 0.0;
+        for (size_t k = lo; k < mid; ++k) left += vw[k].second;
+        if (below + left >= target) {
+            hi = mid;
+        } else if (below + left + vw[mid].second >= target) {
+            return vw[mid].first;
+        } else {
+            below += left + vw[mid].second;
+            lo = mid + 1;
+        }
     }
-    return values(order.back());
+    return lo < vw.size() ? vw[lo].first : std::max_element(vw.begin(), vw.end(), by_value)->first;
 }
 
 DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections) {

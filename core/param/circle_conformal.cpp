@@ -20,6 +20,8 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     // when the outer loop is short: ordered last, its vertices form a dense block of the factor
     // (measured: 5,008 boundary vertices at 1.25M faces cost 7 s more than they save).
     const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary;
+    // Otherwise stage 1's matrix is factored on the other core while this stage solves.
+    if (cotan && cache && !share) prefactor_with_fixed(L, {pinned_vertex(mesh)}, *cache);
     r.UV = share ? solve_with_fixed_shared(L, outer, circle, {pinned_vertex(mesh)}, *cache, "circle", r.solve)
                  : solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
     r.diagnostics = diagnose(mesh, r.UV, &r.metrics);

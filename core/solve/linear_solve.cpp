@@ -2,7 +2,16 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
+#include <SuiteSparse_config.h>
+#include <dlfcn.h>
+#include <omp.h>
+#include <sys/mman.h>
+
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <future>
+#include <mutex>
 
 #include "core/error.h"
 
@@ -12,6 +21,53 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CHOLMOD's supernodal code opens an OpenMP team of 4 for every large update; on this 2-core
+// machine the teams cost more than they compute (measured at 1.25M faces: refactorization 2.0 s
+// with them, 1.45 s without). The ICV is per thread, so this only serializes the CHOLMOD calls.
+class SerialOpenMP {
+  public:
+    SerialOpenMP() : saved_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+    ~SerialOpenMP() { omp_set_max_active_levels(saved_); }
+    SerialOpenMP(const SerialOpenMP&) = delete;
+    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+  private:
+    int saved_;
+};
+
+// Large SuiteSparse blocks (the factor, its workspace) on transparent huge pages: a first
+// factorization at 1.25M faces spent 0.5 s in page faults on 4 KiB pages. free() releases both.
+constexpr size_t kHugePage = size_t(2) << 20;
+void* huge_malloc(size_t n) {
+    if (n < 4 * kHugePage) return std::malloc(n);
+    void* p = nullptr;
+    if (posix_memalign(&p, kHugePage, n) != 0) return nullptr;
+    madvise(p, (n + kHugePage - 1) / kHugePage * kHugePage, MADV_HUGEPAGE);
+    return p;
+}
+void* huge_calloc(size_t count, size_t size) {
+    if (size != 0 && count > SIZE_MAX / size) return nullptr;
+    const size_t n = count * size;
+    if (n < 4 * kHugePage) return std::calloc(count, size);
+    void* p = huge_malloc(n);
+    if (p) std::memset(p, 0, n);
+    return p;
+}
+// Process-wide settings of the C libraries, made once.
+void configure_suitesparse() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        SuiteSparse_config.malloc_func = huge_malloc;
+        SuiteSparse_config.calloc_func = huge_calloc;
+        // OpenBLAS (Debian's default libblas.so.3) spins a thread per core in every call; with
+        // two factorizations at once (SolverCache::prefactor) the spinning threads took each
+        // from 2.1 s to 5.2 s at 1.25M faces, and alone a second thread gains under 3%. Looked
+        // up by name, as other BLAS builds do not have it.
+        using SetThreads = void (*)(int);
+        if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    });
 }
 
 // Eigen's CHOLMOD wrapper with access to the factor, for solves with its leading block.
@@ -126,27 +182,27 @@ struct SolverCache::Impl {
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
         std::vector<double> values; // A's values at the last numeric factorization
         std::unique_ptr<Cholmod> solver;
+        std::future<void> pending;  // a factorization started by prefactor(), not yet joined
+        SolveInfo pending_info;     // its timings
     };
-    std::vector<Entry> entries;
+    // Entries stay at one address: a prefactor() thread works on its own entry meanwhile.
+    std::vector<std::unique_ptr<Entry>> entries;
     int analyses = 0, factorizations = 0;
+
+    ~Impl() {
+        for (auto& e : entries)
+            if (e->pending.valid()) e->pending.wait();
+    }
 
     Entry* find(const Pattern& p) {
         for (auto& e : entries)
-            if (e.pattern == p) return &e;
+            if (e->pattern == p) return e.get();
         return nullptr;
     }
 
-    SparseMatrix arranged(const Entry& e, const SparseMatrix& A) const {
-        if (e.perm.size() == 0) return A;
-        SparseMatrix Ap;
-        Ap = A.twistedBy(e.perm);
-        return Ap;
-    }
-
-    Entry& analyze(const SparseMatrix& A, Permutation perm, SolveInfo& info) {
-        const auto t0 = Clock::now();
-        entries.push_back({Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>()});
-        Entry& e = entries.back();
+    Entry& add(const SparseMatrix& A, Permutation perm) {
+        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}}));
+        Entry& e = *entries.back();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
         if (e.perm.size() > 0) {
             // Keep the given order: no fill-reducing ordering, no etree postordering.
@@ -154,38 +210,84 @@ struct SolverCache::Impl {
             e.solver->cholmod().method[0].ordering = CHOLMOD_NATURAL;
             e.solver->cholmod().postorder = 0;
         }
-        e.solver->analyzePattern(arranged(e, A));
         ++analyses;
-        info.analyze_seconds = seconds_since(t0);
         return e;
     }
 
-    void factorize(Entry& e, const SparseMatrix& A, const std::string& stage, SolveInfo& info) {
-        const std::vector<double> values(A.valuePtr(), A.valuePtr() + A.nonZeros());
-        info.reused_factor = !e.values.empty() && values == e.values;
-        if (info.reused_factor) return;
+    static SparseMatrix arranged(const Entry& e, const SparseMatrix& A) {
+        if (e.perm.size() == 0) return A;
+        SparseMatrix Ap;
+        Ap = A.twistedBy(e.perm);
+        return Ap;
+    }
+
+    // Touches only `e`, so it may run on another thread.
+    static void analyze(Entry& e, const SparseMatrix& A, SolveInfo& info) {
+        const SerialOpenMP serial;
         const auto t0 = Clock::now();
-        e.solver->factorize(arranged(e, A));
-        ++factorizations;
-        info.factor_seconds = seconds_since(t0);
+        e.solver->analyzePattern(arranged(e, A));
+        info.analyze_seconds = seconds_since(t0);
+    }
+
+    // Numeric factorization; false when A is not positive definite. Touches only `e`.
+    static bool factor_numeric(Entry& e, const SparseMatrix& A, SolveInfo& info) {
+        const SerialOpenMP serial;
+        const auto t0 = Clock::now();
         e.values.clear();
-        if (e.solver->info() != Eigen::Success)
+        e.solver->factorize(arranged(e, A));
+        info.factor_seconds = seconds_since(t0);
+        if (e.solver->info() != Eigen::Success) return false;
+        e.values.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
+        return true;
+    }
+
+    // Waits for a prefactor() of `e` and takes over its timings (they were spent meanwhile).
+    void join(Entry& e, SolveInfo& info) {
+        if (!e.pending.valid()) return;
+        e.pending.get();
+        info.analyze_seconds = e.pending_info.analyze_seconds;
+        info.factor_seconds = e.pending_info.factor_seconds;
+        info.factored_ahead = true;
+    }
+
+    void factorize(Entry& e, const SparseMatrix& A, const std::string& stage, SolveInfo& info) {
+        join(e, info);
+        info.reused_factor = !e.values.empty() && e.values.size() == size_t(A.nonZeros()) &&
+                             std::equal(e.values.begin(), e.values.end(), A.valuePtr());
+        if (info.reused_factor) return;
+        ++factorizations;
+        if (!factor_numeric(e, A, info))
             throw SolverError(stage + ": CHOLMOD factorization failed (matrix not positive definite)");
-        e.values = values;
     }
 };
 
-SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) {}
+SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) { configure_suitesparse(); }
 SolverCache::~SolverCache() = default;
 int SolverCache::analyses() const { return impl_->analyses; }
 int SolverCache::factorizations() const { return impl_->factorizations; }
 
+void SolverCache::prefactor(const SparseMatrix& A) {
+    if (impl_->find(Pattern(A))) return;
+    Impl::Entry& e = impl_->add(A, Permutation());
+    ++impl_->factorizations;
+    // A copy: the caller's matrix may be gone when the thread runs. A failure here is left for
+    // factor_and_solve, which refactors and reports it with the stage's name.
+    e.pending = std::async(std::launch::async, [&e, A] {
+        Impl::analyze(e, A, e.pending_info);
+        Impl::factor_numeric(e, A, e.pending_info);
+    });
+}
+
 RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B,
                                           const std::string& stage, SolveInfo& info) {
     Impl::Entry* e = impl_->find(Pattern(A));
-    info.reused_analysis = e != nullptr;
-    if (!e) e = &impl_->analyze(A, Permutation(), info);
+    info.reused_analysis = e != nullptr && !e->pending.valid();
+    if (!e) {
+        e = &impl_->add(A, Permutation());
+        Impl::analyze(*e, A, info);
+    }
     impl_->factorize(*e, A, stage, info);
+    const SerialOpenMP serial;
     const auto t0 = Clock::now();
     Eigen::MatrixXd X;
     if (e->perm.size() == 0) {
@@ -208,10 +310,12 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
         const auto t0 = Clock::now();
         Permutation order = leading_first_ordering(A, leading);
         const double ordering = seconds_since(t0);
-        e = &impl_->analyze(A, std::move(order), info);
+        e = &impl_->add(A, std::move(order));
+        Impl::analyze(*e, A, info);
         info.analyze_seconds += ordering;  // the constrained ordering is part of the analysis
     }
     impl_->factorize(*e, A, stage, info);
+    const SerialOpenMP serial;
     const auto t0 = Clock::now();
     // Rows of the leading block are 0..m-1 after the permutation; pad with zeros, forward
     // substitute, drop the trailing part, back substitute.
@@ -345,6 +449,11 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
     }
     scatter_free(r, Xf);
     return r.X;
+}
+
+void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, SolverCache& cache) {
+    const Reduced r = reduce(A, fixed, RowMatrix2d::Zero(fixed.size(), 2), RowMatrix2d(), "prefactor");
+    if (r.A.rows() > 0) cache.prefactor(r.A);
 }
 
 RowMatrix2d solve_with_fixed_shared(const SparseMatrix& A, const std::vector<int>& fixed,

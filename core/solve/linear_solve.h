@@ -21,6 +21,8 @@ struct SolveInfo {
     double solve_seconds = 0.0;
     bool reused_analysis = false;
     bool reused_factor = false;  // an identical matrix was factored before (no numeric work)
+    bool factored_ahead = false; // analysis and factorization ran on another thread meanwhile
+                                 // (SolverCache::prefactor); their seconds overlap earlier work
     std::string method;          // "cholmod-supernodal", "umfpack" or "none" (no unknowns)
 };
 
@@ -45,6 +47,11 @@ class SolverCache {
     RowMatrix2d leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading, const RowMatrix2d& B,
                                     const std::string& stage, SolveInfo& info);
 
+    // Starts the analysis and factorization of SPD A on another thread and returns at once; a
+    // later factor_and_solve(A) waits for it. Stage 0 uses this for stage 1's matrix, so the two
+    // factorizations run on both cores.
+    void prefactor(const SparseMatrix& A);
+
     int analyses() const;        // how many symbolic analyses were made
     int factorizations() const;  // how many numeric factorizations were made
 
@@ -61,6 +68,10 @@ class SolverCache {
 RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed,
                              const RowMatrix2d& X_fixed, const RowMatrix2d& rhs, bool symmetric,
                              SolverCache* cache, const std::string& stage, SolveInfo& info);
+
+// Starts factoring A_FF on another thread (SolverCache::prefactor), for a later
+// solve_with_fixed(A, fixed, ...) with the same `cache`.
+void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, SolverCache& cache);
 
 // The same system A_FF x_F = -A_FB x_B (symmetric A, zero rhs), solved through the factor of the
 // larger system that fixes only `pinned` (a subset of `fixed`), which stays in `cache` for the
