@@ -1,6 +1,7 @@
 #include "app/io/obj_mtl_export.h"
 
 #include <charconv>
+#include <future>
 #include <cstdio>
 #include <sstream>
 
@@ -44,17 +45,40 @@ class LineWriter {
     char buf_[64];
 };
 
-// Appends "key x y [z] [r g b]" lines.
+// Appends the "key ..." lines of rows [begin, end) of M.
 template <class Matrix>
-void rows(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors = nullptr) {
+void row_range(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors, Eigen::Index begin,
+               Eigen::Index end) {
+    out.reserve(out.size() + size_t(end - begin) * 70);
     LineWriter w(out);
-    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    for (Eigen::Index i = begin; i < end; ++i) {
         w.text(key);
         for (Eigen::Index j = 0; j < M.cols(); ++j) w.number(M(i, j));
         if (colors)
             for (int c = 0; c < 3; ++c) w.number((*colors)(i, c), 6);
         w.end_line();
     }
+}
+
+// Appends the lines of items [0, n) that write(begin, end, text) formats, the second half on
+// another thread (a 1.25M-face OBJ is 180 MB of text); the halves join in order, so the text
+// is the same as from one thread.
+template <class Write>
+void append_in_halves(std::string& out, Eigen::Index n, const Write& write) {
+    if (n < 50000) return write(0, n, out);
+    std::string second;
+    auto later = std::async(std::launch::async, [&] { write(n / 2, n, second); });
+    write(0, n / 2, out);
+    later.get();
+    out += second;
+}
+
+// Appends "key x y [z] [r g b]" lines.
+template <class Matrix>
+void rows(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors = nullptr) {
+    append_in_halves(out, M.rows(), [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
+        row_range(text, key, M, colors, begin, end);
+    });
 }
 
 std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::string& mtl_name) {
@@ -79,20 +103,23 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     rows(out, "vn", vertex_normals(in.original));
     rows(out, "vt", map.UV);
     out += std::string("usemtl ") + kMaterial + "\n";
-    LineWriter w(out);
-    for (int f = 0; f < in.original.num_faces(); ++f) {
-        w.text("f");
-        for (int k = 0; k < 3; ++k) {
-            const int v = in.original.F(f, k) + 1;
-            w.text(" ");
-            w.integer(v);
-            w.text("/");
-            w.integer(in.disk.mesh.F(f, k) + 1);
-            w.text("/");
-            w.integer(v);
+    append_in_halves(out, in.original.num_faces(), [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
+        text.reserve(text.size() + size_t(end - begin) * 40);
+        LineWriter w(text);
+        for (Eigen::Index f = begin; f < end; ++f) {
+            w.text("f");
+            for (int k = 0; k < 3; ++k) {
+                const int v = in.original.F(f, k) + 1;
+                w.text(" ");
+                w.integer(v);
+                w.text("/");
+                w.integer(in.disk.mesh.F(f, k) + 1);
+                w.text("/");
+                w.integer(v);
+            }
+            w.end_line();
         }
-        w.end_line();
-    }
+    });
     return out;
 }
 
@@ -114,7 +141,10 @@ ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::str
     if (in.maps.empty()) throw InvalidInputError("export_obj: no map to export");
     if (in.original.num_faces() != in.disk.mesh.num_faces())
         throw InvalidInputError("export_obj: the cut mesh has other faces than the mesh as read");
-    return {obj_text(in, o, mtl_name), mtl_text(in, png_name), encode_png(checker_texture(o.texture_size, o.checkers))};
+    // The texture is compressed on another thread while the OBJ text is formatted.
+    auto png = std::async(std::launch::async, [&o] { return encode_png(checker_texture(o.texture_size, o.checkers)); });
+    std::string obj = obj_text(in, o, mtl_name);
+    return {std::move(obj), mtl_text(in, png_name), png.get()};
 }
 
 void export_obj(const ExportInput& in, const ExportOptions& o, const std::string& path) {

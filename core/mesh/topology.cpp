@@ -1,5 +1,7 @@
 #include "core/mesh/topology.h"
 
+#include "core/parallel.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -107,13 +109,13 @@ std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_verti
                                              std::vector<std::vector<int>>* faces) {
     const Outgoing out(F, num_vertices);
     // A boundary half-edge has no opposite; per vertex keep its outgoing boundary half-edges.
-    std::vector<char> is_boundary(3 * F.rows(), 0), used(3 * F.rows(), 0);
+    const int corners = 3 * static_cast<int>(F.rows());
+    std::vector<char> is_boundary(corners, 0), used(corners, 0);
+#pragma omp parallel for schedule(static) if (F.rows() >= kParallelMinFaces)
+    for (int c = 0; c < corners; ++c) is_boundary[c] = out.find(out.to(c), F(c / 3, c % 3)) < 0;
     std::vector<int> boundary;
-    for (int c = 0; c < 3 * int(F.rows()); ++c)
-        if (out.find(out.to(c), F(c / 3, c % 3)) < 0) {
-            is_boundary[c] = 1;
-            boundary.push_back(c);
-        }
+    for (int c = 0; c < corners; ++c)
+        if (is_boundary[c]) boundary.push_back(c);
     std::vector<std::vector<int>> loops;
     for (int first : boundary) {
         if (used[first]) continue;

@@ -19,18 +19,28 @@ bool is_zero_area(const Mesh& mesh, int f) {
 }
 
 void count_face_defects(const Mesh& mesh, MeshReport& r) {
-    std::vector<std::pair<std::array<int, 3>, int>> sorted_faces;
-    sorted_faces.reserve(mesh.num_faces());
-    for (int f = 0; f < mesh.num_faces(); ++f) {
+    // Duplicates share their smallest vertex: bucket faces by it (counting sort), then sort each
+    // small bucket by the other two (one global sort took 0.2 s at 1.25M faces).
+    const int nf = mesh.num_faces(), nv = mesh.num_vertices();
+    std::vector<std::array<int, 3>> key(nf);
+    std::vector<int> start(nv + 1, 0);
+    for (int f = 0; f < nf; ++f) {
         if (is_zero_area(mesh, f)) r.zero_area_face_ids.push_back(f);
-        std::array<int, 3> key{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
-        std::sort(key.begin(), key.end());
-        sorted_faces.push_back({key, f});
+        key[f] = {mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
+        std::sort(key[f].begin(), key[f].end());
+        if (key[f][0] >= 0 && key[f][2] < nv) ++start[key[f][0] + 1];
     }
-    std::sort(sorted_faces.begin(), sorted_faces.end());
-    for (size_t k = 1; k < sorted_faces.size(); ++k)
-        if (sorted_faces[k].first == sorted_faces[k - 1].first)
-            r.duplicate_face_ids.push_back(sorted_faces[k].second);
+    for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::array<int, 3>> bucket(start[nv]);  // (middle, largest, face)
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+        if (key[f][0] >= 0 && key[f][2] < nv) bucket[fill[key[f][0]]++] = {key[f][1], key[f][2], f};
+    for (int v = 0; v < nv; ++v) {
+        std::sort(bucket.begin() + start[v], bucket.begin() + start[v + 1]);
+        for (int k = start[v] + 1; k < start[v + 1]; ++k)
+            if (bucket[k][0] == bucket[k - 1][0] && bucket[k][1] == bucket[k - 1][1])
+                r.duplicate_face_ids.push_back(bucket[k][2]);
+    }
     std::sort(r.duplicate_face_ids.begin(), r.duplicate_face_ids.end());
     r.zero_area_faces = static_cast<int>(r.zero_area_face_ids.size());
     r.duplicate_faces = static_cast<int>(r.duplicate_face_ids.size());

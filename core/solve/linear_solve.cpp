@@ -7,6 +7,7 @@
 #include <omp.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -81,7 +82,12 @@ struct Pattern {
     explicit Pattern(const SparseMatrix& A)
         : outer(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1),
           inner(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()) {}
-    bool operator==(const Pattern& o) const { return outer == o.outer && inner == o.inner; }
+    // Compared in place: a copy of A's pattern is 17 MB at 1.25M faces.
+    bool matches(const SparseMatrix& A) const {
+        return outer.size() == size_t(A.outerSize() + 1) && inner.size() == size_t(A.nonZeros()) &&
+               std::equal(outer.begin(), outer.end(), A.outerIndexPtr()) &&
+               std::equal(inner.begin(), inner.end(), A.innerIndexPtr());
+    }
 };
 
 using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
@@ -194,9 +200,9 @@ struct SolverCache::Impl {
             if (e->pending.valid()) e->pending.wait();
     }
 
-    Entry* find(const Pattern& p) {
+    Entry* find(const SparseMatrix& A) {
         for (auto& e : entries)
-            if (e->pattern == p) return e.get();
+            if (e->pattern.matches(A)) return e.get();
         return nullptr;
     }
 
@@ -214,18 +220,19 @@ struct SolverCache::Impl {
         return e;
     }
 
-    static SparseMatrix arranged(const Entry& e, const SparseMatrix& A) {
+    // A itself, or P A P^T in `storage` when the entry keeps its own order (no copy of A).
+    static const SparseMatrix& arranged(const Entry& e, const SparseMatrix& A, SparseMatrix& storage) {
         if (e.perm.size() == 0) return A;
-        SparseMatrix Ap;
-        Ap = A.twistedBy(e.perm);
-        return Ap;
+        storage = A.twistedBy(e.perm);
+        return storage;
     }
 
     // Touches only `e`, so it may run on another thread.
     static void analyze(Entry& e, const SparseMatrix& A, SolveInfo& info) {
         const SerialOpenMP serial;
         const auto t0 = Clock::now();
-        e.solver->analyzePattern(arranged(e, A));
+        SparseMatrix storage;
+        e.solver->analyzePattern(arranged(e, A, storage));
         info.analyze_seconds = seconds_since(t0);
     }
 
@@ -234,7 +241,8 @@ struct SolverCache::Impl {
         const SerialOpenMP serial;
         const auto t0 = Clock::now();
         e.values.clear();
-        e.solver->factorize(arranged(e, A));
+        SparseMatrix storage;
+        e.solver->factorize(arranged(e, A, storage));
         info.factor_seconds = seconds_since(t0);
         if (e.solver->info() != Eigen::Success) return false;
         e.values.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
@@ -267,7 +275,7 @@ int SolverCache::analyses() const { return impl_->analyses; }
 int SolverCache::factorizations() const { return impl_->factorizations; }
 
 void SolverCache::prefactor(const SparseMatrix& A) {
-    if (impl_->find(Pattern(A))) return;
+    if (impl_->find(A)) return;
     Impl::Entry& e = impl_->add(A, Permutation());
     ++impl_->factorizations;
     // A copy: the caller's matrix may be gone when the thread runs. A failure here is left for
@@ -280,7 +288,7 @@ void SolverCache::prefactor(const SparseMatrix& A) {
 
 RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B,
                                           const std::string& stage, SolveInfo& info) {
-    Impl::Entry* e = impl_->find(Pattern(A));
+    Impl::Entry* e = impl_->find(A);
     info.reused_analysis = e != nullptr && !e->pending.valid();
     if (!e) {
         e = &impl_->add(A, Permutation());
@@ -304,7 +312,7 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
 
 RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading,
                                              const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
-    Impl::Entry* e = impl_->find(Pattern(A));
+    Impl::Entry* e = impl_->find(A);
     info.reused_analysis = e != nullptr && e->perm.size() > 0;
     if (!info.reused_analysis) {
         const auto t0 = Clock::now();

@@ -3,7 +3,7 @@
 //   build/tests/bench/bfree_bench --benchmark_filter=Path
 #include <benchmark/benchmark.h>
 
-#include <Eigen/CholmodSupport>
+#include "core/solve/linear_solve.h"
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -77,50 +77,51 @@ void BM_Pipeline(benchmark::State& state) {
 BENCHMARK(BM_Pipeline)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The floor any Cholesky-based method pays once: analyze + factorize + two-column solve of the
-// cotangent Laplacian with one pinned vertex. Printed with the pipeline's ratio to it.
+// cotangent Laplacian with one pinned vertex, through a fresh SolverCache (the same CHOLMOD
+// settings as the pipeline's). Printed with the pipeline's ratio to it.
+double floor_seconds(const Mesh& m) {
+    const SparseMatrix L = cotan_laplacian(m);
+    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
+    const RowMatrix2d B = RowMatrix2d::Random(A.rows(), 2);
+    const auto t0 = std::chrono::steady_clock::now();
+    SolverCache cache;
+    SolveInfo info;
+    const RowMatrix2d X = cache.factor_and_solve(A, B, "floor", info);
+    benchmark::DoNotOptimize(X.data());
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void BM_CholmodFloor(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
-    const SparseMatrix L = cotan_laplacian(m);
-    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
-    Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
-    for (auto _ : state) {
-        Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
-        llt.compute(A);
-        Eigen::MatrixXd X = llt.solve(B);
-        benchmark::DoNotOptimize(X.data());
-    }
+    for (auto _ : state) state.SetIterationTime(floor_seconds(m));
     state.counters["faces"] = m.num_faces();
 }
-BENCHMARK(BM_CholmodFloor)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_CholmodFloor)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1)->UseManualTime();
 
-// The pipeline's solve time (analyses + factorizations + solves of all stages) against one
-// analyze + factorize + two-column solve of the same mesh's pinned cotangent Laplacian, in the
-// same run; the ratio is the issue-6 target (<= 2.5).
+// The pipeline's solve time against one analyze + factorize + two-column solve of the same
+// mesh's pinned cotangent Laplacian, in the same run; the ratio is the issue-6 target (<= 2.5).
+// Two measures: the work (analyses + factorizations + solves of all stages, summed) and the
+// wall time they hold the pipeline up (stage 1's analysis and factorization overlap stage 0).
 void BM_SolveRatio(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
-    const SparseMatrix L = cotan_laplacian(m);
-    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
-    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
-    double solve = 0, floor = 0;
+    double work = 0, wall = 0, floor = 0;
     for (auto _ : state) {
-        const auto t0 = std::chrono::steady_clock::now();
-        Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
-        llt.compute(A);
-        Eigen::MatrixXd X = llt.solve(B);
-        benchmark::DoNotOptimize(X.data());
-        floor = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        floor = floor_seconds(m);
         Pipeline p(m);
         if (!p.run_all()) state.SkipWithError("pipeline failed");
-        solve = 0;
+        work = wall = 0;
         for (int k = 0; k < kNumStages; ++k) {
             const SolveInfo& s = p.record(Stage(k)).result.solve;
-            solve += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
+            work += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
+            wall += s.solve_seconds + (s.factored_ahead ? 0.0 : s.analyze_seconds + s.factor_seconds);
         }
     }
     state.counters["faces"] = m.num_faces();
     state.counters["floor_s"] = floor;
-    state.counters["pipeline_solve_s"] = solve;
-    state.counters["ratio"] = solve / floor;
+    state.counters["solve_work_s"] = work;
+    state.counters["solve_wall_s"] = wall;
+    state.counters["ratio_work"] = work / floor;
+    state.counters["ratio_wall"] = wall / floor;
 }
 BENCHMARK(BM_SolveRatio)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
 
