@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include "core/cut/cut_mesh.h"
+#include "core/error.h"
 #include "core/mesh/shapes.h"
 #include "core/metrics/distortion.h"
 #include "core/ops/tensors.h"
@@ -174,6 +175,44 @@ TEST(Solver, ReusedAnalysisGivesTheSameResultAsAFreshOne) {
     const StageResult fresh = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, nullptr);
     EXPECT_LT((fresh.UV - s2.UV).norm(), 1e-12 * s2.UV.norm());
     EXPECT_LT(s2.solve.residual, 1e-12);
+}
+
+// A long outer loop: stage 1's matrix is analysed and factored on another thread while stage 0
+// solves, and stage 1 finds the factor ready. Same results as plain solves.
+TEST(Solver, FactorFromAnotherThreadGivesThePlainResult) {
+    const Mesh m = hemisphere(4, int(kMaxSharedBoundary) + 100);
+    SolverCache cache;
+    const StageResult s0 = circle_conformal(m, {}, &cache);
+    const StageResult s1 = free_conformal(m, s0.UV, &cache);
+    EXPECT_FALSE(s0.solve.factored_ahead);
+    EXPECT_TRUE(s1.solve.factored_ahead);
+    EXPECT_TRUE(s1.solve.reused_factor);
+    EXPECT_GT(s1.solve.factor_seconds, 0.0);
+    EXPECT_EQ(cache.analyses(), 2);
+    EXPECT_EQ(cache.factorizations(), 2);
+    EXPECT_LT((circle_conformal(m).UV - s0.UV).norm(), 1e-12 * s0.UV.norm());
+    EXPECT_LT((free_conformal(m, s0.UV).UV - s1.UV).norm(), 1e-12 * s1.UV.norm());
+    EXPECT_LT(s1.solve.residual, 1e-10);
+}
+
+// A matrix prefactored on another thread that turns out not positive definite is reported by
+// the solve that needs it, with the stage's name.
+TEST(Solver, PrefactorFailureIsReportedByTheSolve) {
+    SparseMatrix A(2, 2);
+    A.insert(0, 0) = 1.0;
+    A.insert(1, 0) = 2.0;
+    A.insert(0, 1) = 2.0;
+    A.insert(1, 1) = 1.0;  // eigenvalues 3 and -1
+    A.makeCompressed();
+    SolverCache cache;
+    cache.prefactor(A);
+    SolveInfo info;
+    try {
+        cache.factor_and_solve(A, RowMatrix2d::Ones(2, 2), "test-stage", info);
+        FAIL() << "expected SolverError";
+    } catch (const SolverError& e) {
+        EXPECT_NE(std::string(e.what()).find("test-stage"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Pipeline, StalenessFollowsParameters) {
