@@ -17,8 +17,7 @@ StageResult circle_conformal(const Mesh& mesh, const CircleParams& params, Solve
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too,
-    // when the outer loop is short: ordered last, its vertices form a dense block of the factor
-    // (measured: 5,008 boundary vertices at 1.25M faces cost 7 s more than they save).
+    // when the outer loop is short (kMaxSharedBoundary).
     const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary;
     // Otherwise stage 1's matrix is factored on the other core while this stage solves.
     if (cotan && cache && !share) prefactor_with_fixed(L, {pinned_vertex(mesh)}, *cache);

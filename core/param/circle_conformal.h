@@ -13,8 +13,11 @@ struct CircleParams {
 };
 
 // Longest outer loop for which stage 0 solves with the leading block of stage 1's factor
-// (METHOD.md "Solving"); its dense trailing block costs about n_B^3 / 3 flops.
-constexpr size_t kMaxSharedBoundary = 1500;
+// (METHOD.md "Solving"). Ordering the loop last costs fill; beyond this, two factorizations on
+// two cores at once are faster. Measured (all four stages): outer loops of 72 and 152 vertices
+// (lion 59K, head 47K faces) run 25% faster shared; 626 and 1,252 (camel 19.5K, 78K) 25-35%
+// slower.
+constexpr size_t kMaxSharedBoundary = 300;
 
 // mesh: a disk (holes allowed). Throws TopologyError without boundary, SolverError on failure.
 StageResult circle_conformal(const Mesh& mesh, const CircleParams& params = {}, SolverCache* cache = nullptr);
