@@ -3,10 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <future>
 
 #include "core/error.h"
 #include "core/mesh/openmesh_adapter.h"
 #include "core/mesh/topology.h"
+#include "core/parallel.h"
 
 namespace bfree {
 namespace {
@@ -71,6 +73,10 @@ MeshReport inspect(const Mesh& mesh) {
     r.vertices = mesh.num_vertices();
     r.faces = mesh.num_faces();
     if (r.faces == 0) return r;
+    // Face defects (their own fields of r) on another thread while the edge passes run here.
+    MeshReport faces_part;
+    auto face_defects = std::async(r.faces >= kParallelMinFaces ? std::launch::async : std::launch::deferred,
+                                   [&] { count_face_defects(mesh, faces_part); });
     const EdgeIncidence inc = edge_incidence(mesh.F);
     r.edges = static_cast<int>(inc.E.rows());
     for (int e = 0; e < r.edges; ++e) {
@@ -82,8 +88,12 @@ MeshReport inspect(const Mesh& mesh) {
         r.boundary_loops.push_back({static_cast<int>(loop.size()), loop_length(mesh.V, loop)});
     std::sort(r.boundary_loops.begin(), r.boundary_loops.end(),
               [](const BoundaryLoopInfo& a, const BoundaryLoopInfo& b) { return a.length > b.length; });
-    count_face_defects(mesh, r);
     count_vertex_defects(mesh, inc, r);
+    face_defects.get();
+    r.zero_area_faces = faces_part.zero_area_faces;
+    r.duplicate_faces = faces_part.duplicate_faces;
+    r.zero_area_face_ids = std::move(faces_part.zero_area_face_ids);
+    r.duplicate_face_ids = std::move(faces_part.duplicate_face_ids);
     r.euler_characteristic = (r.vertices - r.unreferenced_vertices) - r.edges + r.faces;
     r.genus = (2 * r.components - r.euler_characteristic - int(r.boundary_loops.size())) / 2;
     // OpenMesh's add_face fails only on non-manifold or inconsistently wound configurations,
