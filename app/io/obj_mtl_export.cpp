@@ -1,6 +1,7 @@
 #include "app/io/obj_mtl_export.h"
 
 #include <charconv>
+#include <cstring>
 #include <future>
 #include <cstdio>
 #include <sstream>
@@ -49,7 +50,6 @@ class LineWriter {
 template <class Matrix>
 void row_range(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors, Eigen::Index begin,
                Eigen::Index end) {
-    out.reserve(out.size() + size_t(end - begin) * 70);
     LineWriter w(out);
     for (Eigen::Index i = begin; i < end; ++i) {
         w.text(key);
@@ -63,10 +63,14 @@ void row_range(std::string& out, const char* key, const Matrix& M, const RowMatr
 // Appends the lines of items [0, n) that write(begin, end, text) formats, the second half on
 // another thread (a 1.25M-face OBJ is 180 MB of text); the halves join in order, so the text
 // is the same as from one thread.
+// `line_bytes` (a generous line length) sizes both strings once: a reallocation of the 180 MB
+// text would fault in fresh pages for all of it again.
 template <class Write>
-void append_in_halves(std::string& out, Eigen::Index n, const Write& write) {
+void append_in_halves(std::string& out, Eigen::Index n, size_t line_bytes, const Write& write) {
+    if (out.capacity() < out.size() + size_t(n) * line_bytes) out.reserve(out.size() + size_t(n) * line_bytes);
     if (n < 50000) return write(0, n, out);
     std::string second;
+    second.reserve(size_t(n - n / 2) * line_bytes);
     auto later = std::async(std::launch::async, [&] { write(n / 2, n, second); });
     write(0, n / 2, out);
     later.get();
@@ -76,7 +80,9 @@ void append_in_halves(std::string& out, Eigen::Index n, const Write& write) {
 // Appends "key x y [z] [r g b]" lines.
 template <class Matrix>
 void rows(std::string& out, const char* key, const Matrix& M, const RowMatrix3d* colors = nullptr) {
-    append_in_halves(out, M.rows(), [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
+    // A shortest double is at most 24 characters; colours at most 13 with 6 digits.
+    const size_t line_bytes = std::strlen(key) + 2 + size_t(M.cols()) * 25 + (colors ? 3 * 14 : 0);
+    append_in_halves(out, M.rows(), line_bytes, [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
         row_range(text, key, M, colors, begin, end);
     });
 }
@@ -85,8 +91,10 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     const StageMap& map = in.maps.at(0);
     std::string out;
     // About 70 bytes per v/vn line, 45 per vt line, 40 per face.
-    out.reserve(size_t(in.original.num_vertices()) * 140 + size_t(map.UV.rows()) * 45 +
-                size_t(in.original.num_faces()) * 40 + 4096);
+    // Worst-case line lengths (as the blocks below assume): one allocation, and the pages that
+    // stay unwritten are never touched.
+    out.reserve(size_t(in.original.num_vertices()) * (78 + 79 + 42) + size_t(map.UV.rows()) * 53 +
+                size_t(in.original.num_faces()) * 101 + 4096);
     comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + in.options.dump() +
                            "\nvt are in the map's own units; the material maps their bounding square onto the texture");
     out += "mtllib " + mtl_name + "\n";
@@ -103,8 +111,8 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     rows(out, "vn", vertex_normals(in.original));
     rows(out, "vt", map.UV);
     out += std::string("usemtl ") + kMaterial + "\n";
-    append_in_halves(out, in.original.num_faces(), [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
-        text.reserve(text.size() + size_t(end - begin) * 40);
+    // "f a/b/a c/d/c e/f/e": at most 3 * (3 * 10 + 3) + 2 characters.
+    append_in_halves(out, in.original.num_faces(), 101, [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
         LineWriter w(text);
         for (Eigen::Index f = begin; f < end; ++f) {
             w.text("f");
