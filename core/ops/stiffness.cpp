@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace bfree {
 
@@ -31,41 +32,47 @@ Eigen::Matrix3d tensor_stiffness(const Matrix32d& x, const Eigen::Matrix2d& M) {
 }
 
 SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<Eigen::Matrix3d>& K) {
-    // The pattern by a counting sort of the 9 entries per face into columns (faster than
-    // triplets), then each block added at its entries' positions.
-    const int n = num_vertices;
+    // Entry e = 9 f + 3 b + a is K[f](a, b) at (F(f, a), F(f, b)). A counting sort buckets the
+    // entries by column; each column then sorts its keys (row, e) and sums runs of one row. The
+    // columns are independent, so they run in parallel without a binary search per entry, and
+    // every sum still adds its faces in ascending order: the values equal the serial ones.
+    const int n = num_vertices, nf = static_cast<int>(F.rows());
     std::vector<int> start(n + 1, 0);
-    for (int f = 0; f < F.rows(); ++f)
+    for (int f = 0; f < nf; ++f)
         for (int b = 0; b < 3; ++b) start[F(f, b) + 1] += 3;
     for (int v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<int> rows(start[n]);
+    std::vector<int64_t> key(start[n]);  // row << 32 | e
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < F.rows(); ++f)
+    for (int f = 0; f < nf; ++f)
         for (int b = 0; b < 3; ++b)
-            for (int a = 0; a < 3; ++a) rows[fill[F(f, b)]++] = F(f, a);
-    SparseMatrix L(n, n);
-    std::vector<int> outer(n + 1, 0), inner;
-    inner.reserve(rows.size() / 2);
+            for (int a = 0; a < 3; ++a)
+                key[fill[F(f, b)]++] = (int64_t(F(f, a)) << 32) | int64_t(9 * int64_t(f) + 3 * b + a);
+    std::vector<int> unique(n + 1, 0);  // unique[col + 1]: distinct rows in the column
 #pragma omp parallel for schedule(static) if (n >= kParallelMinFaces / 2)
-    for (int col = 0; col < n; ++col) std::sort(rows.begin() + start[col], rows.begin() + start[col + 1]);
     for (int col = 0; col < n; ++col) {
+        std::sort(key.begin() + start[col], key.begin() + start[col + 1]);
         for (int k = start[col]; k < start[col + 1]; ++k)
-            if (k == start[col] || rows[k] != rows[k - 1]) inner.push_back(rows[k]);
-        outer[col + 1] = static_cast<int>(inner.size());
+            unique[col + 1] += k == start[col] || (key[k] >> 32) != (key[k - 1] >> 32);
     }
-    L.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-    std::copy(outer.begin(), outer.end(), L.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), L.innerIndexPtr());
-    std::fill(L.valuePtr(), L.valuePtr() + inner.size(), 0.0);
-    const int* in = L.innerIndexPtr();
-    for (int f = 0; f < F.rows(); ++f)
-        for (int b = 0; b < 3; ++b) {
-            const int col = F(f, b);
-            for (int a = 0; a < 3; ++a) {
-                const int pos = int(std::lower_bound(in + outer[col], in + outer[col + 1], F(f, a)) - in);
-                L.valuePtr()[pos] += K[f](a, b);
+    for (int col = 0; col < n; ++col) unique[col + 1] += unique[col];
+    SparseMatrix L(n, n);
+    L.resizeNonZeros(unique[n]);
+    std::copy(unique.begin(), unique.end(), L.outerIndexPtr());
+    int* inner = L.innerIndexPtr();
+    double* value = L.valuePtr();
+#pragma omp parallel for schedule(static) if (n >= kParallelMinFaces / 2)
+    for (int col = 0; col < n; ++col) {
+        int pos = unique[col] - 1;
+        for (int k = start[col]; k < start[col + 1]; ++k) {
+            const int row = int(key[k] >> 32);
+            const int64_t e = key[k] & 0xffffffffLL;
+            if (k == start[col] || row != inner[pos]) {
+                inner[++pos] = row;
+                value[pos] = 0.0;
             }
+            value[pos] += K[e / 9](int(e % 3), int(e % 9 / 3));
         }
+    }
     return L;
 }
 
