@@ -32,6 +32,9 @@ struct ParseError {
 
 [[noreturn]] void fail(const std::string& what, long line = 0) { throw ParseError{what, line}; }
 
+// The C locale's isspace, inline: the library call per character was a tenth of the parse.
+constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
 // Splits a line into whitespace-separated tokens without copying.
 struct Tokens {
     std::vector<std::string_view> items;
@@ -39,9 +42,9 @@ struct Tokens {
         items.clear();
         size_t i = 0;
         while (i < line.size()) {
-            while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+            while (i < line.size() && is_space(line[i])) ++i;
             size_t j = i;
-            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+            while (j < line.size() && !is_space(line[j])) ++j;
             if (j > i) items.push_back(line.substr(i, j - i));
             i = j;
         }
@@ -304,9 +307,9 @@ struct PlyBody {
     bool ascii = true, big_endian = false;
     double read(PlyType t) {
         if (ascii) {
-            while (pos < data.size() && std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
+            while (pos < data.size() && is_space(data[pos])) ++pos;
             size_t end = pos;
-            while (end < data.size() && !std::isspace(static_cast<unsigned char>(data[end]))) ++end;
+            while (end < data.size() && !is_space(data[end])) ++end;
             if (end == pos) fail("file ends inside the data");
             double v = need_double(data.substr(pos, end - pos), 0, "PLY value");
             pos = end;
