@@ -2,15 +2,11 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
-#include <SuiteSparse_config.h>
 #include <dlfcn.h>
 #include <omp.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 #include <future>
 #include <mutex>
 
@@ -38,30 +34,11 @@ class SerialOpenMP {
     int saved_;
 };
 
-// Large SuiteSparse blocks (the factor, its workspace) on transparent huge pages: a first
-// factorization at 1.25M faces spent 0.5 s in page faults on 4 KiB pages. free() releases both.
-constexpr size_t kHugePage = size_t(2) << 20;
-void* huge_malloc(size_t n) {
-    if (n < 4 * kHugePage) return std::malloc(n);
-    void* p = nullptr;
-    if (posix_memalign(&p, kHugePage, n) != 0) return nullptr;
-    madvise(p, (n + kHugePage - 1) / kHugePage * kHugePage, MADV_HUGEPAGE);
-    return p;
-}
-void* huge_calloc(size_t count, size_t size) {
-    if (size != 0 && count > SIZE_MAX / size) return nullptr;
-    const size_t n = count * size;
-    if (n < 4 * kHugePage) return std::calloc(count, size);
-    void* p = huge_malloc(n);
-    if (p) std::memset(p, 0, n);
-    return p;
-}
-// Process-wide settings of the C libraries, made once.
-void configure_suitesparse() {
+// A process-wide setting of the BLAS, made once. (Memory is the executables' choice: they run
+// on jemalloc with huge pages, app/common/allocator.cpp.)
+void configure_blas() {
     static std::once_flag once;
     std::call_once(once, [] {
-        SuiteSparse_config.malloc_func = huge_malloc;
-        SuiteSparse_config.calloc_func = huge_calloc;
         // OpenBLAS (Debian's default libblas.so.3) spins a thread per core in every call; with
         // two factorizations at once (SolverCache::prefactor) the spinning threads took each
         // from 2.1 s to 5.2 s at 1.25M faces, and alone a second thread gains under 3%. Looked
@@ -269,7 +246,7 @@ struct SolverCache::Impl {
     }
 };
 
-SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) { configure_suitesparse(); }
+SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) { configure_blas(); }
 SolverCache::~SolverCache() = default;
 int SolverCache::analyses() const { return impl_->analyses; }
 int SolverCache::factorizations() const { return impl_->factorizations; }
