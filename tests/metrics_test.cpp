@@ -7,6 +7,8 @@
 #include "core/mesh/shapes.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
+#include "core/param/disk_geometry.h"
+#include "core/param/stage_result.h"
 
 using namespace bfree;
 
@@ -86,6 +88,10 @@ TEST(Metrics, OverlappingBoundaryIsDetectedWithoutFlips) {
     const auto crossings = boundary_self_intersections(m.F, UV);
     EXPECT_GT(crossings.size(), 0u);
     EXPECT_EQ(count_boundary_self_intersections(m.F, m.V.leftCols<2>()), 0);
+    // The Pipeline's path, with the loops found once (DiskGeometry), finds the same pairs.
+    const DiskGeometry disk(m);
+    EXPECT_EQ(diagnose(disk, UV).boundary_crossings, crossings);
+    EXPECT_EQ(diagnose(m, UV).boundary_crossings, crossings);
 }
 
 TEST(Metrics, WeightedPercentileUsesAreas) {

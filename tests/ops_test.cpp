@@ -4,8 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/error.h"
+#include "core/mesh/mesh_io.h"
 #include "core/ops/stiffness.h"
 #include "core/ops/tensors.h"
+
+#include "test_util.h"
 
 using namespace bfree;
 
@@ -51,4 +55,27 @@ TEST(Ops, FragmentsAreIsometricAndMatchThePlanarTriangle) {
     EXPECT_LT((t.fragment[0] - flat * rot.transpose()).norm(), 1e-12);
     EXPECT_LT((tensor_inverse(t, 0) - 0.3 * Eigen::Matrix2d::Identity()).norm(), 1e-12);
     EXPECT_LT((tensor_literal(t, 0) - Eigen::Matrix2d::Identity() / 0.3).norm(), 1e-12);
+}
+
+// The pattern's gather equals Eigen's triplet sum (in another order, so to rounding), on a real
+// mesh with random blocks, and the same pattern serves a second set of blocks.
+TEST(Ops, PatternAssemblyEqualsTripletAssembly) {
+    const Mesh m = read_mesh(test::data_path("camel.off")).mesh;
+    const AssemblyPattern pattern(m.F, m.num_vertices());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int round = 0; round < 2; ++round) {
+        std::vector<Eigen::Matrix3d> K(m.num_faces());
+        std::vector<Eigen::Triplet<double>> t;
+        for (int f = 0; f < m.num_faces(); ++f)
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) t.emplace_back(m.F(f, a), m.F(f, b), K[f](a, b) = u(rng));
+        SparseMatrix expected(m.num_vertices(), m.num_vertices());
+        expected.setFromTriplets(t.begin(), t.end());
+        const SparseMatrix L = pattern.assemble(K);
+        ASSERT_EQ(L.nonZeros(), expected.nonZeros());
+        EXPECT_LT((L - expected).norm(), 1e-14 * expected.norm());
+        EXPECT_EQ(SparseMatrix(assemble(m.F, m.num_vertices(), K) - L).norm(), 0.0);
+    }
+    EXPECT_THROW(pattern.assemble(std::vector<Eigen::Matrix3d>(3)), InvalidInputError);
 }

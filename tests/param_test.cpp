@@ -195,6 +195,32 @@ TEST(Solver, FactorFromAnotherThreadGivesThePlainResult) {
     EXPECT_LT(s1.solve.residual, 1e-10);
 }
 
+// Only the last factor used stays numeric (each is ~490 MB at 1.25M faces); a pattern met again
+// refactors on its kept analysis, with the same result. release_factors() drops the last one too.
+TEST(Solver, OnlyTheLastFactorStaysNumeric) {
+    const Mesh m = hemisphere(8, 30);
+    const SparseMatrix L = cotan_laplacian(m);
+    const int n = static_cast<int>(L.rows());
+    const SparseMatrix A = L.bottomRightCorner(n - 1, n - 1), B = L.bottomRightCorner(n - 2, n - 2);
+    const RowMatrix2d ba = RowMatrix2d::Random(n - 1, 2), bb = RowMatrix2d::Random(n - 2, 2);
+    SolverCache cache;
+    SolveInfo info;
+    const RowMatrix2d first = cache.factor_and_solve(A, ba, "a", info);
+    cache.factor_and_solve(B, bb, "b", info);
+    const RowMatrix2d again = cache.factor_and_solve(A, ba, "a", info);
+    EXPECT_TRUE(info.reused_analysis);
+    EXPECT_FALSE(info.reused_factor);
+    EXPECT_LT((again - first).norm(), 1e-12 * first.norm());
+    cache.factor_and_solve(A, ba, "a", info);
+    EXPECT_TRUE(info.reused_factor);
+    cache.release_factors();
+    const RowMatrix2d released = cache.factor_and_solve(A, ba, "a", info);
+    EXPECT_FALSE(info.reused_factor);
+    EXPECT_LT((released - first).norm(), 1e-12 * first.norm());
+    EXPECT_EQ(cache.analyses(), 2);
+    EXPECT_EQ(cache.factorizations(), 4);
+}
+
 // A matrix prefactored on another thread that turns out not positive definite is reported by
 // the solve that needs it, with the stage's name.
 TEST(Solver, PrefactorFailureIsReportedByTheSolve) {

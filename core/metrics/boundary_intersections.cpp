@@ -31,10 +31,9 @@ bool segments_intersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, co
            (d3 == 0 && on_segment(p1, p2, q1)) || (d4 == 0 && on_segment(p1, p2, q2));
 }
 
-std::vector<Segment> boundary_segments(const RowMatrix3i& FUV, const RowMatrix2d& UV) {
+std::vector<Segment> boundary_segments(const std::vector<std::vector<int>>& loops,
+                                       const std::vector<std::vector<int>>& owners, const RowMatrix2d& UV) {
     std::vector<Segment> segs;
-    std::vector<std::vector<int>> owners;
-    const auto loops = boundary_loops(FUV, static_cast<int>(UV.rows()), &owners);
     for (size_t l = 0; l < loops.size(); ++l)
         for (size_t k = 0; k < loops[l].size(); ++k) {
             const int a = loops[l][k], b = loops[l][(k + 1) % loops[l].size()];
@@ -46,7 +45,15 @@ std::vector<Segment> boundary_segments(const RowMatrix3i& FUV, const RowMatrix2d
 }  // namespace
 
 std::vector<std::pair<int, int>> boundary_self_intersections(const RowMatrix3i& FUV, const RowMatrix2d& UV) {
-    const std::vector<Segment> segs = boundary_segments(FUV, UV);
+    std::vector<std::vector<int>> faces;
+    const auto loops = boundary_loops(FUV, static_cast<int>(UV.rows()), &faces);
+    return boundary_self_intersections(loops, faces, UV);
+}
+
+std::vector<std::pair<int, int>> boundary_self_intersections(const std::vector<std::vector<int>>& loops,
+                                                             const std::vector<std::vector<int>>& faces,
+                                                             const RowMatrix2d& UV) {
+    const std::vector<Segment> segs = boundary_segments(loops, faces, UV);
     std::vector<std::pair<int, int>> crossings;
     if (segs.size() < 2) return crossings;
     Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);

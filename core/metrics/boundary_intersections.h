@@ -13,6 +13,12 @@ namespace bfree {
 // of similar length. Returns the crossing pairs as pairs of faces owning the two edges.
 std::vector<std::pair<int, int>> boundary_self_intersections(const RowMatrix3i& FUV, const RowMatrix2d& UV);
 
+// The same for boundary loops already known: loops[l] a closed vertex loop, faces[l][k] the face
+// of its edge loops[l][k] -> loops[l][k + 1] (boundary_loops gives both).
+std::vector<std::pair<int, int>> boundary_self_intersections(const std::vector<std::vector<int>>& loops,
+                                                             const std::vector<std::vector<int>>& faces,
+                                                             const RowMatrix2d& UV);
+
 int count_boundary_self_intersections(const RowMatrix3i& FUV, const RowMatrix2d& UV);
 
 }  // namespace bfree

@@ -1,11 +1,14 @@
 #include "core/ops/stiffness.h"
 
+#include "core/error.h"
 #include "core/parallel.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <string>
 
 namespace bfree {
 
@@ -31,12 +34,14 @@ Eigen::Matrix3d tensor_stiffness(const Matrix32d& x, const Eigen::Matrix2d& M) {
     return Eperp * M * Eperp.transpose() / (4.0 * area);
 }
 
-SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<Eigen::Matrix3d>& K) {
+AssemblyPattern::AssemblyPattern(const RowMatrix3i& F, int num_vertices)
+    : faces_(static_cast<int>(F.rows())), pattern_(num_vertices, num_vertices) {
     // Entry e = 9 f + 3 b + a is K[f](a, b) at (F(f, a), F(f, b)). A counting sort buckets the
-    // entries by column; each column then sorts its keys (row, e) and sums runs of one row. The
-    // columns are independent, so they run in parallel without a binary search per entry, and
-    // every sum still adds its faces in ascending order: the values equal the serial ones.
-    const int n = num_vertices, nf = static_cast<int>(F.rows());
+    // entries by column; each column then sorts its keys (row, e), and runs of one row become
+    // one stored entry. The columns are independent, so they run in parallel.
+    const int n = num_vertices, nf = faces_;
+    if (int64_t(nf) * 9 > std::numeric_limits<int>::max())
+        throw InvalidInputError("AssemblyPattern: more than 238 million faces");
     std::vector<int> start(n + 1, 0);
     for (int f = 0; f < nf; ++f)
         for (int b = 0; b < 3; ++b) start[F(f, b) + 1] += 3;
@@ -55,25 +60,48 @@ SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<
             unique[col + 1] += k == start[col] || (key[k] >> 32) != (key[k - 1] >> 32);
     }
     for (int col = 0; col < n; ++col) unique[col + 1] += unique[col];
-    SparseMatrix L(n, n);
-    L.resizeNonZeros(unique[n]);
-    std::copy(unique.begin(), unique.end(), L.outerIndexPtr());
-    int* inner = L.innerIndexPtr();
-    double* value = L.valuePtr();
+    pattern_.resizeNonZeros(unique[n]);
+    std::copy(unique.begin(), unique.end(), pattern_.outerIndexPtr());
+    int* inner = pattern_.innerIndexPtr();
+    source_start_.resize(unique[n] + 1);
+    source_.resize(key.size());
+    source_start_[unique[n]] = static_cast<int>(key.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMinFaces / 2)
     for (int col = 0; col < n; ++col) {
         int pos = unique[col] - 1;
         for (int k = start[col]; k < start[col + 1]; ++k) {
             const int row = int(key[k] >> 32);
-            const int64_t e = key[k] & 0xffffffffLL;
             if (k == start[col] || row != inner[pos]) {
                 inner[++pos] = row;
-                value[pos] = 0.0;
+                source_start_[pos] = k;
             }
-            value[pos] += K[e / 9](int(e % 3), int(e % 9 / 3));
+            source_[k] = int(key[k] & 0xffffffffLL);
         }
     }
+}
+
+SparseMatrix AssemblyPattern::assemble(const std::vector<Eigen::Matrix3d>& K) const {
+    if (int(K.size()) != faces_)
+        throw InvalidInputError("AssemblyPattern::assemble: " + std::to_string(K.size()) + " blocks for " +
+                                    std::to_string(faces_) + " faces");
+    SparseMatrix L = pattern_;
+    // Matrix3d is column-major, so K[f](a, b) is element 3 b + a of its 9 and the block entry
+    // e = 9 f + 3 b + a indexes the blocks' storage directly.
+    static_assert(sizeof(Eigen::Matrix3d) == 9 * sizeof(double), "blocks must be contiguous");
+    const double* blocks = K.empty() ? nullptr : K[0].data();
+    double* value = L.valuePtr();
+    const int nnz = static_cast<int>(L.nonZeros());
+#pragma omp parallel for schedule(static) if (nnz >= 4 * kParallelMinFaces)
+    for (int k = 0; k < nnz; ++k) {
+        double sum = 0.0;
+        for (int s = source_start_[k]; s < source_start_[k + 1]; ++s) sum += blocks[source_[s]];
+        value[k] = sum;
+    }
     return L;
+}
+
+SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<Eigen::Matrix3d>& K) {
+    return AssemblyPattern(F, num_vertices).assemble(K);
 }
 
 std::vector<Eigen::Matrix3d> cot_stiffness_blocks(const Mesh& mesh) {

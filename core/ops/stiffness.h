@@ -20,6 +20,24 @@ Eigen::Matrix3d cot_stiffness(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
 // With M = I this is the planar cotangent stiffness. Uses |A|, so either winding works.
 Eigen::Matrix3d tensor_stiffness(const Matrix32d& corners, const Eigen::Matrix2d& M);
 
+// Where each face's 3x3 block lands in the #V by #V matrix of a connectivity F: the sparsity
+// pattern and, per stored entry, the block entries that sum into it. Every stage's operator
+// has this one pattern, so a Pipeline builds it once and each assembly is a parallel gather.
+class AssemblyPattern {
+  public:
+    AssemblyPattern(const RowMatrix3i& F, int num_vertices);
+    // Sums the blocks (#F, one per face of F) into the pattern; every entry adds its faces in
+    // ascending order, so the values do not depend on the number of threads.
+    SparseMatrix assemble(const std::vector<Eigen::Matrix3d>& K) const;
+    int faces() const { return faces_; }
+
+  private:
+    int faces_;
+    SparseMatrix pattern_;           // values unused
+    std::vector<int> source_start_;  // #nonzeros + 1: entry k sums sources [start[k], start[k+1])
+    std::vector<int> source_;        // 9 #F: block entry 9 f + 3 b + a, i.e. K[f](a, b)
+};
+
 // Sums per-face 3x3 blocks into a #V by #V matrix on the connectivity F.
 SparseMatrix assemble(const RowMatrix3i& F, int num_vertices, const std::vector<Eigen::Matrix3d>& K);
 

@@ -15,7 +15,7 @@ std::vector<int> Boundary::all_vertices() const {
 
 Boundary find_boundary(const Mesh& mesh) {
     Boundary b;
-    b.loops = boundary_loops(mesh.F, mesh.num_vertices());
+    b.loops = boundary_loops(mesh.F, mesh.num_vertices(), &b.faces);
     if (b.loops.empty()) throw TopologyError("find_boundary: mesh has no boundary loop (closed surface)");
     double longest = -1.0;
     for (int k = 0; k < int(b.loops.size()); ++k) {

@@ -9,6 +9,7 @@ namespace bfree {
 
 struct Boundary {
     std::vector<std::vector<int>> loops;  // face-orientation order (counter-clockwise outer loop)
+    std::vector<std::vector<int>> faces;  // faces[l][k]: the face of edge loops[l][k] -> loops[l][k + 1]
     int outer = -1;                       // index of the longest loop by 3D length
     std::vector<int> all_vertices() const;  // every boundary vertex, loop by loop
 };

@@ -20,6 +20,9 @@ struct CircleParams {
 constexpr size_t kMaxSharedBoundary = 300;
 
 // mesh: a disk (holes allowed). Throws TopologyError without boundary, SolverError on failure.
-StageResult circle_conformal(const Mesh& mesh, const CircleParams& params = {}, SolverCache* cache = nullptr);
+StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& params = {}, SolverCache* cache = nullptr);
+inline StageResult circle_conformal(const Mesh& mesh, const CircleParams& params = {}, SolverCache* cache = nullptr) {
+    return circle_conformal(DiskGeometry(mesh), params, cache);
+}
 
 }  // namespace bfree

@@ -3,38 +3,33 @@
 #include <chrono>
 
 #include "core/ops/tensors.h"
-#include "core/param/boundary.h"
 
 namespace bfree {
 
-PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0) {
+PoissonSystem free_conformal_system(const DiskGeometry& disk, const RowMatrix2d& UV0) {
+    const Mesh& mesh = disk.mesh();
     const FaceTensors t = face_tensors(mesh, UV0);
     const std::vector<Eigen::Matrix3d> K = cot_stiffness_blocks(mesh);
     PoissonSystem s;
-    s.L = assemble(mesh.F, mesh.num_vertices(), K);
+    s.L = disk.cot_laplacian();
     s.b = apply_blocks(mesh.F, mesh.num_vertices(), K, t.fragment);
     for (int f = 0; f < mesh.num_faces(); ++f) s.constant += (t.fragment[f].transpose() * K[f] * t.fragment[f]).trace();
     return s;
 }
 
-int pinned_vertex(const Mesh& mesh) {
-    const Boundary b = find_boundary(mesh);
-    return b.loops[b.outer][0];
-}
-
-RowMatrix2d solve_pinned(const Mesh& mesh, const PoissonSystem& system, const RowMatrix2d& anchor,
+RowMatrix2d solve_pinned(const DiskGeometry& disk, const PoissonSystem& system, const RowMatrix2d& anchor,
                          SolverCache* cache, const std::string& stage, SolveInfo& info) {
-    const int pin = pinned_vertex(mesh);
+    const int pin = disk.pinned_vertex();
     return solve_with_fixed(system.L, {pin}, anchor.row(pin), system.b, true, cache, stage, info);
 }
 
-StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache) {
+StageResult free_conformal(const DiskGeometry& disk, const RowMatrix2d& UV0, SolverCache* cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    const PoissonSystem system = free_conformal_system(mesh, UV0);
+    const PoissonSystem system = free_conformal_system(disk, UV0);
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.UV = solve_pinned(mesh, system, UV0, cache, "free-conformal", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
+    r.UV = solve_pinned(disk, system, UV0, cache, "free-conformal", r.solve);
+    r.diagnostics = diagnose(disk, r.UV, &r.metrics);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

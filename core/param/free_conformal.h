@@ -13,16 +13,18 @@ struct PoissonSystem {
 };
 
 // The stage-1 system built from a stage-0 map UV0 (#V by 2).
-PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0);
+PoissonSystem free_conformal_system(const DiskGeometry& disk, const RowMatrix2d& UV0);
+inline PoissonSystem free_conformal_system(const Mesh& mesh, const RowMatrix2d& UV0) {
+    return free_conformal_system(DiskGeometry(mesh), UV0);
+}
 
-StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache = nullptr);
+StageResult free_conformal(const DiskGeometry& disk, const RowMatrix2d& UV0, SolverCache* cache = nullptr);
+inline StageResult free_conformal(const Mesh& mesh, const RowMatrix2d& UV0, SolverCache* cache = nullptr) {
+    return free_conformal(DiskGeometry(mesh), UV0, cache);
+}
 
-// Vertex pinned by the boundary-free stages: the first vertex of the outer loop, so that the
-// pinned system contains stage 0's interior block (its factor then serves stage 0 too).
-int pinned_vertex(const Mesh& mesh);
-
-// Solves a Poisson system with pinned_vertex(mesh) fixed at `anchor`'s position.
-RowMatrix2d solve_pinned(const Mesh& mesh, const PoissonSystem& system, const RowMatrix2d& anchor,
+// Solves a Poisson system with disk.pinned_vertex() fixed at `anchor`'s position.
+RowMatrix2d solve_pinned(const DiskGeometry& disk, const PoissonSystem& system, const RowMatrix2d& anchor,
                          SolverCache* cache, const std::string& stage, SolveInfo& info);
 
 }  // namespace bfree

@@ -7,7 +7,6 @@
 
 #include "core/error.h"
 #include "core/ops/tensors.h"
-#include "core/param/boundary.h"
 
 namespace bfree {
 namespace {
@@ -57,43 +56,44 @@ std::vector<Eigen::Matrix2d> quasi_harmonic_tensors(const Mesh& mesh, const RowM
     return tensors_of(mesh, face_tensors(mesh, P), option, stage);
 }
 
-PoissonSystem free_quasi_harmonic_system(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option) {
+PoissonSystem free_quasi_harmonic_system(const DiskGeometry& disk, const RowMatrix2d& UV1, Tensor option) {
+    const Mesh& mesh = disk.mesh();
     const FaceTensors t = face_tensors(mesh, UV1);
     const auto K = stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "free-qh"), "free-qh");
     PoissonSystem s;
-    s.L = assemble(mesh.F, mesh.num_vertices(), K);
+    s.L = disk.pattern().assemble(K);
     s.b = apply_blocks(mesh.F, mesh.num_vertices(), K, t.fragment);
     for (int f = 0; f < mesh.num_faces(); ++f) s.constant += (t.fragment[f].transpose() * K[f] * t.fragment[f]).trace();
     return s;
 }
 
-StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option, SolverCache* cache) {
+StageResult free_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV1, Tensor option, SolverCache* cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    const PoissonSystem system = free_quasi_harmonic_system(mesh, UV1, option);
+    const PoissonSystem system = free_quasi_harmonic_system(disk, UV1, option);
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
-    r.UV = solve_pinned(mesh, system, UV1, cache, "free-qh", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
+    r.UV = solve_pinned(disk, system, UV1, cache, "free-qh", r.solve);
+    r.diagnostics = diagnose(disk, r.UV, &r.metrics);
     r.seconds = seconds_since(t0);
     return r;
 }
 
-SparseMatrix fixed_quasi_harmonic_operator(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option) {
+SparseMatrix fixed_quasi_harmonic_operator(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option) {
+    const Mesh& mesh = disk.mesh();
     const FaceTensors t = face_tensors(mesh, UV2);
-    return assemble(mesh.F, mesh.num_vertices(),
-                    stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "fixed-qh"), "fixed-qh"));
+    return disk.pattern().assemble(stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "fixed-qh"), "fixed-qh"));
 }
 
-StageResult fixed_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option, SolverCache* cache) {
+StageResult fixed_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option, SolverCache* cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    const SparseMatrix L = fixed_quasi_harmonic_operator(mesh, UV2, option);
-    const std::vector<int> fixed = find_boundary(mesh).all_vertices();
+    const SparseMatrix L = fixed_quasi_harmonic_operator(disk, UV2, option);
+    const std::vector<int> fixed = disk.boundary().all_vertices();
     RowMatrix2d fixed_uv(fixed.size(), 2);
     for (size_t k = 0; k < fixed.size(); ++k) fixed_uv.row(k) = UV2.row(fixed[k]);
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
     r.UV = solve_with_fixed(L, fixed, fixed_uv, RowMatrix2d(), true, cache, "fixed-qh", r.solve);
-    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
+    r.diagnostics = diagnose(disk, r.UV, &r.metrics);
     r.seconds = seconds_since(t0);
     return r;
 }

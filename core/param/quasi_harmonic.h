@@ -14,15 +14,26 @@ std::vector<Eigen::Matrix2d> quasi_harmonic_tensors(const Mesh& mesh, const RowM
                                                     const std::string& stage);
 
 // The stage-2 system from the stage-1 map UV1.
-PoissonSystem free_quasi_harmonic_system(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option);
+PoissonSystem free_quasi_harmonic_system(const DiskGeometry& disk, const RowMatrix2d& UV1, Tensor option);
+inline PoissonSystem free_quasi_harmonic_system(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option) {
+    return free_quasi_harmonic_system(DiskGeometry(mesh), UV1, option);
+}
 
-StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option = Tensor::Inverse,
+StageResult free_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV1, Tensor option = Tensor::Inverse,
                                 SolverCache* cache = nullptr);
+inline StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1, Tensor option = Tensor::Inverse,
+                                       SolverCache* cache = nullptr) {
+    return free_quasi_harmonic(DiskGeometry(mesh), UV1, option, cache);
+}
 
 // The stage-3 operator L^M on stage 2's triangles (#V by #V).
-SparseMatrix fixed_quasi_harmonic_operator(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option);
+SparseMatrix fixed_quasi_harmonic_operator(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option);
 
-StageResult fixed_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option = Tensor::Inverse,
+StageResult fixed_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option = Tensor::Inverse,
                                  SolverCache* cache = nullptr);
+inline StageResult fixed_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option = Tensor::Inverse,
+                                        SolverCache* cache = nullptr) {
+    return fixed_quasi_harmonic(DiskGeometry(mesh), UV2, option, cache);
+}
 
 }  // namespace bfree

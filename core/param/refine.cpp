@@ -16,18 +16,18 @@ double energy_of(const PoissonSystem& s, const RowMatrix2d& UV) {
 
 double arap_energy(const Mesh& mesh, const RowMatrix2d& UV) { return energy_of(free_conformal_system(mesh, UV), UV); }
 
-StageResult refine_arap(const Mesh& mesh, const RowMatrix2d& UV, const RefineParams& params, SolverCache* cache) {
+StageResult refine_arap(const DiskGeometry& disk, const RowMatrix2d& UV, const RefineParams& params, SolverCache* cache) {
     const auto t0 = std::chrono::steady_clock::now();
     StageResult r;
     r.UV = UV;
-    PoissonSystem system = free_conformal_system(mesh, r.UV);
+    PoissonSystem system = free_conformal_system(disk, r.UV);
     const double e0 = energy_of(system, r.UV);
     double e = e0;
     int steps = 0;
     bool converged = false;
     while (steps < params.iterations && !converged) {
         SolveInfo info;
-        r.UV = solve_pinned(mesh, system, r.UV, cache, "refined", info);
+        r.UV = solve_pinned(disk, system, r.UV, cache, "refined", info);
         r.solve.factor_seconds += info.factor_seconds;
         r.solve.analyze_seconds += info.analyze_seconds;
         r.solve.solve_seconds += info.solve_seconds;
@@ -36,7 +36,7 @@ StageResult refine_arap(const Mesh& mesh, const RowMatrix2d& UV, const RefinePar
         r.solve.method = info.method;
         r.solve.reused_factor = info.reused_factor;
         ++steps;
-        system = free_conformal_system(mesh, r.UV);  // the next step's system gives this map's energy
+        system = free_conformal_system(disk, r.UV);  // the next step's system gives this map's energy
         const double e_new = energy_of(system, r.UV);
         converged = e - e_new <= params.tolerance * e;
         e = e_new;
@@ -44,7 +44,7 @@ StageResult refine_arap(const Mesh& mesh, const RowMatrix2d& UV, const RefinePar
     std::ostringstream note;
     note << "refine: " << steps << " local/global steps, ARAP energy " << e0 << " -> " << e
          << (converged ? " (converged)" : " (step limit)");
-    r.diagnostics = diagnose(mesh, r.UV, &r.metrics);
+    r.diagnostics = diagnose(disk, r.UV, &r.metrics);
     r.diagnostics.notes.push_back(note.str());
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.solve.assemble_seconds = r.seconds - r.solve.factor_seconds - r.solve.analyze_seconds - r.solve.solve_seconds;

@@ -18,6 +18,11 @@ struct RefineParams {
 double arap_energy(const Mesh& mesh, const RowMatrix2d& UV);
 
 // UV: #V by 2, the starting map (stage 1 or 2). The stage-1 system's pinned vertex keeps its place.
-StageResult refine_arap(const Mesh& mesh, const RowMatrix2d& UV, const RefineParams& params, SolverCache* cache = nullptr);
+StageResult refine_arap(const DiskGeometry& disk, const RowMatrix2d& UV, const RefineParams& params,
+                        SolverCache* cache = nullptr);
+inline StageResult refine_arap(const Mesh& mesh, const RowMatrix2d& UV, const RefineParams& params,
+                               SolverCache* cache = nullptr) {
+    return refine_arap(DiskGeometry(mesh), UV, params, cache);
+}
 
 }  // namespace bfree

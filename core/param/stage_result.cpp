@@ -3,19 +3,35 @@
 #include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
 
+#include <utility>
+
 namespace bfree {
 
-StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary) {
+namespace {
+
+StageDiagnostics diagnose_with(const Mesh& mesh, const RowMatrix2d& UV, std::vector<std::pair<int, int>> crossings,
+                               DistortionSummary* summary) {
     StageDiagnostics d;
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
     for (int f = 0; f < mesh.num_faces(); ++f) {
         if (fd.flipped[f]) d.flipped_faces.push_back(f);
         if (fd.degenerate[f]) d.degenerate_faces.push_back(f);
     }
-    d.boundary_crossings = boundary_self_intersections(mesh.F, UV);
+    d.boundary_crossings = std::move(crossings);
     if (fd.majority_sign < 0) d.notes.push_back("map is mirrored (clockwise majority orientation)");
     if (summary) *summary = summarize(fd, static_cast<int>(d.boundary_crossings.size()));
     return d;
+}
+
+}  // namespace
+
+StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary) {
+    return diagnose_with(mesh, UV, boundary_self_intersections(mesh.F, UV), summary);
+}
+
+StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary) {
+    const Boundary& b = disk.boundary();
+    return diagnose_with(disk.mesh(), UV, boundary_self_intersections(b.loops, b.faces, UV), summary);
 }
 
 }  // namespace bfree

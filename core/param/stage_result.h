@@ -5,6 +5,7 @@
 
 #include "core/mesh/mesh.h"
 #include "core/metrics/distortion.h"
+#include "core/param/disk_geometry.h"
 #include "core/solve/linear_solve.h"
 
 namespace bfree {
@@ -30,5 +31,8 @@ struct StageResult {
 // Flips, degenerate faces and boundary crossings of UV on mesh; `summary`, when given, receives
 // the METRICS.md summary from the same per-face pass.
 StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);
+
+// The same on a disk whose boundary loops are known (the Pipeline's stages).
+StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);
 
 }  // namespace bfree

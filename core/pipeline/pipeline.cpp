@@ -1,8 +1,11 @@
 #include "core/pipeline/pipeline.h"
 
+#include <chrono>
+
 #include "core/error.h"
 #include "core/param/boundary.h"
 #include "core/param/circle_conformal.h"
+#include "core/param/disk_geometry.h"
 #include "core/param/free_conformal.h"
 #include "core/param/hole_fill.h"
 #include "core/param/quasi_harmonic.h"
@@ -55,12 +58,27 @@ struct Pipeline::Impl {
     std::optional<FilledMesh> filled;
     std::array<RowMatrix2d, kNumStages> work_uv;
     std::unique_ptr<SolverCache> cache = std::make_unique<SolverCache>();
+    // Boundary, assembly pattern and cot Laplacian of `mesh` and of the filled mesh, built when
+    // a stage first needs them; the paper's four stages share them.
+    std::unique_ptr<DiskGeometry> geometry, filled_geometry;
+    double geometry_seconds = 0.0;  // building them, not yet counted in a stage's time
     bool cancelled = false;
 
     // Stages 0-2 see the filled mesh; stage 3 and those beyond the paper the real one.
     bool on_work_mesh(Stage s) const { return filled && int(s) < int(Stage::FixedQH); }
     const Mesh& work_mesh(Stage s) const { return on_work_mesh(s) ? filled->mesh : mesh; }
     RowMatrix2d original_uv(Stage s) const { return work_uv[int(s)].topRows(mesh.num_vertices()); }
+
+    const DiskGeometry& disk(Stage s) { return on_work_mesh(s) ? built(filled_geometry, filled->mesh) : original_disk(); }
+    const DiskGeometry& original_disk() { return built(geometry, mesh); }
+    const DiskGeometry& built(std::unique_ptr<DiskGeometry>& slot, const Mesh& m) {
+        if (!slot) {
+            const auto t0 = std::chrono::steady_clock::now();
+            slot = std::make_unique<DiskGeometry>(m);
+            geometry_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+        return *slot;
+    }
 
     // The repair can run for seconds: it asks the progress callback between its rounds.
     RepairParams repair_params() const {
@@ -88,25 +106,36 @@ struct Pipeline::Impl {
 
     void prepare_work_mesh() {
         filled.reset();
+        filled_geometry.reset();
         if (params.holes != Holes::Fill || mesh.num_faces() == 0) return;
-        const Boundary b = find_boundary(mesh);
+        const Boundary& b = original_disk().boundary();
         if (b.loops.size() > 1) filled = fill_holes(mesh, b);
     }
 
+    // The stage's result, with the time spent building geometry for it counted as assembly.
     StageResult run_stage(Stage s) {
+        geometry_seconds = 0.0;
+        StageResult r = compute_stage(s);
+        r.solve.assemble_seconds += geometry_seconds;
+        r.seconds += geometry_seconds;
+        return r;
+    }
+
+    StageResult compute_stage(Stage s) {
         switch (s) {
             case Stage::Circle:
                 prepare_work_mesh();
-                return circle_conformal(work_mesh(s), CircleParams{params.weights, params.spacing}, cache.get());
-            case Stage::FreeConformal: return free_conformal(work_mesh(s), work_uv[0], cache.get());
-            case Stage::FreeQH: return free_quasi_harmonic(work_mesh(s), work_uv[1], params.tensor, cache.get());
-            case Stage::FixedQH: return fixed_quasi_harmonic(mesh, original_uv(Stage::FreeQH), params.tensor, cache.get());
+                return circle_conformal(disk(s), CircleParams{params.weights, params.spacing}, cache.get());
+            case Stage::FreeConformal: return free_conformal(disk(s), work_uv[0], cache.get());
+            case Stage::FreeQH: return free_quasi_harmonic(disk(s), work_uv[1], params.tensor, cache.get());
+            case Stage::FixedQH:
+                return fixed_quasi_harmonic(disk(s), original_uv(Stage::FreeQH), params.tensor, cache.get());
             case Stage::Refined:
                 if (params.refine_from != Stage::FreeConformal && params.refine_from != Stage::FreeQH)
                     throw InvalidInputError("refined: starts from free-conformal or free-qh, not " +
                                             std::string(stage_name(params.refine_from)));
                 check_source(s, params.refine_from);
-                return refine_arap(mesh, original_uv(params.refine_from),
+                return refine_arap(disk(s), original_uv(params.refine_from),
                                    RefineParams{params.refine_iterations, params.refine_tolerance}, cache.get());
             case Stage::Repaired:
                 check_source(s, params.repair_source());
@@ -122,7 +151,7 @@ struct Pipeline::Impl {
             // Report on the original mesh only: the fan never reaches the output.
             result.UV = RowMatrix2d(result.UV.topRows(filled->original_vertices));
             const StageDiagnostics notes = result.diagnostics;
-            result.diagnostics = diagnose(mesh, result.UV, &result.metrics);
+            result.diagnostics = diagnose(original_disk(), result.UV, &result.metrics);
             result.diagnostics.notes.insert(result.diagnostics.notes.begin(), notes.notes.begin(), notes.notes.end());
         }
         rec.metrics = result.metrics;
@@ -143,6 +172,8 @@ Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 void Pipeline::set_mesh(Mesh disk) {
     impl_->mesh = std::move(disk);
     impl_->cache = std::make_unique<SolverCache>();  // the old mesh's patterns are useless now
+    impl_->geometry.reset();
+    impl_->filled_geometry.reset();
     impl_->mark_stale_from(0);
 }
 

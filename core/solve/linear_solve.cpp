@@ -48,6 +48,19 @@ void configure_blas() {
     });
 }
 
+// Larger supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): a mesh
+// Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
+// BLAS-3 updates. Measured at 1.25M faces (one core): refactorization 1.35 s -> 0.95 s with
+// 16/32/64 and 0.9/0.3/0.1; the factor grows from 47M to 61M stored values (375 -> 486 MB).
+void relax_supernodes(cholmod_common& c) {
+    c.nrelax[0] = 16;
+    c.nrelax[1] = 32;
+    c.nrelax[2] = 64;
+    c.zrelax[0] = 0.9;
+    c.zrelax[1] = 0.3;
+    c.zrelax[2] = 0.1;
+}
+
 // Eigen's CHOLMOD wrapper with access to the factor, for solves with its leading block.
 class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   public:
@@ -187,6 +200,7 @@ struct SolverCache::Impl {
         entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}}));
         Entry& e = *entries.back();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
+        relax_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
             // Keep the given order: no fill-reducing ordering, no etree postordering.
             e.solver->cholmod().nmethods = 1;
@@ -239,16 +253,31 @@ struct SolverCache::Impl {
         join(e, info);
         info.reused_factor = !e.values.empty() && e.values.size() == size_t(A.nonZeros()) &&
                              std::equal(e.values.begin(), e.values.end(), A.valuePtr());
+        keep_only_numeric(&e);
         if (info.reused_factor) return;
         ++factorizations;
         if (!factor_numeric(e, A, info))
             throw SolverError(stage + ": CHOLMOD factorization failed (matrix not positive definite)");
+    }
+
+    // One numeric factor is kept, besides one that prefactor() is computing: at 1.25M faces each
+    // holds 490 MB, and keeping stage 0's through stages 1 and 2 put the peak at 1.94 GB. The
+    // others fall back to their symbolic analysis, which the next factorization of their
+    // pattern (stage 3 for stage 0's) reuses.
+    void keep_only_numeric(const Entry* keep) {
+        for (auto& e : entries) {
+            if (e.get() == keep || e->pending.valid() || e->values.empty()) continue;
+            cholmod_factor* L = e->solver->factor();
+            cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, 1, 1, L, &e->solver->cholmod());
+            std::vector<double>().swap(e->values);  // frees them: no numeric factor to match
+        }
     }
 };
 
 SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) { configure_blas(); }
 SolverCache::~SolverCache() = default;
 int SolverCache::analyses() const { return impl_->analyses; }
+void SolverCache::release_factors() { impl_->keep_only_numeric(nullptr); }
 int SolverCache::factorizations() const { return impl_->factorizations; }
 
 void SolverCache::prefactor(const SparseMatrix& A) {

@@ -52,6 +52,11 @@ class SolverCache {
     // factorizations run on both cores.
     void prefactor(const SparseMatrix& A);
 
+    // Frees every numeric factor but one that prefactor() is computing; the analyses stay. Only
+    // one factor is kept anyway (the last one used), so this is for a stage that knows its own
+    // factor is done with while the next stage's is being computed.
+    void release_factors();
+
     int analyses() const;        // how many symbolic analyses were made
     int factorizations() const;  // how many numeric factorizations were made
 
