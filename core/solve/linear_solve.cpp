@@ -52,7 +52,8 @@ void configure_blas() {
 // Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
 // BLAS-3 updates. Measured at 1.25M faces (one core): refactorization 1.35 s -> 0.95 s with
 // 16/32/64 and 0.9/0.3/0.1; the factor grows from 47M to 61M stored values (375 -> 486 MB).
-void relax_supernodes(cholmod_common& c) {
+// 16/64/128 gave 0.81 s but 82M values: two factors at once would then pass 1.3 GB.
+void merge_supernodes(cholmod_common& c) {
     c.nrelax[0] = 16;
     c.nrelax[1] = 32;
     c.nrelax[2] = 64;
@@ -183,6 +184,7 @@ struct SolverCache::Impl {
     };
     // Entries stay at one address: a prefactor() thread works on its own entry meanwhile.
     std::vector<std::unique_ptr<Entry>> entries;
+    SolverOptions options;
     int analyses = 0, factorizations = 0;
 
     ~Impl() {
@@ -200,7 +202,7 @@ struct SolverCache::Impl {
         entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}}));
         Entry& e = *entries.back();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
-        relax_supernodes(e.solver->cholmod());
+        if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
             // Keep the given order: no fill-reducing ordering, no etree postordering.
             e.solver->cholmod().nmethods = 1;
@@ -274,7 +276,10 @@ struct SolverCache::Impl {
     }
 };
 
-SolverCache::SolverCache() : impl_(std::make_unique<Impl>()) { configure_blas(); }
+SolverCache::SolverCache(SolverOptions options) : impl_(std::make_unique<Impl>()) {
+    impl_->options = options;
+    configure_blas();
+}
 SolverCache::~SolverCache() = default;
 int SolverCache::analyses() const { return impl_->analyses; }
 void SolverCache::release_factors() { impl_->keep_only_numeric(nullptr); }

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/solve/linear_solve.h"
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -78,13 +79,13 @@ BENCHMARK(BM_Pipeline)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1
 
 // The floor any Cholesky-based method pays once: analyze + factorize + two-column solve of the
 // cotangent Laplacian with one pinned vertex, through a fresh SolverCache (the same CHOLMOD
-// settings as the pipeline's). Printed with the pipeline's ratio to it.
-double floor_seconds(const Mesh& m) {
+// settings as the pipeline's unless `options` say otherwise). Printed with the pipeline's ratio to it.
+double floor_seconds(const Mesh& m, SolverOptions options = {}) {
     const SparseMatrix L = cotan_laplacian(m);
     const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
     const RowMatrix2d B = RowMatrix2d::Random(A.rows(), 2);
     const auto t0 = std::chrono::steady_clock::now();
-    SolverCache cache;
+    SolverCache cache(options);
     SolveInfo info;
     const RowMatrix2d X = cache.factor_and_solve(A, B, "floor", info);
     benchmark::DoNotOptimize(X.data());
@@ -98,30 +99,45 @@ void BM_CholmodFloor(benchmark::State& state) {
 }
 BENCHMARK(BM_CholmodFloor)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1)->UseManualTime();
 
+double median_of(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 // The pipeline's solve time against one analyze + factorize + two-column solve of the same
 // mesh's pinned cotangent Laplacian, in the same run; the ratio is the issue-6 target (<= 2.5).
 // Two measures: the work (analyses + factorizations + solves of all stages, summed) and the
 // wall time they hold the pipeline up (stage 1's analysis and factorization overlap stage 0).
+// Two floors: with the pipeline's CHOLMOD settings (the strict one), and with CHOLMOD's default
+// supernodes (`floor_default_s`). Each number is the median of 3 runs.
 void BM_SolveRatio(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
-    double work = 0, wall = 0, floor = 0;
+    std::vector<double> work, wall, floor, floor_default;
     for (auto _ : state) {
-        floor = floor_seconds(m);
-        Pipeline p(m);
-        if (!p.run_all()) state.SkipWithError("pipeline failed");
-        work = wall = 0;
-        for (int k = 0; k < kNumStages; ++k) {
-            const SolveInfo& s = p.record(Stage(k)).result.solve;
-            work += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
-            wall += s.solve_seconds + (s.factored_ahead ? 0.0 : s.analyze_seconds + s.factor_seconds);
+        for (int run = 0; run < 3; ++run) {
+            floor.push_back(floor_seconds(m));
+            floor_default.push_back(floor_seconds(m, SolverOptions{false}));
+            Pipeline p(m);
+            if (!p.run_all()) state.SkipWithError("pipeline failed");
+            double w = 0, t = 0;
+            for (int k = 0; k < kNumStages; ++k) {
+                const SolveInfo& s = p.record(Stage(k)).result.solve;
+                w += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
+                t += s.solve_seconds + (s.factored_ahead ? 0.0 : s.analyze_seconds + s.factor_seconds);
+            }
+            work.push_back(w);
+            wall.push_back(t);
         }
     }
+    const double f = median_of(floor), fd = median_of(floor_default), w = median_of(work), t = median_of(wall);
     state.counters["faces"] = m.num_faces();
-    state.counters["floor_s"] = floor;
-    state.counters["solve_work_s"] = work;
-    state.counters["solve_wall_s"] = wall;
-    state.counters["ratio_work"] = work / floor;
-    state.counters["ratio_wall"] = wall / floor;
+    state.counters["floor_s"] = f;
+    state.counters["floor_default_s"] = fd;
+    state.counters["solve_work_s"] = w;
+    state.counters["solve_wall_s"] = t;
+    state.counters["ratio_work"] = w / f;
+    state.counters["ratio_wall"] = t / f;
+    state.counters["ratio_wall_default"] = t / fd;
 }
 BENCHMARK(BM_SolveRatio)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
 
