@@ -4,7 +4,10 @@
 
 #include <Eigen/LU>
 
+#include "core/cut/auto_cut.h"
 #include "core/cut/cut_mesh.h"
+#include "core/mesh/mesh_io.h"
+#include "core/param/boundary.h"
 #include "core/error.h"
 #include "core/mesh/shapes.h"
 #include "core/metrics/distortion.h"
@@ -13,6 +16,7 @@
 #include "core/param/free_conformal.h"
 #include "core/param/quasi_harmonic.h"
 #include "core/pipeline/pipeline.h"
+#include "tests/test_util.h"
 
 using namespace bfree;
 
@@ -219,6 +223,69 @@ TEST(Solver, OnlyTheLastFactorStaysNumeric) {
     EXPECT_LT((released - first).norm(), 1e-12 * first.norm());
     EXPECT_EQ(cache.analyses(), 2);
     EXPECT_EQ(cache.factorizations(), 4);
+}
+
+namespace {
+
+// x with x = X on `fixed` rows and A_FF x_F = rhs_F - A_FB X_B, by Eigen's simplicial LDLT: a
+// solver that shares nothing with the pipeline's (no CHOLMOD, no kept analysis or factor).
+RowMatrix2d plain_solve(const SparseMatrix& A, const std::vector<int>& fixed, const RowMatrix2d& X,
+                        const RowMatrix2d& rhs) {
+    const int n = static_cast<int>(A.rows());
+    std::vector<int> index(n, 0);
+    for (int v : fixed) index[v] = -1;
+    int m = 0;
+    for (int& i : index)
+        if (i == 0) i = m++;
+    RowMatrix2d x = X, b = RowMatrix2d::Zero(m, 2);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int c = 0; c < n; ++c) {
+        if (index[c] >= 0 && rhs.rows() == n) b.row(index[c]) += rhs.row(c);
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+            const int r = static_cast<int>(it.row());
+            if (index[r] < 0) continue;
+            if (index[c] >= 0) t.emplace_back(index[r], index[c], it.value());
+            else b.row(index[r]) -= it.value() * X.row(c);
+        }
+    }
+    SparseMatrix Aff(m, m);
+    Aff.setFromTriplets(t.begin(), t.end());
+    const Eigen::SimplicialLDLT<SparseMatrix> ldlt(Aff);
+    const Eigen::MatrixXd y = ldlt.solve(Eigen::MatrixXd(b));
+    for (int v = 0; v < n; ++v)
+        if (index[v] >= 0) x.row(v) = y.row(index[v]);
+    return x;
+}
+
+double relative_difference(const RowMatrix2d& a, const RowMatrix2d& b) { return (a - b).norm() / b.norm(); }
+
+}  // namespace
+
+// Every fast path at once (the kept geometry and assembly pattern, stage 1 factored on the other
+// core or stage 0 through its leading block, larger supernodes, a factor rebuilt after it was
+// dropped) against plain sparse solves of each stage's system, built from the previous stage's
+// map: the camel cut open (626 boundary vertices: prefactor path) and lion (152: shared factor).
+TEST(Pipeline, StagesMatchPlainSparseSolves) {
+    const Mesh closed = read_mesh(test::data_path("camel.off")).mesh;
+    const Mesh meshes[] = {cut_along_edges(closed, auto_cut(closed).edges).mesh,
+                           read_mesh(test::data_path("lion.off")).mesh};
+    for (const Mesh& m : meshes) {
+        Pipeline p(m);
+        ASSERT_TRUE(p.run_all());
+        const RowMatrix2d U0 = p.record(Stage::Circle).result.UV, U1 = p.record(Stage::FreeConformal).result.UV,
+                          U2 = p.record(Stage::FreeQH).result.UV, U3 = p.record(Stage::FixedQH).result.UV;
+        const Boundary b = find_boundary(m);
+        const std::vector<int>& outer = b.loops[b.outer];
+        const int pin = outer[0];
+        RowMatrix2d circle = RowMatrix2d::Zero(m.num_vertices(), 2);
+        for (int v : outer) circle.row(v) = U0.row(v);
+        EXPECT_LT(relative_difference(U0, plain_solve(cotan_laplacian(m), outer, circle, RowMatrix2d())), 1e-9);
+        const PoissonSystem s1 = free_conformal_system(m, U0), s2 = free_quasi_harmonic_system(m, U1, Tensor::Inverse);
+        EXPECT_LT(relative_difference(U1, plain_solve(s1.L, {pin}, U0, s1.b)), 1e-9);
+        EXPECT_LT(relative_difference(U2, plain_solve(s2.L, {pin}, U1, s2.b)), 1e-9);
+        const SparseMatrix L3 = fixed_quasi_harmonic_operator(m, U2, Tensor::Inverse);
+        EXPECT_LT(relative_difference(U3, plain_solve(L3, b.all_vertices(), U2, RowMatrix2d())), 1e-9);
+    }
 }
 
 // A matrix prefactored on another thread that turns out not positive definite is reported by

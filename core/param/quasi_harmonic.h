@@ -28,6 +28,9 @@ inline StageResult free_quasi_harmonic(const Mesh& mesh, const RowMatrix2d& UV1,
 
 // The stage-3 operator L^M on stage 2's triangles (#V by #V).
 SparseMatrix fixed_quasi_harmonic_operator(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option);
+inline SparseMatrix fixed_quasi_harmonic_operator(const Mesh& mesh, const RowMatrix2d& UV2, Tensor option) {
+    return fixed_quasi_harmonic_operator(DiskGeometry(mesh), UV2, option);
+}
 
 StageResult fixed_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option = Tensor::Inverse,
                                  SolverCache* cache = nullptr);
