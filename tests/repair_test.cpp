@@ -204,6 +204,25 @@ TEST(Repair, RealMeshesEndValid) {
     }
 }
 
+// The two attempts' first rounds run on two threads; which one goes on must follow from their
+// fault counts alone. On pig the second attempt wins in round 1 (its note says so), and three
+// runs give the same map to the bit.
+TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    Pipeline p(pig);
+    ASSERT_TRUE(p.run_all());
+    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const StageResult first = repair_map(pig, UV);
+    expect_valid(first);
+    const std::string& note = first.diagnostics.notes.back();
+    const size_t one = note.find("attempt 1:"), two = note.find("attempt 2");
+    ASSERT_NE(two, std::string::npos) << note;
+    // The first attempt stops after its round 1 (13 faults), the second is valid after its own.
+    EXPECT_EQ(note.substr(one, two - one).find("round 2"), std::string::npos) << note;
+    EXPECT_NE(note.substr(two).find("0 faults left"), std::string::npos) << note;
+    for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV).UV - first.UV).norm(), 0.0);
+}
+
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
     Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     PipelineParams params;

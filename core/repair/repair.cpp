@@ -1,8 +1,12 @@
 #include "core/repair/repair.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <future>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 #include <Eigen/SparseCholesky>
@@ -310,44 +314,83 @@ struct Attempt {
     std::string log;
 };
 
-// Rounds of growing regions (see repair.h). `sliver_targets`: UV slivers aim for their 3D shape.
-Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clock::time_point deadline) {
-    const Mesh& mesh = in.mesh;
-    const Boundary& b = in.boundary;
-    Faults faults{std::vector<char>(mesh.num_faces(), 0),
-                  sliver_targets ? in.sliver : std::vector<char>(mesh.num_faces(), 0),
-                  std::vector<char>(b.loops.size(), 0), false};
-    add_faults(mesh, in.input, b, in.loop_of, faults);
-    const int before = fault_count(in.input);
-    Attempt best{before, RowMatrix2d(), in.input, {}, 0, ""};
-    RowMatrix2d start = in.X0;  // the best map so far, counter-clockwise
-    // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that did
-    // not, the next ones use the paper's full eps, which badly folded starts (a fresh scaffold
-    // around a wound strip) need.
-    UntangleParams untangle_params;
-    untangle_params.keep_going = [&] {
-        return std::chrono::steady_clock::now() < deadline && (!in.params.keep_going || in.params.keep_going());
-    };
-    int rounds_without_gain = 0, rings = in.params.rings;
-    std::ostringstream log;
-    for (int round = 1; round <= in.params.max_rounds && best.faults > 0; ++round, rings *= 2) {
-        if (in.params.keep_going && !in.params.keep_going()) throw CancelledError("repaired: cancelled");
-        if (std::chrono::steady_clock::now() > deadline) {
-            log << "time limit reached; ";
-            break;
+// Whether the repair may go on: the caller's keep_going and the time limit. Both attempts ask
+// it from their own threads, so the caller's callback is serialised, and a "stop" stays a stop.
+class Permission {
+  public:
+    Permission(const RepairParams& params, std::chrono::steady_clock::time_point deadline)
+        : params_(params), deadline_(deadline) {}
+    bool keep_going() {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (!cancelled_ && params_.keep_going && !params_.keep_going()) cancelled_ = true;
+        return !cancelled_ && std::chrono::steady_clock::now() < deadline_;
+    }
+    bool cancelled() {
+        keep_going();
+        const std::lock_guard<std::mutex> lock(mutex_);
+        return cancelled_;
+    }
+    bool past_deadline() const { return std::chrono::steady_clock::now() > deadline_; }
+
+  private:
+    const RepairParams& params_;
+    std::chrono::steady_clock::time_point deadline_;
+    std::mutex mutex_;
+    bool cancelled_ = false;
+};
+
+// One attempt's rounds of growing regions (see repair.h), one round per call of next_round().
+// `sliver_targets`: UV slivers aim for their 3D shape.
+class Rounds {
+  public:
+    Rounds(const Setup& in, bool sliver_targets, Permission& permission)
+        : in_(in),
+          permission_(permission),
+          faults_{std::vector<char>(in.mesh.num_faces(), 0),
+                  sliver_targets ? in.sliver : std::vector<char>(in.mesh.num_faces(), 0),
+                  std::vector<char>(in.boundary.loops.size(), 0), false},
+          before_(fault_count(in.input)),
+          best_{before_, RowMatrix2d(), in.input, {}, 0, ""},
+          start_(in.X0),
+          rings_(in.params.rings) {
+        add_faults(in.mesh, in.input, in.boundary, in.loop_of, faults_);
+        untangle_params_.keep_going = [this] { return !abandoned_ && permission_.keep_going(); };
+    }
+
+    // Ends the running round early (from another thread); its outcome no longer matters.
+    void abandon_round() { abandoned_ = true; }
+
+    bool finished() const { return finished_ || abandoned_ || best_.faults == 0 || round_ >= in_.params.max_rounds; }
+    int faults() const { return best_.faults; }          // of the best map so far
+    int last_faults() const { return last_faults_; }     // the last round's, which may be worse
+    Attempt result() const {
+        Attempt a = best_;
+        a.log = log_.str();
+        return a;
+    }
+
+    void next_round() {
+        if (permission_.cancelled()) throw CancelledError("repaired: cancelled");
+        if (permission_.past_deadline()) {
+            log_ << "time limit reached; ";
+            finished_ = true;
+            return;
         }
-        const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults, b, rings);
+        ++round_;
+        const Mesh& mesh = in_.mesh;
+        const Boundary& b = in_.boundary;
+        const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
-        const bool scaffold = faults.outer_crossing && round > 1;
+        const bool scaffold = faults_.outer_crossing && round_ > 1;
         // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
-        Augmented a = augment(mesh, in.X0, start, b, faults, region, scaffold, rounds_without_gain >= 1, in.params);
+        Augmented a = augment(mesh, in_.X0, start_, b, faults_, region, scaffold, rounds_without_gain_ >= 1, in_.params);
         // Until a round improves on the input, the chart's free part starts from Tutte; later
         // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
         // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
         // part); with the whole chart free only the circle is fixed, and Tutte's theorem makes
         // the start valid.
-        if (best.faults == before) {
+        if (best_.faults == before_) {
             std::vector<char> movable = a.problem.free;
             if (a.free_chart < mesh.num_vertices())
                 std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
@@ -355,25 +398,77 @@ Attempt run_rounds(const Setup& in, bool sliver_targets, std::chrono::steady_clo
                 for (int v : b.loops[b.outer]) movable[v] = 0;
             tutte_start(a.problem.F, movable, a.X);
         }
-        const UntangleResult u = untangle(a.problem, a.X, untangle_params);
+        const UntangleResult u = untangle(a.problem, a.X, untangle_params_);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
-        candidate.col(0) *= in.sign;
+        candidate.col(0) *= in_.sign;
         DistortionSummary summary;
         StageDiagnostics d = diagnose(mesh, candidate, &summary);
-        log << "round " << round << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
-            << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
-            << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
-        add_faults(mesh, d, b, in.loop_of, faults);  // the next round also frees what this one broke
-        const bool improved = fault_count(d) < best.faults;
-        rounds_without_gain = improved ? 0 : rounds_without_gain + 1;
-        if (rounds_without_gain >= 2) untangle_params.max_eps = std::numeric_limits<double>::infinity();
+        log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
+             << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
+             << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
+        add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
+        last_faults_ = fault_count(d);
+        const bool improved = last_faults_ < best_.faults;
+        rounds_without_gain_ = improved ? 0 : rounds_without_gain_ + 1;
+        // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that
+        // did not, the next ones use the paper's full eps, which badly folded starts (a fresh
+        // scaffold around a wound strip) need.
+        if (rounds_without_gain_ >= 2) untangle_params_.max_eps = std::numeric_limits<double>::infinity();
         if (improved) {
-            start = a.X.topRows(mesh.num_vertices());
-            best = {fault_count(d), candidate, std::move(d), summary, a.free_chart + a.fans + a.scaffold_vertices, ""};
+            start_ = a.X.topRows(mesh.num_vertices());
+            best_ = {fault_count(d), candidate, std::move(d), summary, a.free_chart + a.fans + a.scaffold_vertices, ""};
         }
+        rings_ *= 2;
     }
-    best.log = log.str();
-    return best;
+
+  private:
+    const Setup& in_;
+    Permission& permission_;
+    Faults faults_;
+    int before_;
+    Attempt best_;
+    RowMatrix2d start_;  // the best map so far, counter-clockwise
+    UntangleParams untangle_params_;
+    int round_ = 0, rounds_without_gain_ = 0, rings_, last_faults_ = 0;
+    bool finished_ = false;
+    std::atomic<bool> abandoned_{false};
+    std::ostringstream log_;
+};
+
+// Both attempts (see repair_map). Their first rounds run side by side on the two cores; the one
+// whose round left fewer faults goes on alone (the first on a tie), and the other resumes only
+// if the leader runs out of rounds with faults left. When the first attempt's round leaves no
+// fault, the second's is stopped: the first wins a tie anyway. So every choice depends on the
+// rounds' fault counts, never on which thread is faster. Measured: bull's first attempt needs
+// 6 rounds and fails, its second is valid after 2 (0.13 s instead of 3 s).
+Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, std::string& log) {
+    Rounds first(in, false, permission), second(in, true, permission);
+    auto done = [&](const Rounds& r) { return r.finished() || r.faults() == 0; };
+    if (try_second && !done(first)) {
+        std::future<void> other = std::async(std::launch::async, [&] { second.next_round(); });
+        std::exception_ptr failure;
+        try {
+            first.next_round();
+            if (first.faults() == 0) second.abandon_round();
+        } catch (...) {
+            failure = std::current_exception();
+            second.abandon_round();
+        }
+        other.get();  // rethrows the second attempt's CancelledError
+        if (failure) std::rethrow_exception(failure);
+    }
+    Rounds* lead = !try_second || first.faults() == 0 ||
+                           (second.faults() > 0 && first.last_faults() <= second.last_faults())
+                       ? &first
+                       : &second;
+    Rounds* other = lead == &first ? &second : &first;
+    while (!done(*lead)) lead->next_round();
+    if (lead->faults() > 0 && try_second)
+        while (!done(*other)) other->next_round();
+    const Attempt a = first.result(), b = second.result();
+    log = "attempt 1: " + a.log;
+    if (try_second) log += "attempt 2 (slivers aim for 3D): " + b.log;
+    return try_second && b.faults < a.faults ? b : a;
 }
 
 }  // namespace
@@ -398,20 +493,13 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
     in.sliver.assign(mesh.num_faces(), 0);
     for (int f = 0; f < mesh.num_faces(); ++f) in.sliver[f] = fd.qc[f] > kSliverQC;
-    // First every valid face aims for its own shape; when that leaves faults, a second attempt
-    // from the input lets UV slivers aim for their 3D shape, and the better attempt is kept
-    // (measured: bull needs the second, lion and man are broken by it).
-    const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(params.max_seconds));
-    Attempt best = run_rounds(in, false, deadline);
-    std::string log = "attempt 1: " + best.log;
-    // Slivers matter for flips; crossings alone are the scaffold's work.
-    const bool flips_left = best.faults > int(best.diagnostics.boundary_crossings.size());
-    if (flips_left && std::chrono::steady_clock::now() < deadline) {
-        Attempt second = run_rounds(in, true, deadline);
-        log += "attempt 2 (slivers aim for 3D): " + second.log;
-        if (second.faults < best.faults) best = std::move(second);
-    }
+    // Every valid face aims for its own shape; when the input has flips, a second attempt lets
+    // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
+    Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(params.max_seconds)));
+    const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size());
+    std::string log;
+    const Attempt best = race_attempts(in, flips, permission, log);
     const int before = fault_count(in.input);
     if (best.faults < before) {
         r.UV = best.UV;
