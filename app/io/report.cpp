@@ -73,7 +73,8 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"solve_seconds", r.solve.solve_seconds},
                   {"reused_analysis", r.solve.reused_analysis},
                   {"reused_factor", r.solve.reused_factor},
-                  {"factored_during_previous_stage", r.solve.factored_ahead}};
+                  {"factored_during_previous_stage", r.solve.factored_ahead},
+                  {"waited_for_factor_seconds", r.solve.waited_seconds}};
     j["metrics"] = to_json(rec.metrics);
     for (const auto& [name, value] : r.values) j["values"][name] = value;
     nlohmann::json diags = nlohmann::json::array();

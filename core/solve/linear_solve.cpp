@@ -186,7 +186,6 @@ struct SolverCache::Impl {
     std::vector<std::unique_ptr<Entry>> entries;
     SolverOptions options;
     int analyses = 0, factorizations = 0;
-
     ~Impl() {
         for (auto& e : entries)
             if (e->pending.valid()) e->pending.wait();
@@ -245,7 +244,9 @@ struct SolverCache::Impl {
     // Waits for a prefactor() of `e` and takes over its timings (they were spent meanwhile).
     void join(Entry& e, SolveInfo& info) {
         if (!e.pending.valid()) return;
+        const auto t0 = Clock::now();
         e.pending.get();
+        info.waited_seconds = seconds_since(t0);
         info.analyze_seconds = e.pending_info.analyze_seconds;
         info.factor_seconds = e.pending_info.factor_seconds;
         info.factored_ahead = true;

@@ -23,6 +23,7 @@ struct SolveInfo {
     bool reused_factor = false;  // an identical matrix was factored before (no numeric work)
     bool factored_ahead = false; // analysis and factorization ran on another thread meanwhile
                                  // (SolverCache::prefactor); their seconds overlap earlier work
+    double waited_seconds = 0.0; // how long this solve waited for that factorization to finish
     std::string method;          // "cholmod-supernodal", "umfpack" or "none" (no unknowns)
 };
 
@@ -55,7 +56,9 @@ class SolverCache {
 
     // Starts the analysis and factorization of SPD A on another thread and returns at once; a
     // later factor_and_solve(A) waits for it. Stage 0 uses this for stage 1's matrix, so the two
-    // factorizations run on both cores.
+    // factorizations run on both cores. (Holding stage 1's numeric factorization back until
+    // stage 0's was done made no difference to the wall time: measured 4.8-5.1 s against
+    // 4.84-4.86 s of solve wall at 1.25M faces, 0.86-1.03 s against 0.82-0.86 s at 312K.)
     void prefactor(const SparseMatrix& A);
 
     // Frees every numeric factor but one that prefactor() is computing; the analyses stay. Only

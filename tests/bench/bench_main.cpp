@@ -107,7 +107,8 @@ double median_of(std::vector<double> v) {
 // The pipeline's solve time against one analyze + factorize + two-column solve of the same
 // mesh's pinned cotangent Laplacian, in the same run; the ratio is the issue-6 target (<= 2.5).
 // Two measures: the work (analyses + factorizations + solves of all stages, summed) and the
-// wall time they hold the pipeline up (stage 1's analysis and factorization overlap stage 0).
+// wall time they hold the pipeline up (stage 1's analysis and factorization overlap stage 0;
+// what stage 1 still waits for them counts).
 // Two floors: with the pipeline's CHOLMOD settings (the strict one), and with CHOLMOD's default
 // supernodes (`floor_default_s`). Each number is the median of 3 runs.
 void BM_SolveRatio(benchmark::State& state) {
@@ -123,7 +124,7 @@ void BM_SolveRatio(benchmark::State& state) {
             for (int k = 0; k < kNumStages; ++k) {
                 const SolveInfo& s = p.record(Stage(k)).result.solve;
                 w += s.analyze_seconds + s.factor_seconds + s.solve_seconds;
-                t += s.solve_seconds + (s.factored_ahead ? 0.0 : s.analyze_seconds + s.factor_seconds);
+                t += s.solve_seconds + (s.factored_ahead ? s.waited_seconds : s.analyze_seconds + s.factor_seconds);
             }
             work.push_back(w);
             wall.push_back(t);
