@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-
 namespace bfree {
 
 StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& params, SolverCache* cache) {

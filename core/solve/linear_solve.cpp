@@ -186,6 +186,7 @@ struct SolverCache::Impl {
     std::vector<std::unique_ptr<Entry>> entries;
     SolverOptions options;
     int analyses = 0, factorizations = 0;
+
     ~Impl() {
         for (auto& e : entries)
             if (e->pending.valid()) e->pending.wait();
