@@ -418,7 +418,10 @@ class Rounds {
             start_ = a.X.topRows(mesh.num_vertices());
             best_ = {fault_count(d), candidate, std::move(d), summary, a.free_chart + a.fans + a.scaffold_vertices, ""};
         }
-        rings_ *= 2;
+        // A round that made things worse needed a wider region: grow it faster then (measured
+        // on lion, whose first rounds all end with more faults than its input: 17 s -> 4.0 s,
+        // unflipped area 0.92 -> 0.83; mech-holes-shark 0.59 -> 0.83 s, area 0.854 -> 0.827).
+        rings_ *= improved ? 2 : 4;
     }
 
   private:

@@ -20,7 +20,7 @@ namespace bfree {
 
 struct RepairParams {
     int rings = 2;            // first free region: this many vertex rings around each bad face
-    int max_rounds = 6;       // each failed round doubles the rings
+    int max_rounds = 6;       // rings double after a round that improved, else quadruple
     int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
     double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
     double scaffold_weight = 1e-3;
