@@ -24,7 +24,11 @@ struct UntangleProblem {
 
 struct UntangleParams {
     double lambda = 1.0;     // weight of the area term against the angle term
-    int max_outer = 60;
+    // Outer iterations (eps updates) per untangling. A region that is still tangled after 25
+    // is better served by the next, larger round (measured: elephant-with-holes 17.7 s -> 9.6 s
+    // against 60, the other maps of README "Valid layouts" unchanged; at 12 man took 4.2 s
+    // instead of 1.1 s).
+    int max_outer = 25;
     // Upper bound of eps. The paper's first eps (near 1 for a badly inverted sliver) makes f_eps
     // almost blind to orientation, and a start that is nearly valid then folds further
     // (measured on bull: 9 faults became 18 in the next round; capped at 0.1 the map is valid
