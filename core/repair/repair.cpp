@@ -1,5 +1,6 @@
 #include "core/repair/repair.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -408,7 +409,7 @@ class Rounds {
              << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);
-        const bool improved = last_faults_ < best_.faults;
+        const bool improved = last_faults_ < best_.faults, worse = last_faults_ > best_.faults;
         rounds_without_gain_ = improved ? 0 : rounds_without_gain_ + 1;
         // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that
         // did not, the next ones use the paper's full eps, which badly folded starts (a fresh
@@ -421,7 +422,9 @@ class Rounds {
         // A round that made things worse needed a wider region: grow it faster then (measured
         // on lion, whose first rounds all end with more faults than its input: 17 s -> 4.0 s,
         // unflipped area 0.92 -> 0.83; mech-holes-shark 0.59 -> 0.83 s, area 0.854 -> 0.827).
-        rings_ *= improved ? 2 : 4;
+        // Not after a round that only kept the count: the refined bunny's last crossing then
+        // took a 15K- and a 38K-vertex round.
+        rings_ *= worse ? 4 : 2;
     }
 
   private:
@@ -500,7 +503,9 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
     Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(params.max_seconds)));
-    const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size());
+    // Without slivers the second attempt is the first one again.
+    const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size()) &&
+                       std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
     std::string log;
     const Attempt best = race_attempts(in, flips, permission, log);
     const int before = fault_count(in.input);
