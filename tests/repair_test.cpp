@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include <Eigen/Eigenvalues>
 
+#include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/cut/cut_mesh.h"
 #include "core/mesh/mesh_io.h"
@@ -221,6 +223,22 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     EXPECT_EQ(note.substr(one, two - one).find("round 2"), std::string::npos) << note;
     EXPECT_NE(note.substr(two).find("0 faults left"), std::string::npos) << note;
     for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV).UV - first.UV).norm(), 0.0);
+}
+
+// A round that removes the last fault by blowing the other faces up is no gain: on anchor the
+// fourth round's valid map has one arm at area_log_abs_mean 4.07 (input 0.22); the repair must
+// go on and end valid without it.
+TEST(Repair, ValidButBlownUpRoundIsRejected) {
+    const Mesh closed = read_mesh(test::data_path("anchor.off")).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(cut_along_edges(closed, auto_cut(closed).edges).mesh, params);
+    ASSERT_TRUE(p.run_all());
+    const StageResult& r = p.record(Stage::Repaired).result;
+    expect_valid(r);
+    std::map<std::string, double> v(r.values.begin(), r.values.end());
+    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_NE(r.diagnostics.notes.back().find("rejected"), std::string::npos) << r.diagnostics.notes.back();
 }
 
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {

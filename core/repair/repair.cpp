@@ -304,6 +304,8 @@ struct Setup {
     RowMatrix2d X0;
     StageDiagnostics input;
     std::vector<char> sliver;  // #F faces above kSliverQC in the input
+    std::vector<char> kept;    // #F faces neither flipped nor degenerate in the input
+    double kept_area = 0.0;    // their area_log_abs_mean in the input
 };
 
 struct Attempt {
@@ -409,7 +411,12 @@ class Rounds {
              << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);
-        const bool improved = last_faults_ < best_.faults, worse = last_faults_ > best_.faults;
+        // A map with fewer faults that blows the other faces up is no gain (measured on anchor:
+        // valid, but one arm at area_log_abs_mean 4.07 where the input had 0.22).
+        const double area = summary_on(mesh, candidate, in_.kept).area_log_abs_mean;
+        const bool distorted = area > std::max(2.0 * in_.kept_area, in_.kept_area + 0.5);
+        if (distorted) log_ << "(rejected: area_log_abs_mean " << area << " on the other faces); ";
+        const bool improved = last_faults_ < best_.faults && !distorted, worse = last_faults_ > best_.faults;
         rounds_without_gain_ = improved ? 0 : rounds_without_gain_ + 1;
         // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that
         // did not, the next ones use the paper's full eps, which badly folded starts (a fresh
@@ -493,12 +500,16 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     }
     // Work counter-clockwise: mirror a clockwise map and mirror the result back. Counting
     // faces tells the map's orientation even where a fold covers more area than the rest.
-    Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, r.diagnostics, {}};
+    Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, r.diagnostics, {}, {}, 0.0};
     in.loop_of = loop_of_vertices(in.boundary, mesh.num_vertices());
     in.X0.col(0) *= in.sign;
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
     in.sliver.assign(mesh.num_faces(), 0);
     for (int f = 0; f < mesh.num_faces(); ++f) in.sliver[f] = fd.qc[f] > kSliverQC;
+    in.kept.assign(mesh.num_faces(), 1);
+    for (int f : in.input.flipped_faces) in.kept[f] = 0;
+    for (int f : in.input.degenerate_faces) in.kept[f] = 0;
+    in.kept_area = summary_on(mesh, UV, in.kept).area_log_abs_mean;
     // Every valid face aims for its own shape; when the input has flips, a second attempt lets
     // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
     Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -516,10 +527,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         r.solve.unknowns = best.unknowns;
     }
     // How much the faces that needed no repair changed (issue target: within 10%).
-    std::vector<char> kept(mesh.num_faces(), 1);
-    for (int f : in.input.flipped_faces) kept[f] = 0;
-    for (int f : in.input.degenerate_faces) kept[f] = 0;
-    const DistortionSummary was = summary_on(mesh, UV, kept), now = summary_on(mesh, r.UV, kept);
+    const DistortionSummary was = summary_on(mesh, UV, in.kept), now = summary_on(mesh, r.UV, in.kept);
     const int after = std::min(best.faults, before);
     r.values = {{"faults_before", before},
                 {"faults_after", after},
