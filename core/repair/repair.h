@@ -11,7 +11,8 @@
 // (core/repair/scaffold.h, from the second round on), so the outer boundary cannot overlap
 // itself either. A round that leaves anything invalid is followed by one with a region twice as
 // wide (four times after a round that left more faults than the best so far), started from the
-// best map so far. When the input has UV slivers, a second attempt also lets them aim for their
+// best map so far; a round's map counts as better only with fewer faults and without blowing up
+// the other faces' area distortion. When the input has UV slivers, a second attempt also lets them aim for their
 // 3D shape: both attempts' first rounds run on two threads, the one that left fewer faults goes
 // on, the other only if it fails, and the better attempt is returned (the choice follows the
 // fault counts alone, so the result does not depend on thread timing).
