@@ -29,9 +29,9 @@ StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSum
     return diagnose_with(mesh, UV, boundary_self_intersections(mesh.F, UV), summary);
 }
 
-StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary) {
-    const Boundary& b = disk.boundary();
-    return diagnose_with(disk.mesh(), UV, boundary_self_intersections(b.loops, b.faces, UV), summary);
+StageDiagnostics diagnose(const Mesh& mesh, const Boundary& boundary, const RowMatrix2d& UV,
+                          DistortionSummary* summary) {
+    return diagnose_with(mesh, UV, boundary_self_intersections(boundary.loops, boundary.faces, UV), summary);
 }
 
 }  // namespace bfree

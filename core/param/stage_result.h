@@ -32,7 +32,12 @@ struct StageResult {
 // the METRICS.md summary from the same per-face pass.
 StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);
 
-// The same on a disk whose boundary loops are known (the Pipeline's stages).
-StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);
+// The same with the mesh's boundary loops already found (find_boundary), as the Pipeline's
+// stages and the repair's rounds have them.
+StageDiagnostics diagnose(const Mesh& mesh, const Boundary& boundary, const RowMatrix2d& UV,
+                          DistortionSummary* summary = nullptr);
+inline StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary = nullptr) {
+    return diagnose(disk.mesh(), disk.boundary(), UV, summary);
+}
 
 }  // namespace bfree

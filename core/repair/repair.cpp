@@ -405,7 +405,7 @@ class Rounds {
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= in_.sign;
         DistortionSummary summary;
-        StageDiagnostics d = diagnose(mesh, candidate, &summary);
+        StageDiagnostics d = diagnose(mesh, b, candidate, &summary);
         log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
              << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
              << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
