@@ -241,6 +241,29 @@ TEST(Repair, ValidButBlownUpRoundIsRejected) {
     EXPECT_NE(r.diagnostics.notes.back().find("rejected"), std::string::npos) << r.diagnostics.notes.back();
 }
 
+// pig's four holes collapse in fixed-qh (222 flips). Reopened by a region that keeps its input
+// shape, the faces around them are stretched (unflipped area_log_abs_mean 0.92 -> 1.11); the
+// polish lets the region aim for the surface, and the map must stay valid while it gets back to
+// the input's area distortion.
+TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    Pipeline p(pig);
+    ASSERT_TRUE(p.run_all());
+    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    RepairParams plain;
+    plain.polish = false;
+    const StageResult kept = repair_map(pig, UV, plain), polished = repair_map(pig, UV);
+    expect_valid(kept);
+    expect_valid(polished);
+    std::map<std::string, double> k(kept.values.begin(), kept.values.end()), q(polished.values.begin(), polished.values.end());
+    EXPECT_GT(k.at("unflipped_area_log_abs_mean_after"), 1.1 * k.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LT(q.at("unflipped_area_log_abs_mean_after"), 1.05 * q.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LT(q.at("unflipped_qc_mean_after"), q.at("unflipped_qc_mean_before"));
+    std::string notes;
+    for (const std::string& n : polished.diagnostics.notes) notes += n + "\n";
+    EXPECT_NE(notes.find("polished"), std::string::npos) << notes;
+}
+
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
     Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     PipelineParams params;

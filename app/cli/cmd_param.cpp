@@ -30,6 +30,8 @@ PipelineParams params_from(const Args& args) {
                                                                                             : Stage::FreeConformal;
     p.refine_tolerance = args.positive("--refine-tol", p.refine_tolerance);
     p.repair = args.has("--repair");
+    p.repair_polish = !args.has("--no-polish");
+    if (!p.repair_polish && !p.repair) throw UsageError("--no-polish goes with --repair");
     if (args.has("--repair-from")) {
         if (!p.repair) throw UsageError("--repair-from goes with --repair");
         const std::string name = args.get("--repair-from");
@@ -67,7 +69,7 @@ int cmd_param(int argc, char** argv) {
     std::set<std::string> values = kCutValueOptions, flags = kCutFlags;
     values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor", "--spacing",
                    "--refine", "--refine-from", "--refine-tol", "--repair-from"});
-    flags.insert({"--no-fixed-qh", "--repair"});
+    flags.insert({"--no-fixed-qh", "--repair", "--no-polish"});
     values.insert(kExportValueOptions.begin(), kExportValueOptions.end());
     flags.insert(kExportFlags.begin(), kExportFlags.end());
     const Args args = parse_args(argc, argv, 2, values, flags);

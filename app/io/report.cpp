@@ -54,7 +54,8 @@ nlohmann::json to_json(const PipelineParams& p) {
             {"refine", {{"iterations", p.refine_iterations},
                         {"from", stage_name(p.refine_from)},
                         {"tolerance", p.refine_tolerance}}},
-            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}} : nlohmann::json(false)}};
+            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}, {"polish", p.repair_polish}}
+                              : nlohmann::json(false)}};
 }
 
 nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {

@@ -206,7 +206,8 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else if (key == "refine") p.refine_iterations = std::stoi(v);
         else if (key == "refine-from") p.refine_from = v == "free-qh" ? Stage::FreeQH : Stage::FreeConformal;
         else if (key == "repair") p.repair = v == "on";
-        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair VALUE");
+        else if (key == "repair-polish") p.repair_polish = v == "on";
+        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-polish VALUE");
         Action a = make_action(T::SetParams);
         a.params = p;
         actions.push_back(a);

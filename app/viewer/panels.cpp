@@ -103,6 +103,7 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
         p.refine_from = from ? Stage::FreeQH : Stage::FreeConformal;
     }
     changed |= ImGui::Checkbox("repair flips and overlaps", &p.repair);
+    if (p.repair) changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
     if (!changed) return;
     p.holes = Holes(holes);
     p.weights = Weights(weights);

@@ -83,6 +83,7 @@ struct Pipeline::Impl {
     // The repair can run for seconds: it asks the progress callback between its rounds.
     RepairParams repair_params() const {
         RepairParams r;
+        r.polish = params.repair_polish;
         if (progress) r.keep_going = [this] { return progress(Stage::Repaired, double(kNumStages - 1) / kNumStages); };
         return r;
     }
@@ -186,7 +187,7 @@ void Pipeline::set_params(const PipelineParams& p) {
     else if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
              p.refine_tolerance != old.refine_tolerance)
         first = 4;
-    else if (p.repair != old.repair || p.repair_source() != old.repair_source()) first = 5;
+    else if (p.repair != old.repair || p.repair_source() != old.repair_source() || p.repair_polish != old.repair_polish) first = 5;
     impl_->params = p;
     impl_->mark_stale_from(first);
 }

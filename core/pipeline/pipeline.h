@@ -36,6 +36,7 @@ struct PipelineParams {
     Stage refine_from = Stage::FreeConformal;  // FreeConformal or FreeQH
     double refine_tolerance = 1e-3;
     bool repair = false;
+    bool repair_polish = true;           // RepairParams::polish: the repaired region then aims for its 3D shape
     std::optional<Stage> repair_from;    // default: the last stage before Repaired that runs
 
     // The stage whose map the repair takes.

@@ -7,12 +7,15 @@
 #include <exception>
 #include <future>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/SparseCholesky>
 
 #include "core/error.h"
+#include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
 #include "core/ops/tensors.h"
 #include "core/param/boundary.h"
@@ -130,17 +133,24 @@ std::vector<double> vertex_scales(const Mesh& mesh, const RowMatrix2d& X, const 
 }
 
 // A triangle's reference: its 3D shape laid flat at scale s; an equilateral triangle of the
-// same perimeter when the 3D triangle itself is degenerate (no shape to aim for).
-void add_3d_reference(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double s,
-                      double weight, std::vector<Eigen::Matrix2d>& ref_inverse, std::vector<double>& w) {
+// same perimeter when the 3D triangle itself is degenerate (no shape to aim for). Returns the
+// inverse of its edge matrix and its area.
+std::pair<Eigen::Matrix2d, double> reference_3d(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                                const Eigen::Vector3d& p2, double s) {
     Eigen::Matrix2d E = s * edge_matrix(flatten_triangle(p0, p1, p2));
     const double perimeter = s * ((p1 - p0).norm() + (p2 - p1).norm() + (p0 - p2).norm());
     if (!(std::abs(E.determinant()) > 1e-6 * perimeter * perimeter)) {
         const double a = std::max(perimeter / 3.0, 1e-300);
         E << a, 0.5 * a, 0.0, 0.5 * std::sqrt(3.0) * a;
     }
-    ref_inverse.push_back(E.inverse());
-    w.push_back(weight * 0.5 * std::abs(E.determinant()));
+    return {E.inverse(), 0.5 * std::abs(E.determinant())};
+}
+
+void add_3d_reference(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double s,
+                      double weight, std::vector<Eigen::Matrix2d>& ref_inverse, std::vector<double>& w) {
+    const auto [inverse, area] = reference_3d(p0, p1, p2, s);
+    ref_inverse.push_back(inverse);
+    w.push_back(weight * area);
 }
 
 struct Augmented {
@@ -315,6 +325,7 @@ struct Attempt {
     DistortionSummary metrics;
     int unknowns = 0;
     std::string log;
+    std::shared_ptr<const Augmented> round;  // the problem of the round that gave UV, at its end
 };
 
 // Whether the repair may go on: the caller's keep_going and the time limit. Both attempts ask
@@ -353,7 +364,7 @@ class Rounds {
                   sliver_targets ? in.sliver : std::vector<char>(in.mesh.num_faces(), 0),
                   std::vector<char>(in.boundary.loops.size(), 0), false},
           before_(fault_count(in.input)),
-          best_{before_, RowMatrix2d(), in.input, {}, 0, ""},
+          best_{before_, RowMatrix2d(), in.input, {}, 0, "", nullptr},
           start_(in.X0),
           rings_(in.params.rings) {
         add_faults(in.mesh, in.input, in.boundary, in.loop_of, faults_);
@@ -424,7 +435,9 @@ class Rounds {
         if (rounds_without_gain_ >= 2) untangle_params_.max_eps = std::numeric_limits<double>::infinity();
         if (improved) {
             start_ = a.X.topRows(mesh.num_vertices());
-            best_ = {fault_count(d), candidate, std::move(d), summary, a.free_chart + a.fans + a.scaffold_vertices, ""};
+            const int unknowns = a.free_chart + a.fans + a.scaffold_vertices;
+            best_ = {fault_count(d), candidate, std::move(d), summary, unknowns, "",
+                     std::make_shared<Augmented>(std::move(a))};
         }
         // A round that made things worse needed a wider region: grow it faster then (measured
         // on lion, whose first rounds all end with more faults than its input: 17 s -> 4.0 s,
@@ -484,6 +497,45 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
     return try_second && b.faults < a.faults ? b : a;
 }
 
+// The map scale that gives the chart its 3D area: sqrt(sum |A2| / sum A3).
+double global_scale(const Mesh& mesh, const RowMatrix2d& X) {
+    double uv = 0.0, surface = 0.0;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const Eigen::RowVector2d e1 = X.row(mesh.F(f, 1)) - X.row(mesh.F(f, 0)), e2 = X.row(mesh.F(f, 2)) - X.row(mesh.F(f, 0));
+        uv += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+        surface += face_area(mesh, f);
+    }
+    return surface > 0 && uv > 0 ? std::sqrt(uv / surface) : 1.0;
+}
+
+// After a valid round (see repair.h, "polish"): the round's own problem once more, from its end,
+// where chart, hole fans and scaffold are all positive, but now every chart face with a free
+// vertex aims for its 3D shape at the chart's global scale. Started valid, f_eps is a barrier
+// (eps tiny), so no face flips; a step must also leave the boundary loops without crossings
+// (they need not all have a fan or a scaffold). Returns the map in the input's orientation, or
+// nothing when it is not valid after all.
+RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permission) {
+    const Mesh& mesh = in.mesh;
+    const int n = mesh.num_vertices();
+    Augmented a = round;
+    const double s = global_scale(mesh, a.X.topRows(n));
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const Eigen::Vector3i t = mesh.F.row(f).transpose();
+        if (!a.problem.free[t[0]] && !a.problem.free[t[1]] && !a.problem.free[t[2]]) continue;
+        std::tie(a.problem.ref_inverse[f], a.problem.weight[f]) =
+            reference_3d(mesh.V.row(t[0]), mesh.V.row(t[1]), mesh.V.row(t[2]), s);
+    }
+    const Boundary& b = in.boundary;
+    UntangleParams params;
+    params.keep_going = [&] { return permission.keep_going(); };
+    params.admissible = [&](const RowMatrix2d& X) { return boundary_self_intersections(b.loops, b.faces, X).empty(); };
+    untangle(a.problem, a.X, params);
+    RowMatrix2d candidate = a.X.topRows(n);
+    candidate.col(0) *= in.sign;
+    if (fault_count(diagnose(mesh, b, candidate, nullptr)) > 0) return {};
+    return candidate;
+}
+
 }  // namespace
 
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
@@ -518,7 +570,15 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size()) &&
                        std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
     std::string log;
-    const Attempt best = race_attempts(in, flips, permission, log);
+    Attempt best = race_attempts(in, flips, permission, log);
+    if (best.faults == 0 && params.polish && best.round) {
+        const RowMatrix2d polished = polish(in, *best.round, permission);
+        if (polished.rows()) {
+            best.UV = polished;
+            best.diagnostics = diagnose(mesh, in.boundary, polished, &best.metrics);
+        }
+        log += polished.rows() ? "polished; " : "polish left a fault, not used; ";
+    }
     const int before = fault_count(in.input);
     if (best.faults < before) {
         r.UV = best.UV;

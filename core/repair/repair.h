@@ -16,6 +16,14 @@
 // 3D shape: both attempts' first rounds run on two threads, the one that left fewer faults goes
 // on, the other only if it fails, and the better attempt is returned (the choice follows the
 // fault counts alone, so the result does not depend on thread timing).
+//
+// POLISH: a valid map's region was only asked to keep its input shape, and where a collapsed
+// hole reopened that shape is far from the surface. So the winning round's problem runs once
+// more from its valid end, every chart face with a free vertex now aiming for its 3D shape at
+// the chart's global scale; the barrier keeps faces positive and each step must leave the
+// boundary loops without crossings, so the result stays valid (else the unpolished map is
+// kept). Measured on README "Valid layouts": area_log_abs_mean on the unflipped faces of lion
+// 0.83 -> 0.55 (input 0.70), mech-holes-shark 0.83 -> 0.74 (0.70), pig 1.11 -> 0.92 (0.92).
 #include <functional>
 
 #include "core/param/stage_result.h"
@@ -28,6 +36,8 @@ struct RepairParams {
     int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
     double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
     double scaffold_weight = 1e-3;
+    // Once valid, the freed region aims for its 3D shape instead of its input shape (POLISH below).
+    bool polish = true;
     // The repair stops after about this many seconds (checked between untangling iterations);
     // the best map so far is returned, and a note says so.
     double max_seconds = 120.0;

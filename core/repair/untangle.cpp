@@ -184,7 +184,8 @@ struct NewtonResult {
 // Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
 // relative energy test would stop early where a few tiny inverted triangles carry a negligible
 // share of the energy.
-NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length) {
+NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length,
+                             const std::function<bool(const RowMatrix2d&)>& admissible) {
     Eigen::VectorXd g(x.size());
     std::vector<Eigen::Triplet<double>> triplets;
     Eigen::SparseMatrix<double> H(x.size(), x.size());
@@ -212,7 +213,8 @@ NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_i
             for (int tries = 0; tries < 30 && !accepted; ++tries, step *= 0.5) {
                 x_new = x + step * d;
                 e_new = energy.evaluate(x_new, nullptr, nullptr);
-                accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope;
+                accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope &&
+                           (!admissible || admissible(energy.X));  // evaluate() left x_new in X
             }
         }
         if (!accepted) break;
@@ -278,7 +280,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         if (params.keep_going && !params.keep_going()) break;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
-        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length);
+        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length, params.admissible);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
         o = orientation(p, k, X);

@@ -39,6 +39,9 @@ struct UntangleParams {
     int newton_iterations = 20;  // projected Newton steps per eps
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
+    // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
+    // boundary crossings; the start must be accepted too.
+    std::function<bool(const RowMatrix2d&)> admissible;
 };
 
 struct UntangleResult {

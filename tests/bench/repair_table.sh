@@ -4,11 +4,13 @@
 # holes are taken as they are. "before" is the stage the repair starts from (fixed-qh).
 #   apt-get install libcgal-demo && mkdir -p /tmp/cgal && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal
 #   tests/bench/repair_table.sh build/app/bfree /tmp/cgal/data/meshes [extra bfree options]
+# MESHES="pig lion" limits the table to those meshes.
 set -euo pipefail
 bfree=${1:?bfree binary} dir=${2:?mesh folder}
 shift 2
 meshes=(bunny00 cow camel man hand elephant double-torus-example knot1 eight pipe blade elk homer bull
         pig head lion mech-holes-shark holes mannequin-devil elephant-with-holes)
+[ -n "${MESHES:-}" ] && read -r -a meshes <<<"$MESHES"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "| mesh | faces | cut | flipped before → after | crossings before → after | qc_mean on unflipped faces before → after | area_log_abs_mean on unflipped faces before → after | pipeline s | repair s | free vertices (last round) |"
