@@ -529,6 +529,7 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     UntangleParams params;
     params.keep_going = [&] { return permission.keep_going(); };
     params.admissible = [&](const RowMatrix2d& X) { return boundary_self_intersections(b.loops, b.faces, X).empty(); };
+    params.lambda = in.params.polish_area_weight;
     untangle(a.problem, a.X, params);
     RowMatrix2d candidate = a.X.topRows(n);
     candidate.col(0) *= in.sign;

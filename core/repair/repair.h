@@ -23,7 +23,8 @@
 // the chart's global scale; the barrier keeps faces positive and each step must leave the
 // boundary loops without crossings, so the result stays valid (else the unpolished map is
 // kept). Measured on README "Valid layouts": area_log_abs_mean on the unflipped faces of lion
-// 0.83 -> 0.55 (input 0.70), mech-holes-shark 0.83 -> 0.74 (0.70), pig 1.11 -> 0.92 (0.92).
+// 0.83 -> 0.58 (input 0.70), mech-holes-shark 0.83 -> 0.75 (0.70), pig 1.11 -> 0.94 (0.92),
+// elephant-with-holes 0.42 -> 0.34 (0.32), with qc_mean 2.18 -> 1.77 (1.62) there.
 #include <functional>
 
 #include "core/param/stage_result.h"
@@ -38,6 +39,11 @@ struct RepairParams {
     double scaffold_weight = 1e-3;
     // Once valid, the freed region aims for its 3D shape instead of its input shape (POLISH below).
     bool polish = true;
+    // The polish's area term against its angle term (UntangleParams::lambda). Measured on README
+    // "Valid layouts", unflipped faces' qc_mean / area_log_abs_mean against the input's:
+    // elephant-with-holes +10.8% / +1.3% at 1, +9.2% / +5.7% at 0.9, +7.5% / +10.7% at 0.8;
+    // the other maps stay within 10% for all three.
+    double polish_area_weight = 0.9;
     // The repair stops after about this many seconds (checked between untangling iterations);
     // the best map so far is returned, and a note says so.
     double max_seconds = 120.0;
