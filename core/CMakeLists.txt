@@ -8,4 +8,7 @@ target_link_libraries(bfree_core PUBLIC Eigen3::Eigen OpenMeshCore
 target_compile_definitions(bfree_core PUBLIC _USE_MATH_DEFINES)
 # Per-face loops run on all cores; each face is independent, so results equal the serial ones.
 find_package(OpenMP REQUIRED)
+# The SCAF scaffold's constrained Delaunay triangulation (core/repair/scaffold.cpp); header-only.
+find_package(CGAL REQUIRED)
+target_link_libraries(bfree_core PRIVATE CGAL::CGAL)
 target_link_libraries(bfree_core PRIVATE OpenMP::OpenMP_CXX)

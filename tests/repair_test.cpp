@@ -19,6 +19,7 @@
 #include "core/param/refine.h"
 #include "core/pipeline/pipeline.h"
 #include "core/repair/repair.h"
+#include "core/repair/scaffold.h"
 #include "core/repair/untangle.h"
 #include "tests/test_util.h"
 
@@ -206,6 +207,15 @@ TEST(Repair, RealMeshesEndValid) {
     }
 }
 
+// Rounds only, however large their regions grow (pig's first region holds 375 of its 468
+// vertices, so by default the whole chart would be SCAF's).
+RepairParams local_only() {
+    RepairParams r;
+    r.local_share = 1.0;
+    r.scaf_iterations = 0;
+    return r;
+}
+
 // The two attempts' first rounds run on two threads; which one goes on must follow from their
 // fault counts alone. On pig the second attempt wins in round 1 (its note says so), and three
 // runs give the same map to the bit.
@@ -214,7 +224,7 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     Pipeline p(pig);
     ASSERT_TRUE(p.run_all());
     const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
-    const StageResult first = repair_map(pig, UV);
+    const StageResult first = repair_map(pig, UV, local_only());
     expect_valid(first);
     const std::string& note = first.diagnostics.notes.back();
     const size_t one = note.find("attempt 1:"), two = note.find("attempt 2");
@@ -222,7 +232,7 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     // The first attempt stops after its round 1 (13 faults), the second is valid after its own.
     EXPECT_EQ(note.substr(one, two - one).find("round 2"), std::string::npos) << note;
     EXPECT_NE(note.substr(two).find("0 faults left"), std::string::npos) << note;
-    for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV).UV - first.UV).norm(), 0.0);
+    for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV, local_only()).UV - first.UV).norm(), 0.0);
 }
 
 // A round that removes the last fault by blowing the other faces up is no gain: on anchor the
@@ -230,11 +240,10 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
 // go on and end valid without it.
 TEST(Repair, ValidButBlownUpRoundIsRejected) {
     const Mesh closed = read_mesh(test::data_path("anchor.off")).mesh;
-    PipelineParams params;
-    params.repair = true;
-    Pipeline p(cut_along_edges(closed, auto_cut(closed).edges).mesh, params);
+    const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    Pipeline p(cut);
     ASSERT_TRUE(p.run_all());
-    const StageResult& r = p.record(Stage::Repaired).result;
+    const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, local_only());
     expect_valid(r);
     std::map<std::string, double> v(r.values.begin(), r.values.end());
     EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
@@ -250,9 +259,9 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
     Pipeline p(pig);
     ASSERT_TRUE(p.run_all());
     const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
-    RepairParams plain;
+    RepairParams plain = local_only();
     plain.polish = false;
-    const StageResult kept = repair_map(pig, UV, plain), polished = repair_map(pig, UV);
+    const StageResult kept = repair_map(pig, UV, plain), polished = repair_map(pig, UV, local_only());
     expect_valid(kept);
     expect_valid(polished);
     std::map<std::string, double> k(kept.values.begin(), kept.values.end()), q(polished.values.begin(), polished.values.end());
@@ -262,6 +271,60 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
     std::string notes;
     for (const std::string& n : polished.diagnostics.notes) notes += n + "\n";
     EXPECT_NE(notes.find("polished"), std::string::npos) << notes;
+}
+
+// A region that would hold more than a quarter of the chart is not local any more: SCAF solves
+// the whole chart from Tutte's embedding. pig's first region would hold 375 of 468 vertices;
+// SCAF must end valid, and below the input's area distortion, as it aims for the surface
+// everywhere (measured: 0.92 -> 0.76, qc 8.8 -> 2.2).
+TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    Pipeline p(pig);
+    ASSERT_TRUE(p.run_all());
+    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const StageResult r = repair_map(pig, UV);
+    expect_valid(r);
+    std::map<std::string, double> v(r.values.begin(), r.values.end());
+    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), v.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LT(v.at("unflipped_qc_mean_after"), v.at("unflipped_qc_mean_before"));
+    std::string notes;
+    for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
+    EXPECT_NE(notes.find("whole chart (SCAF from Tutte)"), std::string::npos) << notes;
+    // Without it, the rounds stop at once and the faults stay.
+    RepairParams none;
+    none.scaf_iterations = 0;
+    EXPECT_GT(repair_map(pig, UV, none).metrics.flipped, 0);
+}
+
+// SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a
+// five-pointed star) and the square around it must tile exactly the square minus the star,
+// every triangle positive; a loop that crosses itself (a figure eight) gets none.
+TEST(Scaffold, ExteriorTriangulationTilesTheSquareMinusTheChart) {
+    const int m = 10;
+    RowMatrix2d X(m, 2);
+    std::vector<int> loop;
+    for (int k = 0; k < m; ++k) {
+        const double r = k % 2 ? 0.4 : 1.0, a = 2.0 * M_PI * k / m;
+        X.row(k) << r * std::cos(a), r * std::sin(a);
+        loop.push_back(k);
+    }
+    const Scaffold s = triangulate_exterior(X, loop, m, 1.5);
+    ASSERT_GT(s.F.rows(), 0);
+    double star = 0.0, covered = 0.0;
+    for (int k = 0; k < m; ++k) star += 0.5 * (X(k, 0) * X((k + 1) % m, 1) - X((k + 1) % m, 0) * X(k, 1));
+    RowMatrix2d all(m + 4, 2);
+    all << X, s.X;
+    for (int t = 0; t < s.F.rows(); ++t) {
+        const Eigen::RowVector2d a = all.row(s.F(t, 1)) - all.row(s.F(t, 0)), b = all.row(s.F(t, 2)) - all.row(s.F(t, 0));
+        const double twice = a.x() * b.y() - a.y() * b.x();
+        EXPECT_GT(twice, 0.0);
+        covered += 0.5 * twice;
+    }
+    const double side = s.X(1, 0) - s.X(0, 0);
+    EXPECT_NEAR(covered, side * side - star, 1e-9);
+    RowMatrix2d eight(4, 2);
+    eight << 0, 0, 1, 1, 1, 0, 0, 1;  // edges 0-1 and 2-3 cross
+    EXPECT_EQ(triangulate_exterior(eight, {0, 1, 2, 3}, 4).F.rows(), 0);
 }
 
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {

@@ -193,10 +193,11 @@ std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int 
 }
 
 // X0: the input map (references of the good faces), start: where this round begins.
+// scale: #V map scale of the 3D references (vertex_scales).
 Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
-                  const std::vector<char>& free_chart, bool scaffold, bool whole_scaffold, const RepairParams& params) {
+                  const std::vector<double>& scale, const std::vector<char>& free_chart, bool scaffold, bool whole_scaffold,
+                  const RepairParams& params) {
     const int n = mesh.num_vertices();
-    const std::vector<double> scale = vertex_scales(mesh, X0, faults.bad_face);
     Augmented a;
     std::vector<Eigen::RowVector3i> tris;
     std::vector<Eigen::Matrix2d> ref;
@@ -394,11 +395,19 @@ class Rounds {
         const Mesh& mesh = in_.mesh;
         const Boundary& b = in_.boundary;
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
+        // A region this large is no longer local: the whole chart is SCAF's (whole_chart()).
+        const int size = int(std::count(region.begin(), region.end(), 1));
+        if (size > in_.params.local_share * mesh.num_vertices()) {
+            log_ << "round " << round_ << " would free " << size << " of " << mesh.num_vertices()
+                 << " vertices: left to the whole chart; ";
+            finished_ = true;
+            return;
+        }
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
         const bool scaffold = faults_.outer_crossing && round_ > 1;
         // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
-        Augmented a = augment(mesh, in_.X0, start_, b, faults_, region, scaffold, rounds_without_gain_ >= 1, in_.params);
+        Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region, scaffold, rounds_without_gain_ >= 1, in_.params);
         // Until a round improves on the input, the chart's free part starts from Tutte; later
         // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
         // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
@@ -537,6 +546,99 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     return candidate;
 }
 
+// Replaces `best` by SCAF's whole-chart map when that is valid and not blown up (the rounds' rule).
+void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log);
+
+// Sum of weight * f_eps over the problem's triangles at eps tiny (the barrier energy).
+double barrier_energy(const UntangleProblem& p, const RowMatrix2d& X, double lambda) {
+    double e = 0.0;
+    for (int t = 0; t < p.F.rows(); ++t) {
+        Eigen::Matrix2d E;
+        E.col(0) = (X.row(p.F(t, 1)) - X.row(p.F(t, 0))).transpose();
+        E.col(1) = (X.row(p.F(t, 2)) - X.row(p.F(t, 0))).transpose();
+        e += p.weight[t] * untangle_density(E * p.ref_inverse[t], lambda, 1e-8);
+    }
+    return e;
+}
+
+// The last resort when the rounds leave faults: SCAF (Jiang et al. 2017) on the whole chart,
+// hole fans included. It starts from Tutte's embedding with the outer loop on a circle, valid
+// and free of crossings (Tutte 1963); every face aims for its 3D shape at the input's global
+// scale. Each iteration re-triangulates the outside (triangulate_exterior) and takes a few
+// barrier Newton steps on chart + scaffold, so the chart stays injective throughout (measured:
+// 3 Newton steps per scaffold left couplingdown at qc 12.6 after 27 iterations, 20 reach 1.18
+// in 5). Returns the map in the input's orientation.
+RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations) {
+    const Mesh& mesh = in.mesh;
+    const Boundary& b = in.boundary;
+    const int n = mesh.num_vertices();
+    Faults all{std::vector<char>(mesh.num_faces(), 1), std::vector<char>(mesh.num_faces(), 0),
+               std::vector<char>(b.loops.size(), 1), false};
+    const double s = global_scale(mesh, in.X0);
+    Augmented a = augment(mesh, in.X0, in.X0, b, all, std::vector<double>(n, s), std::vector<char>(n, 1), false, false,
+                          in.params);
+    const std::vector<int>& outer = b.loops[b.outer];
+    double length = 0.0;
+    for (size_t k = 0; k < outer.size(); ++k)
+        length += (mesh.V.row(outer[k]) - mesh.V.row(outer[(k + 1) % outer.size()])).norm();
+    const RowMatrix2d circle = circle_boundary(mesh.V, outer, Spacing::ArcLength) * (s * length / (2.0 * M_PI));
+    std::vector<char> movable(a.X.rows(), 1);
+    for (size_t k = 0; k < outer.size(); ++k) {
+        a.X.row(outer[k]) = circle.row(Eigen::Index(k));
+        movable[outer[k]] = 0;
+    }
+    tutte_start(a.problem.F, movable, a.X);
+    const int rows = int(a.X.rows());  // chart and fan centres
+    UntangleParams params;
+    params.lambda = in.params.polish_area_weight;
+    params.max_outer = 1;
+    params.keep_going = [&] { return permission.keep_going(); };
+    RowMatrix2d X = a.X;
+    double energy = barrier_energy(a.problem, X, params.lambda);
+    for (iterations = 0; iterations < in.params.scaf_iterations && permission.keep_going(); ++iterations) {
+        const Scaffold sc = triangulate_exterior(X, outer, rows);
+        if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the check below says so
+        UntangleProblem p = a.problem;
+        const int chart_tris = int(p.F.rows()), m = int(sc.F.rows());
+        p.F.conservativeResize(chart_tris + m, 3);
+        p.F.bottomRows(m) = sc.F;
+        p.ref_inverse.insert(p.ref_inverse.end(), sc.ref_inverse.begin(), sc.ref_inverse.end());
+        p.weight.conservativeResize(chart_tris + m);
+        p.weight.tail(m) = in.params.scaffold_weight * sc.ref_area;
+        p.free.assign(rows + 4, 1);
+        std::fill(p.free.begin() + rows, p.free.end(), 0);
+        RowMatrix2d Y(rows + 4, 2);
+        Y << X, sc.X;
+        // f_eps at eps tiny is finite for a slightly inverted triangle, so a long step could
+        // pass one through another; all positive with the square fixed is injective, however
+        // the step got there.
+        params.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
+        untangle(p, Y, params);
+        X = Y.topRows(rows);
+        const double e = barrier_energy(a.problem, X, params.lambda);
+        const bool settled = energy - e <= 1e-4 * energy;
+        energy = e;
+        if (settled) break;
+    }
+    RowMatrix2d candidate = X.topRows(n);
+    candidate.col(0) *= in.sign;
+    return candidate;
+}
+
+void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
+    int iterations = 0;
+    const RowMatrix2d X = whole_chart(in, permission, iterations);
+    DistortionSummary summary;
+    StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
+    const double area = summary_on(in.mesh, X, in.kept).area_log_abs_mean;
+    const bool distorted = area > std::max(2.0 * in.kept_area, in.kept_area + 0.5);
+    log += "whole chart (SCAF from Tutte): " + std::to_string(iterations) + " scaffolds, " +
+           std::to_string(fault_count(d)) + " faults left" + (distorted ? " (rejected: blown up)" : "") + "; ";
+    if (fault_count(d) >= best.faults || distorted) return;
+    const int fans = int(in.boundary.loops.size()) - 1;
+    best = {fault_count(d), X, std::move(d), summary, in.mesh.num_vertices() + fans, "", nullptr};
+}
+
 }  // namespace
 
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
@@ -572,6 +674,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
                        std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
     std::string log;
     Attempt best = race_attempts(in, flips, permission, log);
+    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline()) whole_chart_attempt(in, permission, best, log);
     if (best.faults == 0 && params.polish && best.round) {
         const RowMatrix2d polished = polish(in, *best.round, permission);
         if (polished.rows()) {

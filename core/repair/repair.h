@@ -39,6 +39,10 @@ struct RepairParams {
     double scaffold_weight = 1e-3;
     // Once valid, the freed region aims for its 3D shape instead of its input shape (POLISH below).
     bool polish = true;
+    // A round that would free more than this share of the chart's vertices is not local any
+    // more: the rounds stop, and SCAF solves the whole chart (see repair.h, "WHOLE CHART").
+    double local_share = 0.25;
+    int scaf_iterations = 100;  // scaffold rebuilds at most; 0: no whole-chart solve
     // The polish's area term against its angle term (UntangleParams::lambda). Measured on README
     // "Valid layouts", unflipped faces' qc_mean / area_log_abs_mean against the input's:
     // elephant-with-holes +10.8% / +1.3% at 1, +9.2% / +5.7% at 0.9, +7.5% / +10.7% at 0.8;

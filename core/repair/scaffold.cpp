@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 namespace bfree {
 namespace {
@@ -84,6 +90,93 @@ Scaffold build_scaffold(const RowMatrix2d& X, const std::vector<int>& loop, int 
             add(r, j, r + 1, j + 1, r, j + 1);  // counter-clockwise for a counter-clockwise loop
             add(r, j, r + 1, j, r + 1, j + 1);
         }
+    return s;
+}
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<
+    Kernel, CGAL::Triangulation_face_base_with_info_2<int, Kernel>>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<
+    Kernel, CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>, CGAL::No_constraint_intersection_tag>;
+
+// Each finite face's info: how many constraints separate it from the infinite face (0 outside
+// the square, 1 between square and loop, 2 inside the loop).
+void mark_nesting(Cdt& cdt) {
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+    std::vector<Cdt::Face_handle> front{cdt.infinite_face()}, next;
+    cdt.infinite_face()->info() = 0;
+    for (int level = 0; !front.empty(); ++level) {
+        while (!front.empty()) {
+            const Cdt::Face_handle f = front.back();
+            front.pop_back();
+            for (int i = 0; i < 3; ++i) {
+                const Cdt::Face_handle g = f->neighbor(i);
+                if (g->info() != -1) continue;
+                if (cdt.is_constrained({f, i})) next.push_back(g);
+                else {
+                    g->info() = level;
+                    front.push_back(g);
+                }
+            }
+        }
+        for (const Cdt::Face_handle& g : next)
+            if (g->info() == -1) g->info() = level + 1, front.push_back(g);
+        next.clear();
+    }
+}
+
+}  // namespace
+
+Scaffold triangulate_exterior(const RowMatrix2d& X, const std::vector<int>& loop, int first_index, double margin) {
+    Scaffold s;
+    const Eigen::RowVector2d lo = X.colwise().minCoeff(), hi = X.colwise().maxCoeff(), centre = 0.5 * (lo + hi);
+    const double half = std::max(margin * 0.5 * (hi - lo).norm(), 1e-12);
+    s.X.resize(4, 2);
+    s.X << centre.x() - half, centre.y() - half, centre.x() + half, centre.y() - half, centre.x() + half,
+        centre.y() + half, centre.x() - half, centre.y() + half;
+    s.fixed.assign(4, 1);
+    Cdt cdt;
+    std::vector<Cdt::Vertex_handle> handles;
+    try {
+        for (int k = 0; k < 4; ++k) {
+            handles.push_back(cdt.insert(Kernel::Point_2(s.X(k, 0), s.X(k, 1))));
+            handles.back()->info() = first_index + k;
+        }
+        for (int k = 0; k < 4; ++k) cdt.insert_constraint(handles[k], handles[(k + 1) % 4]);
+        std::vector<Cdt::Vertex_handle> on_loop;
+        for (int v : loop) {
+            on_loop.push_back(cdt.insert(Kernel::Point_2(X(v, 0), X(v, 1))));
+            on_loop.back()->info() = v;
+        }
+        if (int(cdt.number_of_vertices()) != 4 + int(loop.size())) return {};  // coinciding vertices
+        for (size_t j = 0; j < loop.size(); ++j) cdt.insert_constraint(on_loop[j], on_loop[(j + 1) % loop.size()]);
+    } catch (const std::exception&) {  // constraints that intersect (CGAL::Failure_exception and others)
+        return {};
+    }
+    if (int(cdt.number_of_vertices()) != 4 + int(loop.size())) return {};
+    mark_nesting(cdt);
+    std::vector<Eigen::RowVector3i> tris;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+        if (f->info() == 1) tris.emplace_back(f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info());
+    auto position = [&](int i) -> Eigen::RowVector2d {
+        if (i >= first_index) return s.X.row(i - first_index);
+        return X.row(i);
+    };
+    s.F.resize(int(tris.size()), 3);
+    s.ref_inverse.resize(tris.size());
+    s.ref_area.resize(int(tris.size()));
+    for (int t = 0; t < int(tris.size()); ++t) {
+        s.F.row(t) = tris[t];
+        Eigen::Matrix2d E;
+        E.col(0) = (position(tris[t][1]) - position(tris[t][0])).transpose();
+        E.col(1) = (position(tris[t][2]) - position(tris[t][0])).transpose();
+        if (!(E.determinant() > 0)) return {};
+        s.ref_inverse[t] = E.inverse();
+        s.ref_area[t] = 0.5 * E.determinant();
+    }
     return s;
 }
 

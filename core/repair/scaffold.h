@@ -26,4 +26,11 @@ struct Scaffold {
 // (scaffold vertex rings between the loop and the circle, the circle included).
 Scaffold build_scaffold(const RowMatrix2d& X, const std::vector<int>& loop, int first_index, int rings);
 
+// SCAF's own scaffold, for a chart whose outer loop does not cross itself: the constrained
+// Delaunay triangulation (CGAL) of the space between the loop and a square around all of X
+// (margin: the square's half side over the half diagonal of X's bounding box), its four
+// corners the only scaffold vertices (all fixed). Reference shapes: the triangles themselves.
+// Returns nothing (no triangles) when the loop crosses itself or two of its vertices coincide.
+Scaffold triangulate_exterior(const RowMatrix2d& X, const std::vector<int>& loop, int first_index, double margin = 1.5);
+
 }  // namespace bfree
