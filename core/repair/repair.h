@@ -22,9 +22,19 @@
 // more from its valid end, every chart face with a free vertex now aiming for its 3D shape at
 // the chart's global scale; the barrier keeps faces positive and each step must leave the
 // boundary loops without crossings, so the result stays valid (else the unpolished map is
-// kept). Measured on README "Valid layouts": area_log_abs_mean on the unflipped faces of lion
-// 0.83 -> 0.58 (input 0.70), mech-holes-shark 0.83 -> 0.75 (0.70), pig 1.11 -> 0.94 (0.92),
-// elephant-with-holes 0.42 -> 0.34 (0.32), with qc_mean 2.18 -> 1.77 (1.62) there.
+// kept). Measured with rounds only (local_share 1), area_log_abs_mean on the unflipped faces:
+// lion 0.83 -> 0.58 (input 0.70), mech-holes-shark 0.83 -> 0.75 (0.70), pig 1.11 -> 0.94
+// (0.92), elephant-with-holes 0.42 -> 0.34 (0.32, qc_mean 2.18 -> 1.77 against 1.62).
+//
+// WHOLE CHART: rounds are for local faults. One that would free more than local_share of the
+// chart's vertices stops the rounds, and so does a last round with faults left. Then SCAF
+// (Jiang, Schaefer, Jin, Panozzo 2017) maps the whole chart, hole fans included. It starts from
+// Tutte's embedding with the outer loop on a circle, every face aiming for its 3D shape; each
+// iteration re-triangulates the outside (triangulate_exterior in core/repair/scaffold.h) and
+// takes barrier Newton steps that keep every triangle positive, so the chart stays injective.
+// Measured on README "Valid layouts": elephant-with-holes 14.9 s -> 1.1 s, lion 5.6 -> 3.5 s,
+// pig 0.44 -> 0.13 s, all valid and within 10% of the input's distortion. couplingdown had 4
+// crossings left after 45 s of rounds and is now valid in 1 s.
 #include <functional>
 
 #include "core/param/stage_result.h"
