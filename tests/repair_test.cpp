@@ -327,6 +327,26 @@ TEST(Scaffold, ExteriorTriangulationTilesTheSquareMinusTheChart) {
     EXPECT_EQ(triangulate_exterior(eight, {0, 1, 2, 3}, 4).F.rows(), 0);
 }
 
+// pig's repair is SCAF's (WholeChartWhenTheRegionIsNotLocal): a "stop" at the repair's last
+// question (the one before the pipeline's own after the stage) must stop it, not hand back a map.
+TEST(PipelineBeyondPaper, CancelStopsTheWholeChartSolve) {
+    Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(pig, params);
+    int calls = 0;
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls > 0; });
+    ASSERT_TRUE(p.run_all());
+    const int total = calls;
+    ASSERT_GT(total, 5);  // the rounds ask a few times, SCAF once per scaffold and Newton run
+    p.set_params([&] { PipelineParams q = params; q.repair_polish = false; return q; }());  // stale again
+    calls = 0;
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls < total - 1; });
+    EXPECT_FALSE(p.run_all());
+    EXPECT_TRUE(p.cancelled());
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
+}
+
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
     Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     PipelineParams params;

@@ -628,6 +628,7 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
 void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
     int iterations = 0;
     const RowMatrix2d X = whole_chart(in, permission, iterations);
+    if (permission.cancelled()) throw CancelledError("repaired: cancelled");
     DistortionSummary summary;
     StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
     const double area = summary_on(in.mesh, X, in.kept).area_log_abs_mean;
