@@ -407,7 +407,8 @@ class Rounds {
         // the (costly) scaffold removes; later rounds add it.
         const bool scaffold = faults_.outer_crossing && round_ > 1;
         // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
-        Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region, scaffold, rounds_without_gain_ >= 1, in_.params);
+        Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
+                              scaffold, rounds_without_gain_ >= 1, in_.params);
         // Until a round improves on the input, the chart's free part starts from Tutte; later
         // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
         // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
@@ -546,9 +547,6 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     return candidate;
 }
 
-// Replaces `best` by SCAF's whole-chart map when that is valid and not blown up (the rounds' rule).
-void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log);
-
 // Sum of weight * f_eps over the problem's triangles at eps tiny (the barrier energy).
 double barrier_energy(const UntangleProblem& p, const RowMatrix2d& X, double lambda) {
     double e = 0.0;
@@ -561,19 +559,15 @@ double barrier_energy(const UntangleProblem& p, const RowMatrix2d& X, double lam
     return e;
 }
 
-// The last resort when the rounds leave faults: SCAF (Jiang et al. 2017) on the whole chart,
-// hole fans included. It starts from Tutte's embedding with the outer loop on a circle, valid
-// and free of crossings (Tutte 1963); every face aims for its 3D shape at the input's global
-// scale. Each iteration re-triangulates the outside (triangulate_exterior) and takes a few
-// barrier Newton steps on chart + scaffold, so the chart stays injective throughout (measured:
-// 3 Newton steps per scaffold left couplingdown at qc 12.6 after 27 iterations, 20 reach 1.18
-// in 5). Returns the map in the input's orientation.
-RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations) {
+// The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
+// scale, placed by Tutte's embedding with the outer loop on a circle: valid and free of
+// crossings (Tutte 1963), the start SCAF needs.
+Augmented tutte_chart(const Setup& in) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
-    Faults all{std::vector<char>(mesh.num_faces(), 1), std::vector<char>(mesh.num_faces(), 0),
-               std::vector<char>(b.loops.size(), 1), false};
+    const Faults all{std::vector<char>(mesh.num_faces(), 1), std::vector<char>(mesh.num_faces(), 0),
+                     std::vector<char>(b.loops.size(), 1), false};
     const double s = global_scale(mesh, in.X0);
     Augmented a = augment(mesh, in.X0, in.X0, b, all, std::vector<double>(n, s), std::vector<char>(n, 1), false, false,
                           in.params);
@@ -588,43 +582,61 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
         movable[outer[k]] = 0;
     }
     tutte_start(a.problem.F, movable, a.X);
-    const int rows = int(a.X.rows());  // chart and fan centres
+    return a;
+}
+
+// `chart` (all free) and the scaffold `sc` (fixed, its rows after the chart's) as one problem.
+UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, double scaffold_weight) {
+    UntangleProblem p = chart;
+    const int rows = int(chart.free.size()), tris = int(p.F.rows()), m = int(sc.F.rows());
+    p.F.conservativeResize(tris + m, 3);
+    p.F.bottomRows(m) = sc.F;
+    p.ref_inverse.insert(p.ref_inverse.end(), sc.ref_inverse.begin(), sc.ref_inverse.end());
+    p.weight.conservativeResize(tris + m);
+    p.weight.tail(m) = scaffold_weight * sc.ref_area;
+    p.free.assign(rows + sc.X.rows(), 1);
+    std::fill(p.free.begin() + rows, p.free.end(), 0);
+    return p;
+}
+
+// The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
+// 2017) on the whole chart from tutte_chart(). Each iteration re-triangulates the outside
+// (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
+// stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
+// after 27 iterations, 20 reach 1.18 in 5). Returns the map in the input's orientation.
+RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations) {
+    const Augmented a = tutte_chart(in);
+    const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
     params.lambda = in.params.polish_area_weight;
     params.max_outer = 1;
     params.keep_going = [&] { return permission.keep_going(); };
-    RowMatrix2d X = a.X;
+    RowMatrix2d X = a.X;  // chart and fan centres
     double energy = barrier_energy(a.problem, X, params.lambda);
     for (iterations = 0; iterations < in.params.scaf_iterations && permission.keep_going(); ++iterations) {
-        const Scaffold sc = triangulate_exterior(X, outer, rows);
-        if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the check below says so
-        UntangleProblem p = a.problem;
-        const int chart_tris = int(p.F.rows()), m = int(sc.F.rows());
-        p.F.conservativeResize(chart_tris + m, 3);
-        p.F.bottomRows(m) = sc.F;
-        p.ref_inverse.insert(p.ref_inverse.end(), sc.ref_inverse.begin(), sc.ref_inverse.end());
-        p.weight.conservativeResize(chart_tris + m);
-        p.weight.tail(m) = in.params.scaffold_weight * sc.ref_area;
-        p.free.assign(rows + 4, 1);
-        std::fill(p.free.begin() + rows, p.free.end(), 0);
-        RowMatrix2d Y(rows + 4, 2);
+        const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
+        if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
+        const UntangleProblem p = with_scaffold(a.problem, sc, in.params.scaffold_weight);
+        RowMatrix2d Y(X.rows() + sc.X.rows(), 2);
         Y << X, sc.X;
         // f_eps at eps tiny is finite for a slightly inverted triangle, so a long step could
         // pass one through another; all positive with the square fixed is injective, however
         // the step got there.
         params.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
         untangle(p, Y, params);
-        X = Y.topRows(rows);
+        X = Y.topRows(X.rows());
         const double e = barrier_energy(a.problem, X, params.lambda);
         const bool settled = energy - e <= 1e-4 * energy;
         energy = e;
         if (settled) break;
     }
-    RowMatrix2d candidate = X.topRows(n);
+    RowMatrix2d candidate = X.topRows(in.mesh.num_vertices());
     candidate.col(0) *= in.sign;
     return candidate;
 }
 
+// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
+// (the rounds' rule).
 void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
     int iterations = 0;
     const RowMatrix2d X = whole_chart(in, permission, iterations);
@@ -675,7 +687,8 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
                        std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
     std::string log;
     Attempt best = race_attempts(in, flips, permission, log);
-    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline()) whole_chart_attempt(in, permission, best, log);
+    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline())
+        whole_chart_attempt(in, permission, best, log);
     if (best.faults == 0 && params.polish && best.round) {
         const RowMatrix2d polished = polish(in, *best.round, permission);
         if (polished.rows()) {

@@ -188,13 +188,15 @@ struct NewtonResult {
 // relative energy test would stop early where a few tiny inverted triangles carry a negligible
 // share of the energy.
 NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length,
-                             const std::function<bool(const RowMatrix2d&)>& admissible) {
+                             const UntangleParams& params) {
     Eigen::VectorXd g(x.size());
     std::vector<Eigen::Triplet<double>> triplets;
     Eigen::SparseMatrix<double> H(x.size(), x.size());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
     NewtonResult r{energy.evaluate(x, nullptr, nullptr), 0};
     for (; r.iterations < max_iterations; ++r.iterations) {
+        // Asked between steps too: on a large chart one step takes seconds.
+        if (r.iterations > 0 && params.keep_going && !params.keep_going()) break;
         energy.evaluate(x, &g, &triplets);
         H.setFromTriplets(triplets.begin(), triplets.end());
         if (r.iterations == 0) solver.analyzePattern(H);
@@ -217,7 +219,7 @@ NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_i
                 x_new = x + step * d;
                 e_new = energy.evaluate(x_new, nullptr, nullptr);
                 accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope &&
-                           (!admissible || admissible(energy.X));  // evaluate() left x_new in X
+                           (!params.admissible || params.admissible(energy.X));  // evaluate() left x_new in X
             }
         }
         if (!accepted) break;
@@ -286,7 +288,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         if (params.keep_going && !params.keep_going()) break;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
-        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length, params.admissible);
+        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length, params);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
         o = orientation(p, k, X);
