@@ -114,6 +114,31 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     actions.push_back(a);
 }
 
+const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
+
+// A stage's notes (the repair's rounds, a mirrored map...) as the tooltip of its last item.
+void notes_tooltip(const std::vector<std::string>& notes) {
+    if (notes.empty() || !ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+    for (const std::string& note : notes) ImGui::TextUnformatted(note.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
+// Notes that say a stage fell short ("repair incomplete: 975 faults remain"), where they are seen.
+void shortfall_notes(const Document& d) {
+    for (int k = 0; k < kNumStages; ++k) {
+        if (d.records[k].state != StageState::Done) continue;
+        for (const std::string& note : d.records[k].result.diagnostics.notes)
+            if (note.find("incomplete") != std::string::npos) {
+                ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+                ImGui::TextWrapped("%s: %s", kStageNames[k], note.c_str());
+                ImGui::PopStyleColor();
+            }
+    }
+}
+
 void stage_list(const Document& d) {
     if (!d.file_map.empty()) {
         ImGui::TextWrapped("Showing the %s. Run computes the stages.", d.file_map.c_str());
@@ -131,7 +156,10 @@ void stage_list(const Document& d) {
                                                          : ImVec4(0.7f, 0.7f, 0.7f, 1);
         ImGui::TextColored(c, "%s", state_name(r.state));
         ImGui::TableNextColumn();
-        if (r.state == StageState::Done) ImGui::Text("%.3f s", r.result.seconds);
+        if (r.state == StageState::Done) {
+            ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
+            notes_tooltip(r.result.diagnostics.notes);
+        }
         if (r.state == StageState::Failed) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
@@ -141,6 +169,7 @@ void stage_list(const Document& d) {
         }
     }
     ImGui::EndTable();
+    shortfall_notes(d);
 }
 
 void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
