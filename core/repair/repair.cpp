@@ -518,16 +518,38 @@ double global_scale(const Mesh& mesh, const RowMatrix2d& X) {
     return surface > 0 && uv > 0 ? std::sqrt(uv / surface) : 1.0;
 }
 
+// The round's problem without its scaffold: chart and hole fans only.
+Augmented without_scaffold(const Augmented& round, int num_chart) {
+    const int rows = num_chart + round.fans;
+    Augmented a;
+    a.fans = round.fans;
+    a.free_chart = round.free_chart;
+    a.X = round.X.topRows(rows);
+    a.problem.free.assign(round.problem.free.begin(), round.problem.free.begin() + rows);
+    std::vector<int> kept;
+    for (int t = 0; t < round.problem.F.rows(); ++t)
+        if (round.problem.F.row(t).maxCoeff() < rows) kept.push_back(t);
+    a.problem.F.resize(int(kept.size()), 3);
+    a.problem.weight.resize(int(kept.size()));
+    for (int k = 0; k < int(kept.size()); ++k) {
+        a.problem.F.row(k) = round.problem.F.row(kept[k]);
+        a.problem.ref_inverse.push_back(round.problem.ref_inverse[kept[k]]);
+        a.problem.weight[k] = round.problem.weight[kept[k]];
+    }
+    return a;
+}
+
 // After a valid round (see repair.h, "polish"): the round's own problem once more, from its end,
-// where chart, hole fans and scaffold are all positive, but now every chart face with a free
-// vertex aims for its 3D shape at the chart's global scale. Started valid, f_eps is a barrier
-// (eps tiny), so no face flips; a step must also leave the boundary loops without crossings
-// (they need not all have a fan or a scaffold). Returns the map in the input's orientation, or
+// where chart and hole fans are all positive, but now every chart face with a free vertex aims
+// for its 3D shape at the chart's global scale. Started valid, f_eps is a barrier (eps tiny), so
+// no face flips; a step must also leave the boundary loops without crossings, which is what the
+// round's scaffold was for, so it is left out (measured on man: polish 0.48 s -> 0.05 s, qc
+// 1.2777 -> 1.2783, area 0.3084 -> 0.3080). Returns the map in the input's orientation, or
 // nothing when it is not valid after all.
 RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permission) {
     const Mesh& mesh = in.mesh;
     const int n = mesh.num_vertices();
-    Augmented a = round;
+    Augmented a = without_scaffold(round, n);
     const double s = global_scale(mesh, a.X.topRows(n));
     for (int f = 0; f < mesh.num_faces(); ++f) {
         const Eigen::Vector3i t = mesh.F.row(f).transpose();
