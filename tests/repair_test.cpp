@@ -1,6 +1,7 @@
 // Beyond the paper (issue 7): refinement, boundary spacing, foldover and overlap repair.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -290,6 +291,28 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     std::string notes;
     for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
     EXPECT_NE(notes.find("whole chart (SCAF from Tutte)"), std::string::npos) << notes;
+    // Solved from scratch, the map is moved onto the input (over the vertices of the faces that
+    // were not flipped): same centroid, no rotation left between them.
+    const StageDiagnostics in = diagnose(pig, UV);
+    std::vector<char> kept(pig.num_faces(), 1), use(pig.num_vertices(), 0);
+    for (const std::vector<int>& bad : {in.flipped_faces, in.degenerate_faces})
+        for (int f : bad) kept[f] = 0;
+    for (int f = 0; f < pig.num_faces(); ++f)
+        if (kept[f])
+            for (int c = 0; c < 3; ++c) use[pig.F(f, c)] = 1;
+    Eigen::RowVector2d ca = Eigen::RowVector2d::Zero(), cb = Eigen::RowVector2d::Zero();
+    const int count = int(std::count(use.begin(), use.end(), 1));
+    for (int v = 0; v < pig.num_vertices(); ++v)
+        if (use[v]) ca += r.UV.row(v) / count, cb += UV.row(v) / count;
+    EXPECT_LT((ca - cb).norm(), 1e-9 * (UV.colwise().maxCoeff() - UV.colwise().minCoeff()).norm());
+    double dot = 0.0, cross = 0.0;
+    for (int v = 0; v < pig.num_vertices(); ++v) {
+        if (!use[v]) continue;
+        const Eigen::RowVector2d a = r.UV.row(v) - ca, b = UV.row(v) - cb;
+        dot += a.dot(b);
+        cross += a.x() * b.y() - a.y() * b.x();
+    }
+    EXPECT_NEAR(std::atan2(cross, dot), 0.0, 1e-9);
     // Without it, the rounds stop at once and the faults stay.
     RepairParams none;
     none.scaf_iterations = 0;

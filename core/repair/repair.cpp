@@ -659,9 +659,39 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
 
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
 // (the rounds' rule).
+// X rotated and moved onto `target` (least squares over the vertices of the faces in `kept`),
+// so that a map solved from scratch lies where the input did when the stages are compared side
+// by side. A rigid motion: no metric of METRICS.md changes.
+RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& target, const std::vector<char>& kept) {
+    std::vector<char> use(mesh.num_vertices(), 0);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+        if (kept[f])
+            for (int c = 0; c < 3; ++c) use[mesh.F(f, c)] = 1;
+    Eigen::RowVector2d cx = Eigen::RowVector2d::Zero(), cy = Eigen::RowVector2d::Zero();
+    int count = 0;
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+        if (use[v] && target.row(v).allFinite()) cx += X.row(v), cy += target.row(v), ++count;
+    if (count == 0) return X;
+    cx /= count;
+    cy /= count;
+    double dot = 0.0, cross = 0.0;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+        if (!use[v] || !target.row(v).allFinite()) continue;
+        const Eigen::RowVector2d a = X.row(v) - cx, b = target.row(v) - cy;
+        dot += a.dot(b);
+        cross += a.x() * b.y() - a.y() * b.x();
+    }
+    const double angle = std::atan2(cross, dot);
+    Eigen::Matrix2d R;
+    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
+}
+
 void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
     int iterations = 0;
-    const RowMatrix2d X = whole_chart(in, permission, iterations);
+    RowMatrix2d input = in.X0;
+    input.col(0) *= in.sign;
+    const RowMatrix2d X = aligned(in.mesh, whole_chart(in, permission, iterations), input, in.kept);
     if (permission.cancelled()) throw CancelledError("repaired: cancelled");
     DistortionSummary summary;
     StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
