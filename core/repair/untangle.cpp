@@ -186,7 +186,7 @@ struct NewtonResult {
 
 // Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
 // relative energy test would stop early where a few tiny inverted triangles carry a negligible
-// share of the energy.
+// share of the energy. With none inverted (eps at the barrier) it does stop on the energy.
 NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length,
                              const UntangleParams& params) {
     Eigen::VectorXd g(x.size());
