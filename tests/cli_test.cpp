@@ -311,6 +311,15 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
     EXPECT_EQ(j2["stages"][5]["metrics"]["flipped"], 0);              // ...and the repair opens them
 }
 
+// An option that takes a value, followed by another option, must name itself: taking "-o" as
+// the stage would leave the output path as a second MESH and a misleading message.
+TEST(Cli, MissingValueBeforeAnotherOptionIsNamed) {
+    const CliResult r = run_cli("param " + data_path("pig.off") + " --repair --repair-from -o " +
+                                temp_dir() + "/x.obj");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("--repair-from needs a value, but '-o' follows it"), std::string::npos) << r.err;
+}
+
 TEST(Cli, BeyondPaperUsageErrorsExit1) {
     const std::string mesh = data_path("head.off");
     for (const char* bad : {"--refine 0", "--refine x", "--refine 2 --refine-tol -1", "--refine 2 --refine-tol nan",

@@ -1,7 +1,7 @@
-#include <cmath>
 #include "app/cli/args.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace bfree::cli {
 
@@ -46,6 +46,11 @@ Args parse_args(int argc, char** argv, int first, const std::set<std::string>& w
         const std::string a = argv[i];
         if (with_value.count(a)) {
             if (i + 1 >= argc) throw UsageError(a + " needs a value");
+            // `--repair-from -o out.obj` would take -o as the value and then complain of an
+            // extra MESH: say what is missing instead.
+            const std::string next = argv[i + 1];
+            if (with_value.count(next) || flags.count(next))
+                throw UsageError(a + " needs a value, but '" + next + "' follows it");
             args.values[a] = argv[++i];
         } else if (flags.count(a)) {
             args.flags.insert(a);

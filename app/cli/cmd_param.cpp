@@ -99,6 +99,12 @@ int cmd_param(int argc, char** argv) {
                 throw SolverError(in.path + ": stage " + stage_name(Stage(k)) + " failed: " + pipeline.record(Stage(k)).error);
         throw SolverError(in.path + ": pipeline stopped before " + stage_name(final_stage));
     }
+    // A stage that fell short (the repair left faults) still writes its map, but says so where a
+    // user looks, not only in the report.
+    for (int k = 0; k < kNumStages; ++k)
+        for (const std::string& note : pipeline.record(Stage(k)).result.diagnostics.notes)
+            if (pipeline.record(Stage(k)).state == StageState::Done && note.find("incomplete") != std::string::npos)
+                std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << note << "\n";
     // Everything is computed and every output was checked writable; now write, each atomically.
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) {
