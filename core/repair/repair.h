@@ -1,6 +1,7 @@
 #pragma once
 // Foldover repair (beyond the paper, METHOD.md): takes any stage's map and removes flipped and
-// degenerate triangles and UV boundary self-intersections, moving only a region around them.
+// degenerate triangles and UV boundary self-intersections, moving only a region around them
+// while the trouble is local (else the whole chart: WHOLE CHART below).
 //
 // How: the bad faces grow by a few rings into a free region; everything else is fixed. The
 // region is untangled (Garanzha et al. 2021, core/repair/untangle.h) with each good triangle's
