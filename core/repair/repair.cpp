@@ -45,12 +45,17 @@ std::vector<int> loop_of_vertices(const Boundary& b, int num_vertices) {
     return loop_of;
 }
 
+// Twice the signed area of triangle t (a row of F) in X: positive when counter-clockwise.
+double twice_area(const RowMatrix2d& X, const Eigen::RowVector3i& t) {
+    const Eigen::RowVector2d a = X.row(t[1]) - X.row(t[0]), b = X.row(t[2]) - X.row(t[0]);
+    return a.x() * b.y() - a.y() * b.x();
+}
+
 // +1 when more faces are counter-clockwise in UV than clockwise, else -1.
 double orientation_by_count(const Mesh& mesh, const RowMatrix2d& UV) {
     int balance = 0;
     for (int f = 0; f < mesh.num_faces(); ++f) {
-        const Eigen::RowVector2d a = UV.row(mesh.F(f, 1)) - UV.row(mesh.F(f, 0)), c = UV.row(mesh.F(f, 2)) - UV.row(mesh.F(f, 0));
-        const double twice = a.x() * c.y() - a.y() * c.x();
+        const double twice = twice_area(UV, mesh.F.row(f));
         balance += (twice > 0) - (twice < 0);
     }
     return balance >= 0 ? 1.0 : -1.0;
@@ -104,8 +109,7 @@ std::vector<double> vertex_scales(const Mesh& mesh, const RowMatrix2d& X, const 
     std::vector<double> sum(n, 0.0), weight(n, 0.0);
     for (int f = 0; f < mesh.num_faces(); ++f) {
         if (bad_face[f]) continue;
-        const Eigen::RowVector2d a = X.row(mesh.F(f, 1)) - X.row(mesh.F(f, 0)), b = X.row(mesh.F(f, 2)) - X.row(mesh.F(f, 0));
-        const double a2 = 0.5 * std::abs(a.x() * b.y() - a.y() * b.x()), a3 = face_area(mesh, f);
+        const double a2 = 0.5 * std::abs(twice_area(X, mesh.F.row(f))), a3 = face_area(mesh, f);
         if (!(a3 > 0) || !std::isfinite(a2)) continue;
         for (int c = 0; c < 3; ++c) {
             sum[mesh.F(f, c)] += a2;
@@ -171,8 +175,7 @@ std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int 
     if (everything) return moving;
     auto local = [&](int v) { return v >= first ? v - first : -1; };
     for (int t = 0; t < sc.F.rows(); ++t) {
-        const Eigen::RowVector2d e1 = X.row(sc.F(t, 1)) - X.row(sc.F(t, 0)), e2 = X.row(sc.F(t, 2)) - X.row(sc.F(t, 0));
-        bool seed = !(e1.x() * e2.y() - e1.y() * e2.x() > 0);
+        bool seed = !(twice_area(X, sc.F.row(t)) > 0);
         for (int c = 0; c < 3 && !seed; ++c) seed = local(sc.F(t, c)) < 0 && free_chart[sc.F(t, c)];
         if (!seed) continue;
         for (int c = 0; c < 3; ++c)
@@ -511,8 +514,7 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
 double global_scale(const Mesh& mesh, const RowMatrix2d& X) {
     double uv = 0.0, surface = 0.0;
     for (int f = 0; f < mesh.num_faces(); ++f) {
-        const Eigen::RowVector2d e1 = X.row(mesh.F(f, 1)) - X.row(mesh.F(f, 0)), e2 = X.row(mesh.F(f, 2)) - X.row(mesh.F(f, 0));
-        uv += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+        uv += 0.5 * std::abs(twice_area(X, mesh.F.row(f)));
         surface += face_area(mesh, f);
     }
     return surface > 0 && uv > 0 ? std::sqrt(uv / surface) : 1.0;
@@ -569,18 +571,6 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     return candidate;
 }
 
-// Sum of weight * f_eps over the problem's triangles at eps tiny (the barrier energy).
-double barrier_energy(const UntangleProblem& p, const RowMatrix2d& X, double lambda) {
-    double e = 0.0;
-    for (int t = 0; t < p.F.rows(); ++t) {
-        Eigen::Matrix2d E;
-        E.col(0) = (X.row(p.F(t, 1)) - X.row(p.F(t, 0))).transpose();
-        E.col(1) = (X.row(p.F(t, 2)) - X.row(p.F(t, 0))).transpose();
-        e += p.weight[t] * untangle_density(E * p.ref_inverse[t], lambda, 1e-8);
-    }
-    return e;
-}
-
 // The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
 // scale, placed by Tutte's embedding with the outer loop on a circle: valid and free of
 // crossings (Tutte 1963), the start SCAF needs.
@@ -634,7 +624,7 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
     params.max_outer = 1;
     params.keep_going = [&] { return permission.keep_going(); };
     RowMatrix2d X = a.X;  // chart and fan centres
-    double energy = barrier_energy(a.problem, X, params.lambda);
+    double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);
     for (iterations = 0; iterations < in.params.scaf_iterations && permission.keep_going(); ++iterations) {
         const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
         if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
@@ -647,7 +637,7 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
         params.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
         untangle(p, Y, params);
         X = Y.topRows(X.rows());
-        const double e = barrier_energy(a.problem, X, params.lambda);
+        const double e = untangle_energy(a.problem, X, params.lambda, 1e-8);
         const bool settled = energy - e <= 1e-4 * energy;
         energy = e;
         if (settled) break;

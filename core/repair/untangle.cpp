@@ -256,6 +256,13 @@ Orientation orientation(const UntangleProblem& p, const Packing& k, const RowMat
 
 }  // namespace
 
+double untangle_energy(const UntangleProblem& p, const RowMatrix2d& X, double lambda, double eps) {
+    double e = 0.0;
+    for (int t = 0; t < p.F.rows(); ++t)
+        e += p.weight[t] * untangle_density(edges(X, p.F.row(t).transpose()) * p.ref_inverse[t], lambda, eps);
+    return e;
+}
+
 Eigen::VectorXd jacobian_determinants(const UntangleProblem& p, const RowMatrix2d& X) {
     Eigen::VectorXd d(p.F.rows());
     for (int t = 0; t < p.F.rows(); ++t) d[t] = (edges(X, p.F.row(t).transpose()) * p.ref_inverse[t]).determinant();

@@ -62,6 +62,9 @@ double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eig
 // eigenvalues (the positive semi-definite part Newton needs).
 Eigen::Matrix4d untangle_density_hessian(const Eigen::Matrix2d& J, double lambda, double eps, bool project);
 
+// sum over the triangles of weight * f_eps(J) at X (#X by 2).
+double untangle_energy(const UntangleProblem& problem, const RowMatrix2d& X, double lambda, double eps);
+
 // det of each triangle's Jacobian against its reference (#T).
 Eigen::VectorXd jacobian_determinants(const UntangleProblem& problem, const RowMatrix2d& X);
 
