@@ -1,5 +1,7 @@
 #include "core/repair/untangle.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -129,6 +131,50 @@ Eigen::Matrix<double, 4, 6> jacobian_map(const Eigen::Matrix2d& S) {
     return B;
 }
 
+// The projected Hessian's lower triangle in a pattern made once per untangling: each active
+// triangle's 6 by 6 block has fixed slots in the value array, so a Newton step fills it in
+// place instead of sorting triplets (measured on lion's whole-chart solve: assembly 0.45 s of
+// its 1.6 s).
+struct Hessian {
+    Eigen::SparseMatrix<double> H;          // lower triangle, 2 #free by 2 #free
+    std::vector<std::array<int, 36>> slot;  // per k.active entry, row-major (6 a + b): value index or -1
+    std::vector<int> diagonal;              // value index of each diagonal entry
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;  // analysed once, for the pattern
+
+    Hessian(const UntangleProblem& p, const Packing& k) : H(2 * k.size, 2 * k.size) {
+        auto variable = [&](const Eigen::Vector3i& tri, int a) {
+            const int v = k.index[tri[a / 2]];
+            return v < 0 ? -1 : 2 * v + a % 2;
+        };
+        std::vector<Eigen::Triplet<double>> pattern;
+        for (int i = 0; i < H.rows(); ++i) pattern.emplace_back(i, i, 0.0);
+        for (int t : k.active) {
+            const Eigen::Vector3i tri = p.F.row(t).transpose();
+            for (int a = 0; a < 6; ++a)
+                for (int b = 0; b < 6; ++b) {
+                    const int i = variable(tri, a), j = variable(tri, b);
+                    if (i >= 0 && j >= 0 && i >= j) pattern.emplace_back(i, j, 0.0);
+                }
+        }
+        H.setFromTriplets(pattern.begin(), pattern.end());
+        auto index = [&](int i, int j) {  // (i, j) with i >= j is in column j's sorted rows
+            const int* rows = H.innerIndexPtr();
+            return int(std::lower_bound(rows + H.outerIndexPtr()[j], rows + H.outerIndexPtr()[j + 1], i) - rows);
+        };
+        for (int i = 0; i < H.rows(); ++i) diagonal.push_back(index(i, i));
+        for (int t : k.active) {
+            const Eigen::Vector3i tri = p.F.row(t).transpose();
+            std::array<int, 36>& s = slot.emplace_back();
+            for (int a = 0; a < 6; ++a)
+                for (int b = 0; b < 6; ++b) {
+                    const int i = variable(tri, a), j = variable(tri, b);
+                    s[6 * a + b] = i >= 0 && j >= 0 && i >= j ? index(i, j) : -1;
+                }
+        }
+        solver.analyzePattern(H);
+    }
+};
+
 struct Energy {
     const UntangleProblem& p;
     const Packing& k;
@@ -140,13 +186,15 @@ struct Energy {
             if (k.index[v] >= 0) X.row(v) << x[2 * k.index[v]], x[2 * k.index[v] + 1];
     }
 
-    // Energy at x; gradient and projected Hessian (as triplets) when asked for.
-    double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g, std::vector<Eigen::Triplet<double>>* H) const {
+    // Energy at x; gradient and projected Hessian (into its pattern) when asked for.
+    double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g, Hessian* H) const {
         unpack(x);
         if (g) g->setZero(x.size());
-        if (H) H->clear();
+        double* values = H ? H->H.valuePtr() : nullptr;
+        if (H) std::fill(values, values + H->H.nonZeros(), 0.0);
         double e = 0.0;
-        for (int t : k.active) {
+        for (size_t n = 0; n < k.active.size(); ++n) {
+            const int t = k.active[n];
             const Eigen::Vector3i tri = p.F.row(t).transpose();
             const Eigen::Matrix2d& S = p.ref_inverse[t];
             const Eigen::Matrix2d J = edges(X, tri) * S;
@@ -158,18 +206,13 @@ struct Energy {
             const Eigen::Matrix<double, 6, 1> gt = p.weight[t] * B.transpose() * dj;
             Eigen::Matrix<double, 6, 6> Ht;
             if (H) Ht = p.weight[t] * B.transpose() * untangle_density_hessian(J, lambda, eps, true) * B;
-            for (int a = 0; a < 3; ++a) {
-                const int sa = k.index[tri[a]];
-                if (sa < 0) continue;
-                g->segment<2>(2 * sa) += gt.segment<2>(2 * a);
-                if (!H) continue;
-                for (int b2 = 0; b2 < 3; ++b2) {
-                    const int sb = k.index[tri[b2]];
-                    if (sb < 0) continue;
-                    for (int i = 0; i < 2; ++i)
-                        for (int j = 0; j < 2; ++j) H->emplace_back(2 * sa + i, 2 * sb + j, Ht(2 * a + i, 2 * b2 + j));
-                }
-            }
+            for (int a = 0; a < 3; ++a)
+                if (k.index[tri[a]] >= 0) g->segment<2>(2 * k.index[tri[a]]) += gt.segment<2>(2 * a);
+            if (!H) continue;
+            const std::array<int, 36>& slot = H->slot[n];
+            for (int a = 0; a < 6; ++a)
+                for (int b = 0; b < 6; ++b)
+                    if (slot[6 * a + b] >= 0) values[slot[6 * a + b]] += Ht(a, b);
         }
         return e;
     }
@@ -187,31 +230,28 @@ struct NewtonResult {
 // Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
 // relative energy test would stop early where a few tiny inverted triangles carry a negligible
 // share of the energy. With none inverted (eps at the barrier) it does stop on the energy.
-NewtonResult newton_minimize(const Energy& energy, Eigen::VectorXd& x, int max_iterations, double length,
-                             const UntangleParams& params) {
+NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::VectorXd& x, int max_iterations,
+                             double length, const UntangleParams& params) {
     Eigen::VectorXd g(x.size());
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::SparseMatrix<double> H(x.size(), x.size());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    Eigen::SparseMatrix<double>& H = hessian.H;
     NewtonResult r{energy.evaluate(x, nullptr, nullptr), 0};
     for (; r.iterations < max_iterations; ++r.iterations) {
         // Asked between steps too: on a large chart one step takes seconds.
         if (r.iterations > 0 && params.keep_going && !params.keep_going()) break;
-        energy.evaluate(x, &g, &triplets);
-        H.setFromTriplets(triplets.begin(), triplets.end());
-        if (r.iterations == 0) solver.analyzePattern(H);
-        const double scale = std::max(1e-300, H.diagonal().cwiseAbs().maxCoeff());
+        energy.evaluate(x, &g, &hessian);
+        Eigen::VectorXd diagonal(H.rows());
+        for (int i = 0; i < H.rows(); ++i) diagonal[i] = H.valuePtr()[hessian.diagonal[i]];
+        const double scale = std::max(1e-300, diagonal.cwiseAbs().maxCoeff());
         // A ridge keeps the projected (semi-definite) Hessian factorable; it grows when the
         // step fails (badly scaled meshes), ending near scaled gradient descent.
         bool accepted = false;
         double e_new = r.energy;
         Eigen::VectorXd x_new;
         for (double ridge = 1e-8; ridge < 1e4 && !accepted; ridge *= 1e3) {
-            Eigen::SparseMatrix<double> A = H;
-            for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += ridge * scale;
-            solver.factorize(A);
-            if (solver.info() != Eigen::Success) continue;
-            const Eigen::VectorXd d = solver.solve(-g);
+            for (int i = 0; i < H.rows(); ++i) H.valuePtr()[hessian.diagonal[i]] = diagonal[i] + ridge * scale;
+            hessian.solver.factorize(H);
+            if (hessian.solver.info() != Eigen::Success) continue;
+            const Eigen::VectorXd d = hessian.solver.solve(-g);
             const double slope = d.dot(g);
             if (!(slope < 0) || !d.allFinite()) continue;
             double step = 1.0;
@@ -281,6 +321,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (int v = 0; v < X.rows(); ++v)
         if (k.index[v] >= 0) x.segment<2>(2 * k.index[v]) = X.row(v).transpose();
     Energy energy{p, k, X, params.lambda, 1.0};
+    Hessian hessian(p, k);
     double area = 0.0;
     for (int t : k.active) area += p.weight[t];
     const double length = std::sqrt(area / std::max<size_t>(1, k.active.size()));
@@ -295,7 +336,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
         if (params.keep_going && !params.keep_going()) break;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
-        const NewtonResult inner = newton_minimize(energy, x, params.newton_iterations, length, params);
+        const NewtonResult inner = newton_minimize(energy, hessian, x, params.newton_iterations, length, params);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
         o = orientation(p, k, X);
