@@ -184,6 +184,13 @@ TEST(Cli, InfoReportsTopologyAndJson) {
     ASSERT_EQ(c.code, 0);
     EXPECT_NE(c.out.find("topology: closed genus 0"), std::string::npos);
     EXPECT_NE(c.out.find("topology: disk"), std::string::npos);
+    // Euler's formula gives no genus on a non-manifold surface (two triangles sharing a vertex).
+    const std::string bowtie = write_text(temp_dir() + "/bowtie.obj",
+                                          "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+    const CliResult b = run_cli("info " + bowtie);
+    EXPECT_NE(b.out.find("genus undefined: not a manifold"), std::string::npos) << b.out;
+    const CliResult bj = run_cli("info " + bowtie + " --json");
+    EXPECT_TRUE(nlohmann::json::parse(bj.out)["genus"].is_null()) << bj.out;
 }
 
 TEST(Cli, EveryMeshRunsWithEveryOption) {

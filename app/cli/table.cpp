@@ -57,7 +57,8 @@ std::string info_text(const std::string& name, const MeshReport& r) {
     out << name << "\n"
         << "  vertices " << r.vertices << ", faces " << r.faces << ", edges " << r.edges << "\n"
         << "  topology: " << r.topology() << " (components " << r.components << ", Euler characteristic "
-        << r.euler_characteristic << ", genus " << r.genus << ")\n"
+        << r.euler_characteristic << ", genus " << (r.is_manifold() ? std::to_string(r.genus) : "undefined: not a manifold")
+        << ")\n"
         << "  boundary loops: " << r.boundary_loops.size() << "\n";
     for (size_t k = 0; k < r.boundary_loops.size(); ++k)
         out << "    loop " << k << ": " << r.boundary_loops[k].vertices << " vertices, 3D length "

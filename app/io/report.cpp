@@ -18,7 +18,7 @@ nlohmann::json to_json(const MeshReport& r) {
             {"components", r.components},
             {"boundary_loops", loops},
             {"euler_characteristic", r.euler_characteristic},
-            {"genus", r.genus},
+            {"genus", r.is_manifold() ? nlohmann::json(r.genus) : nlohmann::json()},  // null: not a manifold
             {"topology", r.topology()},
             {"non_manifold_edges", r.non_manifold_edges},
             {"inconsistent_edges", r.inconsistent_edges},
