@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <Eigen/Eigenvalues>
@@ -212,7 +213,7 @@ TEST(Repair, RealMeshesEndValid) {
 // vertices, so by default the whole chart would be SCAF's).
 RepairParams local_only() {
     RepairParams r;
-    r.local_share = 1.0;
+    r.local_share = std::numeric_limits<double>::infinity();  // rounds never stop for size
     r.scaf_iterations = 0;
     return r;
 }
@@ -317,6 +318,24 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     RepairParams none;
     none.scaf_iterations = 0;
     EXPECT_GT(repair_map(pig, UV, none).metrics.flipped, 0);
+}
+
+// A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's
+// 735 vertices (under half), but with its scaffold's moving vertices it would move 1,515, so at
+// local_share 0.5 the rounds stop there and SCAF solves the whole chart.
+TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
+    const Mesh closed = read_mesh(test::data_path("anchor.off")).mesh;
+    const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    Pipeline p(cut);
+    ASSERT_TRUE(p.run_all());
+    RepairParams half;
+    half.local_share = 0.5;
+    const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, half);
+    expect_valid(r);
+    const std::string& note = r.diagnostics.notes.front();
+    EXPECT_NE(note.find("round 2 would move"), std::string::npos) << note;
+    EXPECT_EQ(note.find("round 2:"), std::string::npos) << note;
+    EXPECT_NE(note.find("whole chart (SCAF from Tutte)"), std::string::npos) << note;
 }
 
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a

@@ -398,20 +398,23 @@ class Rounds {
         const Mesh& mesh = in_.mesh;
         const Boundary& b = in_.boundary;
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
-        // A region this large is no longer local: the whole chart is SCAF's (whole_chart()).
-        const int size = int(std::count(region.begin(), region.end(), 1));
-        if (size > in_.params.local_share * mesh.num_vertices()) {
-            log_ << "round " << round_ << " would free " << size << " of " << mesh.num_vertices()
-                 << " vertices: left to the whole chart; ";
-            finished_ = true;
-            return;
-        }
         // Outer crossings often come from folds at the boundary, which a first round without
         // the (costly) scaffold removes; later rounds add it.
         const bool scaffold = faults_.outer_crossing && round_ > 1;
         // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
         Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
                               scaffold, rounds_without_gain_ >= 1, in_.params);
+        // A round that would move this many vertices is no longer local: the whole chart is
+        // SCAF's (whole_chart()). Moving scaffold vertices count too, as each costs what a chart
+        // vertex does (measured on turbine: rounds 2 and 3 moved 8.2K-9.5K of chart and scaffold
+        // against a 10.1K-vertex chart and took 6 s each; SCAF alone took 5.7 s, the same map).
+        const int moving = int(std::count(a.problem.free.begin(), a.problem.free.end(), 1));
+        if (moving > in_.params.local_share * mesh.num_vertices()) {
+            log_ << "round " << round_ << " would move " << moving << " vertices (" << a.free_chart << " of the chart's "
+                 << mesh.num_vertices() << "): left to the whole chart; ";
+            finished_ = true;
+            return;
+        }
         // Until a round improves on the input, the chart's free part starts from Tutte; later
         // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
         // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
