@@ -318,6 +318,25 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
     EXPECT_EQ(j2["stages"][5]["metrics"]["flipped"], 0);              // ...and the repair opens them
 }
 
+// A repair that fell short still writes its map (exit 0) but says so on stderr and in the report
+// (femur: valid, but the other faces end more distorted; Repair.WarnsOfFaultsLeftAndOfWorseDistortion).
+TEST(Cli, RepairShortfallIsAWarning) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d + "/f.obj --report " +
+                                d + "/f.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("bfree: warning: " + data_path("femur.off") + ": repaired: repair made the faces"),
+              std::string::npos)
+        << r.err;
+    const auto j = nlohmann::json::parse(read_text(d + "/f.json"));
+    int warnings = 0;
+    for (const auto& diag : j["stages"][5]["diagnostics"]) warnings += diag["kind"] == "warning";
+    EXPECT_EQ(warnings, 1);
+    const CliResult clean = run_cli("param " + data_path("head.off") + " --repair -o " + d + "/h.obj");
+    ASSERT_EQ(clean.code, 0) << clean.err;
+    EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
+}
+
 // An option that takes a value, followed by another option, must name itself: taking "-o" as
 // the stage would leave the output path as a second MESH and a misleading message.
 TEST(Cli, MissingValueBeforeAnotherOptionIsNamed) {

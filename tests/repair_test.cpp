@@ -320,6 +320,40 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     EXPECT_GT(repair_map(pig, UV, none).metrics.flipped, 0);
 }
 
+// Whatever the repair gives back, the user must hear of a shortfall: faults left, or the faces
+// that needed no repair made more than 10% worse. femur's stage-0 squeeze (METHOD.md) leaves
+// fixed-qh at area_log_abs_mean 4.1, and SCAF from Tutte's embedding (smallest det J ~ 1e-24)
+// ends valid but at qc_mean 14.7; pig's SCAF map is less distorted than its input.
+TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
+    auto rose = [](const StageResult& r) {
+        std::map<std::string, double> v(r.values.begin(), r.values.end());
+        return v.at("unflipped_qc_mean_after") > 1.1 * v.at("unflipped_qc_mean_before") ||
+               v.at("unflipped_area_log_abs_mean_after") > 1.1 * v.at("unflipped_area_log_abs_mean_before");
+    };
+    auto warned = [](const StageResult& r, const std::string& what) {
+        for (const std::string& w : r.diagnostics.warnings)
+            if (w.find(what) != std::string::npos) return true;
+        return false;
+    };
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    const Mesh femur = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    for (const Mesh* mesh : {&femur, &pig}) {
+        Pipeline p(*mesh);
+        ASSERT_TRUE(p.run_all());
+        const StageResult r = repair_map(*mesh, p.record(Stage::FixedQH).result.UV);
+        expect_valid(r);
+        EXPECT_EQ(warned(r, "more distorted"), rose(r));
+        EXPECT_EQ(rose(r), mesh == &femur);
+        EXPECT_FALSE(warned(r, "incomplete"));
+        RepairParams none;
+        none.scaf_iterations = 0;
+        const StageResult left = repair_map(*mesh, p.record(Stage::FixedQH).result.UV, none);
+        ASSERT_GT(left.metrics.flipped, 0);
+        EXPECT_TRUE(warned(left, "repair incomplete")) << left.diagnostics.warnings.size();
+    }
+}
+
 // A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's
 // 735 vertices (under half), but with its scaffold's moving vertices it would move 1,515, so at
 // local_share 0.5 the rounds stop there and SCAF solves the whole chart.

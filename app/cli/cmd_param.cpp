@@ -102,9 +102,9 @@ int cmd_param(int argc, char** argv) {
     // A stage that fell short (the repair left faults) still writes its map, but says so where a
     // user looks, not only in the report.
     for (int k = 0; k < kNumStages; ++k)
-        for (const std::string& note : pipeline.record(Stage(k)).result.diagnostics.notes)
-            if (pipeline.record(Stage(k)).state == StageState::Done && note.find("incomplete") != std::string::npos)
-                std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << note << "\n";
+        if (pipeline.record(Stage(k)).state == StageState::Done)
+            for (const std::string& w : pipeline.record(Stage(k)).result.diagnostics.warnings)
+                std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
     // Everything is computed and every output was checked writable; now write, each atomically.
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) {

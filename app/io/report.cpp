@@ -90,6 +90,7 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
         diags.push_back({{"kind", "boundary_self_intersections"}, {"count", d.boundary_crossings.size()}, {"face_pairs", pairs}});
     }
     for (const std::string& note : d.notes) diags.push_back({{"kind", "note"}, {"message", note}});
+    for (const std::string& w : d.warnings) diags.push_back({{"kind", "warning"}, {"message", w}});
     j["diagnostics"] = diags;
     return j;
 }

@@ -126,16 +126,15 @@ void notes_tooltip(const std::vector<std::string>& notes) {
     ImGui::EndTooltip();
 }
 
-// Notes that say a stage fell short ("repair incomplete: 975 faults remain"), where they are seen.
+// Where a stage fell short ("repair incomplete: 975 faults remain"), under the stage list.
 void shortfall_notes(const Document& d) {
     for (int k = 0; k < kNumStages; ++k) {
         if (d.records[k].state != StageState::Done) continue;
-        for (const std::string& note : d.records[k].result.diagnostics.notes)
-            if (note.find("incomplete") != std::string::npos) {
-                ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
-                ImGui::TextWrapped("%s: %s", kStageNames[k], note.c_str());
-                ImGui::PopStyleColor();
-            }
+        for (const std::string& w : d.records[k].result.diagnostics.warnings) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+            ImGui::TextWrapped("%s: %s", kStageNames[k], w.c_str());
+            ImGui::PopStyleColor();
+        }
     }
 }
 

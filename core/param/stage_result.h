@@ -15,6 +15,9 @@ struct StageDiagnostics {
     std::vector<int> degenerate_faces;  // zero-area or non-finite UV triangles
     std::vector<std::pair<int, int>> boundary_crossings;  // faces owning crossing boundary edges
     std::vector<std::string> notes;     // non-fatal findings, human-readable
+    // Where the stage fell short of its aim (a repair that left faults, or that made the other
+    // faces worse): the CLI prints these and the viewer shows them, beside the map it still gives.
+    std::vector<std::string> warnings;
 };
 
 struct StageResult {

@@ -154,6 +154,7 @@ struct Pipeline::Impl {
             const StageDiagnostics notes = result.diagnostics;
             result.diagnostics = diagnose(original_disk(), result.UV, &result.metrics);
             result.diagnostics.notes.insert(result.diagnostics.notes.begin(), notes.notes.begin(), notes.notes.end());
+            result.diagnostics.warnings = notes.warnings;
         }
         rec.metrics = result.metrics;
         rec.result = std::move(result);

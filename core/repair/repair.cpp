@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <future>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -760,7 +761,16 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
                 {"unflipped_area_log_abs_mean_after", now.area_log_abs_mean}};
     r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
                                   std::to_string(after) + "; " + log);
-    if (after > 0) r.diagnostics.notes.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
+    if (after > 0) r.diagnostics.warnings.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
+    // A valid map is returned even when the rest paid for it (the rejection rule is only for
+    // blow-ups), but the user is told (measured: femur, SCAF from a Tutte start whose smallest
+    // triangles have det J ~ 1e-24, qc_mean 2.06 -> 14.7).
+    if (now.qc_mean > 1.1 * was.qc_mean || now.area_log_abs_mean > 1.1 * was.area_log_abs_mean) {
+        std::ostringstream w;
+        w << std::setprecision(4) << "repair made the faces that needed none more distorted: qc_mean " << was.qc_mean
+          << " -> " << now.qc_mean << ", area_log_abs_mean " << was.area_log_abs_mean << " -> " << now.area_log_abs_mean;
+        r.diagnostics.warnings.push_back(w.str());
+    }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }
