@@ -626,6 +626,10 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
     UntangleParams params;
     params.lambda = in.params.polish_area_weight;
     params.max_outer = 1;
+    // Measured on README "Valid layouts": lion 2.0 -> 1.5 s, pig 0.08 -> 0.05 s,
+    // elephant-with-holes 0.62 -> 0.49 s, the maps the same to 3-4 digits. Not in the rounds:
+    // there it changed the refined bunny's path from 4 local rounds (3.3 s) to SCAF (10.6 s).
+    params.stale_steps = 4;
     params.keep_going = [&] { return permission.keep_going(); };
     RowMatrix2d X = a.X;  // chart and fan centres
     double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);

@@ -227,40 +227,66 @@ struct NewtonResult {
     int iterations;
 };
 
+// Backtracking (Armijo) along d from x at energy e, halving the step up to `tries` times; the
+// step must also be admissible. On success x_new and e_new hold the point taken.
+bool line_search(const Energy& energy, const Eigen::VectorXd& x, double e, const Eigen::VectorXd& g,
+                 const Eigen::VectorXd& d, int tries, const UntangleParams& params, Eigen::VectorXd& x_new,
+                 double& e_new) {
+    const double slope = d.dot(g);
+    if (!(slope < 0) || !d.allFinite()) return false;
+    double step = 1.0;
+    for (int k = 0; k < tries; ++k, step *= 0.5) {
+        x_new = x + step * d;
+        e_new = energy.evaluate(x_new, nullptr, nullptr);
+        if (std::isfinite(e_new) && e_new <= e + 1e-4 * step * slope &&
+            (!params.admissible || params.admissible(energy.X)))  // evaluate() left x_new in X
+            return true;
+    }
+    return false;
+}
+
+// A Newton step at x with the Hessian assembled and factored there; g receives the gradient.
+bool newton_step(const Energy& energy, Hessian& hessian, const Eigen::VectorXd& x, double e, Eigen::VectorXd& g,
+                 const UntangleParams& params, Eigen::VectorXd& x_new, double& e_new) {
+    Eigen::SparseMatrix<double>& H = hessian.H;
+    energy.evaluate(x, &g, &hessian);
+    Eigen::VectorXd diagonal(H.rows());
+    for (int i = 0; i < H.rows(); ++i) diagonal[i] = H.valuePtr()[hessian.diagonal[i]];
+    const double scale = std::max(1e-300, diagonal.cwiseAbs().maxCoeff());
+    // A ridge keeps the projected (semi-definite) Hessian factorable; it grows when the step
+    // fails (badly scaled meshes), ending near scaled gradient descent.
+    for (double ridge = 1e-8; ridge < 1e4; ridge *= 1e3) {
+        for (int i = 0; i < H.rows(); ++i) H.valuePtr()[hessian.diagonal[i]] = diagonal[i] + ridge * scale;
+        hessian.solver.factorize(H);
+        if (hessian.solver.info() == Eigen::Success &&
+            line_search(energy, x, e, g, hessian.solver.solve(-g), 30, params, x_new, e_new))
+            return true;
+    }
+    return false;
+}
+
 // Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
 // relative energy test would stop early where a few tiny inverted triangles carry a negligible
 // share of the energy. With none inverted (eps at the barrier) it does stop on the energy.
 NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::VectorXd& x, int max_iterations,
                              double length, const UntangleParams& params) {
-    Eigen::VectorXd g(x.size());
-    Eigen::SparseMatrix<double>& H = hessian.H;
+    Eigen::VectorXd g(x.size()), x_new;
     NewtonResult r{energy.evaluate(x, nullptr, nullptr), 0};
+    const bool barrier = energy.eps <= kBarrierEps;
+    int stale = params.stale_steps;  // no factor at this eps yet
     for (; r.iterations < max_iterations; ++r.iterations) {
         // Asked between steps too: on a large chart one step takes seconds.
         if (r.iterations > 0 && params.keep_going && !params.keep_going()) break;
-        energy.evaluate(x, &g, &hessian);
-        Eigen::VectorXd diagonal(H.rows());
-        for (int i = 0; i < H.rows(); ++i) diagonal[i] = H.valuePtr()[hessian.diagonal[i]];
-        const double scale = std::max(1e-300, diagonal.cwiseAbs().maxCoeff());
-        // A ridge keeps the projected (semi-definite) Hessian factorable; it grows when the
-        // step fails (badly scaled meshes), ending near scaled gradient descent.
-        bool accepted = false;
         double e_new = r.energy;
-        Eigen::VectorXd x_new;
-        for (double ridge = 1e-8; ridge < 1e4 && !accepted; ridge *= 1e3) {
-            for (int i = 0; i < H.rows(); ++i) H.valuePtr()[hessian.diagonal[i]] = diagonal[i] + ridge * scale;
-            hessian.solver.factorize(H);
-            if (hessian.solver.info() != Eigen::Success) continue;
-            const Eigen::VectorXd d = hessian.solver.solve(-g);
-            const double slope = d.dot(g);
-            if (!(slope < 0) || !d.allFinite()) continue;
-            double step = 1.0;
-            for (int tries = 0; tries < 30 && !accepted; ++tries, step *= 0.5) {
-                x_new = x + step * d;
-                e_new = energy.evaluate(x_new, nullptr, nullptr);
-                accepted = std::isfinite(e_new) && e_new <= r.energy + 1e-4 * step * slope &&
-                           (!params.admissible || params.admissible(energy.X));  // evaluate() left x_new in X
-            }
+        bool accepted = false;
+        if (barrier && stale < params.stale_steps) {  // the last factor, while it gives steps
+            ++stale;
+            energy.evaluate(x, &g, nullptr);
+            accepted = line_search(energy, x, r.energy, g, hessian.solver.solve(-g), 3, params, x_new, e_new);
+        }
+        if (!accepted) {
+            stale = 0;
+            accepted = newton_step(energy, hessian, x, r.energy, g, params, x_new, e_new);
         }
         if (!accepted) break;
         const double moved = (x_new - x).lpNorm<Eigen::Infinity>();
@@ -270,7 +296,7 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         // With every triangle positive (eps at the barrier) the energy says it all, and a step
         // that lowers it by under 1e-6 ends the run (measured: lion's repair 3.4-4.7 s -> 2.3-3.2 s,
         // mech-holes-shark 2.0-2.6 -> 1.5 s, README "Valid layouts" unchanged to 4 digits).
-        if (moved <= 1e-12 * length || (energy.eps <= kBarrierEps && drop <= 1e-6 * e_new)) {
+        if (moved <= 1e-12 * length || (barrier && drop <= 1e-6 * e_new)) {
             ++r.iterations;
             break;
         }

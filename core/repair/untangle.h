@@ -37,6 +37,11 @@ struct UntangleParams {
     int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
+    // At the barrier, how many Newton steps in a row may reuse the last factored Hessian before
+    // it is rebuilt (a step it gives must pass the line search within 3 halvings, else the
+    // Hessian is rebuilt at once). The directions stay descent directions, as the factor is
+    // positive definite; what changes is only where the minimisation goes on the way.
+    int stale_steps = 0;
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
