@@ -291,7 +291,7 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     EXPECT_LT(v.at("unflipped_qc_mean_after"), v.at("unflipped_qc_mean_before"));
     std::string notes;
     for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
-    EXPECT_NE(notes.find("whole chart (SCAF from Tutte)"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("whole chart (SCAF from Tutte"), std::string::npos) << notes;
     // Solved from scratch, the map is moved onto the input (over the vertices of the faces that
     // were not flipped): same centroid, no rotation left between them.
     const StageDiagnostics in = diagnose(pig, UV);
@@ -322,7 +322,7 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
 
 // Whatever the repair gives back, the user must hear of a shortfall: faults left, or the faces
 // that needed no repair made more than 10% worse. femur's stage-0 squeeze (METHOD.md) leaves
-// fixed-qh at area_log_abs_mean 4.1, and SCAF from Tutte's embedding (smallest det J ~ 1e-24)
+// fixed-qh at area_log_abs_mean 4.1, and SCAF from Tutte's embedding (smallest det J 4e-20)
 // ends valid but at qc_mean 14.7; pig's SCAF map is less distorted than its input.
 TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
     auto rose = [](const StageResult& r) {
@@ -369,7 +369,7 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     const std::string& note = r.diagnostics.notes.front();
     EXPECT_NE(note.find("round 2 would move"), std::string::npos) << note;
     EXPECT_EQ(note.find("round 2:"), std::string::npos) << note;
-    EXPECT_NE(note.find("whole chart (SCAF from Tutte)"), std::string::npos) << note;
+    EXPECT_NE(note.find("whole chart (SCAF from Tutte"), std::string::npos) << note;
 }
 
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a

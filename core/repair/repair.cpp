@@ -615,13 +615,21 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
     return p;
 }
 
+struct WholeChart {
+    RowMatrix2d UV;              // in the input's orientation
+    int scaffolds = 0;           // scaffold rebuilds taken
+    double start_min_det = 0.0;  // smallest det J of Tutte's start: how squeezed SCAF begins
+};
+
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
 // 2017) on the whole chart from tutte_chart(). Each iteration re-triangulates the outside
 // (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
 // stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
-// after 27 iterations, 20 reach 1.18 in 5). Returns the map in the input's orientation.
-RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations) {
+// after 27 iterations, 20 reach 1.18 in 5).
+WholeChart whole_chart(const Setup& in, Permission& permission) {
     const Augmented a = tutte_chart(in);
+    WholeChart w;
+    w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
     params.lambda = in.params.polish_area_weight;
@@ -633,7 +641,7 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
     params.keep_going = [&] { return permission.keep_going(); };
     RowMatrix2d X = a.X;  // chart and fan centres
     double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);
-    for (iterations = 0; iterations < in.params.scaf_iterations && permission.keep_going(); ++iterations) {
+    for (; w.scaffolds < in.params.scaf_iterations && permission.keep_going(); ++w.scaffolds) {
         const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
         if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
         const UntangleProblem p = with_scaffold(a.problem, sc, in.params.scaffold_weight);
@@ -650,9 +658,9 @@ RowMatrix2d whole_chart(const Setup& in, Permission& permission, int& iterations
         energy = e;
         if (settled) break;
     }
-    RowMatrix2d candidate = X.topRows(in.mesh.num_vertices());
-    candidate.col(0) *= in.sign;
-    return candidate;
+    w.UV = X.topRows(in.mesh.num_vertices());
+    w.UV.col(0) *= in.sign;
+    return w;
 }
 
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
@@ -686,17 +694,21 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
 }
 
 void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
-    int iterations = 0;
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
-    const RowMatrix2d X = aligned(in.mesh, whole_chart(in, permission, iterations), input, in.kept);
+    const WholeChart w = whole_chart(in, permission);
+    const RowMatrix2d X = aligned(in.mesh, w.UV, input, in.kept);
     if (permission.cancelled()) throw CancelledError("repaired: cancelled");
     DistortionSummary summary;
     StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
     const double area = summary_on(in.mesh, X, in.kept).area_log_abs_mean;
     const bool distorted = area > std::max(2.0 * in.kept_area, in.kept_area + 0.5);
-    log += "whole chart (SCAF from Tutte): " + std::to_string(iterations) + " scaffolds, " +
-           std::to_string(fault_count(d)) + " faults left" + (distorted ? " (rejected: blown up)" : "") + "; ";
+    // A start squeezed to det J 4e-20 (femur) leaves Newton no room; the note says so.
+    std::ostringstream note;
+    note << "whole chart (SCAF from Tutte, smallest det J " << std::setprecision(2) << w.start_min_det
+         << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
+         << (distorted ? " (rejected: blown up)" : "") << "; ";
+    log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;
     const int fans = int(in.boundary.loops.size()) - 1;
     best = {fault_count(d), X, std::move(d), summary, in.mesh.num_vertices() + fans, "", nullptr};
@@ -768,7 +780,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     if (after > 0) r.diagnostics.warnings.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
     // A valid map is returned even when the rest paid for it (the rejection rule is only for
     // blow-ups), but the user is told (measured: femur, SCAF from a Tutte start whose smallest
-    // triangles have det J ~ 1e-24, qc_mean 2.06 -> 14.7).
+    // triangles have det J 4e-20, qc_mean 2.06 -> 14.7).
     if (now.qc_mean > 1.1 * was.qc_mean || now.area_log_abs_mean > 1.1 * was.area_log_abs_mean) {
         std::ostringstream w;
         w << std::setprecision(4) << "repair made the faces that needed none more distorted: qc_mean " << was.qc_mean
