@@ -109,6 +109,39 @@ TEST(Untangle, FoldedGridBecomesPositive) {
     EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+// Newton steps from an old factor (UntangleParams::stale_steps) must reach the minimum the
+// fresh ones reach: a squeezed but valid grid whose references are the grid itself goes back to
+// the grid either way.
+TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
+    const int n = 12;
+    const Mesh g = grid(n, n);
+    UntangleProblem p;
+    p.F = g.F;
+    const RowMatrix2d flat = planar_uv(g);
+    for (int f = 0; f < g.num_faces(); ++f) {
+        Eigen::Matrix2d E;
+        E.col(0) = (flat.row(g.F(f, 1)) - flat.row(g.F(f, 0))).transpose();
+        E.col(1) = (flat.row(g.F(f, 2)) - flat.row(g.F(f, 0))).transpose();
+        p.ref_inverse.push_back(E.inverse());
+    }
+    p.weight = Eigen::VectorXd::Constant(g.num_faces(), 1.0);
+    p.free.assign(g.num_vertices(), 0);
+    for (int i = 1; i < n; ++i)
+        for (int j = 1; j < n; ++j) p.free[grid_vertex(n, i, j)] = 1;
+    RowMatrix2d start = flat;  // squeezed towards one corner: valid, far from the minimum
+    for (int v = 0; v < g.num_vertices(); ++v)
+        if (p.free[v]) start.row(v) = start.row(v).array().pow(3.0).matrix();
+    ASSERT_GT(jacobian_determinants(p, start).minCoeff(), 0.0);
+    for (const int stale : {0, 4}) {
+        RowMatrix2d X = start;
+        UntangleParams params;
+        params.stale_steps = stale;
+        const UntangleResult r = untangle(p, X, params);
+        EXPECT_TRUE(r.untangled);
+        EXPECT_LT((X - flat).cwiseAbs().maxCoeff(), 1e-6) << "stale_steps " << stale;
+    }
+}
+
 TEST(Repair, KnownFoldIsRepairedLocally) {
     const int n = 16;
     const Mesh g = grid(n, n);

@@ -278,7 +278,7 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         // Asked between steps too: on a large chart one step takes seconds.
         if (r.iterations > 0 && params.keep_going && !params.keep_going()) break;
         double e_new = r.energy;
-        bool accepted = false;
+        bool accepted = false, fresh = false;
         if (barrier && stale < params.stale_steps) {  // the last factor, while it gives steps
             ++stale;
             energy.evaluate(x, &g, nullptr);
@@ -286,7 +286,7 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         }
         if (!accepted) {
             stale = 0;
-            accepted = newton_step(energy, hessian, x, r.energy, g, params, x_new, e_new);
+            fresh = accepted = newton_step(energy, hessian, x, r.energy, g, params, x_new, e_new);
         }
         if (!accepted) break;
         const double moved = (x_new - x).lpNorm<Eigen::Infinity>();
@@ -295,8 +295,9 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         r.energy = e_new;
         // With every triangle positive (eps at the barrier) the energy says it all, and a step
         // that lowers it by under 1e-6 ends the run (measured: lion's repair 3.4-4.7 s -> 2.3-3.2 s,
-        // mech-holes-shark 2.0-2.6 -> 1.5 s, README "Valid layouts" unchanged to 4 digits).
-        if (moved <= 1e-12 * length || (barrier && drop <= 1e-6 * e_new)) {
+        // mech-holes-shark 2.0-2.6 -> 1.5 s, README "Valid layouts" unchanged to 4 digits). Only
+        // a fresh Newton step tells: one from an old factor may just be a poor direction.
+        if (moved <= 1e-12 * length || (barrier && (fresh || params.stale_steps == 0) && drop <= 1e-6 * e_new)) {
             ++r.iterations;
             break;
         }
