@@ -319,13 +319,13 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
 }
 
 // A repair that fell short still writes its map (exit 0) but says so on stderr and in the report
-// (femur: valid, but the other faces end more distorted; Repair.WarnsOfFaultsLeftAndOfWorseDistortion).
+// (femur: SCAF from a squeezed Tutte start is rejected, and faults remain; README "Valid layouts").
 TEST(Cli, RepairShortfallIsAWarning) {
     const std::string d = temp_dir();
     const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d + "/f.obj --report " +
                                 d + "/f.json");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("bfree: warning: " + data_path("femur.off") + ": repaired: repair made the faces"),
+    EXPECT_NE(r.err.find("bfree: warning: " + data_path("femur.off") + ": repaired: repair incomplete: "),
               std::string::npos)
         << r.err;
     const auto j = nlohmann::json::parse(read_text(d + "/f.json"));

@@ -9,6 +9,7 @@
 #include "core/cut/cut_check.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mesh/validate.h"
+#include "core/pipeline/pipeline.h"
 
 #include <cmath>
 
@@ -122,6 +123,30 @@ TEST(AutoCut, TorusAndGenusThreeMeshesBecomeDisks) {
         EXPECT_NE(cut.method.find("3 handles"), std::string::npos);
         expect_valid_disk_cut(m, cut.edges);
     }
+}
+
+// A genus-2 femur: its two handles are cut near one end, and the loops alone leave the long
+// shaft uncut, which stage 0 squeezes (fixed-qh area_log_abs_mean 4.1). The branches out to the
+// far extremities open it (0.55). Asked for, the count is what the user gave.
+TEST(AutoCut, BranchesOpenTheProtrusionsTheHandleLoopsMiss) {
+    const Mesh femur = read_mesh(data("femur.off")).mesh;
+    ASSERT_EQ(inspect(femur).genus, 2);
+    const AutoCut cut = auto_cut(femur);
+    expect_valid_disk_cut(femur, cut.edges);
+    EXPECT_NE(cut.method.find("branch"), std::string::npos) << cut.method;
+    auto area = [&](const EdgeList& edges) {
+        Pipeline p(cut_along_edges(femur, edges).mesh);
+        EXPECT_TRUE(p.run_all());
+        return p.record(Stage::FixedQH).metrics.area_log_abs_mean;
+    };
+    const double loops_only = area(handle_cut(femur)), with_branches = area(cut.edges);
+    EXPECT_GT(loops_only, 2.0);
+    EXPECT_LT(with_branches, 0.25 * loops_only);
+    const AutoCut three = auto_cut(femur, {3, false});
+    EXPECT_NE(three.method.find("3 branches"), std::string::npos) << three.method;
+    expect_valid_disk_cut(femur, three.edges);
+    // A mesh without protrusions far from its loops gets none.
+    EXPECT_EQ(auto_cut(torus(24, 12)).method.find("branch"), std::string::npos);
 }
 
 TEST(AutoCut, AnnulusIsJoinedAndHolesAreKeptUnlessAsked) {

@@ -246,7 +246,7 @@ TEST(Repair, RealMeshesEndValid) {
 // vertices, so by default the whole chart would be SCAF's).
 RepairParams local_only() {
     RepairParams r;
-    r.local_share = std::numeric_limits<double>::infinity();  // rounds never stop for size
+    r.local_share = r.moving_share = std::numeric_limits<double>::infinity();  // rounds never stop for size
     r.scaf_iterations = 0;
     return r;
 }
@@ -354,9 +354,9 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
 }
 
 // Whatever the repair gives back, the user must hear of a shortfall: faults left, or the faces
-// that needed no repair made more than 10% worse. femur's stage-0 squeeze (METHOD.md) leaves
-// fixed-qh at area_log_abs_mean 4.1, and SCAF from Tutte's embedding (smallest det J 4e-20)
-// ends valid but at qc_mean 14.7; pig's SCAF map is less distorted than its input.
+// that needed no repair made more than 10% worse. pig's rounds alone without the polish reopen
+// its holes at the cost of the faces around them (PolishBringsReopenedHolesBackToTheSurface);
+// its default repair is less distorted than its input; without SCAF its faults stay.
 TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
     auto rose = [](const StageResult& r) {
         std::map<std::string, double> v(r.values.begin(), r.values.end());
@@ -368,28 +368,30 @@ TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
             if (w.find(what) != std::string::npos) return true;
         return false;
     };
-    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
-    const Mesh femur = cut_along_edges(closed, auto_cut(closed).edges).mesh;
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
-    for (const Mesh* mesh : {&femur, &pig}) {
-        Pipeline p(*mesh);
-        ASSERT_TRUE(p.run_all());
-        const StageResult r = repair_map(*mesh, p.record(Stage::FixedQH).result.UV);
-        expect_valid(r);
-        EXPECT_EQ(warned(r, "more distorted"), rose(r));
-        EXPECT_EQ(rose(r), mesh == &femur);
-        EXPECT_FALSE(warned(r, "incomplete"));
-        RepairParams none;
-        none.scaf_iterations = 0;
-        const StageResult left = repair_map(*mesh, p.record(Stage::FixedQH).result.UV, none);
-        ASSERT_GT(left.metrics.flipped, 0);
-        EXPECT_TRUE(warned(left, "repair incomplete")) << left.diagnostics.warnings.size();
-    }
+    Pipeline p(pig);
+    ASSERT_TRUE(p.run_all());
+    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    RepairParams unpolished = local_only();
+    unpolished.polish = false;
+    RepairParams none;
+    none.scaf_iterations = 0;
+    const StageResult worse = repair_map(pig, UV, unpolished), fine = repair_map(pig, UV), left = repair_map(pig, UV, none);
+    expect_valid(worse);
+    expect_valid(fine);
+    EXPECT_TRUE(rose(worse));
+    EXPECT_FALSE(rose(fine));
+    EXPECT_TRUE(warned(worse, "more distorted"));
+    EXPECT_FALSE(warned(fine, "more distorted"));
+    EXPECT_FALSE(warned(worse, "incomplete") || warned(fine, "incomplete"));
+    ASSERT_GT(left.metrics.flipped, 0);
+    EXPECT_TRUE(warned(left, "repair incomplete: "));
 }
 
 // A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's
-// 735 vertices (under half), but with its scaffold's moving vertices it would move 1,515, so at
-// local_share 0.5 the rounds stop there and SCAF solves the whole chart.
+// 735 vertices (under half), but with its scaffold's moving vertices it would move 1,515, more
+// than the chart has, so at local_share 0.5 and moving_share 1 the rounds stop there and SCAF
+// solves the whole chart.
 TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     const Mesh closed = read_mesh(test::data_path("anchor.off")).mesh;
     const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
@@ -397,6 +399,7 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     ASSERT_TRUE(p.run_all());
     RepairParams half;
     half.local_share = 0.5;
+    half.moving_share = 1.0;
     const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, half);
     expect_valid(r);
     const std::string& note = r.diagnostics.notes.front();

@@ -201,7 +201,7 @@ void App::apply_cut_action(const Action& a) {
             case Action::Type::Undo: if (!d.cut.undo()) return; break;
             case Action::Type::Redo: if (!d.cut.redo()) return; break;
             case Action::Type::ClearCut: d.cut.clear(); break;
-            case Action::Type::AutoCut: auto_cut(d, a.index); log("auto cut with " + std::to_string(a.index) + " landmarks"); break;
+            case Action::Type::AutoCut: log("auto cut: " + auto_cut(d, a.index)); break;
             default: return;
         }
     } catch (const std::exception& e) {

@@ -81,12 +81,13 @@ void save_cut(const Document& doc, const std::string& path) {
     write_file_atomic(path, [&](std::ostream& out) { out << text; });
 }
 
-void auto_cut(Document& doc, int landmarks) {
-    // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles,
-    // an annulus's hole joined to the outer loop.
+std::string auto_cut(Document& doc, int landmarks) {
+    // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles and
+    // branches to far extremities, an annulus's hole joined to the outer loop.
     const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, false});
     doc.cut.set(cut.paths, cut.landmarks);
     cut_changed(doc);
+    return cut.method;
 }
 
 void cut_changed(Document& doc) {

@@ -48,8 +48,8 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
 void load_cut(Document& doc, const std::string& path);
 // Writes the cut as an edge list. Throws IoError.
 void save_cut(const Document& doc, const std::string& path);
-// Replaces the cut by a landmark tree (closed meshes).
-void auto_cut(Document& doc, int landmarks);
+// Replaces the cut by bfree::auto_cut's (landmarks 0: chosen from the shape); returns how it cut.
+std::string auto_cut(Document& doc, int landmarks);
 // After any change of doc.cut: topology check and seam colours.
 void cut_changed(Document& doc);
 

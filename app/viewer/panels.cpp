@@ -266,7 +266,9 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Button("Auto cut")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-90);
-    ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 2, 12);
+    // 0 lets the shape choose (AutoCutOptions::landmarks); 1 means nothing, so it reads as auto too.
+    ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 0, 12, view.auto_cut_landmarks < 2 ? "auto" : "%d");
+    if (view.auto_cut_landmarks == 1) view.auto_cut_landmarks = 0;
     ImGui::SetNextItemWidth(-112);
     ImGui::InputText("##cutfile", &view.cut_path);
     ImGui::SameLine();

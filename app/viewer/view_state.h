@@ -52,7 +52,7 @@ struct ViewState {
 
     bool cut_tool = false;        // clicks on the surface pick cut vertices
     bool auto_run = true;         // re-run the pipeline after a cut or option edit
-    int auto_cut_landmarks = 5;
+    int auto_cut_landmarks = 0;  // 0: chosen from the shape
     int hovered_vertex = -1;
     std::vector<int> preview_path;  // last pick -> hovered vertex
     // Topology the cut would have with the preview committed, checked once the mouse rests

@@ -79,7 +79,35 @@ std::vector<std::vector<int>> join_loops(const Mesh& mesh) {
     return paths;
 }
 
+// Graph diameter estimate: the distance from the vertex farthest from vertex 0 to its own farthest.
+double diameter_estimate(const EdgeGraph& graph) {
+    const std::vector<double> d = graph.distances({farthest(graph.distances({0}))});
+    return d[farthest(d)];
+}
+
 }  // namespace
+
+std::vector<std::vector<int>> extremity_branches(const Mesh& mesh, const EdgeList& cut, int count) {
+    const EdgeGraph graph(mesh);
+    const double diameter = diameter_estimate(graph);
+    std::vector<char> in_cut = boundary_mask(mesh);  // a boundary loop opens the surface as a cut does
+    for (int k = 0; k < cut.rows(); ++k) in_cut[cut(k, 0)] = in_cut[cut(k, 1)] = 1;
+    std::vector<int> sources;
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+        if (in_cut[v]) sources.push_back(v);
+    std::vector<std::vector<int>> branches;
+    while (!sources.empty() && int(branches.size()) < (count > 0 ? count : 12)) {
+        const std::vector<double> d = graph.distances(sources);
+        const int v = farthest(d);
+        if (count == 0 && !(d[v] >= 0.4 * diameter)) break;
+        std::vector<int> path = graph.shortest_path_to_any(v, in_cut);
+        if (path.size() < 2) break;
+        for (int u : path)
+            if (!in_cut[u]) in_cut[u] = 1, sources.push_back(u);
+        branches.push_back(std::move(path));
+    }
+    return branches;
+}
 
 int default_landmark_count(const Mesh& mesh) {
     const EdgeGraph graph(mesh);
@@ -203,6 +231,15 @@ AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
         cut.edges = handle_cut(mesh);
         for (int k = 0; k < cut.edges.rows(); ++k) cut.paths.push_back({cut.edges(k, 0), cut.edges(k, 1)});
         steps.push_back("tree-cotree cut through " + std::to_string(r.genus) + (r.genus == 1 ? " handle" : " handles"));
+        // The loops alone leave long protrusions uncut, and stage 0 squeezes them (METHOD.md's
+        // first failure mode): femur's fixed-qh area_log_abs_mean 4.10 -> 0.55 with branches.
+        const std::vector<std::vector<int>> branches = extremity_branches(mesh, cut.edges, options.landmarks);
+        if (!branches.empty()) {
+            cut.paths.insert(cut.paths.end(), branches.begin(), branches.end());
+            cut.edges = concat(cut.edges, polyline_edges(branches));
+            steps.push_back(std::to_string(branches.size()) + (branches.size() == 1 ? " branch" : " branches") +
+                            " out to far extremities");
+        }
     }
     const CutMesh opened = cut_along_edges(mesh, cut.edges);
     const int loops = static_cast<int>(inspect(opened.mesh).boundary_loops.size());

@@ -405,12 +405,11 @@ class Rounds {
         // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
         Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
                               scaffold, rounds_without_gain_ >= 1, in_.params);
-        // A round that would move this many vertices is no longer local: the whole chart is
-        // SCAF's (whole_chart()). Moving scaffold vertices count too, as each costs what a chart
-        // vertex does (measured on turbine: rounds 2 and 3 moved 8.2K-9.5K of chart and scaffold
-        // against a 10.1K-vertex chart and took 6 s each; SCAF alone took 5.7 s, the same map).
+        // A round this large is no longer local: the whole chart is SCAF's (whole_chart()).
+        // Moving scaffold vertices count as well, as each costs what a chart vertex does.
         const int moving = int(std::count(a.problem.free.begin(), a.problem.free.end(), 1));
-        if (moving > in_.params.local_share * mesh.num_vertices()) {
+        if (a.free_chart > in_.params.local_share * mesh.num_vertices() ||
+            moving > in_.params.moving_share * mesh.num_vertices()) {
             log_ << "round " << round_ << " would move " << moving << " vertices (" << a.free_chart << " of the chart's "
                  << mesh.num_vertices() << "): left to the whole chart; ";
             finished_ = true;

@@ -27,8 +27,9 @@
 // lion 0.83 -> 0.58 (input 0.70), mech-holes-shark 0.83 -> 0.75 (0.70), pig 1.11 -> 0.94
 // (0.92), elephant-with-holes 0.42 -> 0.34 (0.32, qc_mean 2.18 -> 1.77 against 1.62).
 //
-// WHOLE CHART: rounds are for local faults. One that would move more vertices (chart, fans and
-// scaffold) than local_share of the chart's stops the rounds, and so does a last round with faults left. Then SCAF
+// WHOLE CHART: rounds are for local faults. One that would free more than local_share of the
+// chart's vertices, or move more than moving_share of that count (chart, fans and scaffold
+// together), stops the rounds, and so does a last round with faults left. Then SCAF
 // (Jiang, Schaefer, Jin, Panozzo 2017) maps the whole chart, hole fans included. It starts from
 // Tutte's embedding with the outer loop on a circle, every face aiming for its 3D shape; each
 // iteration re-triangulates the outside (triangulate_exterior in core/repair/scaffold.h) and
@@ -50,10 +51,14 @@ struct RepairParams {
     double scaffold_weight = 1e-3;
     // Once valid, the freed region aims for its 3D shape instead of its input shape (POLISH below).
     bool polish = true;
-    // A round that would move more vertices (its scaffold's included) than this share of the
-    // chart's is not local any more: the rounds stop, and SCAF solves the whole chart (see
-    // repair.h, "WHOLE CHART").
+    // A round that would free more than this share of the chart's vertices is not local any
+    // more: the rounds stop, and SCAF solves the whole chart (see repair.h, "WHOLE CHART").
     double local_share = 0.25;
+    // The same for everything a round moves: chart, fans and scaffold. Measured: turbine's
+    // rounds 2 and 3 would move 8.2K-8.6K vertices against a 10.1K-vertex chart and took 6 s
+    // each, SCAF alone 5.7 s for the same map; elk's second round moves 749 of 1,723 (43%) and
+    // stays within 1% of its input, where SCAF's map has qc_mean +27% (at 0.25 it went there).
+    double moving_share = 0.5;
     int scaf_iterations = 100;  // scaffold rebuilds at most; 0: no whole-chart solve
     // The polish's area term against its angle term (UntangleParams::lambda). Measured on README
     // "Valid layouts", unflipped faces' qc_mean / area_log_abs_mean against the input's:
