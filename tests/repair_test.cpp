@@ -85,36 +85,11 @@ TEST(Untangle, AnalyticHessianMatchesFiniteDifferences) {
     }
 }
 
-TEST(Untangle, FoldedGridBecomesPositive) {
-    const Mesh g = grid(6, 6);
-    UntangleProblem p;
-    p.F = g.F;
-    RowMatrix2d X = planar_uv(g);
-    for (int f = 0; f < g.num_faces(); ++f) {
-        Eigen::Matrix2d E;
-        E.col(0) = (X.row(g.F(f, 1)) - X.row(g.F(f, 0))).transpose();
-        E.col(1) = (X.row(g.F(f, 2)) - X.row(g.F(f, 0))).transpose();
-        p.ref_inverse.push_back(E.inverse());
-    }
-    p.weight = Eigen::VectorXd::Constant(g.num_faces(), 1.0);
-    p.free.assign(g.num_vertices(), 0);
-    for (int i = 1; i < 6; ++i)
-        for (int j = 1; j < 6; ++j) p.free[grid_vertex(6, i, j)] = 1;
-    X.row(grid_vertex(6, 3, 3)) << 0.95, 0.9;  // far across its neighbours: a fold
-    ASSERT_LT(jacobian_determinants(p, X).minCoeff(), 0.0);
-    const UntangleResult r = untangle(p, X);
-    EXPECT_TRUE(r.untangled);
-    EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0);
-    // With every reference the original grid, the minimum is the grid itself.
-    EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
-}
+namespace {
 
-// Newton steps from an old factor (UntangleParams::stale_steps) must reach the minimum the
-// fresh ones reach: a squeezed but valid grid whose references are the grid itself goes back to
-// the grid either way.
-TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
-    const int n = 12;
-    const Mesh g = grid(n, n);
+// The n-by-n grid as an untangling problem: each triangle's reference is its own flat shape,
+// the interior free, the border fixed. So the minimum is the flat grid itself.
+UntangleProblem grid_problem(const Mesh& g, int n) {
     UntangleProblem p;
     p.F = g.F;
     const RowMatrix2d flat = planar_uv(g);
@@ -128,6 +103,30 @@ TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
     p.free.assign(g.num_vertices(), 0);
     for (int i = 1; i < n; ++i)
         for (int j = 1; j < n; ++j) p.free[grid_vertex(n, i, j)] = 1;
+    return p;
+}
+
+}  // namespace
+
+TEST(Untangle, FoldedGridBecomesPositive) {
+    const Mesh g = grid(6, 6);
+    const UntangleProblem p = grid_problem(g, 6);
+    RowMatrix2d X = planar_uv(g);
+    X.row(grid_vertex(6, 3, 3)) << 0.95, 0.9;  // far across its neighbours: a fold
+    ASSERT_LT(jacobian_determinants(p, X).minCoeff(), 0.0);
+    const UntangleResult r = untangle(p, X);
+    EXPECT_TRUE(r.untangled);
+    EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0);
+    EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+// Newton steps from an old factor (UntangleParams::stale_steps) must reach the minimum the
+// fresh ones reach: a squeezed but valid grid goes back to the flat grid either way.
+TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
+    const int n = 12;
+    const Mesh g = grid(n, n);
+    const UntangleProblem p = grid_problem(g, n);
+    const RowMatrix2d flat = planar_uv(g);
     RowMatrix2d start = flat;  // squeezed towards one corner: valid, far from the minimum
     for (int v = 0; v < g.num_vertices(); ++v)
         if (p.free[v]) start.row(v) = start.row(v).array().pow(3.0).matrix();
@@ -242,6 +241,13 @@ TEST(Repair, RealMeshesEndValid) {
     }
 }
 
+// The paper's last stage on `mesh` (pig's: 222 flips, its holes collapsed).
+RowMatrix2d fixed_qh_map(const Mesh& mesh) {
+    Pipeline p(mesh);
+    EXPECT_TRUE(p.run_all());
+    return p.record(Stage::FixedQH).result.UV;
+}
+
 // Rounds only, however large their regions grow (pig's first region holds 375 of its 468
 // vertices, so by default the whole chart would be SCAF's).
 RepairParams local_only() {
@@ -256,9 +262,7 @@ RepairParams local_only() {
 // runs give the same map to the bit.
 TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
-    Pipeline p(pig);
-    ASSERT_TRUE(p.run_all());
-    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const RowMatrix2d UV = fixed_qh_map(pig);
     const StageResult first = repair_map(pig, UV, local_only());
     expect_valid(first);
     const std::string& note = first.diagnostics.notes.back();
@@ -291,9 +295,7 @@ TEST(Repair, ValidButBlownUpRoundIsRejected) {
 // the input's area distortion.
 TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
-    Pipeline p(pig);
-    ASSERT_TRUE(p.run_all());
-    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const RowMatrix2d UV = fixed_qh_map(pig);
     RepairParams plain = local_only();
     plain.polish = false;
     const StageResult kept = repair_map(pig, UV, plain), polished = repair_map(pig, UV, local_only());
@@ -314,9 +316,7 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
 // everywhere (measured: 0.92 -> 0.76, qc 8.8 -> 2.2).
 TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
-    Pipeline p(pig);
-    ASSERT_TRUE(p.run_all());
-    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const RowMatrix2d UV = fixed_qh_map(pig);
     const StageResult r = repair_map(pig, UV);
     expect_valid(r);
     std::map<std::string, double> v(r.values.begin(), r.values.end());
@@ -369,9 +369,7 @@ TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
         return false;
     };
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
-    Pipeline p(pig);
-    ASSERT_TRUE(p.run_all());
-    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const RowMatrix2d UV = fixed_qh_map(pig);
     RepairParams unpolished = local_only();
     unpolished.polish = false;
     RepairParams none;
