@@ -386,6 +386,21 @@ TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
     EXPECT_TRUE(warned(left, "repair incomplete: "));
 }
 
+// Fewer faults bought with slivers is no repair: femur cut with 2 branches, the rounds end at
+// 148 faults (from 191) but qc_mean 1.74 -> 4.4e6 on the other faces, so the input comes back,
+// with the faults and the reason named.
+TEST(Repair, FaultsTradedForSliversAreNoRepair) {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    const Mesh femur = cut_along_edges(closed, auto_cut(closed, {2, false}).edges).mesh;
+    const RowMatrix2d UV = fixed_qh_map(femur);
+    const StageResult r = repair_map(femur, UV);
+    EXPECT_EQ(r.UV, UV);
+    ASSERT_FALSE(r.diagnostics.warnings.empty());
+    EXPECT_NE(r.diagnostics.warnings.front().find("repair incomplete"), std::string::npos);
+    EXPECT_NE(r.diagnostics.notes.back().find("best map rejected (qc_mean"), std::string::npos)
+        << r.diagnostics.notes.back();
+}
+
 // A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's
 // 735 vertices (under half), but with its scaffold's moving vertices it would move 1,515, more
 // than the chart has, so at local_share 0.5 and moving_share 1 the rounds stop there and SCAF

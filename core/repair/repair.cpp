@@ -321,7 +321,23 @@ struct Setup {
     std::vector<char> sliver;  // #F faces above kSliverQC in the input
     std::vector<char> kept;    // #F faces neither flipped nor degenerate in the input
     double kept_area = 0.0;    // their area_log_abs_mean in the input
+    double kept_qc = 1.0;      // their qc_mean in the input
 };
+
+// Why a map with fewer faults is still no gain: it blows the other faces up (empty when it does
+// not). Measured: anchor, valid but one arm at area_log_abs_mean 4.07 where the input had 0.22;
+// femur cut with --landmarks 2, 191 -> 148 faults left but qc_mean 1.74 -> 4.4e6. qc counts only
+// for a map that is final (`with_qc`): a round's slivers are the next round's to mend (man's
+// first round ends at qc_mean 26, and rejecting it made the repair 1.0 s -> 4.0 s).
+std::string blown_up(const Setup& in, const RowMatrix2d& X, bool with_qc) {
+    const DistortionSummary s = summary_on(in.mesh, X, in.kept);
+    std::ostringstream why;
+    if (s.area_log_abs_mean > std::max(2.0 * in.kept_area, in.kept_area + 0.5))
+        why << "area_log_abs_mean " << in.kept_area << " -> " << s.area_log_abs_mean;
+    else if (with_qc && s.qc_mean > std::max(2.0 * in.kept_qc, in.kept_qc + 1.0))
+        why << "qc_mean " << in.kept_qc << " -> " << s.qc_mean;
+    return why.str();
+}
 
 struct Attempt {
     int faults;
@@ -438,11 +454,9 @@ class Rounds {
              << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);
-        // A map with fewer faults that blows the other faces up is no gain (measured on anchor:
-        // valid, but one arm at area_log_abs_mean 4.07 where the input had 0.22).
-        const double area = summary_on(mesh, candidate, in_.kept).area_log_abs_mean;
-        const bool distorted = area > std::max(2.0 * in_.kept_area, in_.kept_area + 0.5);
-        if (distorted) log_ << "(rejected: area_log_abs_mean " << area << " on the other faces); ";
+        const std::string why = blown_up(in_, candidate, false);
+        const bool distorted = !why.empty();
+        if (distorted) log_ << "(rejected: " << why << " on the other faces); ";
         const bool improved = last_faults_ < best_.faults && !distorted, worse = last_faults_ > best_.faults;
         rounds_without_gain_ = improved ? 0 : rounds_without_gain_ + 1;
         // eps stays small (UntangleParams::max_eps) while rounds improve; after two rounds that
@@ -700,13 +714,13 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     if (permission.cancelled()) throw CancelledError("repaired: cancelled");
     DistortionSummary summary;
     StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
-    const double area = summary_on(in.mesh, X, in.kept).area_log_abs_mean;
-    const bool distorted = area > std::max(2.0 * in.kept_area, in.kept_area + 0.5);
+    const std::string why = blown_up(in, X, true);
+    const bool distorted = !why.empty();
     // A start squeezed to det J 4e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
     note << "whole chart (SCAF from Tutte, smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
-         << (distorted ? " (rejected: blown up)" : "") << "; ";
+         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << "; ";
     log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;
     const int fans = int(in.boundary.loops.size()) - 1;
@@ -738,7 +752,9 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     in.kept.assign(mesh.num_faces(), 1);
     for (int f : in.input.flipped_faces) in.kept[f] = 0;
     for (int f : in.input.degenerate_faces) in.kept[f] = 0;
-    in.kept_area = summary_on(mesh, UV, in.kept).area_log_abs_mean;
+    const DistortionSummary kept = summary_on(mesh, UV, in.kept);
+    in.kept_area = kept.area_log_abs_mean;
+    in.kept_qc = kept.qc_mean;
     // Every valid face aims for its own shape; when the input has flips, a second attempt lets
     // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
     Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -759,6 +775,12 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         log += polished.rows() ? "polished; " : "polish left a fault, not used; ";
     }
     const int before = fault_count(in.input);
+    // Rounds that end with faults left and slivers in place of folds are no repair at all.
+    const std::string why = best.faults > 0 && best.faults < before ? blown_up(in, best.UV, true) : "";
+    if (!why.empty()) {
+        log += "best map rejected (" + why + " on the other faces); ";
+        best.faults = before;
+    }
     if (best.faults < before) {
         r.UV = best.UV;
         r.diagnostics = best.diagnostics;
@@ -766,7 +788,8 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         r.solve.unknowns = best.unknowns;
     }
     // How much the faces that needed no repair changed (issue target: within 10%).
-    const DistortionSummary was = summary_on(mesh, UV, in.kept), now = summary_on(mesh, r.UV, in.kept);
+    const DistortionSummary& was = kept;
+    const DistortionSummary now = summary_on(mesh, r.UV, in.kept);
     const int after = std::min(best.faults, before);
     r.values = {{"faults_before", before},
                 {"faults_after", after},
