@@ -716,7 +716,7 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
     const std::string why = blown_up(in, X, true);
     const bool distorted = !why.empty();
-    // A start squeezed to det J 4e-20 (femur) leaves Newton no room; the note says so.
+    // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
     note << "whole chart (SCAF from Tutte, smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
@@ -800,9 +800,9 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
                                   std::to_string(after) + "; " + log);
     if (after > 0) r.diagnostics.warnings.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
-    // A valid map is returned even when the rest paid for it (the rejection rule is only for
-    // blow-ups), but the user is told (measured: femur, SCAF from a Tutte start whose smallest
-    // triangles have det J 4e-20, qc_mean 2.06 -> 14.7).
+    // A valid map is returned even when the rest paid for it (blown_up() only catches blow-ups),
+    // but the user is told (measured: elk's SCAF map at qc_mean +27%, before moving_share kept
+    // its repair local; pig's rounds without the polish, area +21%).
     if (now.qc_mean > 1.1 * was.qc_mean || now.area_log_abs_mean > 1.1 * was.area_log_abs_mean) {
         std::ostringstream w;
         w << std::setprecision(4) << "repair made the faces that needed none more distorted: qc_mean " << was.qc_mean
