@@ -4,9 +4,10 @@
 //   joined by a tree of shortest paths, the paper's way;
 // - genus g > 0: a tree-cotree cut graph (Eppstein 2003) made of 2g loops that are as short as
 //   the greedy system of Erickson & Whittlesey (SODA 2005): shortest-path tree, maximum spanning
-//   dual tree by loop length; dangling branches pruned. Then branches out to the extremities that
-//   are still far from the cut (extremity_branches), as the landmarks do for genus 0. Holes are closed by a temporary fan while
-//   the loops are found, and loops crossing a hole become arcs between its boundary vertices;
+//   dual tree by loop length; dangling branches pruned. Holes are closed by a temporary fan while
+//   the loops are found, and loops crossing a hole become arcs between its boundary vertices.
+//   Then branches out to the extremities still far from the cut (extremity_branches), as the
+//   landmarks do for genus 0;
 // - extra boundary loops: joined to the outer loop by shortest paths when asked, and always for an
 //   annulus (two loops), whose map collapses otherwise (METHOD.md).
 #include <string>
@@ -46,9 +47,9 @@ int default_landmark_count(const Mesh& mesh);
 // ends on the mesh boundary stay (a path to the boundary is not dangling there).
 EdgeList prune_dangling(const Mesh& mesh, const EdgeList& edges, bool keep_boundary_ends = true);
 
-// Shortest paths from `cut` (#E by 2) out to the vertices farthest from it, each added before the
-// next is chosen: `count` of them, or with count 0 each one whose end is at least 40% of a
-// diameter estimate away from the cut so far (at most 12).
+// Shortest paths from `cut` (#E by 2) or the boundary out to the vertices farthest from them,
+// each added before the next is chosen: `count` of them, or with count 0 each one whose end is
+// at least 40% of a diameter estimate away from the cut so far (at most 12).
 std::vector<std::vector<int>> extremity_branches(const Mesh& mesh, const EdgeList& cut, int count);
 
 // The 2g-loop cut graph of a genus-g mesh (see above), pruned; empty for genus 0.
