@@ -23,7 +23,7 @@
 // more from its valid end, every chart face with a free vertex now aiming for its 3D shape at
 // the chart's global scale; the barrier keeps faces positive and each step must leave the
 // boundary loops without crossings, so the result stays valid (else the unpolished map is
-// kept). Measured with rounds only (local_share 1), area_log_abs_mean on the unflipped faces:
+// kept). Measured with rounds only (no size limit), area_log_abs_mean on the unflipped faces:
 // lion 0.83 -> 0.58 (input 0.70), mech-holes-shark 0.83 -> 0.75 (0.70), pig 1.11 -> 0.94
 // (0.92), elephant-with-holes 0.42 -> 0.34 (0.32, qc_mean 2.18 -> 1.77 against 1.62).
 //
