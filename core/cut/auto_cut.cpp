@@ -79,6 +79,11 @@ std::vector<std::vector<int>> join_loops(const Mesh& mesh) {
     return paths;
 }
 
+// The extremity rule shared by genus 0's landmarks and genus > 0's branches: an extremity is
+// one at least this share of the diameter estimate from what is chosen, and at most this many.
+constexpr double kFarShare = 0.4;
+constexpr int kMaxExtremities = 12;
+
 // Graph diameter estimate: the distance from the vertex farthest from vertex 0 to its own farthest.
 double diameter_estimate(const EdgeGraph& graph) {
     const std::vector<double> d = graph.distances({farthest(graph.distances({0}))});
@@ -96,10 +101,10 @@ std::vector<std::vector<int>> extremity_branches(const Mesh& mesh, const EdgeLis
     for (int v = 0; v < mesh.num_vertices(); ++v)
         if (in_cut[v]) sources.push_back(v);
     std::vector<std::vector<int>> branches;
-    while (!sources.empty() && int(branches.size()) < (count > 0 ? count : 12)) {
+    while (!sources.empty() && int(branches.size()) < (count > 0 ? count : kMaxExtremities)) {
         const std::vector<double> d = graph.distances(sources);
         const int v = farthest(d);
-        if (count == 0 && !(d[v] >= 0.4 * diameter)) break;
+        if (count == 0 && !(d[v] >= kFarShare * diameter)) break;
         std::vector<int> path = graph.shortest_path_to_any(v, in_cut);
         if (path.size() < 2) break;
         for (int u : path)
@@ -114,9 +119,9 @@ int default_landmark_count(const Mesh& mesh) {
     std::vector<int> chosen{farthest(graph.distances({0}))};
     std::vector<double> d = graph.distances(chosen);
     const double diameter = d[farthest(d)];
-    while (chosen.size() < 12) {
+    while (int(chosen.size()) < kMaxExtremities) {
         const int next = farthest(d);
-        if (chosen.size() >= 2 && d[next] < 0.4 * diameter) break;
+        if (chosen.size() >= 2 && d[next] < kFarShare * diameter) break;
         chosen.push_back(next);
         d = graph.distances(chosen);
     }
