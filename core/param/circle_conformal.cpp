@@ -15,9 +15,11 @@ StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& param
     StageResult r;
     r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too,
-    // when the outer loop is short (kMaxSharedBoundary).
-    const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary;
-    // Otherwise stage 1's matrix is factored on the other core while this stage solves.
+    // when the outer loop is short (kMaxSharedBoundary) and the mesh not so large that each
+    // system is factored on both cores (SolverCache::splits).
+    const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary && !cache->splits(mesh.num_vertices() - 1);
+    // Otherwise stage 1's matrix is factored on the other core while this stage solves (not
+    // when each system is factored on both cores).
     if (cotan && cache && !share) prefactor_with_fixed(L, {disk.pinned_vertex()}, *cache);
     r.UV = share ? solve_with_fixed_shared(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve)
                  : solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);

@@ -11,6 +11,8 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "core/solve/cholmod_settings.h"
+#include "core/solve/split_cholesky.h"
 
 namespace bfree {
 namespace {
@@ -19,20 +21,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// CHOLMOD's supernodal code opens an OpenMP team of 4 for every large update; on this 2-core
-// machine the teams cost more than they compute (measured at 1.25M faces: refactorization 2.0 s
-// with them, 1.45 s without). The ICV is per thread, so this only serializes the CHOLMOD calls.
-class SerialOpenMP {
-  public:
-    SerialOpenMP() : saved_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-    ~SerialOpenMP() { omp_set_max_active_levels(saved_); }
-    SerialOpenMP(const SerialOpenMP&) = delete;
-    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
-
-  private:
-    int saved_;
-};
 
 // A process-wide setting of the BLAS, made once. (Memory is the executables' choice: they run
 // on jemalloc with huge pages, app/common/allocator.cpp.)
@@ -47,26 +35,6 @@ void configure_blas() {
         if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
     });
 }
-
-// Larger supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): a mesh
-// Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
-// BLAS-3 updates. Measured at 1.25M faces (one core): refactorization 1.35 s -> 0.95 s with
-// 16/32/64 and 0.9/0.3/0.1; the factor grows from 47M to 61M stored values (375 -> 486 MB).
-// 16/64/128 gave 0.81 s but 82M values: two factors at once would then pass 1.3 GB.
-void merge_supernodes(cholmod_common& c) {
-    c.nrelax[0] = 16;
-    c.nrelax[1] = 32;
-    c.nrelax[2] = 64;
-    c.zrelax[0] = 0.9;
-    c.zrelax[1] = 0.3;
-    c.zrelax[2] = 0.1;
-}
-
-// Eigen's CHOLMOD wrapper with access to the factor, for solves with its leading block.
-class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
-  public:
-    cholmod_factor* factor() { return m_cholmodFactor; }
-};
 
 struct Pattern {
     std::vector<int> outer, inner;
@@ -178,7 +146,8 @@ struct SolverCache::Impl {
         Pattern pattern;            // of A as given
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
         std::vector<double> values; // A's values at the last numeric factorization
-        std::unique_ptr<Cholmod> solver;
+        std::unique_ptr<Cholmod> solver;       // one core (null when split)
+        std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
         std::future<void> pending;  // a factorization started by prefactor(), not yet joined
         SolveInfo pending_info;     // its timings
     };
@@ -186,6 +155,9 @@ struct SolverCache::Impl {
     std::vector<std::unique_ptr<Entry>> entries;
     SolverOptions options;
     int analyses = 0, factorizations = 0;
+    // Per mesh vertex, its part in the separator of the last split matrix whose rows were named
+    // by vertex (kUnassigned where unknown): the other systems of the same mesh reuse it.
+    std::vector<signed char> vertex_part;
 
     ~Impl() {
         for (auto& e : entries)
@@ -199,7 +171,7 @@ struct SolverCache::Impl {
     }
 
     Entry& add(const SparseMatrix& A, Permutation perm) {
-        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}}));
+        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}, {}}));
         Entry& e = *entries.back();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
         if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
@@ -229,15 +201,61 @@ struct SolverCache::Impl {
         info.analyze_seconds = seconds_since(t0);
     }
 
+    // A split analysis of A (both cores) when a good separator exists: from `row_vertex` (the
+    // mesh vertex of each row, may be empty) and a separator found for another system of the
+    // same mesh, else by bisecting A. Else the plain one.
+    void analyze_large(Entry& e, const SparseMatrix& A, const std::vector<int>& row_vertex, SolveInfo& info) {
+        const auto t0 = Clock::now();
+        const std::vector<signed char> part = separator_for(A, row_vertex);
+        if (part.empty()) {
+            analyze(e, A, info);
+        } else {
+            e.solver.reset();
+            e.split = std::make_unique<SplitCholesky>(A, part, options.merge_supernodes);
+        }
+        info.analyze_seconds = seconds_since(t0);
+    }
+
+    std::vector<signed char> separator_for(const SparseMatrix& A, const std::vector<int>& row_vertex) {
+        const int n = static_cast<int>(A.rows());
+        std::vector<signed char> part;
+        if (!row_vertex.empty() && !vertex_part.empty()) {
+            part.assign(n, kUnassigned);
+            int known = 0;
+            for (int i = 0; i < n; ++i)
+                if (size_t(row_vertex[i]) < vertex_part.size() && vertex_part[row_vertex[i]] != kUnassigned) {
+                    part[i] = vertex_part[row_vertex[i]];
+                    ++known;
+                }
+            // Mostly the same rows (stage 0's interior, stage 1's all but one vertex): complete it.
+            part = known >= 0.9 * n ? complete_separator(A, std::move(part)) : std::vector<signed char>();
+            if (!part.empty() && !separates(A, part)) part.clear();
+        }
+        if (part.empty()) part = vertex_separator(A);
+        if (part.empty() || !worth_splitting(part)) return {};
+        if (!row_vertex.empty()) {
+            const int top = *std::max_element(row_vertex.begin(), row_vertex.end());
+            if (int(vertex_part.size()) <= top) vertex_part.resize(top + 1, kUnassigned);
+            for (int i = 0; i < n; ++i) vertex_part[row_vertex[i]] = part[i];
+        }
+        return part;
+    }
+
     // Numeric factorization; false when A is not positive definite. Touches only `e`.
     static bool factor_numeric(Entry& e, const SparseMatrix& A, SolveInfo& info) {
         const SerialOpenMP serial;
         const auto t0 = Clock::now();
         e.values.clear();
-        SparseMatrix storage;
-        e.solver->factorize(arranged(e, A, storage));
-        info.factor_seconds = seconds_since(t0);
-        if (e.solver->info() != Eigen::Success) return false;
+        if (e.split) {
+            const bool ok = e.split->factorize(A);
+            info.factor_seconds = seconds_since(t0);
+            if (!ok) return false;
+        } else {
+            SparseMatrix storage;
+            e.solver->factorize(arranged(e, A, storage));
+            info.factor_seconds = seconds_since(t0);
+            if (e.solver->info() != Eigen::Success) return false;
+        }
         e.values.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
         return true;
     }
@@ -271,9 +289,13 @@ struct SolverCache::Impl {
     void keep_only_numeric(const Entry* keep) {
         for (auto& e : entries) {
             if (e.get() == keep || e->pending.valid() || e->values.empty()) continue;
+            std::vector<double>().swap(e->values);  // frees them: no numeric factor to match
+            if (e->split) {
+                e->split->drop_numeric();
+                continue;
+            }
             cholmod_factor* L = e->solver->factor();
             cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, 1, 1, L, &e->solver->cholmod());
-            std::vector<double>().swap(e->values);  // frees them: no numeric factor to match
         }
     }
 };
@@ -287,8 +309,10 @@ int SolverCache::analyses() const { return impl_->analyses; }
 void SolverCache::release_factors() { impl_->keep_only_numeric(nullptr); }
 int SolverCache::factorizations() const { return impl_->factorizations; }
 
+bool SolverCache::splits(int rows) const { return rows >= impl_->options.split_min_rows; }
+
 void SolverCache::prefactor(const SparseMatrix& A) {
-    if (impl_->find(A)) return;
+    if (impl_->find(A) || splits(static_cast<int>(A.rows()))) return;
     Impl::Entry& e = impl_->add(A, Permutation());
     ++impl_->factorizations;
     // A copy: the caller's matrix may be gone when the thread runs. A failure here is left for
@@ -299,26 +323,33 @@ void SolverCache::prefactor(const SparseMatrix& A) {
     });
 }
 
-RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B,
-                                          const std::string& stage, SolveInfo& info) {
+RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B, const std::string& stage,
+                                          SolveInfo& info, const std::vector<int>& row_vertex) {
     Impl::Entry* e = impl_->find(A);
     info.reused_analysis = e != nullptr && !e->pending.valid();
     if (!e) {
         e = &impl_->add(A, Permutation());
-        Impl::analyze(*e, A, info);
+        if (splits(static_cast<int>(A.rows())))
+            impl_->analyze_large(*e, A, row_vertex, info);
+        else
+            Impl::analyze(*e, A, info);
     }
     impl_->factorize(*e, A, stage, info);
     const SerialOpenMP serial;
     const auto t0 = Clock::now();
     Eigen::MatrixXd X;
-    if (e->perm.size() == 0) {
+    if (e->split) {
+        X = e->split->solve(Eigen::MatrixXd(B));
+    } else if (e->perm.size() == 0) {
         X = e->solver->solve(Eigen::MatrixXd(B));
     } else {
         const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
         X = e->perm.inverse() * e->solver->solve(Bp);
     }
     info.solve_seconds = seconds_since(t0);
-    info.method = "cholmod-supernodal";
+    info.method = e->split ? "cholmod-supernodal, split on 2 cores (separator of " +
+                                 std::to_string(e->split->separator_size()) + " rows)"
+                           : "cholmod-supernodal";
     check_solution(A, X, B, stage, info);
     return X;
 }
@@ -443,6 +474,14 @@ Reduced reduce(const SparseMatrix& A, const std::vector<int>& fixed, const RowMa
     return r;
 }
 
+// The vertex of each free row.
+std::vector<int> free_vertices(const std::vector<int>& index) {
+    std::vector<int> vertex;
+    for (size_t v = 0; v < index.size(); ++v)
+        if (index[v] >= 0) vertex.push_back(static_cast<int>(v));
+    return vertex;
+}
+
 void scatter_free(Reduced& r, const RowMatrix2d& Xf) {
     for (size_t v = 0; v < r.index.size(); ++v)
         if (r.index[v] >= 0) r.X.row(v) = Xf.row(r.index[v]);
@@ -463,7 +502,7 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
     if (!symmetric) {
         Xf = solve_umfpack(r.A, r.B, stage, info);
     } else if (cache) {
-        Xf = cache->factor_and_solve(r.A, r.B, stage, info);
+        Xf = cache->factor_and_solve(r.A, r.B, stage, info, free_vertices(r.index));
     } else {
         SolverCache local;
         Xf = local.factor_and_solve(r.A, r.B, stage, info);

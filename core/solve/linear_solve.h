@@ -31,6 +31,12 @@ struct SolverOptions {
     // Larger supernodes than CHOLMOD's defaults: at 1.25M faces a factorization takes 0.95 s
     // instead of 1.35 s, and its factor 486 MB instead of 375 MB.
     bool merge_supernodes = true;
+    // From this many rows on, a matrix is factored in two halves on both cores (SplitCholesky),
+    // which pays even with its analysis (a METIS bisection, two smaller analyses) on the
+    // critical path. Measured on the cut camel Loop-subdivided (solve wall of the four stages):
+    // 0.16 s either way at 78K faces (40K rows; splitting every stage: 0.20 s), 0.84 -> 0.79 s
+    // at 312K, 4.9 -> 3.7 s at 1.25M.
+    int split_min_rows = 100000;
 };
 
 // Keeps CHOLMOD symbolic factorizations, one per distinct sparsity pattern.
@@ -44,8 +50,17 @@ class SolverCache {
     // Solves SPD A X = B (#rows(A) by 2): no numeric work when the same matrix was factored
     // before, a numeric factorization on the kept analysis when only the pattern matches, else
     // analysis and factorization. Throws SolverError naming `stage` when A is not positive definite.
+    // A large matrix (splits()) is factored in two halves on both cores (SplitCholesky) when it
+    // has a good separator; `row_vertex` (the mesh vertex of each row, optional) lets the
+    // systems of one mesh share one separator.
     RowMatrix2d factor_and_solve(const SparseMatrix& A, const RowMatrix2d& B, const std::string& stage,
-                                 SolveInfo& info);
+                                 SolveInfo& info, const std::vector<int>& row_vertex = {});
+
+    // Whether a matrix with this many rows is factored on both cores at once. prefactor() does
+    // nothing for one: the solve's own factorization keeps both cores busy, and two large
+    // factorizations side by side share the memory bandwidth (measured at 1.25M faces: 1.7 s
+    // each, against 0.95 s alone).
+    bool splits(int rows) const;
 
     // Solves A_LL X = B for the leading block L = {i : leading[i]} of SPD A (B: #L by 2) by
     // factoring all of A with L ordered first: the factor's leading block is A_LL's factor, so

@@ -1,0 +1,45 @@
+#pragma once
+// CHOLMOD settings every factorization of bfree shares (core/solve only).
+#include <Eigen/CholmodSupport>
+#include <omp.h>
+
+#include "core/ops/stiffness.h"
+
+namespace bfree {
+
+// CHOLMOD's supernodal code opens an OpenMP team of 4 for every large update; on this 2-core
+// machine the teams cost more than they compute (measured at 1.25M faces: refactorization 2.0 s
+// with them, 1.45 s without). The ICV is per thread, so this only serializes the CHOLMOD calls
+// of the thread that holds it.
+class SerialOpenMP {
+  public:
+    SerialOpenMP() : saved_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+    ~SerialOpenMP() { omp_set_max_active_levels(saved_); }
+    SerialOpenMP(const SerialOpenMP&) = delete;
+    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+  private:
+    int saved_;
+};
+
+// Larger supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): a mesh
+// Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
+// BLAS-3 updates. Measured at 1.25M faces (one core): refactorization 1.35 s -> 0.95 s with
+// 16/32/64 and 0.9/0.3/0.1; the factor grows from 47M to 61M stored values (375 -> 486 MB).
+// 16/64/128 gave 0.81 s but 82M values: two factors at once would then pass 1.3 GB.
+inline void merge_supernodes(cholmod_common& c) {
+    c.nrelax[0] = 16;
+    c.nrelax[1] = 32;
+    c.nrelax[2] = 64;
+    c.zrelax[0] = 0.9;
+    c.zrelax[1] = 0.3;
+    c.zrelax[2] = 0.1;
+}
+
+// Eigen's CHOLMOD wrapper with access to the factor, for solves with parts of it.
+class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+  public:
+    cholmod_factor* factor() { return m_cholmodFactor; }
+};
+
+}  // namespace bfree

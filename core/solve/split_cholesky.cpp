@@ -1,0 +1,316 @@
+#include "core/solve/split_cholesky.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "core/solve/cholmod_settings.h"
+
+namespace bfree {
+
+// A thread kept for the second half: starting one per call cost more than a 78K-face solve
+// gains from it (a fresh stack's pages are expensive on this VM).
+class SplitCholesky::Partner {
+  public:
+    Partner() : thread_([this] { loop(); }) {}
+    ~Partner() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            quit_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+
+    // f(0) here and f(1) on the partner thread; both have returned when this does, and an
+    // exception from either is rethrown here.
+    void on_both_cores(const std::function<void(int)>& f) {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            job_ = &f;
+            error_ = nullptr;
+        }
+        wake_.notify_one();
+        std::exception_ptr mine;
+        try {
+            const SerialOpenMP serial;
+            f(0);
+        } catch (...) {
+            mine = std::current_exception();
+        }
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, [this] { return job_ == nullptr; });
+        if (mine) std::rethrow_exception(mine);
+        if (error_) std::rethrow_exception(error_);
+    }
+
+  private:
+    void loop() {
+        const SerialOpenMP serial;
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (;;) {
+            wake_.wait(lock, [this] { return quit_ || job_ != nullptr; });
+            if (quit_) return;
+            lock.unlock();
+            std::exception_ptr error;
+            try {
+                (*job_)(1);
+            } catch (...) {
+                error = std::current_exception();
+            }
+            lock.lock();
+            error_ = error;
+            job_ = nullptr;
+            done_.notify_one();
+        }
+    }
+
+    std::mutex mutex_;
+    std::condition_variable wake_, done_;
+    const std::function<void(int)>* job_ = nullptr;
+    std::exception_ptr error_;
+    bool quit_ = false;
+    std::thread thread_;  // last: starts after the members it uses
+};
+
+std::vector<signed char> vertex_separator(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.rows());
+    if (n < 3) return {};
+    cholmod_common c;
+    cholmod_start(&c);
+    c.print = 0;
+    cholmod_sparse view = Eigen::viewAsCholmod(A);
+    view.stype = -1;  // symmetric: the lower triangle is read
+    std::vector<int> partition(n);
+    const SuiteSparse_long size = cholmod_bisect(&view, nullptr, 0, 1, partition.data(), &c);
+    const bool ok = size >= 0 && c.status == CHOLMOD_OK;
+    cholmod_finish(&c);
+    if (!ok) return {};
+    return std::vector<signed char>(partition.begin(), partition.end());
+}
+
+std::vector<signed char> complete_separator(const SparseMatrix& A, std::vector<signed char> part) {
+    for (int j = 0; j < A.cols(); ++j) {
+        if (part[j] != kUnassigned) continue;
+        bool side[2] = {false, false};
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+            const signed char p = part[it.row()];
+            if (p == kHalf0 || p == kHalf1) side[p] = true;
+        }
+        part[j] = side[0] && side[1] ? kSeparator : side[1] ? kHalf1 : kHalf0;
+    }
+    return part;
+}
+
+bool separates(const SparseMatrix& A, const std::vector<signed char>& part) {
+    for (int j = 0; j < A.cols(); ++j)
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it)
+            if ((part[j] == kHalf0 && part[it.row()] == kHalf1) || (part[j] == kHalf1 && part[it.row()] == kHalf0))
+                return false;
+    return true;
+}
+
+bool worth_splitting(const std::vector<signed char>& part) {
+    const long n = static_cast<long>(part.size());
+    const long n0 = std::count(part.begin(), part.end(), kHalf0), n1 = std::count(part.begin(), part.end(), kHalf1);
+    const long ns = n - n0 - n1;
+    // The dense part costs about 3 #S^3 flops and 3 #S^2 doubles: 1500 rows take ~0.3 s.
+    return n0 >= n / 5 && n1 >= n / 5 && ns <= std::min(1500L, n / 8);
+}
+
+struct SplitCholesky::Half {
+    std::vector<int> rows;      // local index -> row of A: the half's own rows, then S's
+    int nd = 0;                 // how many of them are the half's own
+    // Lower triangle of M = A[rows, rows] (CSC), and per stored value its index into A's values.
+    std::vector<int> colptr, rowind, gather;
+    std::vector<double> values;
+    cholmod_common common;
+    cholmod_factor* L = nullptr;  // of P M P^T, P from CAMD with S constrained last
+    std::vector<int> position;    // local index -> row of P M P^T
+    std::vector<int> s_local;     // row of P M P^T minus nd -> S-local index
+    Eigen::MatrixXd T;            // the factor's trailing #S by #S block, rows in S-local order
+
+    Half(const SparseMatrix& A, std::vector<int> own, const std::vector<int>& separator, bool merge)
+        : rows(std::move(own)), nd(static_cast<int>(rows.size())) {
+        rows.insert(rows.end(), separator.begin(), separator.end());
+        gather_lower_triangle(A);
+        cholmod_start(&common);
+        common.print = 0;
+        if (merge) merge_supernodes(common);
+        common.supernodal = CHOLMOD_SUPERNODAL;  // the trailing block is read from supernodes
+        common.nmethods = 1;
+        common.method[0].ordering = CHOLMOD_GIVEN;
+        common.postorder = 0;  // a postorder could move S rows before own ones
+        const int m = static_cast<int>(rows.size());
+        std::vector<int> member(m, 1), perm(m);
+        std::fill(member.begin(), member.begin() + nd, 0);
+        cholmod_sparse M = view();
+        if (!cholmod_camd(&M, nullptr, 0, member.data(), perm.data(), &common)) throw std::bad_alloc();
+        L = cholmod_analyze_p(&M, perm.data(), nullptr, 0, &common);
+        if (!L) throw std::bad_alloc();
+        position.resize(m);
+        s_local.resize(m - nd);
+        for (int p = 0; p < m; ++p) {
+            const int k = static_cast<const int*>(L->Perm)[p];
+            position[k] = p;
+            if (p >= nd) s_local[p - nd] = k - nd;  // CAMD keeps set 1 (S) last
+        }
+    }
+    ~Half() {
+        cholmod_free_factor(&L, &common);
+        cholmod_finish(&common);
+    }
+    Half(const Half&) = delete;
+    Half& operator=(const Half&) = delete;
+
+    // Own rows and S's rows each keep A's order, so each column lists its own rows, then S's,
+    // both sorted.
+    void gather_lower_triangle(const SparseMatrix& A) {
+        const int m = static_cast<int>(rows.size());
+        std::vector<int> local(A.rows(), -1);
+        for (int k = 0; k < m; ++k) local[rows[k]] = k;
+        colptr.assign(1, 0);
+        for (int k = 0; k < m; ++k) {
+            for (int pass = 0; pass < 2; ++pass)
+                for (SparseMatrix::InnerIterator it(A, rows[k]); it; ++it) {
+                    const int i = local[it.row()];
+                    if (i < k || (i < nd) != (pass == 0)) continue;  // upper triangle, outside, other pass
+                    rowind.push_back(i);
+                    gather.push_back(static_cast<int>(&it.value() - A.valuePtr()));
+                }
+            colptr.push_back(static_cast<int>(rowind.size()));
+        }
+        values.resize(rowind.size());
+    }
+
+    cholmod_sparse view() {
+        cholmod_sparse M{};
+        M.nrow = M.ncol = rows.size();
+        M.nzmax = rowind.size();
+        M.p = colptr.data();
+        M.i = rowind.data();
+        M.x = values.data();
+        M.stype = -1;  // symmetric, lower triangle stored
+        M.itype = CHOLMOD_INT;
+        M.xtype = CHOLMOD_REAL;
+        M.dtype = CHOLMOD_DOUBLE;
+        M.sorted = 1;
+        M.packed = 1;
+        return M;
+    }
+
+    bool factorize(const SparseMatrix& A) {
+        for (size_t k = 0; k < gather.size(); ++k) values[k] = A.valuePtr()[gather[k]];
+        cholmod_sparse M = view();
+        cholmod_factorize(&M, L, &common);
+        if (common.status != CHOLMOD_OK || L->minor < L->n) return false;
+        read_trailing_block();
+        return true;
+    }
+
+    // T from the supernodal factor: the columns at or after nd, on and below the diagonal.
+    void read_trailing_block() {
+        const int* super = static_cast<const int*>(L->super);
+        const int* pi = static_cast<const int*>(L->pi);
+        const int* px = static_cast<const int*>(L->px);
+        const int* Ls = static_cast<const int*>(L->s);
+        const double* Lx = static_cast<const double*>(L->x);
+        const int ns = static_cast<int>(s_local.size());
+        T = Eigen::MatrixXd::Zero(ns, ns);
+        for (size_t s = 0; s < L->nsuper; ++s) {
+            const int first = super[s], end = super[s + 1], nrows = pi[s + 1] - pi[s];
+            for (int j = std::max(first, nd); j < end; ++j)
+                for (int r = j - first; r < nrows; ++r)  // rows above the diagonal are padding
+                    T(s_local[Ls[pi[s] + r] - nd], j - nd) = Lx[px[s] + (j - first) * nrows + r];
+        }
+    }
+
+    // One triangular solve with the factor (CHOLMOD_L or CHOLMOD_Lt), no permutation.
+    Eigen::MatrixXd triangular_solve(int system, Eigen::MatrixXd rhs) {
+        cholmod_dense view = Eigen::viewAsCholmod(rhs);
+        cholmod_dense* x = cholmod_solve(system, L, &view, &common);
+        if (!x) throw std::bad_alloc();
+        Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), rhs.rows(), rhs.cols());
+        cholmod_free_dense(&x, &common);
+        return out;
+    }
+
+    // Forward substitution of [B_own; 0]: the own part is L_DD^{-1} B_own, the trailing part
+    // -T^{-1} L_SD L_DD^{-1} B_own.
+    Eigen::MatrixXd forward(const Eigen::MatrixXd& B) {
+        Eigen::MatrixXd w = Eigen::MatrixXd::Zero(rows.size(), B.cols());
+        for (int k = 0; k < nd; ++k) w.row(position[k]) = B.row(rows[k]);
+        return triangular_solve(CHOLMOD_L, std::move(w));
+    }
+
+    // Back substitution with the trailing part set so that it returns x_S (S-local order):
+    // the own part is then L_DD^{-T} (y_own - L_SD^T x_S) = A_DD^{-1} (B_own - A_DS x_S).
+    void backward(Eigen::MatrixXd y, const Eigen::MatrixXd& xS, Eigen::MatrixXd& X) {
+        y.bottomRows(T.rows()) = T.transpose() * xS;
+        const Eigen::MatrixXd x = triangular_solve(CHOLMOD_Lt, std::move(y));
+        for (int k = 0; k < nd; ++k) X.row(rows[k]) = x.row(position[k]);
+    }
+
+    void drop_numeric() {
+        if (L->xtype != CHOLMOD_PATTERN) cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, 1, 1, L, &common);
+        T.resize(0, 0);
+    }
+};
+
+SplitCholesky::SplitCholesky(const SparseMatrix& A, const std::vector<signed char>& part, bool merge) {
+    std::vector<int> own[2], local(A.rows(), -1);
+    for (int i = 0; i < A.rows(); ++i) {
+        if (part[i] == kSeparator) {
+            local[i] = static_cast<int>(separator_.size());
+            separator_.push_back(i);
+        } else {
+            own[part[i]].push_back(i);
+        }
+    }
+    for (int col : separator_)
+        for (SparseMatrix::InnerIterator it(A, col); it; ++it)
+            if (local[it.row()] >= 0 && it.row() >= col) {
+                schur_entries_.push_back({local[it.row()], local[col]});
+                schur_values_.push_back(static_cast<int>(&it.value() - A.valuePtr()));
+            }
+    partner_ = std::make_unique<Partner>();
+    partner_->on_both_cores([&](int h) { halves_[h] = std::make_unique<Half>(A, std::move(own[h]), separator_, merge); });
+}
+
+SplitCholesky::~SplitCholesky() = default;
+
+bool SplitCholesky::factorize(const SparseMatrix& A) {
+    bool ok[2] = {false, false};
+    partner_->on_both_cores([&](int h) { ok[h] = halves_[h]->factorize(A); });
+    if (!ok[0] || !ok[1]) return false;
+    const int ns = separator_size();
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(ns, ns);  // lower triangle used
+    for (size_t k = 0; k < schur_entries_.size(); ++k)
+        S(schur_entries_[k].first, schur_entries_[k].second) = -A.valuePtr()[schur_values_[k]];
+    for (const auto& h : halves_) S.selfadjointView<Eigen::Lower>().rankUpdate(h->T);
+    schur_.compute(S);
+    return schur_.info() == Eigen::Success;
+}
+
+Eigen::MatrixXd SplitCholesky::solve(const Eigen::MatrixXd& B) const {
+    Eigen::MatrixXd y[2];
+    partner_->on_both_cores([&](int h) { y[h] = halves_[h]->forward(B); });
+    const int ns = separator_size();
+    Eigen::MatrixXd rS(ns, B.cols());
+    for (int s = 0; s < ns; ++s) rS.row(s) = B.row(separator_[s]);
+    for (int h = 0; h < 2; ++h) rS.noalias() += halves_[h]->T * y[h].bottomRows(ns);
+    const Eigen::MatrixXd xS = schur_.solve(rS);
+    Eigen::MatrixXd X(B.rows(), B.cols());
+    partner_->on_both_cores([&](int h) { halves_[h]->backward(std::move(y[h]), xS, X); });
+    for (int s = 0; s < ns; ++s) X.row(separator_[s]) = xS.row(s);
+    return X;
+}
+
+void SplitCholesky::drop_numeric() {
+    for (auto& h : halves_) h->drop_numeric();
+    schur_ = Eigen::LLT<Eigen::MatrixXd>();
+}
+
+}  // namespace bfree
