@@ -10,10 +10,31 @@
 
 namespace bfree {
 
-// A thread kept for the second half: starting one per call cost more than a 78K-face solve
-// gains from it (a fresh stack's pages are expensive on this VM).
+// One thread for every split factorization's second half: starting one per call cost more
+// than a 78K-face solve gains, and one thread keeps reusing its allocator arena's pages
+// (fresh pages are expensive on this VM).
 class SplitCholesky::Partner {
   public:
+    static Partner& shared() {
+        static Partner partner;
+        return partner;
+    }
+
+    // f(0) here and f(1) on the partner thread; both have returned when this does, and an
+    // exception from either is rethrown here. While another caller holds the partner, both
+    // halves run here, one after the other.
+    void on_both_cores(const std::function<void(int)>& f) {
+        std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
+        if (!busy.owns_lock()) {
+            const SerialOpenMP serial;
+            f(0);
+            f(1);
+            return;
+        }
+        run(f);
+    }
+
+  private:
     Partner() : thread_([this] { loop(); }) {}
     ~Partner() {
         {
@@ -24,9 +45,7 @@ class SplitCholesky::Partner {
         thread_.join();
     }
 
-    // f(0) here and f(1) on the partner thread; both have returned when this does, and an
-    // exception from either is rethrown here.
-    void on_both_cores(const std::function<void(int)>& f) {
+    void run(const std::function<void(int)>& f) {
         {
             const std::lock_guard<std::mutex> lock(mutex_);
             job_ = &f;
@@ -46,7 +65,6 @@ class SplitCholesky::Partner {
         if (error_) std::rethrow_exception(error_);
     }
 
-  private:
     void loop() {
         const SerialOpenMP serial;
         std::unique_lock<std::mutex> lock(mutex_);
@@ -67,6 +85,7 @@ class SplitCholesky::Partner {
         }
     }
 
+    std::mutex busy_;  // held by the caller of on_both_cores()
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     const std::function<void(int)>* job_ = nullptr;
@@ -116,8 +135,11 @@ bool worth_splitting(const std::vector<signed char>& part) {
     const long n = static_cast<long>(part.size());
     const long n0 = std::count(part.begin(), part.end(), kHalf0), n1 = std::count(part.begin(), part.end(), kHalf1);
     const long ns = n - n0 - n1;
-    // The dense part costs about 3 #S^3 flops and 3 #S^2 doubles: 1500 rows take ~0.3 s.
-    return n0 >= n / 5 && n1 >= n / 5 && ns <= std::min(1500L, n / 8);
+    // The dense part (two rank updates and a Cholesky of #S by #S, plus each half's dense
+    // trailing block) costs about 3 #S^3 flops: measured 6 ms at #S = 200, 42 ms at 500 and
+    // 0.21 s at 1000. A mesh's separators grow like sqrt(#rows) (the cut camel's: 49 of 40K,
+    // 197 of 628K), and at #S = sqrt(#rows) the dense part stays well below what the halves save.
+    return n0 >= n / 5 && n1 >= n / 5 && ns * ns <= n && ns <= n / 8;
 }
 
 struct SplitCholesky::Half {
@@ -275,15 +297,14 @@ SplitCholesky::SplitCholesky(const SparseMatrix& A, const std::vector<signed cha
                 schur_entries_.push_back({local[it.row()], local[col]});
                 schur_values_.push_back(static_cast<int>(&it.value() - A.valuePtr()));
             }
-    partner_ = std::make_unique<Partner>();
-    partner_->on_both_cores([&](int h) { halves_[h] = std::make_unique<Half>(A, std::move(own[h]), separator_, merge); });
+    Partner::shared().on_both_cores([&](int h) { halves_[h] = std::make_unique<Half>(A, std::move(own[h]), separator_, merge); });
 }
 
 SplitCholesky::~SplitCholesky() = default;
 
 bool SplitCholesky::factorize(const SparseMatrix& A) {
     bool ok[2] = {false, false};
-    partner_->on_both_cores([&](int h) { ok[h] = halves_[h]->factorize(A); });
+    Partner::shared().on_both_cores([&](int h) { ok[h] = halves_[h]->factorize(A); });
     if (!ok[0] || !ok[1]) return false;
     const int ns = separator_size();
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(ns, ns);  // lower triangle used
@@ -296,14 +317,14 @@ bool SplitCholesky::factorize(const SparseMatrix& A) {
 
 Eigen::MatrixXd SplitCholesky::solve(const Eigen::MatrixXd& B) const {
     Eigen::MatrixXd y[2];
-    partner_->on_both_cores([&](int h) { y[h] = halves_[h]->forward(B); });
+    Partner::shared().on_both_cores([&](int h) { y[h] = halves_[h]->forward(B); });
     const int ns = separator_size();
     Eigen::MatrixXd rS(ns, B.cols());
     for (int s = 0; s < ns; ++s) rS.row(s) = B.row(separator_[s]);
     for (int h = 0; h < 2; ++h) rS.noalias() += halves_[h]->T * y[h].bottomRows(ns);
     const Eigen::MatrixXd xS = schur_.solve(rS);
     Eigen::MatrixXd X(B.rows(), B.cols());
-    partner_->on_both_cores([&](int h) { halves_[h]->backward(std::move(y[h]), xS, X); });
+    Partner::shared().on_both_cores([&](int h) { halves_[h]->backward(std::move(y[h]), xS, X); });
     for (int s = 0; s < ns; ++s) X.row(separator_[s]) = xS.row(s);
     return X;
 }

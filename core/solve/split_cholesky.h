@@ -32,7 +32,7 @@ std::vector<signed char> complete_separator(const SparseMatrix& A, std::vector<s
 bool separates(const SparseMatrix& A, const std::vector<signed char>& part);
 
 // Whether splitting by `part` pays: halves of at least a fifth of the rows each and a separator
-// small enough that its dense Schur complement stays cheap.
+// of at most sqrt(#rows) rows, so that its dense Schur complement stays cheap.
 bool worth_splitting(const std::vector<signed char>& part);
 
 class SplitCholesky {
@@ -54,7 +54,6 @@ class SplitCholesky {
   private:
     struct Half;
     class Partner;
-    std::unique_ptr<Partner> partner_;
     std::unique_ptr<Half> halves_[2];
     std::vector<int> separator_;                   // rows of S, in A's order ("S-local" index)
     std::vector<std::pair<int, int>> schur_entries_;  // A_SS: S-local (row, col) per entry
