@@ -24,17 +24,13 @@ class SerialOpenMP {
 
 // Larger supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): a mesh
 // Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
-// BLAS-3 updates. Measured (one core, cut camel Loop-subdivided) for a matrix of `rows` rows:
-// - at 628K rows, 16/32/64 and 0.9/0.3/0.1 refactor in 0.95 s instead of 1.35 s, the factor
-//   growing from 47M to 61M stored values (375 -> 486 MB); 16/64/128 gave 0.81 s but 82M values,
-//   too many with two factors alive;
-// - below 100K rows memory is no concern, and 32/64/128 pays again: 10K rows 0.0097 -> 0.0070 s,
-//   40K rows 0.041 -> 0.031 s (157K rows: 0.19 -> 0.155 s, but 12.6M -> 17.8M values).
-inline void merge_supernodes(cholmod_common& c, long rows) {
-    const bool small = rows < 100000;
-    c.nrelax[0] = small ? 32 : 16;
-    c.nrelax[1] = small ? 64 : 32;
-    c.nrelax[2] = small ? 128 : 64;
+// BLAS-3 updates. Measured at 1.25M faces (one core): refactorization 1.35 s -> 0.95 s with
+// 16/32/64 and 0.9/0.3/0.1; the factor grows from 47M to 61M stored values (375 -> 486 MB).
+// 16/64/128 gave 0.81 s but 82M values: two factors at once would then pass 1.3 GB.
+inline void merge_supernodes(cholmod_common& c) {
+    c.nrelax[0] = 16;
+    c.nrelax[1] = 32;
+    c.nrelax[2] = 64;
     c.zrelax[0] = 0.9;
     c.zrelax[1] = 0.3;
     c.zrelax[2] = 0.1;

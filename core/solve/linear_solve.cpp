@@ -174,7 +174,7 @@ struct SolverCache::Impl {
         entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}, {}}));
         Entry& e = *entries.back();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
-        if (options.merge_supernodes) merge_supernodes(e.solver->cholmod(), A.rows());
+        if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
             // Keep the given order: no fill-reducing ordering, no etree postordering.
             e.solver->cholmod().nmethods = 1;

@@ -28,9 +28,8 @@ struct SolveInfo {
 };
 
 struct SolverOptions {
-    // Larger supernodes than CHOLMOD's defaults, larger still below 100K rows
-    // (cholmod_settings.h): at 1.25M faces a factorization takes 0.95 s instead of 1.35 s, and
-    // its factor 486 MB instead of 375 MB; at 78K, 0.031 s instead of 0.069 s.
+    // Larger supernodes than CHOLMOD's defaults: at 1.25M faces a factorization takes 0.95 s
+    // instead of 1.35 s, and its factor 486 MB instead of 375 MB.
     bool merge_supernodes = true;
     // From this many rows on, a matrix is factored in two halves on both cores (SplitCholesky),
     // which pays even with its analysis (a METIS bisection, two smaller analyses) on the

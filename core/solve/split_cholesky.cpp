@@ -160,7 +160,7 @@ struct SplitCholesky::Half {
         gather_lower_triangle(A);
         cholmod_start(&common);
         common.print = 0;
-        if (merge) merge_supernodes(common, static_cast<long>(rows.size()));
+        if (merge) merge_supernodes(common);
         common.supernodal = CHOLMOD_SUPERNODAL;  // the trailing block is read from supernodes
         common.nmethods = 1;
         common.method[0].ordering = CHOLMOD_GIVEN;
