@@ -169,9 +169,12 @@ struct SplitCholesky::Half {
         std::vector<int> member(m, 1), perm(m);
         std::fill(member.begin(), member.begin() + nd, 0);
         cholmod_sparse M = view();
-        if (!cholmod_camd(&M, nullptr, 0, member.data(), perm.data(), &common)) throw std::bad_alloc();
-        L = cholmod_analyze_p(&M, perm.data(), nullptr, 0, &common);
-        if (!L) throw std::bad_alloc();
+        if (cholmod_camd(&M, nullptr, 0, member.data(), perm.data(), &common))
+            L = cholmod_analyze_p(&M, perm.data(), nullptr, 0, &common);
+        if (!L) {  // out of memory: the destructor will not run
+            cholmod_finish(&common);
+            throw std::bad_alloc();
+        }
         position.resize(m);
         s_local.resize(m - nd);
         for (int p = 0; p < m; ++p) {
