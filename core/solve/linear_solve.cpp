@@ -3,7 +3,6 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <dlfcn.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>

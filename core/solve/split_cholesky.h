@@ -4,9 +4,10 @@
 // and a separator S. Each half's principal submatrix M_i = A[D_i + S] is SPD; factored with S
 // last, its trailing block T_i satisfies T_i T_i^T = A_SS - A_SDi A_DiDi^{-1} A_DiS, so the
 // Schur complement of A on S is T_1 T_1^T + T_2 T_2^T - A_SS (dense, #S by #S), and the two
-// halves' factors and that one give A's factor. Measured on the cut camel Loop-subdivided
-// (separators of 49 to 193 rows): 0.021 s against 0.040 s for one factorization at 78K faces,
-// 0.47 s against 0.92 s at 1.25M.
+// halves' factors and that one give A's factor. Measured in the pipeline on the cut camel
+// Loop-subdivided (separators of 47 to 197 rows): 0.025 s against 0.040 s for one
+// factorization at 78K faces, 0.12 s against 0.19 s at 312K, 0.53-0.58 s against 0.92-0.95 s
+// at 1.25M.
 #include <memory>
 #include <vector>
 
