@@ -64,7 +64,10 @@ TEST(Untangle, AnalyticHessianMatchesFiniteDifferences) {
     const Eigen::Matrix2d cases[] = {(Eigen::Matrix2d() << 1.3, 0.2, -0.4, 0.7).finished(),
                                      (Eigen::Matrix2d() << 0.1, 2.0, 1.5, -0.3).finished(),  // inverted
                                      (Eigen::Matrix2d() << 1.0, 0.0, 0.0, 1.0).finished(),
-                                     (Eigen::Matrix2d() << 0.0, 1e-3, -2.0, 0.5).finished()};
+                                     (Eigen::Matrix2d() << 0.0, 1e-3, -2.0, 0.5).finished(),
+                                     (Eigen::Matrix2d() << 0.0, 0.0, 0.0, 0.0).finished(),  // collapsed
+                                     (Eigen::Matrix2d() << 0.6, -0.8, 0.8, 0.6).finished(),  // a rotation
+                                     (Eigen::Matrix2d() << 0.6, 0.8, 0.8, -0.6).finished()};  // a reflection
     for (const double eps : {1e-1, 1e-3}) {
         for (const Eigen::Matrix2d& J : cases) {
             Eigen::Matrix4d fd;
@@ -79,8 +82,12 @@ TEST(Untangle, AnalyticHessianMatchesFiniteDifferences) {
             }
             const Eigen::Matrix4d H = untangle_density_hessian(J, 1.0, eps, false);
             EXPECT_LT((H - fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << J << "\neps " << eps;
+            // The projection is the nearest positive semi-definite matrix: H's eigenvalues clamped at 0.
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(H);
+            const Eigen::Matrix4d clamped =
+                es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
             const Eigen::Matrix4d P = untangle_density_hessian(J, 1.0, eps, true);
-            EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(P).eigenvalues().minCoeff(), -1e-9 * P.norm());
+            EXPECT_LT((P - clamped).norm(), 1e-9 * std::max(1.0, H.norm())) << J << "\neps " << eps;
         }
     }
 }

@@ -339,6 +339,17 @@ std::string blown_up(const Setup& in, const RowMatrix2d& X, bool with_qc) {
     return why.str();
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// "0.123 s" for the log.
+std::string seconds_text(double s) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(3) << s << " s";
+    return o.str();
+}
+
 struct Attempt {
     int faults;
     RowMatrix2d UV;  // in the input's orientation
@@ -392,6 +403,9 @@ class Rounds {
         untangle_params_.keep_going = [this] { return !abandoned_ && permission_.keep_going(); };
     }
 
+    // Threads for its untangling: 1 while the other attempt runs beside it.
+    void set_threads(int threads) { untangle_params_.threads = threads; }
+
     // Ends the running round early (from another thread); its outcome no longer matters.
     void abandon_round() { abandoned_ = true; }
 
@@ -412,6 +426,7 @@ class Rounds {
             return;
         }
         ++round_;
+        const auto started = std::chrono::steady_clock::now();
         const Mesh& mesh = in_.mesh;
         const Boundary& b = in_.boundary;
         const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
@@ -451,7 +466,8 @@ class Rounds {
         StageDiagnostics d = diagnose(mesh, b, candidate, &summary);
         log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
              << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
-             << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left; ";
+             << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left, "
+             << seconds_text(seconds_since(started)) << "; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);
         const std::string why = blown_up(in_, candidate, false);
@@ -499,6 +515,8 @@ class Rounds {
 // 6 rounds and fails, its second is valid after 2 (0.13 s instead of 3 s).
 Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, std::string& log) {
     Rounds first(in, false, permission), second(in, true, permission);
+    first.set_threads(try_second ? 1 : 2);
+    second.set_threads(1);
     auto done = [&](const Rounds& r) { return r.finished() || r.faults() == 0; };
     if (try_second && !done(first)) {
         std::future<void> other = std::async(std::launch::async, [&] { second.next_round(); });
@@ -518,6 +536,8 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
                        ? &first
                        : &second;
     Rounds* other = lead == &first ? &second : &first;
+    lead->set_threads(2);
+    other->set_threads(2);
     while (!done(*lead)) lead->next_round();
     if (lead->faults() > 0 && try_second)
         while (!done(*other)) other->next_round();
@@ -581,6 +601,7 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     params.keep_going = [&] { return permission.keep_going(); };
     params.admissible = [&](const RowMatrix2d& X) { return boundary_self_intersections(b.loops, b.faces, X).empty(); };
     params.lambda = in.params.polish_area_weight;
+    params.threads = 2;
     untangle(a.problem, a.X, params);
     RowMatrix2d candidate = a.X.topRows(n);
     candidate.col(0) *= in.sign;
@@ -647,6 +668,7 @@ WholeChart whole_chart(const Setup& in, Permission& permission) {
     UntangleParams params;
     params.lambda = in.params.polish_area_weight;
     params.max_outer = 1;
+    params.threads = 2;
     // Measured on README "Valid layouts": lion 2.0 -> 1.5 s, pig 0.08 -> 0.05 s,
     // elephant-with-holes 0.62 -> 0.49 s, the maps the same to 3-4 digits. Not in the rounds:
     // there it changed the refined bunny's path from 4 local rounds (3.3 s) to SCAF (10.6 s).
@@ -707,6 +729,7 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
 }
 
 void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
+    const auto started = std::chrono::steady_clock::now();
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
     const WholeChart w = whole_chart(in, permission);
@@ -720,7 +743,8 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     std::ostringstream note;
     note << "whole chart (SCAF from Tutte, smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
-         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << "; ";
+         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(seconds_since(started))
+         << "; ";
     log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;
     const int fans = int(in.boundary.loops.size()) - 1;
@@ -738,7 +762,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     if (fault_count(r.diagnostics) == 0) {
         r.values = {{"faults_before", 0}, {"faults_after", 0}};
         r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.seconds = seconds_since(t0);
         return r;
     }
     // Work counter-clockwise: mirror a clockwise map and mirror the result back. Counting
@@ -767,12 +791,13 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline())
         whole_chart_attempt(in, permission, best, log);
     if (best.faults == 0 && params.polish && best.round) {
+        const auto started = std::chrono::steady_clock::now();
         const RowMatrix2d polished = polish(in, *best.round, permission);
         if (polished.rows()) {
             best.UV = polished;
             best.diagnostics = diagnose(mesh, in.boundary, polished, &best.metrics);
         }
-        log += polished.rows() ? "polished; " : "polish left a fault, not used; ";
+        log += (polished.rows() ? "polished, " : "polish left a fault, not used, ") + seconds_text(seconds_since(started)) + "; ";
     }
     const int before = fault_count(in.input);
     // Rounds that end with faults left and slivers in place of folds are no repair at all.
@@ -809,7 +834,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
           << " -> " << now.qc_mean << ", area_log_abs_mean " << was.area_log_abs_mean << " -> " << now.area_log_abs_mean;
         r.diagnostics.warnings.push_back(w.str());
     }
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = seconds_since(t0);
     return r;
 }
 

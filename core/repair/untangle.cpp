@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 
 namespace bfree {
@@ -51,9 +49,6 @@ Packing pack(const UntangleProblem& p, int rows) {
     return k;
 }
 
-// Row-major vec of a 2x2 matrix, the order of the Hessian's rows and columns.
-Eigen::Vector4d vec(const Eigen::Matrix2d& M) { return Eigen::Vector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1)); }
-
 }  // namespace
 
 double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eigen::Matrix2d* dJ) {
@@ -71,49 +66,56 @@ double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eig
 
 // f_eps is a function g(I2, I3) of I2 = |J|^2 and I3 = det J, so its Hessian has the analytic
 // eigensystem of Smith, De Goes, Kim, "Analytic Eigensystems for Isotropic Distortion
-// Energies", ACM TOG 2019: with J = U diag(s1, s2) V^T (s2 signed), the twist and flip
-// directions U [0 -1; 1 0] V^T / sqrt 2 and U [0 1; 1 0] V^T / sqrt 2 are eigenvectors with
-// eigenvalues 2 g_2 + g_3 and 2 g_2 - g_3; the other two lie in the plane of U e_i e_i^T V^T
-// and come from a 2x2 matrix. Clamping negative eigenvalues gives the projection onto the
-// positive semi-definite cone (Teran et al. 2005) without a numerical 4x4 eigensolver.
+// Energies", ACM TOG 2019: with J = U diag(s1, s2) V^T (U, V rotations, s2 signed), the twist
+// and flip directions U [0 -1; 1 0] V^T / sqrt 2 and U [0 1; 1 0] V^T / sqrt 2 are eigenvectors
+// with eigenvalues 2 g_2 + g_3 and 2 g_2 - g_3; the other two lie in the plane of D_i =
+// U e_i e_i^T V^T and come from a 2x2 matrix. Clamping negative eigenvalues gives the projection
+// onto the positive semi-definite cone (Teran et al. 2005).
+// In 2D no SVD is needed: J = Q C + R A splits into its conformal part (C = U V^T a rotation) and
+// its anticonformal part (A = U diag(1, -1) V^T a reflection), s1 = Q + R, s2 = Q - R,
+// D_1,2 = (C +- A) / 2, twist = R90 C / sqrt 2, flip = R90 A / sqrt 2 (2D rotations commute).
+// Measured on man's repair: the SVD-based version took 27% of the time.
 Eigen::Matrix4d untangle_density_hessian(const Eigen::Matrix2d& J, double lambda, double eps, bool project) {
-    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix2d U = svd.matrixU(), V = svd.matrixV();
-    Eigen::Vector2d s = svd.singularValues();
-    if (U.determinant() < 0) U.col(1) *= -1.0, s[1] *= -1.0;  // rotations only; the sign goes to s2
-    if (V.determinant() < 0) V.col(1) *= -1.0, s[1] *= -1.0;
-    const double D = s[0] * s[1];
+    const double p = 0.5 * (J(0, 0) + J(1, 1)), q = 0.5 * (J(1, 0) - J(0, 1));
+    const double r = 0.5 * (J(0, 0) - J(1, 1)), t = 0.5 * (J(0, 1) + J(1, 0));
+    const double Q = std::sqrt(p * p + q * q), R = std::sqrt(r * r + t * t);
+    // With Q or R zero that plane is an eigenspace, and any unit direction in it will do.
+    const Eigen::Vector4d C = Q > 0 ? Eigen::Vector4d(p / Q, -q / Q, q / Q, p / Q) : Eigen::Vector4d(1, 0, 0, 1);
+    const Eigen::Vector4d A = R > 0 ? Eigen::Vector4d(r / R, t / R, t / R, -r / R) : Eigen::Vector4d(1, 0, 0, -1);
+    const double h = std::sqrt(0.5);
+    // R90 M for M = (m00, m01, m10, m11) row-major is (-m10, -m11, m00, m01).
+    const Eigen::Vector4d twist = h * Eigen::Vector4d(-C[2], -C[3], C[0], C[1]);
+    const Eigen::Vector4d flip = h * Eigen::Vector4d(-A[2], -A[3], A[0], A[1]);
+    const Eigen::Vector4d d1 = 0.5 * (C + A), d2 = 0.5 * (C - A);
+    const double s1 = Q + R, s2 = Q - R, D = J.determinant();
     const Chi x = chi_of(D, eps);
     const double c = x.value, c1 = x.d1, c2 = x.d2;
-    const double num = s.squaredNorm() + lambda * (D * D + 1.0), num3 = 2.0 * lambda * D;
+    const double num = s1 * s1 + s2 * s2 + lambda * (D * D + 1.0), num3 = 2.0 * lambda * D;
     const double g2 = 1.0 / c, g3 = num3 / c - num * c1 / (c * c);
     const double g23 = -c1 / (c * c);
     const double g33 = 2.0 * lambda / c - 2.0 * num3 * c1 / (c * c) - num * c2 / (c * c) + 2.0 * num * c1 * c1 / (c * c * c);
-    // The scaling plane, coordinates (a, b) of a U diag(a, b) V^T: grad I2 = 2 (s1, s2),
+    // The scaling plane, coordinates (a, b) of a D_1 + b D_2: grad I2 = 2 (s1, s2),
     // grad I3 = (s2, s1), Hessian of I3 = [0 1; 1 0].
-    const Eigen::Vector2d d2(2.0 * s[0], 2.0 * s[1]), d3(s[1], s[0]);
-    Eigen::Matrix2d A = g23 * (d2 * d3.transpose() + d3 * d2.transpose()) + g33 * d3 * d3.transpose();
-    A += 2.0 * g2 * Eigen::Matrix2d::Identity();
-    A(0, 1) += g3;
-    A(1, 0) += g3;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(A);
-    auto clamp = [&](double x) { return project ? std::max(x, 0.0) : x; };
-    auto direction = [&](double a, double b, double c01, double c10) {
-        Eigen::Matrix2d M;
-        M << a, c01, c10, b;
-        return vec(U * M * V.transpose());
-    };
-    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
-    const double r = std::sqrt(0.5);
-    const Eigen::Vector4d twist = direction(0, 0, -r, r), flip = direction(0, 0, r, r);
-    H += clamp(2.0 * g2 + g3) * twist * twist.transpose();
-    H += clamp(2.0 * g2 - g3) * flip * flip.transpose();
-    for (int k = 0; k < 2; ++k) {
-        const Eigen::Vector2d e = es.eigenvectors().col(k);
-        const Eigen::Vector4d q = direction(e[0], e[1], 0, 0);
-        H += clamp(es.eigenvalues()[k]) * q * q.transpose();
+    const double e0 = 2.0 * s1, e1 = 2.0 * s2, f0 = s2, f1 = s1;  // grad I2, grad I3
+    double m00 = 2.0 * g2 + 2.0 * g23 * e0 * f0 + g33 * f0 * f0;
+    double m11 = 2.0 * g2 + 2.0 * g23 * e1 * f1 + g33 * f1 * f1;
+    double m01 = g3 + g23 * (e0 * f1 + e1 * f0) + g33 * f0 * f1;
+    double twist_value = 2.0 * g2 + g3, flip_value = 2.0 * g2 - g3;
+    if (project) {
+        twist_value = std::max(twist_value, 0.0);
+        flip_value = std::max(flip_value, 0.0);
+        // The 2x2 block's projection: itself, zero, or lambda+ (M - lambda- I) / (lambda+ - lambda-).
+        const double mean = 0.5 * (m00 + m11), root = std::sqrt(0.25 * (m00 - m11) * (m00 - m11) + m01 * m01);
+        const double high = mean + root, low = mean - root;
+        if (high <= 0) {
+            m00 = m11 = m01 = 0.0;
+        } else if (low < 0) {
+            const double k = high / (high - low);
+            m00 = k * (m00 - low), m11 = k * (m11 - low), m01 *= k;
+        }
     }
-    return H;
+    return twist_value * twist * twist.transpose() + flip_value * flip * flip.transpose() +
+           m00 * d1 * d1.transpose() + m11 * d2 * d2.transpose() + m01 * (d1 * d2.transpose() + d2 * d1.transpose());
 }
 
 namespace {
@@ -175,44 +177,67 @@ struct Hessian {
     }
 };
 
+// Below this many active triangles an evaluation stays on one thread: waking the team costs
+// more than it saves (measured: numbers at UntangleParams::threads).
+constexpr int kParallelMinTriangles = 2000;
+
 struct Energy {
     const UntangleProblem& p;
     const Packing& k;
     RowMatrix2d& X;  // fixed rows read from here, free rows written from x
     double lambda, eps;
+    int threads = 1;
+    // Per active triangle: filled side by side, then summed in triangle order, so every sum is
+    // the serial one bit for bit whatever the thread count.
+    mutable std::vector<double> term;
+    mutable std::vector<Eigen::Matrix<double, 6, 1>> grad;
+    mutable std::vector<Eigen::Matrix<double, 6, 6>> hess;
 
     void unpack(const Eigen::VectorXd& x) const {
         for (int v = 0; v < X.rows(); ++v)
             if (k.index[v] >= 0) X.row(v) << x[2 * k.index[v]], x[2 * k.index[v] + 1];
     }
 
+    // Active triangle n's weighted energy; its gradient and projected Hessian with respect to
+    // its three vertices' coordinates when asked for.
+    double triangle(int n, Eigen::Matrix<double, 6, 1>* gt, Eigen::Matrix<double, 6, 6>* Ht) const {
+        const int t = k.active[n];
+        const Eigen::Matrix2d& S = p.ref_inverse[t];
+        const Eigen::Matrix2d J = edges(X, p.F.row(t).transpose()) * S;
+        Eigen::Matrix2d dJ;
+        const double e = p.weight[t] * untangle_density(J, lambda, eps, gt ? &dJ : nullptr);
+        if (!gt) return e;
+        const Eigen::Matrix<double, 4, 6> B = jacobian_map(S);
+        const Eigen::Vector4d dj(dJ(0, 0), dJ(0, 1), dJ(1, 0), dJ(1, 1));
+        *gt = p.weight[t] * B.transpose() * dj;
+        if (Ht) *Ht = p.weight[t] * B.transpose() * untangle_density_hessian(J, lambda, eps, true) * B;
+        return e;
+    }
+
     // Energy at x; gradient and projected Hessian (into its pattern) when asked for.
     double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g, Hessian* H) const {
         unpack(x);
-        if (g) g->setZero(x.size());
+        const int m = int(k.active.size());
+        term.resize(m);
+        if (g) grad.resize(m);
+        if (H) hess.resize(m);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && m >= kParallelMinTriangles)
+        for (int n = 0; n < m; ++n) term[n] = triangle(n, g ? &grad[n] : nullptr, g && H ? &hess[n] : nullptr);
+        double e = 0.0;
+        for (int n = 0; n < m; ++n) e += term[n];
+        if (!g) return e;
+        g->setZero(x.size());
         double* values = H ? H->H.valuePtr() : nullptr;
         if (H) std::fill(values, values + H->H.nonZeros(), 0.0);
-        double e = 0.0;
-        for (size_t n = 0; n < k.active.size(); ++n) {
-            const int t = k.active[n];
-            const Eigen::Vector3i tri = p.F.row(t).transpose();
-            const Eigen::Matrix2d& S = p.ref_inverse[t];
-            const Eigen::Matrix2d J = edges(X, tri) * S;
-            Eigen::Matrix2d dJ;
-            e += p.weight[t] * untangle_density(J, lambda, eps, g ? &dJ : nullptr);
-            if (!g) continue;
-            const Eigen::Matrix<double, 4, 6> B = jacobian_map(S);
-            const Eigen::Vector4d dj(dJ(0, 0), dJ(0, 1), dJ(1, 0), dJ(1, 1));
-            const Eigen::Matrix<double, 6, 1> gt = p.weight[t] * B.transpose() * dj;
-            Eigen::Matrix<double, 6, 6> Ht;
-            if (H) Ht = p.weight[t] * B.transpose() * untangle_density_hessian(J, lambda, eps, true) * B;
+        for (int n = 0; n < m; ++n) {
+            const Eigen::Vector3i tri = p.F.row(k.active[n]).transpose();
             for (int a = 0; a < 3; ++a)
-                if (k.index[tri[a]] >= 0) g->segment<2>(2 * k.index[tri[a]]) += gt.segment<2>(2 * a);
+                if (k.index[tri[a]] >= 0) g->segment<2>(2 * k.index[tri[a]]) += grad[n].segment<2>(2 * a);
             if (!H) continue;
             const std::array<int, 36>& slot = H->slot[n];
             for (int a = 0; a < 6; ++a)
                 for (int b = 0; b < 6; ++b)
-                    if (slot[6 * a + b] >= 0) values[slot[6 * a + b]] += Ht(a, b);
+                    if (slot[6 * a + b] >= 0) values[slot[6 * a + b]] += hess[n](a, b);
         }
         return e;
     }
@@ -347,7 +372,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     Eigen::VectorXd x(2 * k.size);
     for (int v = 0; v < X.rows(); ++v)
         if (k.index[v] >= 0) x.segment<2>(2 * k.index[v]) = X.row(v).transpose();
-    Energy energy{p, k, X, params.lambda, 1.0};
+    Energy energy{p, k, X, params.lambda, 1.0, params.threads, {}, {}, {}};
     Hessian hessian(p, k);
     double area = 0.0;
     for (int t : k.active) area += p.weight[t];

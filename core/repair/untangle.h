@@ -42,6 +42,9 @@ struct UntangleParams {
     // Hessian is rebuilt at once). The directions stay descent directions, as the factor is
     // positive definite; what changes is only where the minimisation goes on the way.
     int stale_steps = 0;
+    // Threads for the per-triangle evaluations (results identical for any count). More than
+    // one only where no other work shares the cores.
+    int threads = 1;
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without

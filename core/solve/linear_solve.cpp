@@ -1,6 +1,7 @@
 #include "core/solve/linear_solve.h"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <Eigen/UmfPackSupport>
 #include <dlfcn.h>
 
@@ -140,12 +141,37 @@ Permutation leading_first_ordering(const SparseMatrix& A, const std::vector<char
 
 }  // namespace
 
+// Eigen's simplicial LL^T, for the systems below SolverOptions::simplicial_max_rows. `natural`
+// factors a matrix already in its order (P A P^T, leading_first_ordering), `amd` orders itself.
+struct Simplicial {
+    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amd;
+    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural;
+};
+
+// Y (n by 2) := A_LL^{-1} Y for the leading m rows of the matrix whose factor is L (n by n,
+// lower, CSC with sorted rows, each column's diagonal first): forward and back substitution
+// with L's leading block, which is A_LL's own factor. Rows from m on are ignored.
+void leading_substitution(const SparseMatrix& L, int m, Eigen::MatrixXd& Y) {
+    for (int j = 0; j < m; ++j) {
+        SparseMatrix::InnerIterator it(L, j);
+        Y.row(j) /= it.value();
+        for (++it; it && it.row() < m; ++it) Y.row(it.row()) -= it.value() * Y.row(j);
+    }
+    for (int j = m - 1; j >= 0; --j) {
+        SparseMatrix::InnerIterator it(L, j);
+        const double diagonal = it.value();
+        for (++it; it && it.row() < m; ++it) Y.row(j) -= it.value() * Y.row(it.row());
+        Y.row(j) /= diagonal;
+    }
+}
+
 struct SolverCache::Impl {
     struct Entry {
         Pattern pattern;            // of A as given
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
         std::vector<double> values; // A's values at the last numeric factorization
-        std::unique_ptr<Cholmod> solver;       // one core (null when split)
+        std::unique_ptr<Cholmod> solver;       // one core, CHOLMOD (null when split or simplicial)
+        std::unique_ptr<Simplicial> simplicial;  // one core, Eigen (below simplicial_max_rows)
         std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
         std::future<void> pending;  // a factorization started by prefactor(), not yet joined
         SolveInfo pending_info;     // its timings
@@ -170,8 +196,14 @@ struct SolverCache::Impl {
     }
 
     Entry& add(const SparseMatrix& A, Permutation perm) {
-        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, std::make_unique<Cholmod>(), {}, {}, {}}));
+        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, nullptr, nullptr, {}, {}, {}}));
         Entry& e = *entries.back();
+        ++analyses;
+        if (A.rows() < options.simplicial_max_rows) {
+            e.simplicial = std::make_unique<Simplicial>();
+            return e;
+        }
+        e.solver = std::make_unique<Cholmod>();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
         if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
@@ -180,7 +212,6 @@ struct SolverCache::Impl {
             e.solver->cholmod().method[0].ordering = CHOLMOD_NATURAL;
             e.solver->cholmod().postorder = 0;
         }
-        ++analyses;
         return e;
     }
 
@@ -196,7 +227,12 @@ struct SolverCache::Impl {
         const SerialOpenMP serial;
         const auto t0 = Clock::now();
         SparseMatrix storage;
-        e.solver->analyzePattern(arranged(e, A, storage));
+        if (!e.simplicial)
+            e.solver->analyzePattern(arranged(e, A, storage));
+        else if (e.perm.size() == 0)
+            e.simplicial->amd.analyzePattern(A);
+        else
+            e.simplicial->natural.analyzePattern(arranged(e, A, storage));
         info.analyze_seconds = seconds_since(t0);
     }
 
@@ -210,6 +246,7 @@ struct SolverCache::Impl {
             analyze(e, A, info);
         } else {
             e.solver.reset();
+            e.simplicial.reset();
             e.split = std::make_unique<SplitCholesky>(A, part, options.merge_supernodes);
         }
         info.analyze_seconds = seconds_since(t0);
@@ -249,6 +286,18 @@ struct SolverCache::Impl {
             const bool ok = e.split->factorize(A);
             info.factor_seconds = seconds_since(t0);
             if (!ok) return false;
+        } else if (e.simplicial) {
+            SparseMatrix storage;
+            Eigen::ComputationInfo result;
+            if (e.perm.size() == 0) {
+                e.simplicial->amd.factorize(A);
+                result = e.simplicial->amd.info();
+            } else {
+                e.simplicial->natural.factorize(arranged(e, A, storage));
+                result = e.simplicial->natural.info();
+            }
+            info.factor_seconds = seconds_since(t0);
+            if (result != Eigen::Success) return false;
         } else {
             SparseMatrix storage;
             e.solver->factorize(arranged(e, A, storage));
@@ -278,7 +327,7 @@ struct SolverCache::Impl {
         if (info.reused_factor) return;
         ++factorizations;
         if (!factor_numeric(e, A, info))
-            throw SolverError(stage + ": CHOLMOD factorization failed (matrix not positive definite)");
+            throw SolverError(stage + ": Cholesky factorization failed (matrix not positive definite)");
     }
 
     // One numeric factor is kept, besides one that prefactor() is computing: at 1.25M faces each
@@ -293,6 +342,7 @@ struct SolverCache::Impl {
                 e->split->drop_numeric();
                 continue;
             }
+            if (e->simplicial) continue;  // small: its factor stays (Eigen cannot keep only the analysis)
             cholmod_factor* L = e->solver->factor();
             cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, 1, 1, L, &e->solver->cholmod());
         }
@@ -339,6 +389,11 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
     Eigen::MatrixXd X;
     if (e->split) {
         X = e->split->solve(Eigen::MatrixXd(B));
+    } else if (e->simplicial && e->perm.size() == 0) {
+        X = e->simplicial->amd.solve(Eigen::MatrixXd(B));
+    } else if (e->simplicial) {
+        const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
+        X = e->perm.inverse() * e->simplicial->natural.solve(Bp);
     } else if (e->perm.size() == 0) {
         X = e->solver->solve(Eigen::MatrixXd(B));
     } else {
@@ -346,9 +401,10 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
         X = e->perm.inverse() * e->solver->solve(Bp);
     }
     info.solve_seconds = seconds_since(t0);
-    info.method = e->split ? "cholmod-supernodal, split on 2 cores (separator of " +
+    info.method = e->split       ? "cholmod-supernodal, split on 2 cores (separator of " +
                                  std::to_string(e->split->separator_size()) + " rows)"
-                           : "cholmod-supernodal";
+                  : e->simplicial ? "eigen-simplicial"
+                                  : "cholmod-supernodal";
     check_solution(A, X, B, stage, info);
     return X;
 }
@@ -376,6 +432,16 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
     Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, 2);
     for (int i = 0, k = 0; i < n; ++i)
         if (leading[i]) full.row(e->perm.indices()[i]) = B.row(k++);
+    if (e->simplicial) {
+        leading_substitution(e->simplicial->natural.matrixL().nestedExpression(), m, full);
+        RowMatrix2d X(m, 2);
+        for (int i = 0, k = 0; i < n; ++i)
+            if (leading[i]) X.row(k++) = full.row(e->perm.indices()[i]);
+        info.solve_seconds = seconds_since(t0);
+        info.method = "eigen-simplicial (leading block)";
+        if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
+        return X;
+    }
     cholmod_common& c = e->solver->cholmod();
     cholmod_dense rhs = Eigen::viewAsCholmod(full);
     cholmod_dense* y = cholmod_solve(CHOLMOD_L, e->solver->factor(), &rhs, &c);
