@@ -141,12 +141,16 @@ Permutation leading_first_ordering(const SparseMatrix& A, const std::vector<char
 
 }  // namespace
 
-// Eigen's simplicial LL^T, for the systems below SolverOptions::simplicial_max_rows. `natural`
-// factors a matrix already in its order (P A P^T, leading_first_ordering), `amd` orders itself.
-struct Simplicial {
-    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amd;
-    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural;
-};
+// Eigen's simplicial LL^T of P A P^T in the order CHOLMOD's analysis chose (or the given one).
+// CHOLMOD's supernodal code pays per supernode for its BLAS calls, which on a factor with short
+// columns costs more than the simplicial code's plain loops. Measured on the pipeline's systems,
+// one numeric factorization, simplicial / supernodal, against the mean column count of L
+// (nnz(L) / rows): 0.0040 / 0.0057 s at 27 (camel, 9.5K rows), 0.040 / 0.057 at 27 (camel
+// subdivided, 38K), 0.0053 / 0.0075 at 26 (pig subdivided twice, 6.9K), but 0.0091 / 0.0086 at
+// 36 (the same pig's stage 0), 0.054 / 0.034 at 32 (lion subdivided, 30K), 0.095 / 0.033 at 47
+// (head subdivided twice, 23K), 0.32 / 0.08 at 61 (mushroom subdivided twice, 37K).
+using Simplicial = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+constexpr double kSimplicialMaxColumn = 30.0;
 
 // Y (n by 2) := A_LL^{-1} Y for the leading m rows of the matrix whose factor is L (n by n,
 // lower, CSC with sorted rows, each column's diagonal first): forward and back substitution
@@ -169,9 +173,11 @@ struct SolverCache::Impl {
     struct Entry {
         Pattern pattern;            // of A as given
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
+        bool leading_first = false; // perm from leading_first_ordering (leading_block_solve)
+        bool simplicial_allowed = false;  // below SolverOptions::simplicial_max_rows
         std::vector<double> values; // A's values at the last numeric factorization
         std::unique_ptr<Cholmod> solver;       // one core, CHOLMOD (null when split or simplicial)
-        std::unique_ptr<Simplicial> simplicial;  // one core, Eigen (below simplicial_max_rows)
+        std::unique_ptr<Simplicial> simplicial;  // one core, Eigen, chosen by the analysis
         std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
         std::future<void> pending;  // a factorization started by prefactor(), not yet joined
         SolveInfo pending_info;     // its timings
@@ -196,14 +202,12 @@ struct SolverCache::Impl {
     }
 
     Entry& add(const SparseMatrix& A, Permutation perm) {
-        entries.push_back(std::make_unique<Entry>(Entry{Pattern(A), std::move(perm), {}, nullptr, nullptr, {}, {}, {}}));
+        const bool leading_first = perm.size() > 0;
+        entries.push_back(std::make_unique<Entry>(
+            Entry{Pattern(A), std::move(perm), leading_first, A.rows() < options.simplicial_max_rows, {},
+                  std::make_unique<Cholmod>(), nullptr, {}, {}, {}}));
         Entry& e = *entries.back();
         ++analyses;
-        if (A.rows() < options.simplicial_max_rows) {
-            e.simplicial = std::make_unique<Simplicial>();
-            return e;
-        }
-        e.solver = std::make_unique<Cholmod>();
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
         if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
@@ -227,13 +231,23 @@ struct SolverCache::Impl {
         const SerialOpenMP serial;
         const auto t0 = Clock::now();
         SparseMatrix storage;
-        if (!e.simplicial)
-            e.solver->analyzePattern(arranged(e, A, storage));
-        else if (e.perm.size() == 0)
-            e.simplicial->amd.analyzePattern(A);
-        else
-            e.simplicial->natural.analyzePattern(arranged(e, A, storage));
+        e.solver->analyzePattern(arranged(e, A, storage));
+        if (e.simplicial_allowed && e.solver->cholmod().lnz < kSimplicialMaxColumn * double(A.rows())) use_simplicial(e, A);
         info.analyze_seconds = seconds_since(t0);
+    }
+
+    // Hands e over to Eigen's simplicial code, in the order of CHOLMOD's analysis.
+    static void use_simplicial(Entry& e, const SparseMatrix& A) {
+        const cholmod_factor* L = e.solver->factor();
+        if (e.perm.size() == 0) {  // CHOLMOD's fill-reducing order (postordered): row k is A's Perm[k]
+            const int* order = static_cast<const int*>(L->Perm);
+            e.perm.resize(int(A.rows()));
+            for (int k = 0; k < A.rows(); ++k) e.perm.indices()[order[k]] = k;
+        }
+        e.solver.reset();
+        e.simplicial = std::make_unique<Simplicial>();
+        SparseMatrix storage;
+        e.simplicial->analyzePattern(arranged(e, A, storage));
     }
 
     // A split analysis of A (both cores) when a good separator exists: from `row_vertex` (the
@@ -288,16 +302,9 @@ struct SolverCache::Impl {
             if (!ok) return false;
         } else if (e.simplicial) {
             SparseMatrix storage;
-            Eigen::ComputationInfo result;
-            if (e.perm.size() == 0) {
-                e.simplicial->amd.factorize(A);
-                result = e.simplicial->amd.info();
-            } else {
-                e.simplicial->natural.factorize(arranged(e, A, storage));
-                result = e.simplicial->natural.info();
-            }
+            e.simplicial->factorize(arranged(e, A, storage));
             info.factor_seconds = seconds_since(t0);
-            if (result != Eigen::Success) return false;
+            if (e.simplicial->info() != Eigen::Success) return false;
         } else {
             SparseMatrix storage;
             e.solver->factorize(arranged(e, A, storage));
@@ -389,11 +396,9 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
     Eigen::MatrixXd X;
     if (e->split) {
         X = e->split->solve(Eigen::MatrixXd(B));
-    } else if (e->simplicial && e->perm.size() == 0) {
-        X = e->simplicial->amd.solve(Eigen::MatrixXd(B));
     } else if (e->simplicial) {
         const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
-        X = e->perm.inverse() * e->simplicial->natural.solve(Bp);
+        X = e->perm.inverse() * e->simplicial->solve(Bp);
     } else if (e->perm.size() == 0) {
         X = e->solver->solve(Eigen::MatrixXd(B));
     } else {
@@ -412,7 +417,7 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
 RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading,
                                              const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
     Impl::Entry* e = impl_->find(A);
-    info.reused_analysis = e != nullptr && e->perm.size() > 0;
+    info.reused_analysis = e != nullptr && e->leading_first;
     if (!info.reused_analysis) {
         const auto t0 = Clock::now();
         Permutation order = leading_first_ordering(A, leading);
@@ -433,7 +438,7 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
     for (int i = 0, k = 0; i < n; ++i)
         if (leading[i]) full.row(e->perm.indices()[i]) = B.row(k++);
     if (e->simplicial) {
-        leading_substitution(e->simplicial->natural.matrixL().nestedExpression(), m, full);
+        leading_substitution(e->simplicial->matrixL().nestedExpression(), m, full);
         RowMatrix2d X(m, 2);
         for (int i = 0, k = 0; i < n; ++i)
             if (leading[i]) X.row(k++) = full.row(e->perm.indices()[i]);

@@ -37,16 +37,14 @@ struct SolverOptions {
     // 0.16 s either way at 78K faces (40K rows; splitting every stage: 0.20 s), 0.84 -> 0.79 s
     // at 312K, 4.9 -> 3.7 s at 1.25M.
     int split_min_rows = 100000;
-    // Below this many rows a matrix is factored by Eigen's simplicial LL^T instead of CHOLMOD's
-    // supernodal code, whose BLAS calls on a mesh's many small supernodes cost more than they
-    // compute here. Measured on the cut camel's cotangent Laplacian, one numeric factorization
-    // (simplicial / CHOLMOD with these supernode settings): 0.0037 / 0.018 s at 10K rows (19.5K
-    // faces), 0.025 / 0.079 s at 40K, 0.25 / 0.39 s at 158K, 2.2 / 2.2 s at 628K.
+    // Below this many rows a matrix whose factor has short columns (CHOLMOD's analysis tells)
+    // is factored by Eigen's simplicial LL^T instead of CHOLMOD's supernodal code (numbers in
+    // linear_solve.cpp, kSimplicialMaxColumn). 0: CHOLMOD always.
     int simplicial_max_rows = 100000;
 };
 
-// Keeps symbolic factorizations (Eigen simplicial or CHOLMOD, SolverOptions), one per distinct
-// sparsity pattern.
+// Keeps symbolic factorizations (CHOLMOD's, or Eigen's simplicial one in its order), one per
+// distinct sparsity pattern.
 class SolverCache {
   public:
     explicit SolverCache(SolverOptions options = {});

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <random>
 
 #include "core/cut/auto_cut.h"
@@ -22,6 +23,7 @@
 #include "core/mesh/mesh_io.h"
 #include "core/ops/stiffness.h"
 #include "core/pipeline/pipeline.h"
+#include "core/repair/repair.h"
 
 using namespace bfree;
 
@@ -229,6 +231,51 @@ void cut_edit_rerun(benchmark::State& state, const char* file, int levels) {
 // lion (a disk with 4 holes) subdivided once: 59K faces; head (2 holes) twice: 46.7K faces.
 BENCHMARK_CAPTURE(cut_edit_rerun, lion_59K, "tests/data/lion.off", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(cut_edit_rerun, head_47K, "tests/data/head.off", 2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The repair's time is chaotic in its input: maps that differ at roundoff level flip
+// near-zero triangles differently, and the rounds take another path (README "Valid layouts").
+// So one run tells little; this repairs the fixed-qh map of a CGAL mesh 8 times, perturbed by
+// 1e-12 of its size (the first run unperturbed), and prints the spread. Meshes from
+// $BFREE_CGAL_MESHES (default /tmp/cgal/data/meshes, see tests/bench/repair_table.sh).
+void repair_spread(benchmark::State& state, const char* name, bool cut) {
+    const char* dir = std::getenv("BFREE_CGAL_MESHES");
+    const std::string path = std::string(dir ? dir : "/tmp/cgal/data/meshes") + "/" + name + ".off";
+    if (!std::filesystem::exists(path)) return state.SkipWithError(("no " + path).c_str());
+    Mesh m = read_mesh(path).mesh;
+    if (cut) m = cut_along_edges(m, auto_cut(m).edges).mesh;
+    Pipeline p(m);
+    p.run_to(Stage::FixedQH);
+    const RowMatrix2d UV = p.record(Stage::FixedQH).result.UV;
+    const double size = (UV.colwise().maxCoeff() - UV.colwise().minCoeff()).norm();
+    std::vector<double> seconds;
+    int invalid = 0, warned = 0;
+    for (auto _ : state) {
+        for (int run = 0; run < 8; ++run) {
+            RowMatrix2d X = UV;
+            std::mt19937 random(run);
+            std::uniform_real_distribution<double> noise(-1e-12 * size, 1e-12 * size);
+            if (run > 0)
+                for (Eigen::Index i = 0; i < X.size(); ++i) X.data()[i] += noise(random);
+            const StageResult r = repair_map(p.mesh(), X);
+            seconds.push_back(r.seconds);
+            invalid += r.metrics.flipped + r.metrics.degenerate + r.metrics.boundary_self_intersections > 0;
+            warned += !r.diagnostics.warnings.empty();
+        }
+    }
+    std::sort(seconds.begin(), seconds.end());
+    state.counters["faces"] = m.num_faces();
+    state.counters["min_s"] = seconds.front();
+    state.counters["median_s"] = seconds[seconds.size() / 2];
+    state.counters["mean_s"] = std::accumulate(seconds.begin(), seconds.end(), 0.0) / double(seconds.size());
+    state.counters["max_s"] = seconds.back();
+    state.counters["invalid"] = invalid;
+    state.counters["warned"] = warned;
+}
+BENCHMARK_CAPTURE(repair_spread, man, "man", true)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, bull, "bull", true)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, elk, "elk", true)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, lion, "lion", false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, mech_holes_shark, "mech-holes-shark", false)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
