@@ -177,8 +177,9 @@ struct Hessian {
     }
 };
 
-// Below this many active triangles an evaluation stays on one thread: waking the team costs
-// more than it saves (measured: numbers at UntangleParams::threads).
+// Below this many active triangles an evaluation stays on one thread, where waking a second
+// would cost about what it saves. Not tuned: the regions it leaves serial (pig's, head's,
+// bull's rounds) are repaired in under 0.1 s.
 constexpr int kParallelMinTriangles = 2000;
 
 struct Energy {

@@ -43,7 +43,8 @@ struct UntangleParams {
     // positive definite; what changes is only where the minimisation goes on the way.
     int stale_steps = 0;
     // Threads for the per-triangle evaluations (results identical for any count). More than
-    // one only where no other work shares the cores.
+    // one only where no other work shares the cores. Measured on lion's whole-chart solve
+    // (15K triangles): 0.91-0.96 s -> 0.79 s with 2; the factorizations stay on one core.
     int threads = 1;
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
