@@ -145,8 +145,8 @@ Permutation leading_first_ordering(const SparseMatrix& A, const std::vector<char
 // CHOLMOD's supernodal code pays per supernode for its BLAS calls, which on a factor with short
 // columns costs more than the simplicial code's plain loops. Measured on the pipeline's systems,
 // one numeric factorization, simplicial / supernodal, against the mean column count of L
-// (nnz(L) / rows): 0.0040 / 0.0057 s at 27 (camel, 9.5K rows), 0.040 / 0.057 at 27 (camel
-// subdivided, 38K), 0.0053 / 0.0075 at 26 (pig subdivided twice, 6.9K), but 0.0091 / 0.0086 at
+// (nnz(L) / rows): 0.003-0.0055 / 0.009-0.013 s (the cut camel, 9.5K rows), 0.040 / 0.057 at 27
+// (camel subdivided, 38K), 0.0053 / 0.0075 at 26 (pig subdivided twice, 6.9K), but 0.0091 / 0.0086 at
 // 36 (the same pig's stage 0), 0.054 / 0.034 at 32 (lion subdivided, 30K), 0.095 / 0.033 at 47
 // (head subdivided twice, 23K), 0.32 / 0.08 at 61 (mushroom subdivided twice, 37K).
 using Simplicial = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
