@@ -127,6 +127,28 @@ TEST(Untangle, FoldedGridBecomesPositive) {
     EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+// The per-triangle work on two threads is summed in triangle order: the same bits as on one.
+// A grid large enough for the parallel path (over 2,000 active triangles), folded in places.
+TEST(Untangle, TwoThreadsGiveTheSameBitsAsOne) {
+    const int n = 40;
+    const Mesh g = grid(n, n);
+    const UntangleProblem p = grid_problem(g, n);
+    RowMatrix2d start = planar_uv(g);
+    for (int v = 0; v < g.num_vertices(); ++v)
+        if (p.free[v]) start.row(v) = start.row(v).array().pow(2.0).matrix();
+    start.row(grid_vertex(n, 20, 20)) = start.row(grid_vertex(n, 22, 23));  // folds
+    start.row(grid_vertex(n, 7, 30)) = start.row(grid_vertex(n, 9, 28));
+    ASSERT_LT(jacobian_determinants(p, start).minCoeff(), 0.0);
+    RowMatrix2d one = start, two = start;
+    UntangleParams params;
+    const UntangleResult r1 = untangle(p, one, params);
+    params.threads = 2;
+    const UntangleResult r2 = untangle(p, two, params);
+    EXPECT_TRUE(r1.untangled);
+    EXPECT_EQ(r1.inner_iterations, r2.inner_iterations);
+    EXPECT_TRUE((one.array() == two.array()).all()) << (one - two).cwiseAbs().maxCoeff();
+}
+
 // Newton steps from an old factor (UntangleParams::stale_steps) must reach the minimum the
 // fresh ones reach: a squeezed but valid grid goes back to the flat grid either way.
 TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
