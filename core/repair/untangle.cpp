@@ -74,7 +74,7 @@ double untangle_density(const Eigen::Matrix2d& J, double lambda, double eps, Eig
 // In 2D no SVD is needed: J = Q C + R A splits into its conformal part (C = U V^T a rotation) and
 // its anticonformal part (A = U diag(1, -1) V^T a reflection), s1 = Q + R, s2 = Q - R,
 // D_1,2 = (C +- A) / 2, twist = R90 C / sqrt 2, flip = R90 A / sqrt 2 (2D rotations commute).
-// Measured on man's repair: the SVD-based version took 27% of the time.
+// Measured on man's repair: the SVD-based version had a quarter of perf's samples.
 Eigen::Matrix4d untangle_density_hessian(const Eigen::Matrix2d& J, double lambda, double eps, bool project) {
     const double p = 0.5 * (J(0, 0) + J(1, 1)), q = 0.5 * (J(1, 0) - J(0, 1));
     const double r = 0.5 * (J(0, 0) - J(1, 1)), t = 0.5 * (J(0, 1) + J(1, 0));
