@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "core/timing.h"
+
 namespace bfree {
 
 StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& params, SolverCache* cache) {
@@ -13,7 +15,7 @@ StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& param
     const SparseMatrix mean_value = cotan ? SparseMatrix() : mean_value_laplacian(mesh);
     const SparseMatrix& L = cotan ? disk.cot_laplacian() : mean_value;
     StageResult r;
-    r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.solve.assemble_seconds = seconds_since(t0);
     // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too,
     // when the outer loop is short (kMaxSharedBoundary) and the mesh not so large that each
     // system is factored on both cores (SolverCache::splits).
@@ -27,7 +29,7 @@ StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& param
     // builds its system beside the one computed meanwhile (measured peak at 1.25M faces: 1.88 GB).
     if (cotan && cache && !share) cache->release_factors();
     r.diagnostics = diagnose(disk, r.UV, &r.metrics);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = seconds_since(t0);
     return r;
 }
 

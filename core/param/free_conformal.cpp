@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/ops/tensors.h"
+#include "core/timing.h"
 
 namespace bfree {
 
@@ -27,10 +28,10 @@ StageResult free_conformal(const DiskGeometry& disk, const RowMatrix2d& UV0, Sol
     const auto t0 = std::chrono::steady_clock::now();
     const PoissonSystem system = free_conformal_system(disk, UV0);
     StageResult r;
-    r.solve.assemble_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.solve.assemble_seconds = seconds_since(t0);
     r.UV = solve_pinned(disk, system, UV0, cache, "free-conformal", r.solve);
     r.diagnostics = diagnose(disk, r.UV, &r.metrics);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = seconds_since(t0);
     return r;
 }
 

@@ -7,13 +7,10 @@
 
 #include "core/error.h"
 #include "core/ops/tensors.h"
+#include "core/timing.h"
 
 namespace bfree {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // First face whose block is not finite, or -1; the loop runs on all cores (exceptions cannot
 // leave an OpenMP loop, so the check is a reduction).

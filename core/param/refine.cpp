@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/param/free_conformal.h"
+#include "core/timing.h"
 
 namespace bfree {
 namespace {
@@ -46,7 +47,7 @@ StageResult refine_arap(const DiskGeometry& disk, const RowMatrix2d& UV, const R
          << (converged ? " (converged)" : " (step limit)");
     r.diagnostics = diagnose(disk, r.UV, &r.metrics);
     r.diagnostics.notes.push_back(note.str());
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = seconds_since(t0);
     r.solve.assemble_seconds = r.seconds - r.solve.factor_seconds - r.solve.analyze_seconds - r.solve.solve_seconds;
     return r;
 }

@@ -11,6 +11,7 @@
 #include "core/param/quasi_harmonic.h"
 #include "core/param/refine.h"
 #include "core/repair/repair.h"
+#include "core/timing.h"
 
 namespace bfree {
 
@@ -75,7 +76,7 @@ struct Pipeline::Impl {
         if (!slot) {
             const auto t0 = std::chrono::steady_clock::now();
             slot = std::make_unique<DiskGeometry>(m);
-            geometry_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            geometry_seconds += seconds_since(t0);
         }
         return *slot;
     }

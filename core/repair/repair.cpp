@@ -22,6 +22,7 @@
 #include "core/param/boundary.h"
 #include "core/repair/scaffold.h"
 #include "core/repair/untangle.h"
+#include "core/timing.h"
 
 namespace bfree {
 namespace {
@@ -337,10 +338,6 @@ std::string blown_up(const Setup& in, const RowMatrix2d& X, bool with_qc) {
     else if (with_qc && s.qc_mean > std::max(2.0 * in.kept_qc, in.kept_qc + 1.0))
         why << "qc_mean " << in.kept_qc << " -> " << s.qc_mean;
     return why.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 // "0.123 s" for the log.

@@ -13,14 +13,12 @@
 #include "core/error.h"
 #include "core/solve/cholmod_settings.h"
 #include "core/solve/split_cholesky.h"
+#include "core/timing.h"
 
 namespace bfree {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // A process-wide setting of the BLAS, made once. (Memory is the executables' choice: they run
 // on jemalloc with huge pages, app/common/allocator.cpp.)
