@@ -2,7 +2,9 @@ find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
 file(GLOB BFREE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(bfree_tests ${BFREE_TEST_SOURCES} test_util.cpp)
-target_link_libraries(bfree_tests PRIVATE bfree_io bfree_allocator GTest::gtest_main)
+# OpenMP for serial_openmp_test's own parallel regions.
+find_package(OpenMP REQUIRED)
+target_link_libraries(bfree_tests PRIVATE bfree_io bfree_allocator GTest::gtest_main OpenMP::OpenMP_CXX)
 target_compile_definitions(bfree_tests PRIVATE
   BFREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BFREE_CLI="$<TARGET_FILE:bfree>"

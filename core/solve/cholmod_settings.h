@@ -1,26 +1,11 @@
 #pragma once
 // CHOLMOD settings every factorization of bfree shares (core/solve only).
 #include <Eigen/CholmodSupport>
-#include <omp.h>
 
 #include "core/ops/stiffness.h"
+#include "core/solve/serial_openmp.h"
 
 namespace bfree {
-
-// CHOLMOD's supernodal code opens an OpenMP team of 4 for every large update; on this 2-core
-// machine the teams cost more than they compute (measured at 1.25M faces: refactorization 2.0 s
-// with them, 1.45 s without). The ICV is per thread, so this only serializes the CHOLMOD calls
-// of the thread that holds it.
-class SerialOpenMP {
-  public:
-    SerialOpenMP() : saved_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-    ~SerialOpenMP() { omp_set_max_active_levels(saved_); }
-    SerialOpenMP(const SerialOpenMP&) = delete;
-    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
-
-  private:
-    int saved_;
-};
 
 // Larger supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): a mesh
 // Laplacian's supernodes are small, and merging more of them trades explicit zeros for dense
