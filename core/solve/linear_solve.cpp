@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/solve/cholmod_settings.h"
 #include "core/solve/split_cholesky.h"
+#include "core/solve/supernodal_solve.h"
 #include "core/timing.h"
 
 namespace bfree {
@@ -398,10 +399,10 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
         const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
         X = e->perm.inverse() * e->simplicial->solve(Bp);
     } else if (e->perm.size() == 0) {
-        X = e->solver->solve(Eigen::MatrixXd(B));
+        X = supernodal_solve(*e->solver->factor(), B);
     } else {
         const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
-        X = e->perm.inverse() * e->solver->solve(Bp);
+        X = e->perm.inverse() * supernodal_solve(*e->solver->factor(), Bp);
     }
     info.solve_seconds = seconds_since(t0);
     info.method = e->split       ? "cholmod-supernodal, split on 2 cores (separator of " +
@@ -445,20 +446,13 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
         if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
         return X;
     }
-    cholmod_common& c = e->solver->cholmod();
-    cholmod_dense rhs = Eigen::viewAsCholmod(full);
-    cholmod_dense* y = cholmod_solve(CHOLMOD_L, e->solver->factor(), &rhs, &c);
-    if (!y) throw SolverError(stage + ": CHOLMOD forward substitution failed");
-    Eigen::Map<Eigen::MatrixXd> Y(static_cast<double*>(y->x), n, 2);
-    Y.bottomRows(n - m).setZero();
-    cholmod_dense* x = cholmod_solve(CHOLMOD_Lt, e->solver->factor(), y, &c);
-    cholmod_free_dense(&y, &c);
-    if (!x) throw SolverError(stage + ": CHOLMOD back substitution failed");
-    const Eigen::Map<Eigen::MatrixXd> Xp(static_cast<double*>(x->x), n, 2);
+    RowMajorMatrix y = full;
+    supernodal_forward(*e->solver->factor(), y);
+    y.bottomRows(n - m).setZero();
+    supernodal_backward(*e->solver->factor(), y);
     RowMatrix2d X(m, 2);
     for (int i = 0, k = 0; i < n; ++i)
-        if (leading[i]) X.row(k++) = Xp.row(e->perm.indices()[i]);
-    cholmod_free_dense(&x, &c);
+        if (leading[i]) X.row(k++) = y.row(e->perm.indices()[i]);
     info.solve_seconds = seconds_since(t0);
     info.method = "cholmod-supernodal (leading block)";
     if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/solve/cholmod_settings.h"
+#include "core/solve/supernodal_solve.h"
 
 namespace bfree {
 
@@ -252,30 +253,21 @@ struct SplitCholesky::Half {
         }
     }
 
-    // One triangular solve with the factor (CHOLMOD_L or CHOLMOD_Lt), no permutation.
-    Eigen::MatrixXd triangular_solve(int system, Eigen::MatrixXd rhs) {
-        cholmod_dense view = Eigen::viewAsCholmod(rhs);
-        cholmod_dense* x = cholmod_solve(system, L, &view, &common);
-        if (!x) throw std::bad_alloc();
-        Eigen::MatrixXd out = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), rhs.rows(), rhs.cols());
-        cholmod_free_dense(&x, &common);
-        return out;
-    }
-
     // Forward substitution of [B_own; 0]: the own part is L_DD^{-1} B_own, the trailing part
     // -T^{-1} L_SD L_DD^{-1} B_own.
-    Eigen::MatrixXd forward(const Eigen::MatrixXd& B) {
-        Eigen::MatrixXd w = Eigen::MatrixXd::Zero(rows.size(), B.cols());
+    RowMajorMatrix forward(const Eigen::MatrixXd& B) {
+        RowMajorMatrix w = RowMajorMatrix::Zero(rows.size(), B.cols());
         for (int k = 0; k < nd; ++k) w.row(position[k]) = B.row(rows[k]);
-        return triangular_solve(CHOLMOD_L, std::move(w));
+        supernodal_forward(*L, w);
+        return w;
     }
 
     // Back substitution with the trailing part set so that it returns x_S (S-local order):
     // the own part is then L_DD^{-T} (y_own - L_SD^T x_S) = A_DD^{-1} (B_own - A_DS x_S).
-    void backward(Eigen::MatrixXd y, const Eigen::MatrixXd& xS, Eigen::MatrixXd& X) {
+    void backward(RowMajorMatrix y, const Eigen::MatrixXd& xS, Eigen::MatrixXd& X) {
         y.bottomRows(T.rows()) = T.transpose() * xS;
-        const Eigen::MatrixXd x = triangular_solve(CHOLMOD_Lt, std::move(y));
-        for (int k = 0; k < nd; ++k) X.row(rows[k]) = x.row(position[k]);
+        supernodal_backward(*L, y);
+        for (int k = 0; k < nd; ++k) X.row(rows[k]) = y.row(position[k]);
     }
 
     void drop_numeric() {
@@ -319,7 +311,7 @@ bool SplitCholesky::factorize(const SparseMatrix& A) {
 }
 
 Eigen::MatrixXd SplitCholesky::solve(const Eigen::MatrixXd& B) const {
-    Eigen::MatrixXd y[2];
+    RowMajorMatrix y[2];
     Partner::shared().on_both_cores([&](int h) { y[h] = halves_[h]->forward(B); });
     const int ns = separator_size();
     Eigen::MatrixXd rS(ns, B.cols());
