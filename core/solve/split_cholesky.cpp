@@ -146,9 +146,10 @@ bool worth_splitting(const std::vector<signed char>& part) {
 struct SplitCholesky::Half {
     std::vector<int> rows;      // local index -> row of A: the half's own rows, then S's
     int nd = 0;                 // how many of them are the half's own
-    // Lower triangle of M = A[rows, rows] (CSC), and per stored value its index into A's values.
+    // A triangle of M = A[rows, rows] (CSC; see stype), and per stored value its index into A's values.
     std::vector<int> colptr, rowind, gather;
     std::vector<double> values;
+    int stype = -1;               // the triangle stored: M's lower one, then P M P^T's upper one
     cholmod_common common;
     cholmod_factor* L = nullptr;  // of P M P^T, P from CAMD with S constrained last
     std::vector<int> position;    // local index -> row of P M P^T
@@ -164,25 +165,25 @@ struct SplitCholesky::Half {
         if (merge) merge_supernodes(common);
         common.supernodal = CHOLMOD_SUPERNODAL;  // the trailing block is read from supernodes
         common.nmethods = 1;
-        common.method[0].ordering = CHOLMOD_GIVEN;
+        common.method[0].ordering = CHOLMOD_NATURAL;  // M is stored permuted already
         common.postorder = 0;  // a postorder could move S rows before own ones
         const int m = static_cast<int>(rows.size());
         std::vector<int> member(m, 1), perm(m);
         std::fill(member.begin(), member.begin() + nd, 0);
         cholmod_sparse M = view();
-        if (cholmod_camd(&M, nullptr, 0, member.data(), perm.data(), &common))
-            L = cholmod_analyze_p(&M, perm.data(), nullptr, 0, &common);
+        if (cholmod_camd(&M, nullptr, 0, member.data(), perm.data(), &common)) {
+            position.resize(m);
+            for (int p = 0; p < m; ++p) position[perm[p]] = p;
+            permute_to_upper_triangle();
+            M = view();
+            L = cholmod_analyze(&M, &common);
+        }
         if (!L) {  // out of memory: the destructor will not run
             cholmod_finish(&common);
             throw std::bad_alloc();
         }
-        position.resize(m);
         s_local.resize(m - nd);
-        for (int p = 0; p < m; ++p) {
-            const int k = static_cast<const int*>(L->Perm)[p];
-            position[k] = p;
-            if (p >= nd) s_local[p - nd] = k - nd;  // CAMD keeps set 1 (S) last
-        }
+        for (int p = nd; p < m; ++p) s_local[p - nd] = perm[p] - nd;  // CAMD keeps set 1 (S) last
     }
     ~Half() {
         cholmod_free_factor(&L, &common);
@@ -211,6 +212,44 @@ struct SplitCholesky::Half {
         values.resize(rowind.size());
     }
 
+    // The stored triangle becomes the upper one of P M P^T (P from `position`), columns sorted:
+    // CHOLMOD's supernodal code reads that form in place, where a lower triangle (stype -1) or
+    // a given order made it transpose M at every factorization (7% of its time at 312K faces).
+    void permute_to_upper_triangle() {
+        const int m = static_cast<int>(rows.size());
+        const size_t nnz = rowind.size();
+        std::vector<int> row(nnz), col(nnz);
+        for (int k = 0; k < m; ++k)
+            for (int q = colptr[k]; q < colptr[k + 1]; ++q) {
+                const int a = position[rowind[q]], b = position[k];
+                row[q] = std::min(a, b);
+                col[q] = std::max(a, b);
+            }
+        // Two stable counting sorts, by row and then by column, leave each column's rows sorted.
+        std::vector<int> by_row(nnz), order(nnz), start(m + 1);
+        const auto counting_sort = [&](const std::vector<int>& key, const std::vector<int>& in, std::vector<int>& out) {
+            std::fill(start.begin(), start.end(), 0);
+            for (size_t q = 0; q < nnz; ++q) ++start[key[q] + 1];
+            for (int k = 0; k < m; ++k) start[k + 1] += start[k];
+            for (size_t q = 0; q < nnz; ++q) out[start[key[in[q]]]++] = in[q];
+        };
+        std::vector<int> identity(nnz);
+        for (size_t q = 0; q < nnz; ++q) identity[q] = static_cast<int>(q);
+        counting_sort(row, identity, by_row);
+        counting_sort(col, by_row, order);
+        std::vector<int> sorted_rows(nnz), sorted_gather(nnz);
+        colptr.assign(m + 1, 0);
+        for (size_t q = 0; q < nnz; ++q) {
+            sorted_rows[q] = row[order[q]];
+            sorted_gather[q] = gather[order[q]];
+            ++colptr[col[order[q]] + 1];
+        }
+        for (int k = 0; k < m; ++k) colptr[k + 1] += colptr[k];
+        rowind = std::move(sorted_rows);
+        gather = std::move(sorted_gather);
+        stype = 1;
+    }
+
     cholmod_sparse view() {
         cholmod_sparse M{};
         M.nrow = M.ncol = rows.size();
@@ -218,7 +257,7 @@ struct SplitCholesky::Half {
         M.p = colptr.data();
         M.i = rowind.data();
         M.x = values.data();
-        M.stype = -1;  // symmetric, lower triangle stored
+        M.stype = stype;
         M.itype = CHOLMOD_INT;
         M.xtype = CHOLMOD_REAL;
         M.dtype = CHOLMOD_DOUBLE;
