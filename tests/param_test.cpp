@@ -75,7 +75,7 @@ TEST(Stage0, PlanarDiskOnTheUnitCircleComesBackUnchanged) {
         EXPECT_LT(rigid_residual(m.V.leftCols<2>(), r.UV), 1e-10);
         // The circle map fixes rotation only up to where the loop starts: centre stays at 0.
         EXPECT_LT(r.UV.row(0).norm(), 1e-10);
-        EXPECT_EQ(r.solve.method, w == Weights::Cotan ? "eigen-simplicial" : "umfpack");
+        EXPECT_EQ(r.solve.method, w == Weights::Cotan ? "cholmod-supernodal" : "umfpack");
     }
 }
 
@@ -179,29 +179,6 @@ TEST(Solver, ReusedAnalysisGivesTheSameResultAsAFreshOne) {
     const StageResult fresh = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, nullptr);
     EXPECT_LT((fresh.UV - s2.UV).norm(), 1e-12 * s2.UV.norm());
     EXPECT_LT(s2.solve.residual, 1e-12);
-}
-
-// Below SolverOptions::simplicial_max_rows Eigen's simplicial LL^T factors, else CHOLMOD: the
-// same stages, leading-block solve and reused factor included, give the same maps either way.
-TEST(Solver, SimplicialAndCholmodGiveTheSameMaps) {
-    const Mesh m = hemisphere(10, 24);
-    SolverOptions cholmod;
-    cholmod.simplicial_max_rows = 0;
-    SolverCache eigen_cache, cholmod_cache(cholmod);
-    const StageResult e0 = circle_conformal(m, {}, &eigen_cache), c0 = circle_conformal(m, {}, &cholmod_cache);
-    const StageResult e1 = free_conformal(m, e0.UV, &eigen_cache), c1 = free_conformal(m, c0.UV, &cholmod_cache);
-    const StageResult e2 = free_quasi_harmonic(m, e1.UV, Tensor::Inverse, &eigen_cache);
-    const StageResult c2 = free_quasi_harmonic(m, c1.UV, Tensor::Inverse, &cholmod_cache);
-    EXPECT_EQ(e0.solve.method, "eigen-simplicial (leading block)");
-    EXPECT_EQ(c0.solve.method, "cholmod-supernodal (leading block)");
-    EXPECT_EQ(e2.solve.method, "eigen-simplicial");
-    EXPECT_EQ(c2.solve.method, "cholmod-supernodal");
-    EXPECT_TRUE(e1.solve.reused_factor);
-    EXPECT_TRUE(e2.solve.reused_analysis);
-    EXPECT_LT((e0.UV - c0.UV).norm(), 1e-10 * c0.UV.norm());
-    EXPECT_LT((e1.UV - c1.UV).norm(), 1e-10 * c1.UV.norm());
-    EXPECT_LT((e2.UV - c2.UV).norm(), 1e-10 * c2.UV.norm());
-    EXPECT_LT(e2.solve.residual, 1e-12);
 }
 
 // A long outer loop: stage 1's matrix is analysed and factored on another thread while stage 0

@@ -1,7 +1,6 @@
 #include "core/solve/linear_solve.h"
 
 #include <Eigen/CholmodSupport>
-#include <Eigen/SparseCholesky>
 #include <Eigen/UmfPackSupport>
 #include <dlfcn.h>
 
@@ -140,43 +139,13 @@ Permutation leading_first_ordering(const SparseMatrix& A, const std::vector<char
 
 }  // namespace
 
-// Eigen's simplicial LL^T of P A P^T in the order CHOLMOD's analysis chose (or the given one).
-// CHOLMOD's supernodal code pays per supernode for its BLAS calls, which on a factor with short
-// columns costs more than the simplicial code's plain loops. Measured on the pipeline's systems,
-// one numeric factorization, simplicial / supernodal, against the mean column count of L
-// (nnz(L) / rows): 0.003-0.0055 / 0.009-0.013 s (the cut camel, 9.5K rows), 0.040 / 0.057 at 27
-// (camel subdivided, 38K), 0.0053 / 0.0075 at 26 (pig subdivided twice, 6.9K), but 0.0091 / 0.0086 at
-// 36 (the same pig's stage 0), 0.054 / 0.034 at 32 (lion subdivided, 30K), 0.095 / 0.033 at 47
-// (head subdivided twice, 23K), 0.32 / 0.08 at 61 (mushroom subdivided twice, 37K).
-using Simplicial = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
-constexpr double kSimplicialMaxColumn = 30.0;
-
-// Y (n by 2) := A_LL^{-1} Y for the leading m rows of the matrix whose factor is L (n by n,
-// lower, CSC with sorted rows, each column's diagonal first): forward and back substitution
-// with L's leading block, which is A_LL's own factor. Rows from m on are ignored.
-void leading_substitution(const SparseMatrix& L, int m, Eigen::MatrixXd& Y) {
-    for (int j = 0; j < m; ++j) {
-        SparseMatrix::InnerIterator it(L, j);
-        Y.row(j) /= it.value();
-        for (++it; it && it.row() < m; ++it) Y.row(it.row()) -= it.value() * Y.row(j);
-    }
-    for (int j = m - 1; j >= 0; --j) {
-        SparseMatrix::InnerIterator it(L, j);
-        const double diagonal = it.value();
-        for (++it; it && it.row() < m; ++it) Y.row(j) -= it.value() * Y.row(it.row());
-        Y.row(j) /= diagonal;
-    }
-}
-
 struct SolverCache::Impl {
     struct Entry {
         Pattern pattern;            // of A as given
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
         bool leading_first = false; // perm from leading_first_ordering (leading_block_solve)
-        bool simplicial_allowed = false;  // below SolverOptions::simplicial_max_rows
         std::vector<double> values; // A's values at the last numeric factorization
-        std::unique_ptr<Cholmod> solver;       // one core, CHOLMOD (null when split or simplicial)
-        std::unique_ptr<Simplicial> simplicial;  // one core, Eigen, chosen by the analysis
+        std::unique_ptr<Cholmod> solver;       // one core, CHOLMOD (null when split)
         std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
         std::future<void> pending;  // a factorization started by prefactor(), not yet joined
         SolveInfo pending_info;     // its timings
@@ -203,8 +172,8 @@ struct SolverCache::Impl {
     Entry& add(const SparseMatrix& A, Permutation perm) {
         const bool leading_first = perm.size() > 0;
         entries.push_back(std::make_unique<Entry>(
-            Entry{Pattern(A), std::move(perm), leading_first, A.rows() < options.simplicial_max_rows, {},
-                  std::make_unique<Cholmod>(), nullptr, {}, {}, {}}));
+            Entry{Pattern(A), std::move(perm), leading_first, {},
+                  std::make_unique<Cholmod>(), nullptr, {}, {}}));
         Entry& e = *entries.back();
         ++analyses;
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
@@ -231,22 +200,7 @@ struct SolverCache::Impl {
         const auto t0 = Clock::now();
         SparseMatrix storage;
         e.solver->analyzePattern(arranged(e, A, storage));
-        if (e.simplicial_allowed && e.solver->cholmod().lnz < kSimplicialMaxColumn * double(A.rows())) use_simplicial(e, A);
         info.analyze_seconds = seconds_since(t0);
-    }
-
-    // Hands e over to Eigen's simplicial code, in the order of CHOLMOD's analysis.
-    static void use_simplicial(Entry& e, const SparseMatrix& A) {
-        const cholmod_factor* L = e.solver->factor();
-        if (e.perm.size() == 0) {  // CHOLMOD's fill-reducing order (postordered): row k is A's Perm[k]
-            const int* order = static_cast<const int*>(L->Perm);
-            e.perm.resize(int(A.rows()));
-            for (int k = 0; k < A.rows(); ++k) e.perm.indices()[order[k]] = k;
-        }
-        e.solver.reset();
-        e.simplicial = std::make_unique<Simplicial>();
-        SparseMatrix storage;
-        e.simplicial->analyzePattern(arranged(e, A, storage));
     }
 
     // A split analysis of A (both cores) when a good separator exists: from `row_vertex` (the
@@ -259,7 +213,6 @@ struct SolverCache::Impl {
             analyze(e, A, info);
         } else {
             e.solver.reset();
-            e.simplicial.reset();
             e.split = std::make_unique<SplitCholesky>(A, part, options.merge_supernodes);
         }
         info.analyze_seconds = seconds_since(t0);
@@ -299,11 +252,6 @@ struct SolverCache::Impl {
             const bool ok = e.split->factorize(A);
             info.factor_seconds = seconds_since(t0);
             if (!ok) return false;
-        } else if (e.simplicial) {
-            SparseMatrix storage;
-            e.simplicial->factorize(arranged(e, A, storage));
-            info.factor_seconds = seconds_since(t0);
-            if (e.simplicial->info() != Eigen::Success) return false;
         } else {
             SparseMatrix storage;
             e.solver->factorize(arranged(e, A, storage));
@@ -348,7 +296,6 @@ struct SolverCache::Impl {
                 e->split->drop_numeric();
                 continue;
             }
-            if (e->simplicial) continue;  // small: its factor stays (Eigen cannot keep only the analysis)
             cholmod_factor* L = e->solver->factor();
             cholmod_change_factor(CHOLMOD_PATTERN, L->is_ll, L->is_super, 1, 1, L, &e->solver->cholmod());
         }
@@ -395,9 +342,6 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
     Eigen::MatrixXd X;
     if (e->split) {
         X = e->split->solve(Eigen::MatrixXd(B));
-    } else if (e->simplicial) {
-        const Eigen::MatrixXd Bp = e->perm * Eigen::MatrixXd(B);
-        X = e->perm.inverse() * e->simplicial->solve(Bp);
     } else if (e->perm.size() == 0) {
         X = supernodal_solve(*e->solver->factor(), B);
     } else {
@@ -407,7 +351,6 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
     info.solve_seconds = seconds_since(t0);
     info.method = e->split       ? "cholmod-supernodal, split on 2 cores (separator of " +
                                  std::to_string(e->split->separator_size()) + " rows)"
-                  : e->simplicial ? "eigen-simplicial"
                                   : "cholmod-supernodal";
     check_solution(A, X, B, stage, info);
     return X;
@@ -436,16 +379,6 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
     Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, 2);
     for (int i = 0, k = 0; i < n; ++i)
         if (leading[i]) full.row(e->perm.indices()[i]) = B.row(k++);
-    if (e->simplicial) {
-        leading_substitution(e->simplicial->matrixL().nestedExpression(), m, full);
-        RowMatrix2d X(m, 2);
-        for (int i = 0, k = 0; i < n; ++i)
-            if (leading[i]) X.row(k++) = full.row(e->perm.indices()[i]);
-        info.solve_seconds = seconds_since(t0);
-        info.method = "eigen-simplicial (leading block)";
-        if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
-        return X;
-    }
     RowMajorMatrix y = full;
     supernodal_forward(*e->solver->factor(), y);
     y.bottomRows(n - m).setZero();

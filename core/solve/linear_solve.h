@@ -24,7 +24,7 @@ struct SolveInfo {
     bool factored_ahead = false; // analysis and factorization ran on another thread meanwhile
                                  // (SolverCache::prefactor); their seconds overlap earlier work
     double waited_seconds = 0.0; // how long this solve waited for that factorization to finish
-    std::string method;          // "eigen-simplicial", "cholmod-supernodal", "umfpack" or "none" (no unknowns)
+    std::string method;          // "cholmod-supernodal", "umfpack" or "none" (no unknowns)
 };
 
 struct SolverOptions {
@@ -37,13 +37,9 @@ struct SolverOptions {
     // 0.16 s either way at 78K faces (40K rows; splitting every stage: 0.20 s), 0.84 -> 0.79 s
     // at 312K, 4.9 -> 3.7 s at 1.25M.
     int split_min_rows = 100000;
-    // Below this many rows a matrix whose factor has short columns (CHOLMOD's analysis tells)
-    // is factored by Eigen's simplicial LL^T instead of CHOLMOD's supernodal code (numbers in
-    // linear_solve.cpp, kSimplicialMaxColumn). 0: CHOLMOD always.
-    int simplicial_max_rows = 100000;
 };
 
-// Keeps symbolic factorizations (CHOLMOD's, or Eigen's simplicial one in its order), one per
+// Keeps symbolic factorizations (CHOLMOD's), one per
 // distinct sparsity pattern.
 class SolverCache {
   public:

@@ -88,15 +88,6 @@ SolverOptions one_core(bool merge_supernodes = true) {
     SolverOptions options;
     options.merge_supernodes = merge_supernodes;
     options.split_min_rows = std::numeric_limits<int>::max();
-    options.simplicial_max_rows = 0;
-    return options;
-}
-
-// The same factorization as the pipeline's own one-core ones are made: Eigen's simplicial LL^T
-// below SolverOptions::simplicial_max_rows, CHOLMOD above.
-SolverOptions own_one_core() {
-    SolverOptions options;
-    options.split_min_rows = std::numeric_limits<int>::max();
     return options;
 }
 
@@ -129,23 +120,20 @@ double median_of(std::vector<double> v) {
 // Two measures: the work (analyses + factorizations + solves of all stages, summed) and the
 // wall time they hold the pipeline up (stage 1's analysis and factorization overlap stage 0;
 // what stage 1 still waits for them counts).
-// Four floors: one CHOLMOD factorization with the pipeline's settings on one core (the issue's),
-// with CHOLMOD's default supernodes (`floor_default_s`), split on both cores as the pipeline's
-// large systems are (`floor_split_s`), and made the way the pipeline's one-core factorizations
-// are (`floor_own_s`: Eigen's simplicial code below 100K rows). The last two measure the
-// pipeline against its own factorizations rather than CHOLMOD's.
+// Three floors: one CHOLMOD factorization with the pipeline's settings on one core (the issue's),
+// with CHOLMOD's default supernodes (`floor_default_s`), and split on both cores as the
+// pipeline's large systems are (`floor_split_s`: the pipeline against its own factorization).
 // Each number is the median of 3 runs.
 void BM_SolveRatio(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
     SolverOptions split;
     split.split_min_rows = 0;
-    std::vector<double> work, wall, floor, floor_default, floor_split, floor_own;
+    std::vector<double> work, wall, floor, floor_default, floor_split;
     for (auto _ : state) {
         for (int run = 0; run < 3; ++run) {
             floor.push_back(floor_seconds(m));
             floor_default.push_back(floor_seconds(m, one_core(false)));
             floor_split.push_back(floor_seconds(m, split));
-            floor_own.push_back(floor_seconds(m, own_one_core()));
             Pipeline p(m);
             if (!p.run_all()) state.SkipWithError("pipeline failed");
             double w = 0, t = 0;
@@ -158,21 +146,18 @@ void BM_SolveRatio(benchmark::State& state) {
             wall.push_back(t);
         }
     }
-    const double f = median_of(floor), fd = median_of(floor_default), fs = median_of(floor_split),
-                 fo = median_of(floor_own);
+    const double f = median_of(floor), fd = median_of(floor_default), fs = median_of(floor_split);
     const double w = median_of(work), t = median_of(wall);
     state.counters["faces"] = m.num_faces();
     state.counters["floor_s"] = f;
     state.counters["floor_default_s"] = fd;
     state.counters["floor_split_s"] = fs;
-    state.counters["floor_own_s"] = fo;
     state.counters["solve_work_s"] = w;
     state.counters["solve_wall_s"] = t;
     state.counters["ratio_work"] = w / f;
     state.counters["ratio_wall"] = t / f;
     state.counters["ratio_wall_default"] = t / fd;
     state.counters["ratio_wall_split"] = t / fs;
-    state.counters["ratio_wall_own"] = t / fo;
 }
 BENCHMARK(BM_SolveRatio)->DenseRange(0, 3)->Unit(benchmark::kSecond)->Iterations(1);
 
