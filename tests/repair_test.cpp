@@ -115,16 +115,22 @@ UntangleProblem grid_problem(const Mesh& g, int n) {
 
 }  // namespace
 
+// With Eigen's simplicial and with CHOLMOD's supernodal factorization of the Newton systems
+// (UntangleParams::cholmod_min_rows 0 takes CHOLMOD for every size).
 TEST(Untangle, FoldedGridBecomesPositive) {
     const Mesh g = grid(6, 6);
     const UntangleProblem p = grid_problem(g, 6);
-    RowMatrix2d X = planar_uv(g);
-    X.row(grid_vertex(6, 3, 3)) << 0.95, 0.9;  // far across its neighbours: a fold
-    ASSERT_LT(jacobian_determinants(p, X).minCoeff(), 0.0);
-    const UntangleResult r = untangle(p, X);
-    EXPECT_TRUE(r.untangled);
-    EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0);
-    EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4);
+    for (const int cholmod_min_rows : {UntangleParams().cholmod_min_rows, 0}) {
+        RowMatrix2d X = planar_uv(g);
+        X.row(grid_vertex(6, 3, 3)) << 0.95, 0.9;  // far across its neighbours: a fold
+        ASSERT_LT(jacobian_determinants(p, X).minCoeff(), 0.0);
+        UntangleParams params;
+        params.cholmod_min_rows = cholmod_min_rows;
+        const UntangleResult r = untangle(p, X, params);
+        EXPECT_TRUE(r.untangled) << cholmod_min_rows;
+        EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0) << cholmod_min_rows;
+        EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-4) << cholmod_min_rows;
+    }
 }
 
 // The per-triangle work on two threads is summed in triangle order: the same bits as on one.
@@ -150,7 +156,8 @@ TEST(Untangle, TwoThreadsGiveTheSameBitsAsOne) {
 }
 
 // Newton steps from an old factor (UntangleParams::stale_steps) must reach the minimum the
-// fresh ones reach: a squeezed but valid grid goes back to the flat grid either way.
+// fresh ones reach: a squeezed but valid grid goes back to the flat grid either way, and with
+// either factorization.
 TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
     const int n = 12;
     const Mesh g = grid(n, n);
@@ -160,14 +167,16 @@ TEST(Untangle, StepsFromAnOldFactorReachTheSameMinimum) {
     for (int v = 0; v < g.num_vertices(); ++v)
         if (p.free[v]) start.row(v) = start.row(v).array().pow(3.0).matrix();
     ASSERT_GT(jacobian_determinants(p, start).minCoeff(), 0.0);
-    for (const int stale : {0, 4}) {
-        RowMatrix2d X = start;
-        UntangleParams params;
-        params.stale_steps = stale;
-        const UntangleResult r = untangle(p, X, params);
-        EXPECT_TRUE(r.untangled);
-        EXPECT_LT((X - flat).cwiseAbs().maxCoeff(), 1e-6) << "stale_steps " << stale;
-    }
+    for (const int stale : {0, 4})
+        for (const int cholmod_min_rows : {UntangleParams().cholmod_min_rows, 0}) {
+            RowMatrix2d X = start;
+            UntangleParams params;
+            params.stale_steps = stale;
+            params.cholmod_min_rows = cholmod_min_rows;
+            const UntangleResult r = untangle(p, X, params);
+            EXPECT_TRUE(r.untangled);
+            EXPECT_LT((X - flat).cwiseAbs().maxCoeff(), 1e-6) << "stale_steps " << stale << ", " << cholmod_min_rows;
+        }
 }
 
 TEST(Repair, KnownFoldIsRepairedLocally) {

@@ -1,7 +1,10 @@
 #include "core/repair/untangle.h"
+#include "core/solve/cholmod_settings.h"
+#include "core/solve/supernodal_solve.h"
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <cmath>
 
 #include <Eigen/SparseCholesky>
@@ -133,6 +136,44 @@ Eigen::Matrix<double, 4, 6> jacobian_map(const Eigen::Matrix2d& S) {
     return B;
 }
 
+// The Newton systems' factorization: Eigen's simplicial LDL^T for small systems, CHOLMOD's
+// supernodal LL^T from UntangleParams::cholmod_min_rows on (the numbers are there). The ridge in
+// newton_step keeps the systems definite enough for LL^T.
+class NewtonSolver {
+  public:
+    void analyze(const SparseMatrix& H, int cholmod_min_rows) {
+        if (H.rows() < cholmod_min_rows) {
+            simplicial_.analyzePattern(H);
+            return;
+        }
+        cholmod_ = std::make_unique<Cholmod>();
+        cholmod_->cholmod().print = 0;
+        merge_supernodes(cholmod_->cholmod());
+        const SerialOpenMP serial;
+        cholmod_->analyzePattern(H);
+    }
+
+    bool factorize(const SparseMatrix& H) {
+        if (!cholmod_) {
+            simplicial_.factorize(H);
+            return simplicial_.info() == Eigen::Success;
+        }
+        const SerialOpenMP serial;
+        cholmod_->factorize(H);
+        return cholmod_->info() == Eigen::Success;
+    }
+
+    // H^{-1} r with the last factor.
+    Eigen::VectorXd solve(const Eigen::VectorXd& r) const {
+        if (!cholmod_) return simplicial_.solve(r);
+        return supernodal_solve(*cholmod_->factor(), r);
+    }
+
+  private:
+    Eigen::SimplicialLDLT<SparseMatrix> simplicial_;
+    std::unique_ptr<Cholmod> cholmod_;  // for large systems only
+};
+
 // The projected Hessian's lower triangle in a pattern made once per untangling: each active
 // triangle's 6 by 6 block has fixed slots in the value array, so a Newton step fills it in
 // place instead of sorting triplets (measured on lion's whole-chart solve: assembly 0.45 s of
@@ -141,9 +182,9 @@ struct Hessian {
     Eigen::SparseMatrix<double> H;          // lower triangle, 2 #free by 2 #free
     std::vector<std::array<int, 36>> slot;  // per k.active entry, row-major (6 a + b): value index or -1
     std::vector<int> diagonal;              // value index of each diagonal entry
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;  // analysed once, for the pattern
+    NewtonSolver solver;  // analysed once, for the pattern
 
-    Hessian(const UntangleProblem& p, const Packing& k) : H(2 * k.size, 2 * k.size) {
+    Hessian(const UntangleProblem& p, const Packing& k, int cholmod_min_rows) : H(2 * k.size, 2 * k.size) {
         auto variable = [&](const Eigen::Vector3i& tri, int a) {
             const int v = k.index[tri[a / 2]];
             return v < 0 ? -1 : 2 * v + a % 2;
@@ -173,7 +214,7 @@ struct Hessian {
                     s[6 * a + b] = i >= 0 && j >= 0 && i >= j ? index(i, j) : -1;
                 }
         }
-        solver.analyzePattern(H);
+        solver.analyze(H, cholmod_min_rows);
     }
 };
 
@@ -283,8 +324,7 @@ bool newton_step(const Energy& energy, Hessian& hessian, const Eigen::VectorXd& 
     // fails (badly scaled meshes), ending near scaled gradient descent.
     for (double ridge = 1e-8; ridge < 1e4; ridge *= 1e3) {
         for (int i = 0; i < H.rows(); ++i) H.valuePtr()[hessian.diagonal[i]] = diagonal[i] + ridge * scale;
-        hessian.solver.factorize(H);
-        if (hessian.solver.info() == Eigen::Success &&
+        if (hessian.solver.factorize(H) &&
             line_search(energy, x, e, g, hessian.solver.solve(-g), 30, params, x_new, e_new))
             return true;
     }
@@ -374,7 +414,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
     for (int v = 0; v < X.rows(); ++v)
         if (k.index[v] >= 0) x.segment<2>(2 * k.index[v]) = X.row(v).transpose();
     Energy energy{p, k, X, params.lambda, 1.0, params.threads, {}, {}, {}};
-    Hessian hessian(p, k);
+    Hessian hessian(p, k, params.cholmod_min_rows);
     double area = 0.0;
     for (int t : k.active) area += p.weight[t];
     const double length = std::sqrt(area / std::max<size_t>(1, k.active.size()));

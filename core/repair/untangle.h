@@ -46,6 +46,13 @@ struct UntangleParams {
     // one only where no other work shares the cores. Measured on lion's whole-chart solve
     // (15K triangles): 0.91-0.96 s -> 0.79 s with 2; the factorizations stay on one core.
     int threads = 1;
+    // From this many rows on (2 per free vertex) the Newton systems are factored by CHOLMOD's
+    // supernodal code, below by Eigen's simplicial LDL^T, which has no fixed cost per call.
+    // Mean milliseconds per factorization, simplicial / CHOLMOD, over the repairs of man, bull,
+    // elk, pig and mech-holes-shark: 0.06-0.08 / 0.11 at 512-1023 rows, 0.23-0.34 / 0.26-0.41
+    // at 1024-2047, 0.74 / 0.43-0.75 at 2048-4095, 19.8 / 5.7 for mech-holes-shark's whole-chart
+    // system (over 8K rows); that repair 0.96 -> 0.57 s, lion's 1.34 -> 0.99 s.
+    int cholmod_min_rows = 8192;
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
