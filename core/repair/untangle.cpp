@@ -1,13 +1,14 @@
 #include "core/repair/untangle.h"
-#include "core/solve/cholmod_settings.h"
-#include "core/solve/supernodal_solve.h"
 
 #include <algorithm>
 #include <array>
-#include <memory>
 #include <cmath>
+#include <memory>
 
 #include <Eigen/SparseCholesky>
+
+#include "core/solve/cholmod_settings.h"
+#include "core/solve/supernodal_solve.h"
 
 namespace bfree {
 namespace {

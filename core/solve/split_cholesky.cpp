@@ -227,16 +227,15 @@ struct SplitCholesky::Half {
             }
         // Two stable counting sorts, by row and then by column, leave each column's rows sorted.
         std::vector<int> by_row(nnz), order(nnz), start(m + 1);
-        const auto counting_sort = [&](const std::vector<int>& key, const std::vector<int>& in, std::vector<int>& out) {
+        const auto bucket_starts = [&](const std::vector<int>& key) {
             std::fill(start.begin(), start.end(), 0);
-            for (size_t q = 0; q < nnz; ++q) ++start[key[q] + 1];
+            for (int k : key) ++start[k + 1];
             for (int k = 0; k < m; ++k) start[k + 1] += start[k];
-            for (size_t q = 0; q < nnz; ++q) out[start[key[in[q]]]++] = in[q];
         };
-        std::vector<int> identity(nnz);
-        for (size_t q = 0; q < nnz; ++q) identity[q] = static_cast<int>(q);
-        counting_sort(row, identity, by_row);
-        counting_sort(col, by_row, order);
+        bucket_starts(row);
+        for (size_t q = 0; q < nnz; ++q) by_row[start[row[q]]++] = static_cast<int>(q);
+        bucket_starts(col);
+        for (int q : by_row) order[start[col[q]]++] = q;
         std::vector<int> sorted_rows(nnz), sorted_gather(nnz);
         colptr.assign(m + 1, 0);
         for (size_t q = 0; q < nnz; ++q) {
