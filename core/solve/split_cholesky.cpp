@@ -276,18 +276,13 @@ struct SplitCholesky::Half {
 
     // T from the supernodal factor: the columns at or after nd, on and below the diagonal.
     void read_trailing_block() {
-        const int* super = static_cast<const int*>(L->super);
-        const int* pi = static_cast<const int*>(L->pi);
-        const int* px = static_cast<const int*>(L->px);
-        const int* Ls = static_cast<const int*>(L->s);
-        const double* Lx = static_cast<const double*>(L->x);
         const int ns = static_cast<int>(s_local.size());
         T = Eigen::MatrixXd::Zero(ns, ns);
         for (size_t s = 0; s < L->nsuper; ++s) {
-            const int first = super[s], end = super[s + 1], nrows = pi[s + 1] - pi[s];
-            for (int j = std::max(first, nd); j < end; ++j)
-                for (int r = j - first; r < nrows; ++r)  // rows above the diagonal are padding
-                    T(s_local[Ls[pi[s] + r] - nd], j - nd) = Lx[px[s] + (j - first) * nrows + r];
+            const Supernode n = supernode(*L, s);
+            for (int j = std::max(n.first, nd); j < n.first + n.cols; ++j)
+                for (int r = j - n.first; r < n.nrows; ++r)  // rows above the diagonal are padding
+                    T(s_local[n.rows[r] - nd], j - nd) = n.at(r, j - n.first);
         }
     }
 

@@ -3,18 +3,6 @@
 #include <vector>
 
 namespace bfree {
-namespace {
-
-// One supernode's dense block: rows `rows` (the first `cols` are its own columns, in order),
-// column-major with leading dimension nrows.
-struct Supernode {
-    int first, cols, nrows;
-    const int* rows;
-    const double* values;
-    double at(int r, int c) const { return values[static_cast<size_t>(c) * nrows + r]; }
-    const double* below_diagonal(int c) const { return values + static_cast<size_t>(c) * nrows + cols; }
-    int below() const { return nrows - cols; }
-};
 
 Supernode supernode(const cholmod_factor& L, size_t s) {
     const int* super = static_cast<const int*>(L.super);
@@ -23,6 +11,8 @@ Supernode supernode(const cholmod_factor& L, size_t s) {
     return {super[s], super[s + 1] - super[s], pi[s + 1] - pi[s], static_cast<const int*>(L.s) + pi[s],
             static_cast<const double*>(L.x) + px[s]};
 }
+
+namespace {
 
 // The loops below take four columns of a supernode at once, so that each pass over its rows
 // reads t once for four columns and keeps 4K independent sums (one column at a time, the

@@ -11,6 +11,19 @@
 
 namespace bfree {
 
+// Supernode s of a numeric supernodal factor: its dense block holds rows `rows` (the first `cols`
+// are its own columns first..first+cols-1, in order), column-major with leading dimension nrows;
+// the entries above the diagonal of the top cols by cols block are padding.
+struct Supernode {
+    int first, cols, nrows;
+    const int* rows;
+    const double* values;
+    double at(int r, int c) const { return values[static_cast<size_t>(c) * nrows + r]; }
+    const double* below_diagonal(int c) const { return values + static_cast<size_t>(c) * nrows + cols; }
+    int below() const { return nrows - cols; }
+};
+Supernode supernode(const cholmod_factor& L, size_t s);
+
 // #rows(L) by k, one row per row of the factor (its permuted order).
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
