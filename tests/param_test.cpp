@@ -288,6 +288,30 @@ TEST(Pipeline, StagesMatchPlainSparseSolves) {
     }
 }
 
+// A system padded to the pattern of one that fixes fewer vertices gives the plain solve, exact
+// on the fixed rows, and its analysis serves that other system.
+TEST(Solver, PaddedSystemGivesThePlainSolveAndSharesItsAnalysis) {
+    const Mesh m = hemisphere(8, 30);
+    const SparseMatrix L = cotan_laplacian(m);
+    const std::vector<int> fixed = find_boundary(m).all_vertices();
+    const RowMatrix2d X = RowMatrix2d::Random(fixed.size(), 2);
+    SolverCache cache;
+    SolveInfo padded, plain, pinned;
+    const RowMatrix2d x = solve_with_fixed_padded(L, fixed, X, {fixed[3]}, cache, "padded", padded);
+    const RowMatrix2d y = solve_with_fixed(L, fixed, X, RowMatrix2d(), true, nullptr, "plain", plain);
+    EXPECT_LT(relative_difference(x, y), 1e-12);
+    for (size_t k = 0; k < fixed.size(); ++k) EXPECT_EQ(x.row(fixed[k]), X.row(k));
+    EXPECT_EQ(padded.unknowns, plain.unknowns);
+    EXPECT_LT(padded.residual, 1e-12);
+    const RowMatrix2d rhs = RowMatrix2d::Random(m.num_vertices(), 2);
+    solve_with_fixed(L, {fixed[3]}, X.row(3), rhs, true, &cache, "pinned", pinned);
+    EXPECT_TRUE(pinned.reused_analysis);
+    EXPECT_EQ(cache.analyses(), 1);
+    const int interior = 0;  // the pole
+    ASSERT_EQ(std::count(fixed.begin(), fixed.end(), interior), 0);
+    EXPECT_THROW(solve_with_fixed_padded(L, fixed, X, {interior}, cache, "padded", padded), InvalidInputError);
+}
+
 // A matrix prefactored on another thread that turns out not positive definite is reported by
 // the solve that needs it, with the stage's name.
 TEST(Solver, PrefactorFailureIsReportedByTheSolve) {

@@ -118,8 +118,9 @@ TEST(SplitCholesky, ACompletedSeparatorStillSeparates) {
     EXPECT_FALSE(worth_splitting(std::vector<signed char>(100, kHalf0)));
 }
 
-// With the threshold lowered, the cache factors every stage's system on both cores, stage 1
-// and stage 3 reuse stage 0's separator, and each stage matches its solve on one core.
+// With the threshold lowered, the cache factors every stage's system on both cores, stages 1-3
+// reuse stage 0's split analysis (stages 0 and 3 padded to stage 1's pattern), and each stage
+// matches its solve on one core.
 TEST(SplitCholesky, CacheSplitsEveryStageWithTheSameResults) {
     const DiskGeometry disk(camel_disk());
     SolverOptions options;
@@ -134,9 +135,11 @@ TEST(SplitCholesky, CacheSplitsEveryStageWithTheSameResults) {
         EXPECT_FALSE(s->solve.factored_ahead);
         EXPECT_LT(s->solve.residual, 1e-10);
     }
-    EXPECT_TRUE(s2.solve.reused_analysis);
-    EXPECT_TRUE(s3.solve.reused_analysis);
-    EXPECT_EQ(cache.analyses(), 2);
+    EXPECT_FALSE(s0.solve.reused_analysis);
+    for (const StageResult* s : {&s1, &s2, &s3}) EXPECT_TRUE(s->solve.reused_analysis);
+    EXPECT_EQ(s0.solve.unknowns, disk.mesh().num_vertices() - int(disk.outer_loop().size()));
+    EXPECT_EQ(s3.solve.unknowns, s0.solve.unknowns);
+    EXPECT_EQ(cache.analyses(), 1);
     EXPECT_EQ(cache.factorizations(), 4);
     const StageResult p0 = circle_conformal(disk, {}, nullptr);
     const StageResult p1 = free_conformal(disk, s0.UV, nullptr);

@@ -511,6 +511,50 @@ void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, 
     if (r.A.rows() > 0) cache.prefactor(r.A);
 }
 
+RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int>& fixed,
+                                    const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info) {
+    const int n = static_cast<int>(A.rows());
+    Reduced r;  // over the rows free of `pinned`; those of fixed vertices are padding
+    r.index = free_index(n, pinned, stage);
+    const std::vector<int> is_fixed = free_index(n, fixed, stage);  // -1 where fixed
+    for (int v : pinned)
+        if (is_fixed[v] >= 0) throw InvalidInputError(stage + ": pinned vertex " + std::to_string(v) + " is not fixed");
+    r.X = RowMatrix2d::Zero(n, 2);
+    for (size_t k = 0; k < fixed.size(); ++k) r.X.row(fixed[k]) = X_fixed.row(k);
+    const int rows = n - static_cast<int>(pinned.size());
+    r.B = RowMatrix2d::Zero(rows, 2);
+    r.A.resize(rows, rows);
+    r.A.reserve(A.nonZeros());
+    for (int col = 0; col < n; ++col) {
+        const bool col_fixed = is_fixed[col] < 0;
+        if (r.index[col] >= 0) r.A.startVec(r.index[col]);
+        for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
+            const int row = static_cast<int>(it.row());
+            if (r.index[row] < 0) continue;
+            const bool row_fixed = is_fixed[row] < 0;
+            if (col_fixed && !row_fixed) r.B.row(r.index[row]) -= it.value() * r.X.row(col);
+            if (r.index[col] < 0) continue;
+            // A fixed row keeps a positive diagonal, so the padded matrix stays positive definite.
+            const double diagonal = it.value() > 0.0 ? it.value() : 1.0;
+            r.A.insertBack(r.index[row], r.index[col]) =
+                !(row_fixed || col_fixed) ? it.value() : row == col ? diagonal : 0.0;
+        }
+    }
+    r.A.finalize();
+    r.A.makeCompressed();
+    if (!r.B.allFinite()) throw SolverError(stage + ": right-hand side is not finite");
+    info.unknowns = static_cast<int>(std::count_if(is_fixed.begin(), is_fixed.end(), [](int i) { return i >= 0; }));
+    if (info.unknowns == 0) {
+        info.method = "none";
+        return r.X;
+    }
+    const RowMatrix2d Xf = cache.factor_and_solve(r.A, r.B, stage, info, free_vertices(r.index));
+    for (int v = 0; v < n; ++v)
+        if (r.index[v] >= 0 && is_fixed[v] >= 0) r.X.row(v) = Xf.row(r.index[v]);
+    return r.X;
+}
+
 RowMatrix2d solve_with_fixed_shared(const SparseMatrix& A, const std::vector<int>& fixed,
                                     const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
                                     SolverCache& cache, const std::string& stage, SolveInfo& info) {

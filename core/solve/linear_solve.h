@@ -103,6 +103,15 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
 // solve_with_fixed(A, fixed, ...) with the same `cache`.
 void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, SolverCache& cache);
 
+// The same solution as solve_with_fixed(A, fixed, X_fixed, {}, true, &cache, ...), through a
+// matrix with the pattern of the larger system that fixes only `pinned` (a subset of `fixed`):
+// the rows and columns of the other fixed vertices keep their diagonal and hold explicit zeros
+// elsewhere. So the systems of one mesh that fix different vertex sets share one symbolic
+// analysis (a split one: a METIS bisection and two analyses, 0.07 s at 312K faces).
+RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int>& fixed,
+                                    const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info);
+
 // The same system A_FF x_F = -A_FB x_B (symmetric A, zero rhs), solved through the factor of the
 // larger system that fixes only `pinned` (a subset of `fixed`), which stays in `cache` for the
 // next stage (METHOD.md "Solving": stage 0's matrix is the interior block of stage 1's).
