@@ -123,14 +123,19 @@ double median_of(std::vector<double> v) {
 // Three floors: one CHOLMOD factorization with the pipeline's settings on one core (the issue's),
 // with CHOLMOD's default supernodes (`floor_default_s`), and split on both cores as the
 // pipeline's large systems are (`floor_split_s`: the pipeline against its own factorization).
-// Each number is the median of 3 runs.
+// Each number is the median of 5 runs (3 at 1.25M faces), after one run of each that is not
+// counted: the first pipeline of a process starts its threads and allocator arenas, which put
+// the 19.5K ratio at 2.82 in a run whose later runs gave 2.07.
 void BM_SolveRatio(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
     SolverOptions split;
     split.split_min_rows = 0;
     std::vector<double> work, wall, floor, floor_default, floor_split;
+    const int runs = state.range(0) < 3 ? 5 : 3;
     for (auto _ : state) {
-        for (int run = 0; run < 3; ++run) {
+        floor_seconds(m);
+        Pipeline(m).run_all();
+        for (int run = 0; run < runs; ++run) {
             floor.push_back(floor_seconds(m));
             floor_default.push_back(floor_seconds(m, one_core(false)));
             floor_split.push_back(floor_seconds(m, split));
