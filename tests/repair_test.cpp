@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 
 #include <Eigen/Eigenvalues>
 
@@ -20,6 +21,7 @@
 #include "core/param/free_conformal.h"
 #include "core/param/refine.h"
 #include "core/pipeline/pipeline.h"
+#include "core/repair/mean_value_embedding.h"
 #include "core/repair/repair.h"
 #include "core/repair/scaffold.h"
 #include "core/repair/untangle.h"
@@ -114,6 +116,48 @@ UntangleProblem grid_problem(const Mesh& g, int n) {
 }
 
 }  // namespace
+
+// Mean value coordinates have linear precision: a jittered planar grid, its border fixed where
+// it is, comes back exactly from any start. (Tutte's uniform weights would not: the jitter is
+// 0.3 of the spacing.)
+TEST(MeanValueEmbedding, PlanarMeshComesBackUnchanged) {
+    const int n = 6;
+    Mesh g = grid(n, n);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.3 / n, 0.3 / n);
+    for (int i = 1; i < n; ++i)
+        for (int j = 1; j < n; ++j) g.V.row(grid_vertex(n, i, j)) += Eigen::RowVector3d(jitter(rng), jitter(rng), 0.0);
+    const UntangleProblem p = grid_problem(g, n);
+    RowMatrix2d X = planar_uv(g);
+    for (int v = 0; v < g.num_vertices(); ++v)
+        if (p.free[v]) X.row(v).setZero();
+    ASSERT_TRUE(mean_value_embedding(p, p.free, X));
+    EXPECT_LT((X - planar_uv(g)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// A curved disk (a hemisphere, references its 3D triangles) with its rim on a circle: every
+// triangle positive (Floater 2003).
+TEST(MeanValueEmbedding, CurvedDiskOnACircleHasNoFolds) {
+    const Mesh m = hemisphere(8, 24);
+    UntangleProblem p;
+    p.F = m.F;
+    for (int f = 0; f < m.num_faces(); ++f) {
+        const Eigen::Vector3d e1 = m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0)), e2 = m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0));
+        Eigen::Matrix2d E;
+        E << e1.norm(), e1.dot(e2) / e1.norm(), 0.0, e1.cross(e2).norm() / e1.norm();
+        p.ref_inverse.push_back(E.inverse());
+    }
+    p.weight = Eigen::VectorXd::Ones(m.num_faces());
+    p.free.assign(m.num_vertices(), 1);
+    RowMatrix2d X = RowMatrix2d::Zero(m.num_vertices(), 2);
+    for (int v : find_boundary(m).all_vertices()) {
+        p.free[v] = 0;
+        X.row(v) = m.V.row(v).head<2>().normalized();
+    }
+    ASSERT_TRUE(mean_value_embedding(p, p.free, X));
+    EXPECT_GT(jacobian_determinants(p, X).minCoeff(), 0.0);
+    EXPECT_GT(X.col(0).maxCoeff() - X.col(0).minCoeff(), 1.9);
+}
 
 // With Eigen's simplicial and with CHOLMOD's supernodal factorization of the Newton systems
 // (UntangleParams::cholmod_min_rows 0 takes CHOLMOD for every size).
@@ -349,7 +393,7 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
 }
 
 // A region that would hold more than a quarter of the chart is not local any more: SCAF solves
-// the whole chart from Tutte's embedding. pig's first region would hold 375 of 468 vertices;
+// the whole chart from a mean value embedding. pig's first region would hold 375 of 468 vertices;
 // SCAF must end valid, and below the input's area distortion, as it aims for the surface
 // everywhere (measured: 0.92 -> 0.76, qc 8.8 -> 2.2).
 TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
@@ -362,7 +406,7 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     EXPECT_LT(v.at("unflipped_qc_mean_after"), v.at("unflipped_qc_mean_before"));
     std::string notes;
     for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
-    EXPECT_NE(notes.find("whole chart (SCAF from Tutte"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("whole chart (SCAF from a mean value embedding"), std::string::npos) << notes;
     // Solved from scratch, the map is moved onto the input (over the vertices of the faces that
     // were not flipped): same centroid, no rotation left between them.
     const StageDiagnostics in = diagnose(pig, UV);
@@ -456,7 +500,7 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     const std::string& note = r.diagnostics.notes.front();
     EXPECT_NE(note.find("round 2 would move"), std::string::npos) << note;
     EXPECT_EQ(note.find("round 2:"), std::string::npos) << note;
-    EXPECT_NE(note.find("whole chart (SCAF from Tutte"), std::string::npos) << note;
+    EXPECT_NE(note.find("whole chart (SCAF from a mean value embedding"), std::string::npos) << note;
 }
 
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a

@@ -20,6 +20,7 @@
 #include "core/metrics/distortion.h"
 #include "core/ops/tensors.h"
 #include "core/param/boundary.h"
+#include "core/repair/mean_value_embedding.h"
 #include "core/repair/scaffold.h"
 #include "core/repair/untangle.h"
 #include "core/timing.h"
@@ -169,7 +170,7 @@ struct Augmented {
 // that starts inverted, grown by two rings through the scaffold. The rest keep their outward
 // strips, whose triangles are positive already, so the result stays injective at less cost (the
 // scaffold can have more vertices than the chart: anchor, 525 chart and 3,344 scaffold
-// vertices). With the whole chart free, everything moves (Tutte's start needs it).
+// vertices). With the whole chart free, everything moves (the whole-chart start needs it).
 std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int first, const std::vector<char>& free_chart,
                                   bool everything) {
     const int m = int(sc.X.rows());
@@ -607,8 +608,13 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
 }
 
 // The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
-// scale, placed by Tutte's embedding with the outer loop on a circle: valid and free of
-// crossings (Tutte 1963), the start SCAF needs.
+// scale, placed by Floater's mean value embedding with the outer loop on a circle: valid and
+// free of crossings (Floater 2003), the start SCAF needs. Against Tutte's uniform embedding
+// (kept for a failed solve), measured on the CGAL meshes that reach SCAF: lion's SCAF 0.55 ->
+// 0.35 s (its start's smallest det J 4e-7 -> 1e-4, 3 -> 2 scaffolds), mech-holes-shark 0.35 ->
+// 0.32 s, couplingdown 0.53 -> 0.42 s, anchor 0.10 -> 0.07 s, turbine 3.9-5.1 -> 3.5-4.1 s, man's
+// slow path 9 -> 8 scaffolds; pig and elephant-with-holes the same; the maps the same to 3
+// digits. cheese's SCAF, rejected either way, now makes headway for 8 scaffolds (3.7 s, not 0.4).
 Augmented tutte_chart(const Setup& in) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
@@ -628,7 +634,7 @@ Augmented tutte_chart(const Setup& in) {
         a.X.row(outer[k]) = circle.row(Eigen::Index(k));
         movable[outer[k]] = 0;
     }
-    tutte_start(a.problem.F, movable, a.X);
+    if (!mean_value_embedding(a.problem, movable, a.X)) tutte_start(a.problem.F, movable, a.X);
     return a;
 }
 
@@ -649,7 +655,7 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
 struct WholeChart {
     RowMatrix2d UV;              // in the input's orientation
     int scaffolds = 0;           // scaffold rebuilds taken
-    double start_min_det = 0.0;  // smallest det J of Tutte's start: how squeezed SCAF begins
+    double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
 };
 
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
@@ -738,7 +744,7 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     const bool distorted = !why.empty();
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
-    note << "whole chart (SCAF from Tutte, smallest det J " << std::setprecision(2) << w.start_min_det
+    note << "whole chart (SCAF from a mean value embedding, smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
          << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(seconds_since(started))
          << "; ";
