@@ -406,7 +406,9 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     EXPECT_LT(v.at("unflipped_qc_mean_after"), v.at("unflipped_qc_mean_before"));
     std::string notes;
     for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
-    EXPECT_NE(notes.find("whole chart (SCAF from a mean value embedding"), std::string::npos) << notes;
+    // Its input's outer loop has no crossing, and the embedding inside it folds nothing.
+    EXPECT_NE(notes.find("whole chart (SCAF from a mean value embedding inside the input's outer loop"), std::string::npos)
+        << notes;
     // Solved from scratch, the map is moved onto the input (over the vertices of the faces that
     // were not flipped): same centroid, no rotation left between them.
     const StageDiagnostics in = diagnose(pig, UV);
@@ -500,7 +502,8 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     const std::string& note = r.diagnostics.notes.front();
     EXPECT_NE(note.find("round 2 would move"), std::string::npos) << note;
     EXPECT_EQ(note.find("round 2:"), std::string::npos) << note;
-    EXPECT_NE(note.find("whole chart (SCAF from a mean value embedding"), std::string::npos) << note;
+    // The embedding inside anchor's input loop folds, so SCAF starts inside a circle.
+    EXPECT_NE(note.find("whole chart (SCAF from a mean value embedding inside a circle"), std::string::npos) << note;
 }
 
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a

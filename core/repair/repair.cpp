@@ -607,15 +607,34 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     return candidate;
 }
 
+// Floater's mean value embedding of everything but the outer loop, which stays where X has
+// it; true when that map is valid: every chart and fan triangle positive and no boundary
+// crossing (then it is injective: a locally injective disk with a simple outer loop).
+bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X) {
+    std::vector<char> movable(X.rows(), 1);
+    for (int v : in.boundary.loops[in.boundary.outer]) movable[v] = 0;
+    if (!mean_value_embedding(a.problem, movable, X)) return false;
+    if (!(jacobian_determinants(a.problem, X).minCoeff() > 0)) return false;
+    RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
+    chart.col(0) *= in.sign;
+    return fault_count(diagnose(in.mesh, in.boundary, chart, nullptr)) == 0;
+}
+
 // The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
-// scale, placed by Floater's mean value embedding with the outer loop on a circle: valid and
-// free of crossings (Floater 2003), the start SCAF needs. Against Tutte's uniform embedding
-// (kept for a failed solve), measured on the CGAL meshes that reach SCAF: lion's SCAF 0.55 ->
-// 0.35 s (its start's smallest det J 4e-7 -> 1e-4, 3 -> 2 scaffolds), mech-holes-shark 0.35 ->
-// 0.32 s, couplingdown 0.53 -> 0.42 s, anchor 0.10 -> 0.07 s, turbine 3.9-5.1 -> 3.5-4.1 s, man's
-// slow path 9 -> 8 scaffolds; pig and elephant-with-holes the same; the maps the same to 3
-// digits. cheese's SCAF, rejected either way, now makes headway for 8 scaffolds (3.7 s, not 0.4).
-Augmented tutte_chart(const Setup& in) {
+// scale, placed validly, the start SCAF needs: by Floater's mean value embedding inside the
+// input's own outer loop when that is valid (the input's loop is already near SCAF's end), else
+// inside a circle, where it is valid always (Floater 2003; Tutte's uniform embedding if that
+// solve fails). Measured on the CGAL meshes that reach SCAF, SCAF's part of the repair:
+//   - mean value against Tutte, both inside the circle: lion 0.55 -> 0.35 s (smallest det J
+//     4e-7 -> 1e-4, 3 -> 2 scaffolds), mech-holes-shark 0.35 -> 0.32 s, couplingdown 0.53 ->
+//     0.42 s, anchor 0.10 -> 0.07 s, turbine 3.9-5.1 -> 3.5-4.1 s, man's slow path 9 -> 8
+//     scaffolds; pig and elephant-with-holes the same; the maps the same to 3 digits. cheese's
+//     SCAF, rejected either way, now makes headway for 8 scaffolds (3.7 s, not 0.4);
+//   - the input's loop, where valid: lion 2 scaffolds still (0.47 -> 0.31 s), mech-holes-shark
+//     2 -> 1 (0.33 -> 0.17 s), pig 5 -> 3 (0.061 -> 0.034 s, qc on the unflipped faces 2.1528
+//     -> 2.1509, area 0.7649 -> 0.7663); it folds on elephant-with-holes, couplingdown, anchor,
+//     turbine and femur, and man's slow path has a crossing in it.
+Augmented whole_chart_start(const Setup& in, bool& inside_input_loop) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
@@ -624,6 +643,12 @@ Augmented tutte_chart(const Setup& in) {
     const double s = global_scale(mesh, in.X0);
     Augmented a = augment(mesh, in.X0, in.X0, b, all, std::vector<double>(n, s), std::vector<char>(n, 1), false, false,
                           in.params);
+    RowMatrix2d inside_input = a.X;
+    inside_input_loop = embedded_inside(in, a, inside_input);
+    if (inside_input_loop) {
+        a.X = inside_input;
+        return a;
+    }
     const std::vector<int>& outer = b.loops[b.outer];
     double length = 0.0;
     for (size_t k = 0; k < outer.size(); ++k)
@@ -656,16 +681,17 @@ struct WholeChart {
     RowMatrix2d UV;              // in the input's orientation
     int scaffolds = 0;           // scaffold rebuilds taken
     double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
+    bool input_loop = false;     // started inside the input's outer loop, not a circle
 };
 
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
-// 2017) on the whole chart from tutte_chart(). Each iteration re-triangulates the outside
+// 2017) on the whole chart from whole_chart_start(). Each iteration re-triangulates the outside
 // (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
 // stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
 // after 27 iterations, 20 reach 1.18 in 5).
 WholeChart whole_chart(const Setup& in, Permission& permission) {
-    const Augmented a = tutte_chart(in);
     WholeChart w;
+    const Augmented a = whole_chart_start(in, w.input_loop);
     w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
@@ -744,7 +770,8 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     const bool distorted = !why.empty();
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
-    note << "whole chart (SCAF from a mean value embedding, smallest det J " << std::setprecision(2) << w.start_min_det
+    note << "whole chart (SCAF from a mean value embedding inside " << (w.input_loop ? "the input's outer loop" : "a circle")
+         << ", smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
          << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(seconds_since(started))
          << "; ";
