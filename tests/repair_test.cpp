@@ -117,6 +117,29 @@ UntangleProblem grid_problem(const Mesh& g, int n) {
 
 }  // namespace
 
+// A grid whose fixed border is mirrored can never be untangled. With a bound on the inverted
+// count the untangler gives up after hopeless_after eps updates and says so; without one it
+// goes on until the count stalls.
+TEST(Untangle, HopelessRegionIsGivenUpEarly) {
+    const Mesh g = grid(6, 6);
+    const UntangleProblem p = grid_problem(g, 6);
+    RowMatrix2d start = planar_uv(g);
+    start.col(0) *= -1.0;
+    UntangleParams bounded;
+    bounded.hopeless_after = 2;
+    bounded.hopeless_inverted = 0;
+    RowMatrix2d X = start;
+    const UntangleResult r = untangle(p, X, bounded);
+    EXPECT_TRUE(r.hopeless);
+    EXPECT_FALSE(r.untangled);
+    EXPECT_EQ(r.outer_iterations, 2);
+    X = start;
+    const UntangleResult plain = untangle(p, X, UntangleParams());
+    EXPECT_FALSE(plain.hopeless);
+    EXPECT_FALSE(plain.untangled);
+    EXPECT_GT(plain.outer_iterations, 2);
+}
+
 // Mean value coordinates have linear precision: a jittered planar grid, its border fixed where
 // it is, comes back exactly from any start. (Tutte's uniform weights would not: the jitter is
 // 0.3 of the spacing.)

@@ -457,6 +457,14 @@ class Rounds {
                 for (int v : b.loops[b.outer]) movable[v] = 0;
             tutte_start(a.problem.F, movable, a.X);
         }
+        // A round still far more tangled than the best map after 5 eps updates will not beat it:
+        // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
+        // through all 25 (0.67 s). Given up at twice the best map's faults: lion's repair 1.09 ->
+        // 0.63 s mean over repair_spread's 8 inputs, mech-holes-shark 0.52 -> 0.39 s (worst 0.99 ->
+        // 0.41), man, bull and elk the same, and the 21-mesh table the same to 4 digits. Not for
+        // scaffold rounds, whose fresh scaffold starts folded: man's second round starts with 472
+        // of them inverted, against 2 faults, and ends valid.
+        untangle_params_.hopeless_inverted = a.scaffold_vertices ? std::numeric_limits<int>::max() : 2 * best_.faults;
         const UntangleResult u = untangle(a.problem, a.X, untangle_params_);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= in_.sign;
@@ -464,7 +472,8 @@ class Rounds {
         StageDiagnostics d = diagnose(mesh, b, candidate, &summary);
         log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
              << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
-             << ", " << u.inner_iterations << " Newton steps, " << fault_count(d) << " faults left, "
+             << ", " << u.inner_iterations << " Newton steps" << (u.hopeless ? " (given up as hopeless)" : "") << ", "
+             << fault_count(d) << " faults left, "
              << seconds_text(seconds_since(started)) << "; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);

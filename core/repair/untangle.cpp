@@ -441,6 +441,11 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         stalled = o.inverted < fewest ? 0 : stalled + 1;
         fewest = std::min(fewest, o.inverted);
         if (stalled >= params.stall_rounds) break;
+        if (r.outer_iterations + 1 >= params.hopeless_after && o.inverted > params.hopeless_inverted) {
+            r.hopeless = true;
+            ++r.outer_iterations;
+            break;
+        }
         const double sigma = std::max(1.0 - inner.energy / e_prev, 0.1);
         const double mu = (1.0 - sigma) * chi(o.min_det, energy.eps);
         energy.eps = o.inverted == 0 || o.min_det >= mu ? kBarrierEps

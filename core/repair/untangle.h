@@ -9,6 +9,7 @@
 // A triangle whose map already equals its reference scores the minimum, so untouched parts
 // stay put.
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -35,6 +36,10 @@ struct UntangleParams {
     // in 0.13 s, and man, lion, pig, head, mannequin-devil become valid too).
     double max_eps = 0.1;
     int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
+    // Give up after `hopeless_after` outer iterations with more than `hopeless_inverted`
+    // triangles still inverted: the caller's bound beyond which the result is of no use to it.
+    int hopeless_after = 5;
+    int hopeless_inverted = std::numeric_limits<int>::max();
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
     // At the barrier, how many Newton steps in a row may reuse the last factored Hessian before
@@ -65,6 +70,7 @@ struct UntangleResult {
     double min_det = 0.0;    // smallest det J over those triangles
     int outer_iterations = 0;
     int inner_iterations = 0;  // Newton steps in all
+    bool hopeless = false;     // given up by UntangleParams::hopeless_inverted
 };
 
 // Moves the free rows of X (#X by 2) so that every triangle touching one is positively oriented,
