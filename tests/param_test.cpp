@@ -181,19 +181,30 @@ TEST(Solver, ReusedAnalysisGivesTheSameResultAsAFreshOne) {
     EXPECT_LT(s2.solve.residual, 1e-12);
 }
 
-// A long outer loop: stage 1's matrix is analysed and factored on another thread while stage 0
-// solves, and stage 1 finds the factor ready. Same results as plain solves.
+// A long outer loop: stage 0's system is padded to stage 1's pattern, and once their one
+// analysis exists, stage 1's matrix is factored on a copy of it on another thread while stage 0
+// factors and solves; stage 1 finds the factor ready, stage 3 the analysis. Same results as
+// plain solves.
 TEST(Solver, FactorFromAnotherThreadGivesThePlainResult) {
     const Mesh m = hemisphere(4, int(kMaxSharedBoundary) + 100);
     SolverCache cache;
     const StageResult s0 = circle_conformal(m, {}, &cache);
     const StageResult s1 = free_conformal(m, s0.UV, &cache);
     EXPECT_FALSE(s0.solve.factored_ahead);
+    EXPECT_FALSE(s0.solve.reused_analysis);
+    EXPECT_GT(s0.solve.analyze_seconds, 0.0);
     EXPECT_TRUE(s1.solve.factored_ahead);
     EXPECT_TRUE(s1.solve.reused_factor);
     EXPECT_GT(s1.solve.factor_seconds, 0.0);
-    EXPECT_EQ(cache.analyses(), 2);
+    EXPECT_EQ(cache.analyses(), 1);
     EXPECT_EQ(cache.factorizations(), 2);
+    const StageResult s2 = free_quasi_harmonic(m, s1.UV, Tensor::Inverse, &cache);
+    const StageResult s3 = fixed_quasi_harmonic(m, s2.UV, Tensor::Inverse, &cache);
+    EXPECT_TRUE(s2.solve.reused_analysis);
+    EXPECT_TRUE(s3.solve.reused_analysis);
+    EXPECT_EQ(cache.analyses(), 1);
+    EXPECT_EQ(cache.factorizations(), 4);
+    EXPECT_LT((fixed_quasi_harmonic(m, s2.UV, Tensor::Inverse, nullptr).UV - s3.UV).norm(), 1e-12 * s3.UV.norm());
     EXPECT_LT((circle_conformal(m).UV - s0.UV).norm(), 1e-12 * s0.UV.norm());
     EXPECT_LT((free_conformal(m, s0.UV).UV - s1.UV).norm(), 1e-12 * s1.UV.norm());
     EXPECT_LT(s1.solve.residual, 1e-10);

@@ -19,16 +19,20 @@ StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& param
     // With cotan weights the factor of stage 1's system (pinned at outer[0]) serves here too,
     // when the outer loop is short (kMaxSharedBoundary) and the mesh not so large that each
     // system is factored on both cores (SolverCache::splits).
-    // When it is (each system factored on both cores), this stage's system is padded to stage
-    // 1's pattern so that all four stages share one split analysis.
     const bool split = cotan && cache && cache->splits(mesh.num_vertices() - 1);
     const bool share = cotan && cache && outer.size() <= kMaxSharedBoundary && !split;
-    // Otherwise stage 1's matrix is factored on the other core while this stage solves.
-    if (cotan && cache && !share) prefactor_with_fixed(L, {disk.pinned_vertex()}, *cache);
+    // Otherwise this stage's system is padded to stage 1's pattern, so that all four stages
+    // share one analysis, and stage 1's matrix is factored on that analysis on the other core
+    // while this stage factors its own (not when each system is factored on both cores).
+    // Measured against stage 1 analysing and factoring its own on the other core, in the same
+    // hour (cut camel): the work of the four stages' solves 3.1-3.9 -> 2.7-2.9 floors at 19.5K
+    // faces and 3.2-4.2 -> 2.7-2.9 at 78K, their wall 1.9-2.4 -> 1.95-2.16 and 2.12-2.30 ->
+    // 2.20-2.46 floors (two numeric factorizations side by side slow each other more than two
+    // analyses); cut edits (78K camel, 59K lion, 47K head) 269/211/164 -> 246/182/146 ms.
     if (share)
         r.UV = solve_with_fixed_shared(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve);
-    else if (split)
-        r.UV = solve_with_fixed_padded(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve);
+    else if (cotan && cache)
+        r.UV = solve_with_fixed_padded(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve, !split);
     else
         r.UV = solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
     // Stage 3 reuses this stage's analysis, never its factor: free the factor before stage 1

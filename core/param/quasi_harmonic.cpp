@@ -89,8 +89,8 @@ StageResult fixed_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV
     for (size_t k = 0; k < fixed.size(); ++k) fixed_uv.row(k) = UV2.row(fixed[k]);
     StageResult r;
     r.solve.assemble_seconds = seconds_since(t0);
-    // Factored on both cores, it shares stage 1's split analysis (solve_with_fixed_padded).
-    if (cache && cache->splits(disk.mesh().num_vertices() - 1))
+    // Padded to stage 1's pattern, it shares stage 1's analysis (solve_with_fixed_padded).
+    if (cache)
         r.UV = solve_with_fixed_padded(L, fixed, fixed_uv, {disk.pinned_vertex()}, *cache, "fixed-qh", r.solve);
     else
         r.UV = solve_with_fixed(L, fixed, fixed_uv, RowMatrix2d(), true, cache, "fixed-qh", r.solve);

@@ -25,6 +25,19 @@ inline void merge_supernodes(cholmod_common& c) {
 class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   public:
     cholmod_factor* factor() { return m_cholmodFactor; }
+    // Takes a copy of `other`'s symbolic analysis, as if analyzePattern() had made it: two
+    // numeric factorizations of one pattern may then run side by side. False when out of memory.
+    bool adopt_analysis(Cholmod& other) {
+        cholmod_factor* copy = cholmod_copy_factor(other.m_cholmodFactor, &cholmod());
+        if (!copy) return false;
+        if (copy->xtype != CHOLMOD_PATTERN) cholmod_change_factor(CHOLMOD_PATTERN, copy->is_ll, copy->is_super, 1, 1, copy, &cholmod());
+        if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+        m_cholmodFactor = copy;
+        m_info = Eigen::Success;
+        m_analysisIsOk = true;
+        m_factorizationIsOk = false;
+        return true;
+    }
 };
 
 }  // namespace bfree

@@ -149,6 +149,7 @@ struct SolverCache::Impl {
         std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
         std::future<void> pending;  // a factorization started by prefactor(), not yet joined
         SolveInfo pending_info;     // its timings
+        std::vector<double> pending_values;  // the values it factors
     };
     // Entries stay at one address: a prefactor() thread works on its own entry meanwhile.
     std::vector<std::unique_ptr<Entry>> entries;
@@ -163,19 +164,28 @@ struct SolverCache::Impl {
             if (e->pending.valid()) e->pending.wait();
     }
 
+    // An entry of A's pattern: one holding or computing A's own factor, else one no thread is
+    // busy with, else any (prefactor() may have started a second factorization of a pattern).
     Entry* find(const SparseMatrix& A) {
-        for (auto& e : entries)
-            if (e->pattern.matches(A)) return e.get();
-        return nullptr;
+        Entry *idle = nullptr, *any = nullptr;
+        for (auto& e : entries) {
+            if (!e->pattern.matches(A)) continue;
+            const std::vector<double>& v = e->pending.valid() ? e->pending_values : e->values;
+            if (v.size() == size_t(A.nonZeros()) && std::equal(v.begin(), v.end(), A.valuePtr())) return e.get();
+            if (!idle && !e->pending.valid()) idle = e.get();
+            if (!any) any = e.get();
+        }
+        return idle ? idle : any;
     }
 
-    Entry& add(const SparseMatrix& A, Permutation perm) {
+    // `copied_analysis`: the entry will adopt another's analysis instead of making its own.
+    Entry& add(const SparseMatrix& A, Permutation perm, bool copied_analysis = false) {
         const bool leading_first = perm.size() > 0;
         entries.push_back(std::make_unique<Entry>(
             Entry{Pattern(A), std::move(perm), leading_first, {},
-                  std::make_unique<Cholmod>(), nullptr, {}, {}}));
+                  std::make_unique<Cholmod>(), nullptr, {}, {}, {}}));
         Entry& e = *entries.back();
-        ++analyses;
+        if (!copied_analysis) ++analyses;
         e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
         if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
         if (e.perm.size() > 0) {
@@ -267,6 +277,7 @@ struct SolverCache::Impl {
         if (!e.pending.valid()) return;
         const auto t0 = Clock::now();
         e.pending.get();
+        std::vector<double>().swap(e.pending_values);
         info.waited_seconds = seconds_since(t0);
         info.analyze_seconds = e.pending_info.analyze_seconds;
         info.factor_seconds = e.pending_info.factor_seconds;
@@ -313,14 +324,30 @@ int SolverCache::factorizations() const { return impl_->factorizations; }
 
 bool SolverCache::splits(int rows) const { return rows >= impl_->options.split_min_rows; }
 
-void SolverCache::prefactor(const SparseMatrix& A) {
-    if (impl_->find(A) || splits(static_cast<int>(A.rows()))) return;
+double SolverCache::analyze(const SparseMatrix& A) {
+    if (impl_->find(A)) return 0.0;
     Impl::Entry& e = impl_->add(A, Permutation());
+    SolveInfo info;
+    Impl::analyze(e, A, info);
+    return info.analyze_seconds;
+}
+
+void SolverCache::prefactor(const SparseMatrix& A) {
+    if (splits(static_cast<int>(A.rows()))) return;
+    Impl::Entry* known = impl_->find(A);
+    const bool analysed = known && !known->pending.valid() && known->solver && known->perm.size() == 0;
+    if (known && !analysed) return;  // being factored already, or not to be shared
+    if (known && !known->values.empty() && known->values.size() == size_t(A.nonZeros()) &&
+        std::equal(known->values.begin(), known->values.end(), A.valuePtr()))
+        return;  // factored already
+    Impl::Entry& e = impl_->add(A, Permutation(), analysed);
+    if (analysed && !e.solver->adopt_analysis(*known->solver)) throw std::bad_alloc();
     ++impl_->factorizations;
     // A copy: the caller's matrix may be gone when the thread runs. A failure here is left for
     // factor_and_solve, which refactors and reports it with the stage's name.
-    e.pending = std::async(std::launch::async, [&e, A] {
-        Impl::analyze(e, A, e.pending_info);
+    e.pending_values.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
+    e.pending = std::async(std::launch::async, [&e, A, analysed] {
+        if (!analysed) Impl::analyze(e, A, e.pending_info);
         Impl::factor_numeric(e, A, e.pending_info);
     });
 }
@@ -506,14 +533,10 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
     return r.X;
 }
 
-void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, SolverCache& cache) {
-    const Reduced r = reduce(A, fixed, RowMatrix2d::Zero(fixed.size(), 2), RowMatrix2d(), "prefactor");
-    if (r.A.rows() > 0) cache.prefactor(r.A);
-}
-
 RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int>& fixed,
                                     const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
-                                    SolverCache& cache, const std::string& stage, SolveInfo& info) {
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info,
+                                    bool factor_pinned_ahead) {
     const int n = static_cast<int>(A.rows());
     Reduced r;  // over the rows free of `pinned`; those of fixed vertices are padding
     r.index = free_index(n, pinned, stage);
@@ -549,7 +572,16 @@ RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int
         info.method = "none";
         return r.X;
     }
+    double analyzed = 0.0;
+    if (factor_pinned_ahead && !cache.splits(rows)) {
+        analyzed = cache.analyze(r.A);
+        cache.prefactor(reduce(A, pinned, RowMatrix2d::Zero(pinned.size(), 2), RowMatrix2d(), stage).A);
+    }
     const RowMatrix2d Xf = cache.factor_and_solve(r.A, r.B, stage, info, free_vertices(r.index));
+    if (analyzed > 0.0) {  // made just above for this system
+        info.analyze_seconds = analyzed;
+        info.reused_analysis = false;
+    }
     for (int v = 0; v < n; ++v)
         if (r.index[v] >= 0 && is_fixed[v] >= 0) r.X.row(v) = Xf.row(r.index[v]);
     return r.X;

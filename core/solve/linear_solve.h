@@ -70,11 +70,15 @@ class SolverCache {
     RowMatrix2d leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading, const RowMatrix2d& B,
                                     const std::string& stage, SolveInfo& info);
 
-    // Starts the analysis and factorization of SPD A on another thread and returns at once; a
-    // later factor_and_solve(A) waits for it. Stage 0 uses this for stage 1's matrix, so the two
-    // factorizations run on both cores. (Holding stage 1's numeric factorization back until
-    // stage 0's was done made no difference to the wall time: measured 4.8-5.1 s against
-    // 4.84-4.86 s of solve wall at 1.25M faces, 0.86-1.03 s against 0.82-0.86 s at 312K.)
+    // The symbolic analysis of A's pattern, kept (nothing when one exists); its seconds.
+    double analyze(const SparseMatrix& A);
+
+    // Starts the factorization of SPD A on another thread and returns at once; a later
+    // factor_and_solve(A) waits for it. When A's pattern was analysed already (analyze()), the
+    // thread factors on a copy of that analysis, so two systems of one pattern are factored side
+    // by side on one analysis; else it analyses too. Stage 0 uses this for stage 1's matrix.
+    // Nothing for a matrix that splits() (two large factorizations side by side share the
+    // memory bandwidth).
     void prefactor(const SparseMatrix& A);
 
     // Frees every numeric factor but one that prefactor() is computing; the analyses stay. Only
@@ -99,18 +103,19 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
                              const RowMatrix2d& X_fixed, const RowMatrix2d& rhs, bool symmetric,
                              SolverCache* cache, const std::string& stage, SolveInfo& info);
 
-// Starts factoring A_FF on another thread (SolverCache::prefactor), for a later
-// solve_with_fixed(A, fixed, ...) with the same `cache`.
-void prefactor_with_fixed(const SparseMatrix& A, const std::vector<int>& fixed, SolverCache& cache);
 
 // The same solution as solve_with_fixed(A, fixed, X_fixed, {}, true, &cache, ...), through a
 // matrix with the pattern of the larger system that fixes only `pinned` (a subset of `fixed`):
 // the rows and columns of the other fixed vertices keep their diagonal and hold explicit zeros
 // elsewhere. So the systems of one mesh that fix different vertex sets share one symbolic
 // analysis (a split one: a METIS bisection and two analyses, 0.07 s at 312K faces).
+// `factor_pinned_ahead`: once that analysis exists, the larger system itself (A with only
+// `pinned` fixed: stage 1's matrix when A is the cot Laplacian) is factored on another core
+// meanwhile (SolverCache::prefactor), for the next solve.
 RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int>& fixed,
                                     const RowMatrix2d& X_fixed, const std::vector<int>& pinned,
-                                    SolverCache& cache, const std::string& stage, SolveInfo& info);
+                                    SolverCache& cache, const std::string& stage, SolveInfo& info,
+                                    bool factor_pinned_ahead = false);
 
 // The same system A_FF x_F = -A_FB x_B (symmetric A, zero rhs), solved through the factor of the
 // larger system that fixes only `pinned` (a subset of `fixed`), which stays in `cache` for the
