@@ -461,10 +461,14 @@ class Rounds {
         // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
         // through all 25 (0.67 s). Given up at twice the best map's faults: lion's repair 1.09 ->
         // 0.63 s mean over repair_spread's 8 inputs, mech-holes-shark 0.52 -> 0.39 s (worst 0.99 ->
-        // 0.41), man, bull and elk the same, and the 21-mesh table the same to 4 digits. Not for
-        // scaffold rounds, whose fresh scaffold starts folded: man's second round starts with 472
-        // of them inverted, against 2 faults, and ends valid.
-        untangle_params_.hopeless_inverted = a.scaffold_vertices ? std::numeric_limits<int>::max() : 2 * best_.faults;
+        // 0.41), man, bull and elk the same, and the 21-mesh table the same to 4 digits. A fresh
+        // scaffold starts folded, so scaffold rounds get 10: man's second round can start with
+        // 472 triangles inverted against 2 faults and end valid (12 left after 10), while in its
+        // slow runs the scaffold rounds kept 100-380 of them for all 25 (1.2-4.8 s each). man's
+        // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
+        // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
+        untangle_params_.hopeless_after = a.scaffold_vertices ? 10 : 5;
+        untangle_params_.hopeless_inverted = 2 * best_.faults;
         const UntangleResult u = untangle(a.problem, a.X, untangle_params_);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= in_.sign;
