@@ -427,7 +427,8 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
                  : o.min_det < mu0 ? std::min(params.max_eps, 2.0 * std::sqrt(mu0 * (mu0 - o.min_det)))
                                    : kBarrierEps;
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
-    for (r.outer_iterations = 0; r.outer_iterations < params.max_outer; ++r.outer_iterations) {
+    for (int outer = 1; outer <= params.max_outer; ++outer) {
+        r.outer_iterations = outer;
         if (params.keep_going && !params.keep_going()) break;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
         const NewtonResult inner = newton_minimize(energy, hessian, x, params.newton_iterations, length, params);
@@ -441,9 +442,8 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         stalled = o.inverted < fewest ? 0 : stalled + 1;
         fewest = std::min(fewest, o.inverted);
         if (stalled >= params.stall_rounds) break;
-        if (r.outer_iterations + 1 >= params.hopeless_after && o.inverted > params.hopeless_inverted) {
+        if (outer >= params.hopeless_after && o.inverted > params.hopeless_inverted) {
             r.hopeless = true;
-            ++r.outer_iterations;
             break;
         }
         const double sigma = std::max(1.0 - inner.energy / e_prev, 0.1);

@@ -68,7 +68,7 @@ struct UntangleParams {
 struct UntangleResult {
     bool untangled = false;  // every triangle with a free vertex ends with det J > 0
     double min_det = 0.0;    // smallest det J over those triangles
-    int outer_iterations = 0;
+    int outer_iterations = 0;  // eps values tried
     int inner_iterations = 0;  // Newton steps in all
     bool hopeless = false;     // given up by UntangleParams::hopeless_inverted
 };

@@ -49,6 +49,12 @@ struct Pattern {
 
 using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
+// Whether `values` (those of a kept or coming factor; empty: none) are A's, entry for entry.
+bool same_values(const std::vector<double>& values, const SparseMatrix& A) {
+    return !values.empty() && values.size() == size_t(A.nonZeros()) &&
+           std::equal(values.begin(), values.end(), A.valuePtr());
+}
+
 void check_solution(const SparseMatrix& A, const Eigen::MatrixXd& X, const Eigen::MatrixXd& B,
                     const std::string& stage, SolveInfo& info) {
     if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
@@ -170,8 +176,7 @@ struct SolverCache::Impl {
         Entry *idle = nullptr, *any = nullptr;
         for (auto& e : entries) {
             if (!e->pattern.matches(A)) continue;
-            const std::vector<double>& v = e->pending.valid() ? e->pending_values : e->values;
-            if (v.size() == size_t(A.nonZeros()) && std::equal(v.begin(), v.end(), A.valuePtr())) return e.get();
+            if (same_values(e->pending.valid() ? e->pending_values : e->values, A)) return e.get();
             if (!idle && !e->pending.valid()) idle = e.get();
             if (!any) any = e.get();
         }
@@ -286,8 +291,7 @@ struct SolverCache::Impl {
 
     void factorize(Entry& e, const SparseMatrix& A, const std::string& stage, SolveInfo& info) {
         join(e, info);
-        info.reused_factor = !e.values.empty() && e.values.size() == size_t(A.nonZeros()) &&
-                             std::equal(e.values.begin(), e.values.end(), A.valuePtr());
+        info.reused_factor = same_values(e.values, A);
         keep_only_numeric(&e);
         if (info.reused_factor) return;
         ++factorizations;
@@ -337,9 +341,7 @@ void SolverCache::prefactor(const SparseMatrix& A) {
     Impl::Entry* known = impl_->find(A);
     const bool analysed = known && !known->pending.valid() && known->solver && known->perm.size() == 0;
     if (known && !analysed) return;  // being factored already, or not to be shared
-    if (known && !known->values.empty() && known->values.size() == size_t(A.nonZeros()) &&
-        std::equal(known->values.begin(), known->values.end(), A.valuePtr()))
-        return;  // factored already
+    if (known && same_values(known->values, A)) return;  // factored already
     Impl::Entry& e = impl_->add(A, Permutation(), analysed);
     if (analysed && !e.solver->adopt_analysis(*known->solver)) throw std::bad_alloc();
     ++impl_->factorizations;

@@ -103,7 +103,6 @@ RowMatrix2d solve_with_fixed(const SparseMatrix& A, const std::vector<int>& fixe
                              const RowMatrix2d& X_fixed, const RowMatrix2d& rhs, bool symmetric,
                              SolverCache* cache, const std::string& stage, SolveInfo& info);
 
-
 // The same solution as solve_with_fixed(A, fixed, X_fixed, {}, true, &cache, ...), through a
 // matrix with the pattern of the larger system that fixes only `pinned` (a subset of `fixed`):
 // the rows and columns of the other fixed vertices keep their diagonal and hold explicit zeros
