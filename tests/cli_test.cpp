@@ -319,7 +319,8 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
 }
 
 // A repair that fell short still writes its map (exit 0) but says so on stderr and in the report
-// (femur: SCAF from a squeezed Tutte start is rejected, and faults remain; README "Valid layouts").
+// (femur: SCAF starts squeezed to det J 1e-21 and leaves 1 of its 160 faults, and the faces that
+// needed no repair more distorted: two warnings; README "Valid layouts").
 TEST(Cli, RepairShortfallIsAWarning) {
     const std::string d = temp_dir();
     const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d + "/f.obj --report " +
@@ -329,9 +330,11 @@ TEST(Cli, RepairShortfallIsAWarning) {
               std::string::npos)
         << r.err;
     const auto j = nlohmann::json::parse(read_text(d + "/f.json"));
-    int warnings = 0;
-    for (const auto& diag : j["stages"][5]["diagnostics"]) warnings += diag["kind"] == "warning";
-    EXPECT_EQ(warnings, 1);
+    std::string warnings;
+    for (const auto& diag : j["stages"][5]["diagnostics"])
+        if (diag["kind"] == "warning") warnings += diag["message"].get<std::string>() + "\n";
+    EXPECT_NE(warnings.find("repair incomplete: 1 faults remain"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("more distorted"), std::string::npos) << warnings;
     const CliResult clean = run_cli("param " + data_path("head.off") + " --repair -o " + d + "/h.obj");
     ASSERT_EQ(clean.code, 0) << clean.err;
     EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -24,6 +25,7 @@
 #include "core/repair/mean_value_embedding.h"
 #include "core/repair/repair.h"
 #include "core/repair/scaffold.h"
+#include "core/repair/straighten_curls.h"
 #include "core/repair/untangle.h"
 #include "tests/test_util.h"
 
@@ -525,8 +527,49 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     const std::string& note = r.diagnostics.notes.front();
     EXPECT_NE(note.find("round 2 would move"), std::string::npos) << note;
     EXPECT_EQ(note.find("round 2:"), std::string::npos) << note;
-    // The embedding inside anchor's input loop folds, so SCAF starts inside a circle.
-    EXPECT_NE(note.find("whole chart (SCAF from a mean value embedding inside a circle"), std::string::npos) << note;
+    // anchor's input loop has a curl, and the embedding inside it folds near the loop's reflex
+    // corners: straightened and untangled there, SCAF starts inside that loop, not a circle.
+    EXPECT_NE(note.find("whole chart (SCAF from a mean value embedding inside the input's outer loop, 1 curls of it "
+                        "straightened"),
+              std::string::npos)
+        << note;
+    EXPECT_NE(note.find("folds there untangled"), std::string::npos) << note;
+}
+
+// A loop on a circle whose vertices 5 and 6 swapped places: edges 4 and 6 cross (a curl two
+// edges long). Straightened, it is simple again, and only those two vertices moved, onto an arc
+// between vertices 4 and 7 that bulges outward. A crossing of two far parts of the loop (a
+// figure eight) is no curl: left, and said so.
+TEST(StraightenCurls, SmallCurlIsStraightenedAndFarCrossingIsLeft) {
+    const int n = 16;
+    RowMatrix3d V(n, 3);
+    for (int k = 0; k < n; ++k) V.row(k) << std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n), 0.0;
+    std::vector<int> loop(n);
+    std::iota(loop.begin(), loop.end(), 0);
+    const std::vector<std::vector<int>> loops{loop};
+    std::vector<std::vector<int>> edges{loop};  // each edge named by its index
+    RowMatrix2d X = V.leftCols(2);
+    X.row(5).swap(X.row(6));
+    ASSERT_EQ(boundary_self_intersections(loops, edges, X).size(), 1u);
+    RowMatrix2d Y = X;
+    EXPECT_EQ(straighten_curls(loop, V, n / 8, Y), 1);
+    EXPECT_TRUE(boundary_self_intersections(loops, edges, Y).empty());
+    for (int k = 0; k < n; ++k) {
+        if (k != 5 && k != 6) { EXPECT_EQ(Y.row(k), X.row(k)) << k; }
+    }
+    for (int k : {5, 6}) {  // outside the chord from 4 to 7, inside the circle's radius 1.2
+        const Eigen::RowVector2d chord = X.row(7) - X.row(4), r = Y.row(k) - X.row(4);
+        EXPECT_LT(chord.x() * r.y() - chord.y() * r.x(), 0.0) << k;
+        EXPECT_LT(Y.row(k).norm(), 1.2) << k;
+    }
+    // A figure eight (a lemniscate): its two lobes cross at the middle, 8 edges apart either way.
+    RowMatrix2d lemniscate(n, 2);
+    for (int k = 0; k < n; ++k) {
+        const double t = 2 * M_PI * k / n;
+        lemniscate.row(k) << std::sin(t), std::sin(t) * std::cos(t);
+    }
+    ASSERT_FALSE(boundary_self_intersections(loops, edges, lemniscate).empty());
+    EXPECT_EQ(straighten_curls(loop, V, n / 8, lemniscate), -1);
 }
 
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a

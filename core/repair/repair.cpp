@@ -22,6 +22,7 @@
 #include "core/param/boundary.h"
 #include "core/repair/mean_value_embedding.h"
 #include "core/repair/scaffold.h"
+#include "core/repair/straighten_curls.h"
 #include "core/repair/untangle.h"
 #include "core/timing.h"
 
@@ -620,14 +621,49 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     return candidate;
 }
 
+// Inside a concave loop the mean value embedding can fold, near the loop's reflex corners:
+// untangled there (the folds and 3 rings around them, and the corners of a fold that has no
+// other vertex: an ear of the loop), the rest fixed. True when every triangle ends positive.
+// Measured: man's slow path, 19 folds, 7 eps updates, then SCAF from there instead of the
+// circle (below); anchor 52 folds, 4 updates.
+bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det, const std::vector<char>& movable,
+                 RowMatrix2d& X) {
+    const RowMatrix3i& F = a.problem.F;
+    Faults folds{std::vector<char>(size_t(det.size()), 0), {}, std::vector<char>(in.boundary.loops.size(), 0), false};
+    std::vector<char> unpinned = movable;
+    int count = 0;
+    for (int t = 0; t < det.size(); ++t) {
+        if (det[t] > 0) continue;
+        folds.bad_face[t] = 1;
+        ++count;
+        if (!movable[F(t, 0)] && !movable[F(t, 1)] && !movable[F(t, 2)])
+            for (int c = 0; c < 3; ++c) unpinned[F(t, c)] = 1;
+    }
+    const std::vector<char> region = grow_region(F, int(X.rows()), folds, in.boundary, 3);
+    UntangleProblem p = a.problem;
+    for (size_t v = 0; v < p.free.size(); ++v) p.free[v] = region[v] && unpinned[v];
+    // Not local any more, or not untangling quickly: the circle is the better bet (cheese: 3,657
+    // folds, 500 Newton steps for nothing).
+    if (std::count(p.free.begin(), p.free.end(), 1) > in.params.local_share * in.mesh.num_vertices()) return false;
+    UntangleParams params;
+    params.threads = 2;
+    params.max_outer = 8;
+    params.hopeless_inverted = count / 2;
+    const UntangleResult r = untangle(p, X, params);
+    return r.untangled && jacobian_determinants(a.problem, X).minCoeff() > 0;
+}
+
 // Floater's mean value embedding of everything but the outer loop, which stays where X has
 // it; true when that map is valid: every chart and fan triangle positive and no boundary
 // crossing (then it is injective: a locally injective disk with a simple outer loop).
-bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X) {
+// `unfolded`: the folds unfold_near() removed.
+bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& unfolded) {
     std::vector<char> movable(X.rows(), 1);
     for (int v : in.boundary.loops[in.boundary.outer]) movable[v] = 0;
     if (!mean_value_embedding(a.problem, movable, X)) return false;
-    if (!(jacobian_determinants(a.problem, X).minCoeff() > 0)) return false;
+    const Eigen::VectorXd det = jacobian_determinants(a.problem, X);
+    unfolded = int((det.array() <= 0).count());
+    if (unfolded > 0 && !unfold_near(in, a, det, movable, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
     return fault_count(diagnose(in.mesh, in.boundary, chart, nullptr)) == 0;
@@ -647,7 +683,7 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X) {
 //     2 -> 1 (0.33 -> 0.17 s), pig 5 -> 3 (0.061 -> 0.034 s, qc on the unflipped faces 2.1528
 //     -> 2.1509, area 0.7649 -> 0.7663); it folds on elephant-with-holes, couplingdown, anchor,
 //     turbine and femur, and man's slow path has a crossing in it.
-Augmented whole_chart_start(const Setup& in, bool& inside_input_loop) {
+Augmented whole_chart_start(const Setup& in, bool& inside_input_loop, int& curls, int& unfolded) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
@@ -657,12 +693,13 @@ Augmented whole_chart_start(const Setup& in, bool& inside_input_loop) {
     Augmented a = augment(mesh, in.X0, in.X0, b, all, std::vector<double>(n, s), std::vector<char>(n, 1), false, false,
                           in.params);
     RowMatrix2d inside_input = a.X;
-    inside_input_loop = embedded_inside(in, a, inside_input);
+    const std::vector<int>& outer = b.loops[b.outer];
+    curls = straighten_curls(outer, mesh.V, int(outer.size()) / 8, inside_input);
+    inside_input_loop = curls >= 0 && embedded_inside(in, a, inside_input, unfolded);
     if (inside_input_loop) {
         a.X = inside_input;
         return a;
     }
-    const std::vector<int>& outer = b.loops[b.outer];
     double length = 0.0;
     for (size_t k = 0; k < outer.size(); ++k)
         length += (mesh.V.row(outer[k]) - mesh.V.row(outer[(k + 1) % outer.size()])).norm();
@@ -695,6 +732,8 @@ struct WholeChart {
     int scaffolds = 0;           // scaffold rebuilds taken
     double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
     bool input_loop = false;     // started inside the input's outer loop, not a circle
+    int curls = 0;               // of that loop, straightened first (straighten_curls)
+    int unfolded = 0;            // folds of the embedding there, untangled (unfold_near)
 };
 
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
@@ -704,7 +743,7 @@ struct WholeChart {
 // after 27 iterations, 20 reach 1.18 in 5).
 WholeChart whole_chart(const Setup& in, Permission& permission) {
     WholeChart w;
-    const Augmented a = whole_chart_start(in, w.input_loop);
+    const Augmented a = whole_chart_start(in, w.input_loop, w.curls, w.unfolded);
     w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
@@ -783,7 +822,11 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     const bool distorted = !why.empty();
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
-    note << "whole chart (SCAF from a mean value embedding inside " << (w.input_loop ? "the input's outer loop" : "a circle")
+    note << "whole chart (SCAF from a mean value embedding inside "
+         << (w.input_loop ? "the input's outer loop" : "a circle");
+    if (w.input_loop && w.curls > 0) note << ", " << w.curls << " curls of it straightened";
+    if (w.input_loop && w.unfolded > 0) note << ", " << w.unfolded << " folds there untangled";
+    note
          << ", smallest det J " << std::setprecision(2) << w.start_min_det
          << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
          << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(seconds_since(started))
