@@ -468,6 +468,17 @@ class Rounds {
         // slow runs the scaffold rounds kept 100-380 of them for all 25 (1.2-4.8 s each). man's
         // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
         // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
+        // A scaffold only keeps the chart from overlapping itself; once the chart has no fault
+        // left (and is not blown up), its still folded scaffold triangles no longer matter.
+        // Measured over 8 inputs each: elk 0.15 -> 0.13 s, man's runs that end in local rounds
+        // 0.58-0.62 -> 0.51-0.56 s; qc on the unflipped faces +0.3% (man, elk).
+        untangle_params_.done = nullptr;
+        if (a.scaffold_vertices)
+            untangle_params_.done = [&](const RowMatrix2d& X) {
+                RowMatrix2d chart = X.topRows(mesh.num_vertices());
+                chart.col(0) *= in_.sign;
+                return fault_count(diagnose(mesh, b, chart, nullptr)) == 0 && blown_up(in_, chart, false).empty();
+            };
         untangle_params_.hopeless_after = a.scaffold_vertices ? 10 : 5;
         untangle_params_.hopeless_inverted = 2 * best_.faults;
         const UntangleResult u = untangle(a.problem, a.X, untangle_params_);

@@ -434,6 +434,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         const NewtonResult inner = newton_minimize(energy, hessian, x, params.newton_iterations, length, params);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
+        if (params.done && params.done(X)) break;
         o = orientation(p, k, X);
         // Done once every triangle is positive and the energy has settled; given up when the
         // number of inverted triangles stops falling (the fixed rest leaves no room).

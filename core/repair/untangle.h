@@ -60,6 +60,9 @@ struct UntangleParams {
     int cholmod_min_rows = 8192;
     // Asked before each outer iteration; false stops at once (time limit, cancel).
     std::function<bool()> keep_going;
+    // Asked with X (all rows) after each outer iteration; true ends the untangling there: the
+    // caller's own test of success, e.g. a chart without faults while its scaffold still folds.
+    std::function<bool(const RowMatrix2d&)> done;
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
     // boundary crossings; the start must be accepted too.
     std::function<bool(const RowMatrix2d&)> admissible;
