@@ -673,7 +673,7 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& u
     for (int v : in.boundary.loops[in.boundary.outer]) movable[v] = 0;
     if (!mean_value_embedding(a.problem, movable, X)) return false;
     const Eigen::VectorXd det = jacobian_determinants(a.problem, X);
-    unfolded = int((det.array() <= 0).count());
+    unfolded = int((!(det.array() > 0)).count());  // NaN counts as a fold
     if (unfolded > 0 && !unfold_near(in, a, det, movable, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
