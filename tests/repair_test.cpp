@@ -22,7 +22,7 @@
 #include "core/param/free_conformal.h"
 #include "core/param/refine.h"
 #include "core/pipeline/pipeline.h"
-#include "core/repair/mean_value_embedding.h"
+#include "core/repair/embedding.h"
 #include "core/repair/repair.h"
 #include "core/repair/scaffold.h"
 #include "core/repair/straighten_curls.h"

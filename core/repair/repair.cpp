@@ -20,7 +20,7 @@
 #include "core/metrics/distortion.h"
 #include "core/ops/tensors.h"
 #include "core/param/boundary.h"
-#include "core/repair/mean_value_embedding.h"
+#include "core/repair/embedding.h"
 #include "core/repair/scaffold.h"
 #include "core/repair/straighten_curls.h"
 #include "core/repair/untangle.h"
@@ -270,39 +270,6 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
     return a;
 }
 
-// Tutte's barycentric embedding of the movable vertices (each at the mean of its neighbours),
-// the others fixed: a start without folds wherever the fixed ring around a region is roughly
-// convex (Tutte 1963; Floater 1997), so the untangler mostly polishes instead of untangling.
-// `movable` rows with no path to a fixed row keep their place.
-void tutte_start(const RowMatrix3i& F, const std::vector<char>& movable, RowMatrix2d& X) {
-    const int n = int(X.rows());
-    std::vector<int> slot(n, -1);
-    int m = 0;
-    for (int v = 0; v < n; ++v)
-        if (movable[v]) slot[v] = m++;
-    if (m == 0) return;
-    std::vector<Eigen::Triplet<double>> triplets;
-    RowMatrix2d rhs = RowMatrix2d::Zero(m, 2);
-    for (int t = 0; t < F.rows(); ++t)
-        for (int c = 0; c < 3; ++c) {
-            const int i = F(t, c), j = F(t, (c + 1) % 3);  // each edge once per incident face
-            for (const auto& [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
-                if (slot[a] < 0) continue;
-                triplets.emplace_back(slot[a], slot[a], 1.0);
-                if (slot[b] >= 0) triplets.emplace_back(slot[a], slot[b], -1.0);
-                else rhs.row(slot[a]) += X.row(b);
-            }
-        }
-    Eigen::SparseMatrix<double> L(m, m);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-    if (solver.info() != Eigen::Success) return;
-    const RowMatrix2d Y = solver.solve(rhs);
-    if (!Y.allFinite()) return;
-    for (int v = 0; v < n; ++v)
-        if (slot[v] >= 0) X.row(v) = Y.row(slot[v]);
-}
-
 // METRICS.md summary of UV over the faces with mask = 1 only (the others count as degenerate,
 // which summarize() leaves out of every mean).
 DistortionSummary summary_on(const Mesh& mesh, const RowMatrix2d& UV, const std::vector<char>& mask) {
@@ -456,7 +423,7 @@ class Rounds {
                 std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
             if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
                 for (int v : b.loops[b.outer]) movable[v] = 0;
-            tutte_start(a.problem.F, movable, a.X);
+            tutte_embedding(a.problem.F, movable, a.X);
         }
         // A round still far more tangled than the best map after 5 eps updates will not beat it:
         // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
@@ -468,20 +435,21 @@ class Rounds {
         // slow runs the scaffold rounds kept 100-380 of them for all 25 (1.2-4.8 s each). man's
         // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
         // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
+        UntangleParams params = untangle_params_;  // this round's
+        params.hopeless_after = a.scaffold_vertices ? 10 : 5;
+        params.hopeless_inverted = 2 * best_.faults;
         // A scaffold only keeps the chart from overlapping itself; once the chart has no fault
         // left (and is not blown up), its still folded scaffold triangles no longer matter.
         // Measured over 8 inputs each: elk 0.15 -> 0.13 s, man's runs that end in local rounds
         // 0.58-0.62 -> 0.51-0.56 s; qc on the unflipped faces +0.3% (man, elk).
-        untangle_params_.done = nullptr;
         if (a.scaffold_vertices)
-            untangle_params_.done = [&](const RowMatrix2d& X) {
-                RowMatrix2d chart = X.topRows(mesh.num_vertices());
+            params.done = [this](const RowMatrix2d& X) {
+                RowMatrix2d chart = X.topRows(in_.mesh.num_vertices());
                 chart.col(0) *= in_.sign;
-                return fault_count(diagnose(mesh, b, chart, nullptr)) == 0 && blown_up(in_, chart, false).empty();
+                return fault_count(diagnose(in_.mesh, in_.boundary, chart, nullptr)) == 0 &&
+                       blown_up(in_, chart, false).empty();
             };
-        untangle_params_.hopeless_after = a.scaffold_vertices ? 10 : 5;
-        untangle_params_.hopeless_inverted = 2 * best_.faults;
-        const UntangleResult u = untangle(a.problem, a.X, untangle_params_);
+        const UntangleResult u = untangle(a.problem, a.X, params);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= in_.sign;
         DistortionSummary summary;
@@ -634,19 +602,18 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
 
 // Inside a concave loop the mean value embedding can fold, near the loop's reflex corners:
 // untangled there (the folds and 3 rings around them, and the corners of a fold that has no
-// other vertex: an ear of the loop), the rest fixed. True when every triangle ends positive.
+// other vertex: an ear of the loop), the rest fixed; `folded` triangles of `det` are not positive.
+// True when every triangle ends positive.
 // Measured: man's slow path, 19 folds, 7 eps updates, then SCAF from there instead of the
 // circle (below); anchor 52 folds, 4 updates.
-bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det, const std::vector<char>& movable,
-                 RowMatrix2d& X) {
+bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det, int folded,
+                 const std::vector<char>& movable, RowMatrix2d& X) {
     const RowMatrix3i& F = a.problem.F;
     Faults folds{std::vector<char>(size_t(det.size()), 0), {}, std::vector<char>(in.boundary.loops.size(), 0), false};
     std::vector<char> unpinned = movable;
-    int count = 0;
     for (int t = 0; t < det.size(); ++t) {
         if (det[t] > 0) continue;
         folds.bad_face[t] = 1;
-        ++count;
         if (!movable[F(t, 0)] && !movable[F(t, 1)] && !movable[F(t, 2)])
             for (int c = 0; c < 3; ++c) unpinned[F(t, c)] = 1;
     }
@@ -659,7 +626,7 @@ bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det
     UntangleParams params;
     params.threads = 2;
     params.max_outer = 8;
-    params.hopeless_inverted = count / 2;
+    params.hopeless_inverted = folded / 2;
     const UntangleResult r = untangle(p, X, params);
     return r.untangled && jacobian_determinants(a.problem, X).minCoeff() > 0;
 }
@@ -674,7 +641,7 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& u
     if (!mean_value_embedding(a.problem, movable, X)) return false;
     const Eigen::VectorXd det = jacobian_determinants(a.problem, X);
     unfolded = int((!(det.array() > 0)).count());  // NaN counts as a fold
-    if (unfolded > 0 && !unfold_near(in, a, det, movable, X)) return false;
+    if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
     return fault_count(diagnose(in.mesh, in.boundary, chart, nullptr)) == 0;
@@ -720,7 +687,7 @@ Augmented whole_chart_start(const Setup& in, bool& inside_input_loop, int& curls
         a.X.row(outer[k]) = circle.row(Eigen::Index(k));
         movable[outer[k]] = 0;
     }
-    if (!mean_value_embedding(a.problem, movable, a.X)) tutte_start(a.problem.F, movable, a.X);
+    if (!mean_value_embedding(a.problem, movable, a.X)) tutte_embedding(a.problem.F, movable, a.X);
     return a;
 }
 

@@ -31,8 +31,9 @@
 // chart's vertices, or move more than moving_share of that count (chart, fans and scaffold
 // together), stops the rounds, and so does a last round with faults left. Then SCAF
 // (Jiang, Schaefer, Jin, Panozzo 2017) maps the whole chart, hole fans included. It starts from
-// Floater's mean value embedding with the outer loop on a circle (mean_value_embedding.h),
-// every face aiming for its 3D shape; each iteration re-triangulates the outside
+// Floater's mean value embedding (embedding.h) inside the input's own outer loop
+// where that is valid (its curls straightened first, straighten_curls.h), else with the outer
+// loop on a circle, every face aiming for its 3D shape; each iteration re-triangulates the outside
 // (triangulate_exterior in core/repair/scaffold.h) and
 // takes barrier Newton steps that keep every triangle positive, so the chart stays injective.
 // Measured on README "Valid layouts": elephant-with-holes 14.9 s -> 1.1 s, lion 5.6 -> 3.5 s,

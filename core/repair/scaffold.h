@@ -5,7 +5,7 @@
 // chart + scaffold with every triangle positive is injective, so the chart boundary cannot
 // cross itself. SCAF re-triangulates the outside with a constrained Delaunay triangulation,
 // which needs a boundary that does not cross itself yet (triangulate_exterior, for the whole-
-// chart solve that starts from Tutte). The repair's rounds start from one that does, so their
+// chart solve, which starts from a valid embedding). The repair's rounds start from one that does, so their
 // scaffold is an annulus of fixed connectivity (build_scaffold: rings of the loop's size,
 // denser near the chart) whose initial folds the untangler removes.
 #include <vector>

@@ -34,21 +34,21 @@ int straighten_curls(const std::vector<int>& loop, const RowMatrix3d& V, int max
     // Each edge "owned" by its own index, so that the crossings come back as pairs of edges.
     std::vector<std::vector<int>> loops{loop}, owners{std::vector<int>(size_t(n))};
     std::iota(owners[0].begin(), owners[0].end(), 0);
-    int straightened = 0, passes = 1;
-    // Each pass straightens one curl and looks again: a curl's arc can meet its neighbour's. A
-    // loop with more crossings than a curl may have edges is tangled, not curled (cheese: 2,031).
-    for (int pass = 0; pass < passes; ++pass) {
-        const std::vector<std::pair<int, int>> crossings = boundary_self_intersections(loops, owners, X);
+    std::vector<std::pair<int, int>> crossings = boundary_self_intersections(loops, owners, X);
+    // A loop with more crossings than a curl may have edges is tangled, not curled (cheese: 2,031).
+    if (int(crossings.size()) > max_edges) return -1;
+    // Each pass straightens one curl and looks again: a curl's arc can meet its neighbour's.
+    const int passes = 4 * int(crossings.size()) + 4;
+    for (int straightened = 0; straightened < passes; ++straightened) {
         if (crossings.empty()) return straightened;
-        if (int(crossings.size()) > max_edges) return -1;
-        if (pass == 0) passes = 4 * int(crossings.size()) + 4;
         const int i = std::min(crossings[0].first, crossings[0].second), j = std::max(crossings[0].first, crossings[0].second);
         // The chain between the two edges, the shorter way round: edge i ... edge j.
         const bool forward = j - i <= n - (j - i);
         const int first = forward ? i : j, last = forward ? j : i + n;
         if (last - first > max_edges) return -1;
         lay_on_arc(loop, V, first, last, X);
-        ++straightened;
+        crossings = boundary_self_intersections(loops, owners, X);
+        if (int(crossings.size()) > max_edges) return -1;
     }
     return -1;
 }

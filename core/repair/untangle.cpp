@@ -428,8 +428,8 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
                                    : kBarrierEps;
     int fewest = o.inverted, stalled = 0, positive_rounds = 0;
     for (int outer = 1; outer <= params.max_outer; ++outer) {
-        r.outer_iterations = outer;
         if (params.keep_going && !params.keep_going()) break;
+        r.outer_iterations = outer;
         const double e_prev = energy.evaluate(x, nullptr, nullptr);
         const NewtonResult inner = newton_minimize(energy, hessian, x, params.newton_iterations, length, params);
         r.inner_iterations += inner.iterations;

@@ -21,7 +21,8 @@ struct SolveInfo {
     double solve_seconds = 0.0;
     bool reused_analysis = false;
     bool reused_factor = false;  // an identical matrix was factored before (no numeric work)
-    bool factored_ahead = false; // analysis and factorization ran on another thread meanwhile
+    bool factored_ahead = false; // the factorization (and the analysis, where none was made
+                                 // before) ran on another thread meanwhile
                                  // (SolverCache::prefactor); their seconds overlap earlier work
     double waited_seconds = 0.0; // how long this solve waited for that factorization to finish
     std::string method;          // "cholmod-supernodal", "umfpack" or "none" (no unknowns)
@@ -39,8 +40,9 @@ struct SolverOptions {
     int split_min_rows = 100000;
 };
 
-// Keeps symbolic factorizations (CHOLMOD's), one per
-// distinct sparsity pattern.
+// Keeps symbolic factorizations (CHOLMOD's), one per distinct sparsity pattern, and numeric
+// ones on them (prefactor() adds a second entry of a pattern, factored on a copy of its
+// analysis).
 class SolverCache {
   public:
     explicit SolverCache(SolverOptions options = {});
