@@ -4,10 +4,7 @@
 
 #include <thread>
 
-#include "core/cut/auto_cut.h"
-#include "core/cut/cut_mesh.h"
 #include "core/mesh/loop_subdivide.h"
-#include "core/mesh/mesh_io.h"
 #include "core/solve/cholmod_settings.h"
 #include "core/solve/serial_openmp.h"
 #include "tests/test_util.h"
@@ -56,10 +53,7 @@ TEST(SerialOpenMP, RegionsRunInlineOnlyInsideTheScope) {
 
 // CHOLMOD's supernodal factorization run inline gives the bits of the one libgomp runs.
 TEST(SerialOpenMP, CholmodFactorGivesTheSameBits) {
-    const Mesh closed = read_mesh(test::data_path("camel.off")).mesh;
-    const Mesh m = loop_subdivide(cut_along_edges(closed, auto_cut(closed).edges).mesh);
-    const SparseMatrix L = cotan_laplacian(m);
-    const SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
+    const SparseMatrix A = test::pinned_laplacian(loop_subdivide(test::camel_disk()));
     const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
     const auto solve = [&] {
         Cholmod chol;

@@ -2,9 +2,6 @@
 
 #include <Eigen/SparseCholesky>
 
-#include "core/cut/auto_cut.h"
-#include "core/cut/cut_mesh.h"
-#include "core/mesh/mesh_io.h"
 #include "core/param/boundary.h"
 #include "core/param/circle_conformal.h"
 #include "core/param/disk_geometry.h"
@@ -17,22 +14,6 @@
 using namespace bfree;
 
 namespace {
-
-// CGAL's camel cut open (9.8K vertices, 626 on the boundary).
-const Mesh& camel_disk() {
-    static const Mesh m = [] {
-        const Mesh closed = read_mesh(test::data_path("camel.off")).mesh;
-        return cut_along_edges(closed, auto_cut(closed).edges).mesh;
-    }();
-    return m;
-}
-
-SparseMatrix pinned_laplacian(const Mesh& m) {
-    const SparseMatrix L = cotan_laplacian(m);
-    SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
-    A.makeCompressed();
-    return A;
-}
 
 Eigen::MatrixXd plain_solve(const SparseMatrix& A, const Eigen::MatrixXd& B) {
     const Eigen::SimplicialLDLT<SparseMatrix> ldlt(A);
@@ -51,7 +32,7 @@ std::vector<int> rows_of(const std::vector<signed char>& part, signed char which
 }  // namespace
 
 TEST(SplitCholesky, SolvesAndRefactorsLikeOneFactorization) {
-    SparseMatrix A = pinned_laplacian(camel_disk());
+    SparseMatrix A = test::pinned_laplacian(test::camel_disk());
     const std::vector<signed char> part = vertex_separator(A);
     ASSERT_EQ(part.size(), size_t(A.rows()));
     EXPECT_TRUE(separates(A, part));
@@ -72,7 +53,7 @@ TEST(SplitCholesky, SolvesAndRefactorsLikeOneFactorization) {
 
 // A negative pivot in either half or in the separator's Schur complement is found.
 TEST(SplitCholesky, ReportsAMatrixThatIsNotPositiveDefinite) {
-    const SparseMatrix A = pinned_laplacian(camel_disk());
+    const SparseMatrix A = test::pinned_laplacian(test::camel_disk());
     const std::vector<signed char> part = vertex_separator(A);
     for (signed char where : {kHalf0, kHalf1, kSeparator}) {
         SparseMatrix bad = A;
@@ -86,7 +67,7 @@ TEST(SplitCholesky, ReportsAMatrixThatIsNotPositiveDefinite) {
 // Stage 0's separator (interior rows) completed on stage 1's matrix (the boundary rows too)
 // still separates, and a coupling between the halves is caught.
 TEST(SplitCholesky, ACompletedSeparatorStillSeparates) {
-    const Mesh& m = camel_disk();
+    const Mesh& m = test::camel_disk();
     const SparseMatrix L = cotan_laplacian(m);
     const Boundary b = find_boundary(m);
     std::vector<char> on_boundary(m.num_vertices(), 0);
@@ -122,7 +103,7 @@ TEST(SplitCholesky, ACompletedSeparatorStillSeparates) {
 // reuse stage 0's split analysis (stages 0 and 3 padded to stage 1's pattern), and each stage
 // matches its solve on one core.
 TEST(SplitCholesky, CacheSplitsEveryStageWithTheSameResults) {
-    const DiskGeometry disk(camel_disk());
+    const DiskGeometry disk(test::camel_disk());
     SolverOptions options;
     options.split_min_rows = 1000;
     SolverCache cache(options);

@@ -1,8 +1,5 @@
 #include <gtest/gtest.h>
 
-#include "core/cut/auto_cut.h"
-#include "core/cut/cut_mesh.h"
-#include "core/mesh/mesh_io.h"
 #include "core/solve/cholmod_settings.h"
 #include "core/solve/supernodal_solve.h"
 #include "tests/test_util.h"
@@ -14,9 +11,7 @@ using namespace bfree;
 // two-column fast path and the one-column-at-a-time path (1 and 3 columns), and each half of
 // the solve on its own: L^{-1} B checked by multiplying back with L.
 TEST(SupernodalSolve, MatchesCholmodForOneTwoAndThreeColumns) {
-    const Mesh closed = read_mesh(test::data_path("camel.off")).mesh;
-    const SparseMatrix Lap = cotan_laplacian(cut_along_edges(closed, auto_cut(closed).edges).mesh);
-    const SparseMatrix A = Lap.bottomRightCorner(Lap.rows() - 1, Lap.cols() - 1);
+    const SparseMatrix A = test::pinned_laplacian(test::camel_disk());
     Cholmod chol;
     merge_supernodes(chol.cholmod());
     chol.compute(A);

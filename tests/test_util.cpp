@@ -8,6 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/cut/auto_cut.h"
+#include "core/cut/cut_mesh.h"
+#include "core/mesh/mesh_io.h"
 #include "core/mesh/shapes.h"
 
 namespace bfree::test {
@@ -73,6 +76,21 @@ Mesh finned_grid() {
     m.F.row(nf) << 1, 0, n;
     m.F.row(nf + 1) << 1, 0, n + 1;
     return m;
+}
+
+const Mesh& camel_disk() {
+    static const Mesh m = [] {
+        const Mesh closed = read_mesh(data_path("camel.off")).mesh;
+        return cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    }();
+    return m;
+}
+
+SparseMatrix pinned_laplacian(const Mesh& m) {
+    const SparseMatrix L = cotan_laplacian(m);
+    SparseMatrix A = L.bottomRightCorner(L.rows() - 1, L.cols() - 1);
+    A.makeCompressed();
+    return A;
 }
 
 }  // namespace bfree::test

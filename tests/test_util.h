@@ -21,3 +21,11 @@ std::string read_text(const std::string& path);
 // A 2x2 grid with two fins on its boundary edge (0,1): three faces on one edge.
 Mesh finned_grid();
 }  // namespace bfree::test
+
+#include "core/ops/stiffness.h"
+namespace bfree::test {
+// tests/data/camel.off cut open by auto_cut (9.8K vertices, 626 on the boundary), made once.
+const Mesh& camel_disk();
+// m's cot Laplacian with vertex 0 pinned (its row and column dropped): SPD, #V-1 square.
+SparseMatrix pinned_laplacian(const Mesh& m);
+}  // namespace bfree::test

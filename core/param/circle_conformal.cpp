@@ -32,7 +32,7 @@ StageResult circle_conformal(const DiskGeometry& disk, const CircleParams& param
     if (share)
         r.UV = solve_with_fixed_shared(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve);
     else if (cotan && cache)
-        r.UV = solve_with_fixed_padded(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve, !split);
+        r.UV = solve_with_fixed_padded(L, outer, circle, {disk.pinned_vertex()}, *cache, "circle", r.solve, true);
     else
         r.UV = solve_with_fixed(L, outer, circle, RowMatrix2d(), cotan, cache, "circle", r.solve);
     // Stage 3 reuses this stage's analysis, never its factor: free the factor before stage 1

@@ -405,10 +405,9 @@ RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::v
     const int n = static_cast<int>(A.rows());
     int m = 0;
     for (char c : leading) m += c != 0;
-    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, 2);
+    RowMajorMatrix y = RowMajorMatrix::Zero(n, 2);
     for (int i = 0, k = 0; i < n; ++i)
-        if (leading[i]) full.row(e->perm.indices()[i]) = B.row(k++);
-    RowMajorMatrix y = full;
+        if (leading[i]) y.row(e->perm.indices()[i]) = B.row(k++);
     supernodal_forward(*e->solver->factor(), y);
     y.bottomRows(n - m).setZero();
     supernodal_backward(*e->solver->factor(), y);
@@ -575,12 +574,15 @@ RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int
         return r.X;
     }
     double analyzed = 0.0;
+    bool analyzed_here = false;
     if (factor_pinned_ahead && !cache.splits(rows)) {
+        const int before = cache.analyses();
         analyzed = cache.analyze(r.A);
+        analyzed_here = cache.analyses() > before;
         cache.prefactor(reduce(A, pinned, RowMatrix2d::Zero(pinned.size(), 2), RowMatrix2d(), stage).A);
     }
     const RowMatrix2d Xf = cache.factor_and_solve(r.A, r.B, stage, info, free_vertices(r.index));
-    if (analyzed > 0.0) {  // made just above for this system
+    if (analyzed_here) {  // the solve found the analysis made just above for it
         info.analyze_seconds = analyzed;
         info.reused_analysis = false;
     }
