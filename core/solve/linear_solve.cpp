@@ -464,31 +464,38 @@ struct Reduced {
     RowMatrix2d X;           // #V by 2, fixed rows filled
 };
 
+// With `dropped` (a subset of `fixed`), only those rows leave the system; the other fixed rows
+// stay as padding: their diagonal (1 where not positive, so the matrix stays positive definite)
+// and explicit zeros, right-hand side 0. Then `index` numbers the rows kept.
 Reduced reduce(const SparseMatrix& A, const std::vector<int>& fixed, const RowMatrix2d& X_fixed,
-               const RowMatrix2d& rhs, const std::string& stage) {
+               const RowMatrix2d& rhs, const std::string& stage, const std::vector<int>* dropped = nullptr) {
     const int n = static_cast<int>(A.rows());
     Reduced r;
-    r.index = free_index(n, fixed, stage);
-    r.X.resize(n, 2);
+    r.index = free_index(n, dropped ? *dropped : fixed, stage);
+    const std::vector<int> is_free = dropped ? free_index(n, fixed, stage) : r.index;  // -1 where fixed
+    r.X = RowMatrix2d::Zero(n, 2);
     for (size_t k = 0; k < fixed.size(); ++k) r.X.row(fixed[k]) = X_fixed.row(k);
-    const int nfree = n - static_cast<int>(fixed.size());
-    r.B = RowMatrix2d::Zero(nfree, 2);
+    const int rows = n - static_cast<int>((dropped ? *dropped : fixed).size());
+    r.B = RowMatrix2d::Zero(rows, 2);
     if (rhs.rows() == n)
         for (int v = 0; v < n; ++v)
-            if (r.index[v] >= 0) r.B.row(r.index[v]) = rhs.row(v);
-    // The free indices keep the original order, so filtering A column by column yields sorted
+            if (is_free[v] >= 0) r.B.row(r.index[v]) = rhs.row(v);
+    // The kept indices keep the original order, so filtering A column by column yields sorted
     // columns that can be appended directly.
-    r.A.resize(nfree, nfree);
+    r.A.resize(rows, rows);
     r.A.reserve(A.nonZeros());
     for (int col = 0; col < n; ++col) {
+        const bool col_fixed = is_free[col] < 0;
         if (r.index[col] >= 0) r.A.startVec(r.index[col]);
         for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
             const int row = static_cast<int>(it.row());
             if (r.index[row] < 0) continue;
-            if (r.index[col] >= 0)
-                r.A.insertBack(r.index[row], r.index[col]) = it.value();
-            else
-                r.B.row(r.index[row]) -= it.value() * r.X.row(col);
+            const bool row_fixed = is_free[row] < 0;
+            if (col_fixed && !row_fixed) r.B.row(r.index[row]) -= it.value() * r.X.row(col);
+            if (r.index[col] < 0) continue;
+            const double diagonal = it.value() > 0.0 ? it.value() : 1.0;
+            r.A.insertBack(r.index[row], r.index[col]) =
+                !(row_fixed || col_fixed) ? it.value() : row == col ? diagonal : 0.0;
         }
     }
     r.A.finalize();
@@ -539,35 +546,12 @@ RowMatrix2d solve_with_fixed_padded(const SparseMatrix& A, const std::vector<int
                                     SolverCache& cache, const std::string& stage, SolveInfo& info,
                                     bool factor_pinned_ahead) {
     const int n = static_cast<int>(A.rows());
-    Reduced r;  // over the rows free of `pinned`; those of fixed vertices are padding
-    r.index = free_index(n, pinned, stage);
     const std::vector<int> is_fixed = free_index(n, fixed, stage);  // -1 where fixed
     for (int v : pinned)
         if (is_fixed[v] >= 0) throw InvalidInputError(stage + ": pinned vertex " + std::to_string(v) + " is not fixed");
-    r.X = RowMatrix2d::Zero(n, 2);
-    for (size_t k = 0; k < fixed.size(); ++k) r.X.row(fixed[k]) = X_fixed.row(k);
+    // Over the rows free of `pinned`; those of the other fixed vertices are padding.
+    Reduced r = reduce(A, fixed, X_fixed, RowMatrix2d(), stage, &pinned);
     const int rows = n - static_cast<int>(pinned.size());
-    r.B = RowMatrix2d::Zero(rows, 2);
-    r.A.resize(rows, rows);
-    r.A.reserve(A.nonZeros());
-    for (int col = 0; col < n; ++col) {
-        const bool col_fixed = is_fixed[col] < 0;
-        if (r.index[col] >= 0) r.A.startVec(r.index[col]);
-        for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
-            const int row = static_cast<int>(it.row());
-            if (r.index[row] < 0) continue;
-            const bool row_fixed = is_fixed[row] < 0;
-            if (col_fixed && !row_fixed) r.B.row(r.index[row]) -= it.value() * r.X.row(col);
-            if (r.index[col] < 0) continue;
-            // A fixed row keeps a positive diagonal, so the padded matrix stays positive definite.
-            const double diagonal = it.value() > 0.0 ? it.value() : 1.0;
-            r.A.insertBack(r.index[row], r.index[col]) =
-                !(row_fixed || col_fixed) ? it.value() : row == col ? diagonal : 0.0;
-        }
-    }
-    r.A.finalize();
-    r.A.makeCompressed();
-    if (!r.B.allFinite()) throw SolverError(stage + ": right-hand side is not finite");
     info.unknowns = static_cast<int>(std::count_if(is_fixed.begin(), is_fixed.end(), [](int i) { return i >= 0; }));
     if (info.unknowns == 0) {
         info.method = "none";
