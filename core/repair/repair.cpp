@@ -647,6 +647,15 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& u
     return fault_count(diagnose(in.mesh, in.boundary, chart, nullptr)) == 0;
 }
 
+struct WholeChart {
+    RowMatrix2d UV;              // in the input's orientation
+    int scaffolds = 0;           // scaffold rebuilds taken
+    double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
+    bool input_loop = false;     // started inside the input's outer loop, not a circle
+    int curls = 0;               // of that loop, straightened first (straighten_curls)
+    int unfolded = 0;            // folds of the embedding there, untangled (unfold_near)
+};
+
 // The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
 // scale, placed validly, the start SCAF needs: by Floater's mean value embedding inside the
 // input's own outer loop when that is valid (the input's loop is already near SCAF's end), else
@@ -659,9 +668,13 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& u
 //     SCAF, rejected either way, now makes headway for 8 scaffolds (3.7 s, not 0.4);
 //   - the input's loop, where valid: lion 2 scaffolds still (0.47 -> 0.31 s), mech-holes-shark
 //     2 -> 1 (0.33 -> 0.17 s), pig 5 -> 3 (0.061 -> 0.034 s, qc on the unflipped faces 2.1528
-//     -> 2.1509, area 0.7649 -> 0.7663); it folds on elephant-with-holes, couplingdown, anchor,
-//     turbine and femur, and man's slow path has a crossing in it.
-Augmented whole_chart_start(const Setup& in, bool& inside_input_loop, int& curls, int& unfolded) {
+//     -> 2.1509, area 0.7649 -> 0.7663); it folded on elephant-with-holes, couplingdown, anchor,
+//     turbine and femur, and man's slow path had a crossing in it;
+//   - the loop's curls straightened and the embedding's folds untangled first: man's slow path
+//     8 -> 5 scaffolds (SCAF 5.5 -> 3.8 s), anchor 4 -> 3, femur inside its loop too (1 fault
+//     left, not 160); elephant-with-holes, couplingdown and turbine still start in the circle.
+// Sets w.input_loop, w.curls and w.unfolded.
+Augmented whole_chart_start(const Setup& in, WholeChart& w) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
@@ -672,9 +685,9 @@ Augmented whole_chart_start(const Setup& in, bool& inside_input_loop, int& curls
                           in.params);
     RowMatrix2d inside_input = a.X;
     const std::vector<int>& outer = b.loops[b.outer];
-    curls = straighten_curls(outer, mesh.V, int(outer.size()) / 8, inside_input);
-    inside_input_loop = curls >= 0 && embedded_inside(in, a, inside_input, unfolded);
-    if (inside_input_loop) {
+    w.curls = straighten_curls(outer, mesh.V, int(outer.size()) / 8, inside_input);
+    w.input_loop = w.curls >= 0 && embedded_inside(in, a, inside_input, w.unfolded);
+    if (w.input_loop) {
         a.X = inside_input;
         return a;
     }
@@ -705,14 +718,6 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
     return p;
 }
 
-struct WholeChart {
-    RowMatrix2d UV;              // in the input's orientation
-    int scaffolds = 0;           // scaffold rebuilds taken
-    double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
-    bool input_loop = false;     // started inside the input's outer loop, not a circle
-    int curls = 0;               // of that loop, straightened first (straighten_curls)
-    int unfolded = 0;            // folds of the embedding there, untangled (unfold_near)
-};
 
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
 // 2017) on the whole chart from whole_chart_start(). Each iteration re-triangulates the outside
@@ -721,7 +726,7 @@ struct WholeChart {
 // after 27 iterations, 20 reach 1.18 in 5).
 WholeChart whole_chart(const Setup& in, Permission& permission) {
     WholeChart w;
-    const Augmented a = whole_chart_start(in, w.input_loop, w.curls, w.unfolded);
+    const Augmented a = whole_chart_start(in, w);
     w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
