@@ -148,8 +148,7 @@ class NewtonSolver {
             return;
         }
         cholmod_ = std::make_unique<Cholmod>();
-        cholmod_->cholmod().print = 0;
-        merge_supernodes(cholmod_->cholmod());
+        configure(cholmod_->cholmod(), true);
         const SerialOpenMP serial;
         cholmod_->analyzePattern(H);
     }

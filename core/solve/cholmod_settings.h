@@ -21,6 +21,13 @@ inline void merge_supernodes(cholmod_common& c) {
     c.zrelax[2] = 0.1;
 }
 
+// bfree's CHOLMOD settings: silent (failures are reported as SolverError, not printed) and,
+// when `merge`, with merge_supernodes().
+inline void configure(cholmod_common& c, bool merge) {
+    c.print = 0;
+    if (merge) merge_supernodes(c);
+}
+
 // Eigen's CHOLMOD wrapper with access to the factor, for solves with parts of it.
 class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   public:

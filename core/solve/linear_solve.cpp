@@ -191,8 +191,7 @@ struct SolverCache::Impl {
                   std::make_unique<Cholmod>(), nullptr, {}, {}, {}}));
         Entry& e = *entries.back();
         if (!copied_analysis) ++analyses;
-        e.solver->cholmod().print = 0;  // failures are reported as SolverError, not printed
-        if (options.merge_supernodes) merge_supernodes(e.solver->cholmod());
+        configure(e.solver->cholmod(), options.merge_supernodes);
         if (e.perm.size() > 0) {
             // Keep the given order: no fill-reducing ordering, no etree postordering.
             e.solver->cholmod().nmethods = 1;

@@ -161,8 +161,7 @@ struct SplitCholesky::Half {
         rows.insert(rows.end(), separator.begin(), separator.end());
         gather_lower_triangle(A);
         cholmod_start(&common);
-        common.print = 0;
-        if (merge) merge_supernodes(common);
+        configure(common, merge);
         common.supernodal = CHOLMOD_SUPERNODAL;  // the trailing block is read from supernodes
         common.nmethods = 1;
         common.method[0].ordering = CHOLMOD_NATURAL;  // M is stored permuted already
