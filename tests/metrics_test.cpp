@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/mesh/shapes.h"
@@ -64,6 +65,37 @@ TEST(Metrics, ReflectedFaceIsFlippedAndMirroredMapIsNot) {
     const FaceDistortion all = face_distortion(m.V, m.F, planar_uv(m, mirror), m.F);
     EXPECT_EQ(all.majority_sign, -1);
     EXPECT_EQ(summarize(all, 0).flipped, 0);
+}
+
+// The repair's checks skip the corner angles; everything else must be what the full pass gives,
+// a fold and a collapsed face included.
+TEST(Metrics, WithoutAnglesTheRestIsTheSame) {
+    const Mesh m = grid(5, 5);
+    RowMatrix2d UV = m.V.leftCols<2>();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+    for (int v = 0; v < UV.rows(); ++v) UV.row(v) += Eigen::RowVector2d(jitter(rng), jitter(rng));
+    UV.row(m.F(7, 0)) = UV.row(m.F(7, 1));                                   // a degenerate face
+    UV.row(m.F(20, 2)) = 2.0 * UV.row(m.F(20, 0)) - UV.row(m.F(20, 2));      // a fold
+    const FaceDistortion all = face_distortion(m.V, m.F, UV, m.F);
+    const FaceDistortion fast = face_distortion(m.V, m.F, UV, m.F, Measure::NoAngles);
+    ASSERT_GT(std::count(all.flipped.begin(), all.flipped.end(), 1), 0);
+    ASSERT_GT(std::count(all.degenerate.begin(), all.degenerate.end(), 1), 0);
+    EXPECT_EQ(fast.flipped, all.flipped);
+    EXPECT_EQ(fast.degenerate, all.degenerate);
+    EXPECT_EQ(fast.majority_sign, all.majority_sign);
+    for (int f = 0; f < m.num_faces(); ++f) {
+        if (all.degenerate[f]) continue;
+        EXPECT_EQ(fast.qc(f), all.qc(f));
+        EXPECT_EQ(fast.log_area(f), all.log_area(f));
+    }
+    EXPECT_EQ(fast.angle_err_deg.rows(), 0);
+    const DistortionSummary a = summarize(all, 0), b = summarize(fast, 0);
+    EXPECT_EQ(b.qc_mean, a.qc_mean);
+    EXPECT_EQ(b.area_log_abs_mean, a.area_log_abs_mean);
+    EXPECT_EQ(b.qc_p95, a.qc_p95);
+    EXPECT_GT(a.angle_err_mean_deg, 0.0);
+    EXPECT_TRUE(std::isnan(b.angle_err_mean_deg));
 }
 
 TEST(Metrics, DegenerateFacesAreCountedAndExcluded) {

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/metrics/boundary_intersections.h"
@@ -28,8 +29,9 @@ void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
 }  // namespace
 
 FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
-                               const RowMatrix3i& FUV) {
+                               const RowMatrix3i& FUV, Measure measure) {
     const int nf = static_cast<int>(F.rows());
+    const bool angles = measure == Measure::All;
     FaceDistortion d;
     d.area3.resize(nf);
     d.area2.resize(nf);
@@ -37,8 +39,8 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
     d.s2.resize(nf);
     d.qc.resize(nf);
     d.log_area.setZero(nf);
-    d.angle_ratio.resize(nf, 3);
-    d.angle_err_deg.resize(nf, 3);
+    d.angle_ratio.resize(angles ? nf : 0, 3);
+    d.angle_err_deg.resize(angles ? nf : 0, 3);
     d.flipped.assign(nf, 0);
     d.degenerate.assign(nf, 0);
 #pragma omp parallel for schedule(static) if (nf >= kParallelMinFaces)
@@ -52,11 +54,12 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
         double longest = 0.0;
         for (int a = 0; a < 3; ++a) {
             const Eigen::Vector2d eu1 = u.row((a + 1) % 3) - u.row(a), eu2 = u.row((a + 2) % 3) - u.row(a);
+            longest = std::max(longest, eu1.squaredNorm());
+            if (!angles) continue;
             const Eigen::Vector2d eq1 = q.row((a + 1) % 3) - q.row(a), eq2 = q.row((a + 2) % 3) - q.row(a);
             const double uv_angle = corner_angle(eu1, eu2), angle3 = corner_angle(eq1, eq2);
             d.angle_ratio(f, a) = uv_angle / angle3;
             d.angle_err_deg(f, a) = std::abs(uv_angle - angle3) * 180.0 / M_PI;
-            longest = std::max(longest, eu1.squaredNorm());
         }
         d.degenerate[f] = !u.allFinite() || !(std::abs(2.0 * d.area2(f)) > 1e-12 * longest) ||
                           !(d.area3(f) > 0.0);
@@ -156,6 +159,10 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
     s.area_log_abs_p95 = weighted_percentile(log_abs, d.area3, valid, 0.95);
     double angle_sum = 0;
     int corners = 0;
+    if (d.angle_err_deg.rows() != nf) {
+        s.angle_err_mean_deg = std::numeric_limits<double>::quiet_NaN();
+        return s;
+    }
     for (int f = 0; f < nf; ++f)
         for (int a = 0; a < 3; ++a)
             if (std::isfinite(d.angle_err_deg(f, a))) {

@@ -20,9 +20,14 @@ struct FaceDistortion {
     int majority_sign = 1;         // +1: counter-clockwise carries more 3D area
 };
 
+// What face_distortion measures: everything, or all but the corner angles (angle_ratio and
+// angle_err_deg then stay empty), whose atan2 calls are most of its cost. The repair checks
+// many candidate maps and needs only flips, degeneracy, qc and areas of them.
+enum class Measure { All, NoAngles };
+
 // V #V by 3, F #F by 3, UV #U by 2, FUV #F by 3 (indices into UV; F itself when UV is per vertex).
 FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
-                               const RowMatrix3i& FUV);
+                               const RowMatrix3i& FUV, Measure measure = Measure::All);
 
 struct DistortionSummary {
     int faces = 0, flipped = 0, degenerate = 0;
@@ -35,6 +40,7 @@ struct DistortionSummary {
 
 // METRICS.md summary: 3D-area-weighted means and percentiles (weighted p95 = smallest value
 // whose cumulative weight reaches 95%), degenerate faces excluded from QC/area/Dirichlet.
+// angle_err_mean_deg is NaN when d has no angles (Measure::NoAngles).
 DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections);
 
 // Everything at once for a map with its own UV indexing.

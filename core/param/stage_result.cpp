@@ -11,19 +11,23 @@ namespace {
 
 StageDiagnostics diagnose_with(const Mesh& mesh, const RowMatrix2d& UV, std::vector<std::pair<int, int>> crossings,
                                DistortionSummary* summary) {
-    StageDiagnostics d;
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
-    for (int f = 0; f < mesh.num_faces(); ++f) {
+    if (summary) *summary = summarize(fd, static_cast<int>(crossings.size()));
+    return diagnose(fd, std::move(crossings));
+}
+
+}  // namespace
+
+StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, int>> crossings) {
+    StageDiagnostics d;
+    for (int f = 0; f < int(fd.flipped.size()); ++f) {
         if (fd.flipped[f]) d.flipped_faces.push_back(f);
         if (fd.degenerate[f]) d.degenerate_faces.push_back(f);
     }
     d.boundary_crossings = std::move(crossings);
     if (fd.majority_sign < 0) d.notes.push_back("map is mirrored (clockwise majority orientation)");
-    if (summary) *summary = summarize(fd, static_cast<int>(d.boundary_crossings.size()));
     return d;
 }
-
-}  // namespace
 
 StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary) {
     return diagnose_with(mesh, UV, boundary_self_intersections(mesh.F, UV), summary);

@@ -270,11 +270,10 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
     return a;
 }
 
-// METRICS.md summary of UV over the faces with mask = 1 only (the others count as degenerate,
+// METRICS.md summary of fd over the faces with mask = 1 only (the others count as degenerate,
 // which summarize() leaves out of every mean).
-DistortionSummary summary_on(const Mesh& mesh, const RowMatrix2d& UV, const std::vector<char>& mask) {
-    FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
-    for (int f = 0; f < mesh.num_faces(); ++f)
+DistortionSummary summary_on(FaceDistortion fd, const std::vector<char>& mask) {
+    for (size_t f = 0; f < mask.size(); ++f)
         if (!mask[f]) fd.degenerate[f] = 1;
     return summarize(fd, 0);
 }
@@ -294,13 +293,26 @@ struct Setup {
     double kept_qc = 1.0;      // their qc_mean in the input
 };
 
+// A candidate map's faults, and the distortion of the faces that were no fault in the input
+// (in.kept): one per-face pass without angles. The repair checks every round, SCAF's map and
+// the polish so (measured on bull: the checks were a quarter of its repair's time, most of it
+// the corner angles' atan2, which no check needs).
+struct Check {
+    StageDiagnostics faults;
+    DistortionSummary kept;
+};
+
+Check check(const Setup& in, const RowMatrix2d& UV) {
+    const FaceDistortion fd = face_distortion(in.mesh.V, in.mesh.F, UV, in.mesh.F, Measure::NoAngles);
+    return {diagnose(fd, boundary_self_intersections(in.boundary.loops, in.boundary.faces, UV)), summary_on(fd, in.kept)};
+}
+
 // Why a map with fewer faults is still no gain: it blows the other faces up (empty when it does
-// not). Measured: anchor, valid but one arm at area_log_abs_mean 4.07 where the input had 0.22;
+// not); s: its Check::kept. Measured: anchor, valid but one arm at area_log_abs_mean 4.07 where the input had 0.22;
 // femur cut with --landmarks 2, 191 -> 148 faults left but qc_mean 1.74 -> 4.4e6. qc counts only
 // for a map that is final (`with_qc`): a round's slivers are the next round's to mend (man's
 // first round ends at qc_mean 26, and rejecting it made the repair 1.0 s -> 4.0 s).
-std::string blown_up(const Setup& in, const RowMatrix2d& X, bool with_qc) {
-    const DistortionSummary s = summary_on(in.mesh, X, in.kept);
+std::string blown_up(const Setup& in, const DistortionSummary& s, bool with_qc) {
     std::ostringstream why;
     if (s.area_log_abs_mean > std::max(2.0 * in.kept_area, in.kept_area + 0.5))
         why << "area_log_abs_mean " << in.kept_area << " -> " << s.area_log_abs_mean;
@@ -319,8 +331,7 @@ std::string seconds_text(double s) {
 struct Attempt {
     int faults;
     RowMatrix2d UV;  // in the input's orientation
-    StageDiagnostics diagnostics;
-    DistortionSummary metrics;
+    StageDiagnostics diagnostics;  // its faults
     int unknowns = 0;
     std::string log;
     std::shared_ptr<const Augmented> round;  // the problem of the round that gave UV, at its end
@@ -362,7 +373,7 @@ class Rounds {
                   sliver_targets ? in.sliver : std::vector<char>(in.mesh.num_faces(), 0),
                   std::vector<char>(in.boundary.loops.size(), 0), false},
           before_(fault_count(in.input)),
-          best_{before_, RowMatrix2d(), in.input, {}, 0, "", nullptr},
+          best_{before_, RowMatrix2d(), in.input, 0, "", nullptr},
           start_(in.X0),
           rings_(in.params.rings) {
         add_faults(in.mesh, in.input, in.boundary, in.loop_of, faults_);
@@ -446,14 +457,14 @@ class Rounds {
             params.done = [this](const RowMatrix2d& X) {
                 RowMatrix2d chart = X.topRows(in_.mesh.num_vertices());
                 chart.col(0) *= in_.sign;
-                return fault_count(diagnose(in_.mesh, in_.boundary, chart, nullptr)) == 0 &&
-                       blown_up(in_, chart, false).empty();
+                const Check c = check(in_, chart);
+                return fault_count(c.faults) == 0 && blown_up(in_, c.kept, false).empty();
             };
         const UntangleResult u = untangle(a.problem, a.X, params);
         RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
         candidate.col(0) *= in_.sign;
-        DistortionSummary summary;
-        StageDiagnostics d = diagnose(mesh, b, candidate, &summary);
+        Check c = check(in_, candidate);
+        StageDiagnostics& d = c.faults;
         log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
              << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
              << ", " << u.inner_iterations << " Newton steps" << (u.hopeless ? " (given up as hopeless)" : "") << ", "
@@ -461,7 +472,7 @@ class Rounds {
              << seconds_text(seconds_since(started)) << "; ";
         add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
         last_faults_ = fault_count(d);
-        const std::string why = blown_up(in_, candidate, false);
+        const std::string why = blown_up(in_, c.kept, false);
         const bool distorted = !why.empty();
         if (distorted) log_ << "(rejected: " << why << " on the other faces); ";
         const bool improved = last_faults_ < best_.faults && !distorted, worse = last_faults_ > best_.faults;
@@ -473,7 +484,7 @@ class Rounds {
         if (improved) {
             start_ = a.X.topRows(mesh.num_vertices());
             const int unknowns = a.free_chart + a.fans + a.scaffold_vertices;
-            best_ = {fault_count(d), candidate, std::move(d), summary, unknowns, "",
+            best_ = {fault_count(d), candidate, std::move(d), unknowns, "",
                      std::make_shared<Augmented>(std::move(a))};
         }
         // A round that made things worse needed a wider region: grow it faster then (measured
@@ -596,7 +607,7 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     untangle(a.problem, a.X, params);
     RowMatrix2d candidate = a.X.topRows(n);
     candidate.col(0) *= in.sign;
-    if (fault_count(diagnose(mesh, b, candidate, nullptr)) > 0) return {};
+    if (fault_count(check(in, candidate).faults) > 0) return {};
     return candidate;
 }
 
@@ -644,7 +655,7 @@ bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& u
     if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
-    return fault_count(diagnose(in.mesh, in.boundary, chart, nullptr)) == 0;
+    return fault_count(check(in, chart).faults) == 0;
 }
 
 struct WholeChart {
@@ -799,9 +810,9 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     const WholeChart w = whole_chart(in, permission);
     const RowMatrix2d X = aligned(in.mesh, w.UV, input, in.kept);
     if (permission.cancelled()) throw CancelledError("repaired: cancelled");
-    DistortionSummary summary;
-    StageDiagnostics d = diagnose(in.mesh, in.boundary, X, &summary);
-    const std::string why = blown_up(in, X, true);
+    Check c = check(in, X);
+    StageDiagnostics& d = c.faults;
+    const std::string why = blown_up(in, c.kept, true);
     const bool distorted = !why.empty();
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
@@ -817,7 +828,7 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
     log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;
     const int fans = int(in.boundary.loops.size()) - 1;
-    best = {fault_count(d), X, std::move(d), summary, in.mesh.num_vertices() + fans, "", nullptr};
+    best = {fault_count(d), X, std::move(d), in.mesh.num_vertices() + fans, "", nullptr};
 }
 
 }  // namespace
@@ -826,7 +837,9 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const auto t0 = std::chrono::steady_clock::now();
     StageResult r;
     r.solve.method = "none";
-    r.diagnostics = diagnose(mesh, UV, &r.metrics);
+    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+    r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV));
+    r.metrics = summarize(fd, int(r.diagnostics.boundary_crossings.size()));
     r.UV = UV;
     if (fault_count(r.diagnostics) == 0) {
         r.values = {{"faults_before", 0}, {"faults_after", 0}};
@@ -839,13 +852,12 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, r.diagnostics, {}, {}, 0.0};
     in.loop_of = loop_of_vertices(in.boundary, mesh.num_vertices());
     in.X0.col(0) *= in.sign;
-    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
     in.sliver.assign(mesh.num_faces(), 0);
     for (int f = 0; f < mesh.num_faces(); ++f) in.sliver[f] = fd.qc[f] > kSliverQC;
     in.kept.assign(mesh.num_faces(), 1);
     for (int f : in.input.flipped_faces) in.kept[f] = 0;
     for (int f : in.input.degenerate_faces) in.kept[f] = 0;
-    const DistortionSummary kept = summary_on(mesh, UV, in.kept);
+    const DistortionSummary kept = summary_on(fd, in.kept);
     in.kept_area = kept.area_log_abs_mean;
     in.kept_qc = kept.qc_mean;
     // Every valid face aims for its own shape; when the input has flips, a second attempt lets
@@ -864,26 +876,28 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         const RowMatrix2d polished = polish(in, *best.round, permission);
         if (polished.rows()) {
             best.UV = polished;
-            best.diagnostics = diagnose(mesh, in.boundary, polished, &best.metrics);
+            best.diagnostics = check(in, polished).faults;
         }
         log += (polished.rows() ? "polished, " : "polish left a fault, not used, ") + seconds_text(seconds_since(started)) + "; ";
     }
     const int before = fault_count(in.input);
     // Rounds that end with faults left and slivers in place of folds are no repair at all.
-    const std::string why = best.faults > 0 && best.faults < before ? blown_up(in, best.UV, true) : "";
+    const std::string why = best.faults > 0 && best.faults < before ? blown_up(in, check(in, best.UV).kept, true) : "";
     if (!why.empty()) {
         log += "best map rejected (" + why + " on the other faces); ";
         best.faults = before;
     }
-    if (best.faults < before) {
-        r.UV = best.UV;
-        r.diagnostics = best.diagnostics;
-        r.metrics = best.metrics;
-        r.solve.unknowns = best.unknowns;
-    }
     // How much the faces that needed no repair changed (issue target: within 10%).
     const DistortionSummary& was = kept;
-    const DistortionSummary now = summary_on(mesh, r.UV, in.kept);
+    DistortionSummary now = kept;
+    if (best.faults < before) {
+        const FaceDistortion result = face_distortion(mesh.V, mesh.F, best.UV, mesh.F);
+        r.UV = best.UV;
+        r.diagnostics = best.diagnostics;
+        r.metrics = summarize(result, int(best.diagnostics.boundary_crossings.size()));
+        r.solve.unknowns = best.unknowns;
+        now = summary_on(result, in.kept);
+    }
     const int after = std::min(best.faults, before);
     r.values = {{"faults_before", before},
                 {"faults_after", after},
