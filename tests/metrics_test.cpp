@@ -93,9 +93,10 @@ TEST(Metrics, WithoutAnglesTheRestIsTheSame) {
     const DistortionSummary a = summarize(all, 0), b = summarize(fast, 0);
     EXPECT_EQ(b.qc_mean, a.qc_mean);
     EXPECT_EQ(b.area_log_abs_mean, a.area_log_abs_mean);
-    EXPECT_EQ(b.qc_p95, a.qc_p95);
+    EXPECT_EQ(b.flipped, a.flipped);
     EXPECT_GT(a.angle_err_mean_deg, 0.0);
     EXPECT_TRUE(std::isnan(b.angle_err_mean_deg));
+    EXPECT_TRUE(std::isnan(b.qc_p95));
 }
 
 TEST(Metrics, DegenerateFacesAreCountedAndExcluded) {

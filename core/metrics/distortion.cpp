@@ -155,14 +155,14 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
         s.area_log_abs_mean /= weight;
         s.sym_dirichlet /= weight;
     }
+    if (d.angle_err_deg.rows() != nf) {  // a quick check
+        s.qc_p95 = s.area_log_abs_p95 = s.angle_err_mean_deg = std::numeric_limits<double>::quiet_NaN();
+        return s;
+    }
     s.qc_p95 = weighted_percentile(d.qc, d.area3, valid, 0.95);
     s.area_log_abs_p95 = weighted_percentile(log_abs, d.area3, valid, 0.95);
     double angle_sum = 0;
     int corners = 0;
-    if (d.angle_err_deg.rows() != nf) {
-        s.angle_err_mean_deg = std::numeric_limits<double>::quiet_NaN();
-        return s;
-    }
     for (int f = 0; f < nf; ++f)
         for (int a = 0; a < 3; ++a)
             if (std::isfinite(d.angle_err_deg(f, a))) {

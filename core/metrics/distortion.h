@@ -21,8 +21,9 @@ struct FaceDistortion {
 };
 
 // What face_distortion measures: everything, or all but the corner angles (angle_ratio and
-// angle_err_deg then stay empty), whose atan2 calls are most of its cost. The repair checks
-// many candidate maps and needs only flips, degeneracy, qc and areas of them.
+// angle_err_deg then stay empty), whose atan2 calls are most of its cost: a quick check, whose
+// summary has the means and counts only. The repair checks many candidate maps and needs only
+// flips, degeneracy and mean qc and area of them.
 enum class Measure { All, NoAngles };
 
 // V #V by 3, F #F by 3, UV #U by 2, FUV #F by 3 (indices into UV; F itself when UV is per vertex).
@@ -40,7 +41,7 @@ struct DistortionSummary {
 
 // METRICS.md summary: 3D-area-weighted means and percentiles (weighted p95 = smallest value
 // whose cumulative weight reaches 95%), degenerate faces excluded from QC/area/Dirichlet.
-// angle_err_mean_deg is NaN when d has no angles (Measure::NoAngles).
+// From a quick check (Measure::NoAngles, no angles in d) the p95s and angle_err_mean_deg are NaN.
 DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections);
 
 // Everything at once for a map with its own UV indexing.
