@@ -536,6 +536,22 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     EXPECT_NE(note.find("folds there untangled"), std::string::npos) << note;
 }
 
+// lion's free holes collapse in fixed-qh (107 faults). Its first region's Tutte start has over
+// half of its triangles inverted (every local repair that works started below a quarter): the
+// rounds are skipped, and SCAF alone must end valid. The maps are as before; the rounds had
+// taken 0.13 s before they were given up as hopeless.
+TEST(Repair, HopelessStartGoesToTheWholeChartAtOnce) {
+    const Mesh lion = read_mesh(test::data_path("lion.off")).mesh;
+    const StageResult r = repair_map(lion, fixed_qh_map(lion));
+    expect_valid(r);
+    const std::string& note = r.diagnostics.notes.front();
+    EXPECT_NE(note.find("attempt 1: round 1 starts with over a third of its triangles inverted: left to the whole chart"),
+              std::string::npos)
+        << note;
+    EXPECT_EQ(note.find("Newton steps"), std::string::npos) << note;  // no round ran
+    EXPECT_NE(note.find("whole chart (SCAF"), std::string::npos) << note;
+}
+
 // A loop on a circle whose vertices 5 and 6 swapped places: edges 4 and 6 cross (a curl two
 // edges long). Straightened, it is simple again, and only those two vertices moved, onto an arc
 // between vertices 4 and 7 that bulges outward. A crossing of two far parts of the loop (a

@@ -31,6 +31,14 @@ namespace {
 
 constexpr double kSliverQC = 20.0;
 
+// A round's Tutte start with more than this share (a third, as the log says) of its triangles
+// (those with a free vertex) inverted is left to the whole chart at once: inside a rim that far from convex the rounds
+// do not untangle. Measured on the 22 CGAL meshes whose repair reaches a Tutte start:
+// lion 0.56 and mech-holes-shark 0.41, whose first rounds were then given up as hopeless
+// (0.13 and 0.15 s) before SCAF; every other one at most 0.21 (joint; head 0.20, valid after
+// its round 2).
+constexpr double kHopelessStart = 1.0 / 3.0;
+
 struct Faults {
     std::vector<char> bad_face;       // #F
     std::vector<char> sliver;         // #F not a fault, but too distorted in UV to aim for
@@ -197,6 +205,19 @@ std::vector<char> moving_scaffold(const Scaffold& sc, const RowMatrix2d& X, int 
         moving.swap(next);
     }
     return moving;
+}
+
+// Whether a's start has more than kHopelessStart of its moving triangles inverted.
+bool hopeless_start(const Augmented& a) {
+    const Eigen::VectorXd det = jacobian_determinants(a.problem, a.X);
+    int moving = 0, inverted = 0;
+    for (int t = 0; t < a.problem.F.rows(); ++t) {
+        const Eigen::RowVector3i f = a.problem.F.row(t);
+        if (!a.problem.free[f[0]] && !a.problem.free[f[1]] && !a.problem.free[f[2]]) continue;
+        ++moving;
+        inverted += !(det[t] > 0);
+    }
+    return inverted > kHopelessStart * moving;
 }
 
 // X0: the input map (references of the good faces), start: where this round begins.
@@ -435,6 +456,11 @@ class Rounds {
             if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
                 for (int v : b.loops[b.outer]) movable[v] = 0;
             tutte_embedding(a.problem.F, movable, a.X);
+            if (in_.params.scaf_iterations > 0 && hopeless_start(a)) {
+                log_ << "round " << round_ << " starts with over a third of its triangles inverted: left to the whole chart; ";
+                finished_ = true;
+                return;
+            }
         }
         // A round still far more tangled than the best map after 5 eps updates will not beat it:
         // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
