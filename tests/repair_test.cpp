@@ -381,6 +381,20 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV, local_only()).UV - first.UV).norm(), 0.0);
 }
 
+// Once the leading attempt has failed, SCAF starts on its own thread beside the other attempt's
+// rounds, on one core until they end and on both after: femur's leader and then the other
+// attempt are left to the whole chart for their size. The map must not depend on when the
+// rounds ended (the thread count changes mid-solve), so two runs give the same bits.
+TEST(Repair, WholeChartBesideTheOtherAttemptGivesTheSameMapEveryRun) {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    const RowMatrix2d UV = fixed_qh_map(cut);
+    const StageResult first = repair_map(cut, UV);
+    const std::string& note = first.diagnostics.notes.front();
+    EXPECT_NE(note.find("beside the other attempt's rounds): "), std::string::npos) << note;
+    EXPECT_EQ((repair_map(cut, UV).UV - first.UV).norm(), 0.0);
+}
+
 // A round that removes the last fault by blowing the other faces up is no gain: on anchor the
 // fourth round's valid map has one arm at area_log_abs_mean 4.07 (input 0.22); the repair must
 // go on and end valid without it.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <future>
 #include <iomanip>
 #include <limits>
@@ -535,46 +536,6 @@ class Rounds {
     std::ostringstream log_;
 };
 
-// Both attempts (see repair_map). Their first rounds run side by side on the two cores; the one
-// whose round left fewer faults goes on alone (the first on a tie), and the other resumes only
-// if the leader runs out of rounds with faults left. When the first attempt's round leaves no
-// fault, the second's is stopped: the first wins a tie anyway. So every choice depends on the
-// rounds' fault counts, never on which thread is faster. Measured: bull's first attempt needs
-// 6 rounds and fails, its second is valid after 2 (0.13 s instead of 3 s).
-Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, std::string& log) {
-    Rounds first(in, false, permission), second(in, true, permission);
-    first.set_threads(try_second ? 1 : 2);
-    second.set_threads(1);
-    auto done = [&](const Rounds& r) { return r.finished() || r.faults() == 0; };
-    if (try_second && !done(first)) {
-        std::future<void> other = std::async(std::launch::async, [&] { second.next_round(); });
-        std::exception_ptr failure;
-        try {
-            first.next_round();
-            if (first.faults() == 0) second.abandon_round();
-        } catch (...) {
-            failure = std::current_exception();
-            second.abandon_round();
-        }
-        other.get();  // rethrows the second attempt's CancelledError
-        if (failure) std::rethrow_exception(failure);
-    }
-    Rounds* lead = !try_second || first.faults() == 0 ||
-                           (second.faults() > 0 && first.last_faults() <= second.last_faults())
-                       ? &first
-                       : &second;
-    Rounds* other = lead == &first ? &second : &first;
-    lead->set_threads(2);
-    other->set_threads(2);
-    while (!done(*lead)) lead->next_round();
-    if (lead->faults() > 0 && try_second)
-        while (!done(*other)) other->next_round();
-    const Attempt a = first.result(), b = second.result();
-    log = "attempt 1: " + a.log;
-    if (try_second) log += "attempt 2 (slivers aim for 3D): " + b.log;
-    return try_second && b.faults < a.faults ? b : a;
-}
-
 // The map scale that gives the chart its 3D area: sqrt(sum |A2| / sum A3).
 double global_scale(const Mesh& mesh, const RowMatrix2d& X) {
     double uv = 0.0, surface = 0.0;
@@ -644,7 +605,7 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
 // Measured: man's slow path, 19 folds, 7 eps updates, then SCAF from there instead of the
 // circle (below); anchor 52 folds, 4 updates.
 bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det, int folded,
-                 const std::vector<char>& movable, RowMatrix2d& X) {
+                 const std::vector<char>& movable, int threads, RowMatrix2d& X) {
     const RowMatrix3i& F = a.problem.F;
     Faults folds{std::vector<char>(size_t(det.size()), 0), {}, std::vector<char>(in.boundary.loops.size(), 0), false};
     std::vector<char> unpinned = movable;
@@ -661,7 +622,7 @@ bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det
     // folds, 500 Newton steps for nothing).
     if (std::count(p.free.begin(), p.free.end(), 1) > in.params.local_share * in.mesh.num_vertices()) return false;
     UntangleParams params;
-    params.threads = 2;
+    params.threads = threads;
     params.max_outer = 8;
     params.hopeless_inverted = folded / 2;
     const UntangleResult r = untangle(p, X, params);
@@ -672,13 +633,13 @@ bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det
 // it; true when that map is valid: every chart and fan triangle positive and no boundary
 // crossing (then it is injective: a locally injective disk with a simple outer loop).
 // `unfolded`: the folds unfold_near() removed.
-bool embedded_inside(const Setup& in, const Augmented& a, RowMatrix2d& X, int& unfolded) {
+bool embedded_inside(const Setup& in, const Augmented& a, int threads, RowMatrix2d& X, int& unfolded) {
     std::vector<char> movable(X.rows(), 1);
     for (int v : in.boundary.loops[in.boundary.outer]) movable[v] = 0;
     if (!mean_value_embedding(a.problem, movable, X)) return false;
     const Eigen::VectorXd det = jacobian_determinants(a.problem, X);
     unfolded = int((!(det.array() > 0)).count());  // NaN counts as a fold
-    if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, X)) return false;
+    if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, threads, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
     return fault_count(check(in, chart).faults) == 0;
@@ -691,6 +652,8 @@ struct WholeChart {
     bool input_loop = false;     // started inside the input's outer loop, not a circle
     int curls = 0;               // of that loop, straightened first (straighten_curls)
     int unfolded = 0;            // folds of the embedding there, untangled (unfold_near)
+    double seconds = 0.0;        // of the whole solve
+    bool beside_rounds = false;  // started beside the other attempt's rounds (WholeChartBeside)
 };
 
 // The whole chart, hole fans included, every face aiming for its 3D shape at the input's global
@@ -711,7 +674,7 @@ struct WholeChart {
 //     8 -> 5 scaffolds (SCAF 5.5 -> 3.8 s), anchor 4 -> 3, femur inside its loop too (1 fault
 //     left, not 160); elephant-with-holes, couplingdown and turbine still start in the circle.
 // Sets w.input_loop, w.curls and w.unfolded.
-Augmented whole_chart_start(const Setup& in, WholeChart& w) {
+Augmented whole_chart_start(const Setup& in, int threads, WholeChart& w) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
@@ -723,7 +686,7 @@ Augmented whole_chart_start(const Setup& in, WholeChart& w) {
     RowMatrix2d inside_input = a.X;
     const std::vector<int>& outer = b.loops[b.outer];
     w.curls = straighten_curls(outer, mesh.V, int(outer.size()) / 8, inside_input);
-    w.input_loop = w.curls >= 0 && embedded_inside(in, a, inside_input, w.unfolded);
+    w.input_loop = w.curls >= 0 && embedded_inside(in, a, threads, inside_input, w.unfolded);
     if (w.input_loop) {
         a.X = inside_input;
         return a;
@@ -761,23 +724,25 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
 // (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
 // stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
 // after 27 iterations, 20 reach 1.18 in 5).
-WholeChart whole_chart(const Setup& in, Permission& permission) {
+// keep_going: asked between Newton steps; threads: read before each scaffold's Newton run (it
+// may change while this runs beside the rounds: WholeChartBeside).
+WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going, const std::atomic<int>& threads) {
+    const auto started = std::chrono::steady_clock::now();
     WholeChart w;
-    const Augmented a = whole_chart_start(in, w);
+    const Augmented a = whole_chart_start(in, threads, w);
     w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
     params.lambda = in.params.polish_area_weight;
     params.max_outer = 1;
-    params.threads = 2;
     // Measured on README "Valid layouts": lion 2.0 -> 1.5 s, pig 0.08 -> 0.05 s,
     // elephant-with-holes 0.62 -> 0.49 s, the maps the same to 3-4 digits. Not in the rounds:
     // there it changed the refined bunny's path from 4 local rounds (3.3 s) to SCAF (10.6 s).
     params.stale_steps = 4;
-    params.keep_going = [&] { return permission.keep_going(); };
+    params.keep_going = keep_going;
     RowMatrix2d X = a.X;  // chart and fan centres
     double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);
-    for (; w.scaffolds < in.params.scaf_iterations && permission.keep_going(); ++w.scaffolds) {
+    for (; w.scaffolds < in.params.scaf_iterations && keep_going(); ++w.scaffolds) {
         const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
         if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
         const UntangleProblem p = with_scaffold(a.problem, sc, in.params.scaffold_weight);
@@ -787,6 +752,7 @@ WholeChart whole_chart(const Setup& in, Permission& permission) {
         // pass one through another; all positive with the square fixed is injective, however
         // the step got there.
         params.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
+        params.threads = threads;
         untangle(p, Y, params);
         X = Y.topRows(X.rows());
         const double e = untangle_energy(a.problem, X, params.lambda, 1e-8);
@@ -796,8 +762,41 @@ WholeChart whole_chart(const Setup& in, Permission& permission) {
     }
     w.UV = X.topRows(in.mesh.num_vertices());
     w.UV.col(0) *= in.sign;
+    w.seconds = seconds_since(started);
     return w;
 }
+
+// SCAF on its own thread, beside the other attempt's rounds once the leading attempt has
+// failed: its map is needed unless those rounds end valid, so it no longer waits for them
+// (man's slow runs spend 1.2-3 s in the two attempts' rounds one after the other before a
+// 3-4 s SCAF). Each gets one core while both run, SCAF both once the rounds are over. The
+// choice between their maps depends on fault counts only, as before.
+class WholeChartBeside {
+  public:
+    WholeChartBeside(const Setup& in, Permission& permission) : in_(in), permission_(permission) {}
+    ~WholeChartBeside() { stop(); }  // the future's destructor then waits for a quick end
+
+    void start() {
+        future_ = std::async(std::launch::async, [this] {
+            return whole_chart(in_, [this] { return !stopped_ && permission_.keep_going(); }, threads_);
+        });
+    }
+    bool running() const { return future_.valid(); }
+    void stop() { stopped_ = true; }       // its map is not needed
+    void use_both_cores() { threads_ = 2; }  // the rounds are over
+    WholeChart get() {
+        WholeChart w = future_.get();
+        w.beside_rounds = true;
+        return w;
+    }
+
+  private:
+    const Setup& in_;
+    Permission& permission_;
+    std::atomic<bool> stopped_{false};
+    std::atomic<int> threads_{1};
+    std::future<WholeChart> future_;
+};
 
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
 // (the rounds' rule).
@@ -829,13 +828,10 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
-void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
-    const auto started = std::chrono::steady_clock::now();
+void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
-    const WholeChart w = whole_chart(in, permission);
     const RowMatrix2d X = aligned(in.mesh, w.UV, input, in.kept);
-    if (permission.cancelled()) throw CancelledError("repaired: cancelled");
     Check c = check(in, X);
     StageDiagnostics& d = c.faults;
     const std::string why = blown_up(in, c.kept, true);
@@ -846,15 +842,62 @@ void whole_chart_attempt(const Setup& in, Permission& permission, Attempt& best,
          << (w.input_loop ? "the input's outer loop" : "a circle");
     if (w.input_loop && w.curls > 0) note << ", " << w.curls << " curls of it straightened";
     if (w.input_loop && w.unfolded > 0) note << ", " << w.unfolded << " folds there untangled";
-    note
-         << ", smallest det J " << std::setprecision(2) << w.start_min_det
-         << "): " << w.scaffolds << " scaffolds, " << fault_count(d) << " faults left"
-         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(seconds_since(started))
-         << "; ";
+    note << ", smallest det J " << std::setprecision(2) << w.start_min_det
+         << (w.beside_rounds ? ", beside the other attempt's rounds" : "") << "): " << w.scaffolds << " scaffolds, "
+         << fault_count(d) << " faults left"
+         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(w.seconds) << "; ";
     log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;
     const int fans = int(in.boundary.loops.size()) - 1;
     best = {fault_count(d), X, std::move(d), in.mesh.num_vertices() + fans, "", nullptr};
+}
+
+// Both attempts (see repair_map). Their first rounds run side by side on the two cores; the one
+// whose round left fewer faults goes on alone (the first on a tie), and the other resumes only
+// if the leader runs out of rounds with faults left, with SCAF beside it (`whole`, when SCAF
+// may run). When the first attempt's round leaves no fault, the second's is stopped: the first
+// wins a tie anyway. So every choice depends on the rounds' fault counts, never on which thread
+// is faster. Measured: bull's first attempt needs 6 rounds and fails, its second is valid after
+// 2 (0.13 s instead of 3 s).
+Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, WholeChartBeside* whole, std::string& log) {
+    Rounds first(in, false, permission), second(in, true, permission);
+    first.set_threads(try_second ? 1 : 2);
+    second.set_threads(1);
+    auto done = [&](const Rounds& r) { return r.finished() || r.faults() == 0; };
+    if (try_second && !done(first)) {
+        std::future<void> other = std::async(std::launch::async, [&] { second.next_round(); });
+        std::exception_ptr failure;
+        try {
+            first.next_round();
+            if (first.faults() == 0) second.abandon_round();
+        } catch (...) {
+            failure = std::current_exception();
+            second.abandon_round();
+        }
+        other.get();  // rethrows the second attempt's CancelledError
+        if (failure) std::rethrow_exception(failure);
+    }
+    Rounds* lead = !try_second || first.faults() == 0 ||
+                           (second.faults() > 0 && first.last_faults() <= second.last_faults())
+                       ? &first
+                       : &second;
+    Rounds* other = lead == &first ? &second : &first;
+    lead->set_threads(2);
+    other->set_threads(2);
+    while (!done(*lead)) lead->next_round();
+    if (lead->faults() > 0 && try_second && !done(*other)) {
+        if (whole) {
+            whole->start();
+            other->set_threads(1);
+        }
+        while (!done(*other)) other->next_round();  // a CancelledError leaves ~WholeChartBeside to stop SCAF
+        if (whole && other->faults() == 0) whole->stop();
+        if (whole) whole->use_both_cores();
+    }
+    const Attempt a = first.result(), b = second.result();
+    log = "attempt 1: " + a.log;
+    if (try_second) log += "attempt 2 (slivers aim for 3D): " + b.log;
+    return try_second && b.faults < a.faults ? b : a;
 }
 
 }  // namespace
@@ -894,9 +937,14 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size()) &&
                        std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
     std::string log;
-    Attempt best = race_attempts(in, flips, permission, log);
-    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline())
-        whole_chart_attempt(in, permission, best, log);
+    WholeChartBeside beside(in, permission);
+    Attempt best = race_attempts(in, flips, permission, params.scaf_iterations > 0 ? &beside : nullptr, log);
+    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline()) {
+        const std::atomic<int> both{2};
+        const WholeChart w = beside.running() ? beside.get() : whole_chart(in, [&] { return permission.keep_going(); }, both);
+        if (permission.cancelled()) throw CancelledError("repaired: cancelled");
+        take_whole_chart(in, w, best, log);
+    }
     if (best.faults == 0 && params.polish && best.round) {
         const auto started = std::chrono::steady_clock::now();
         const RowMatrix2d polished = polish(in, *best.round, permission);
