@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -651,6 +652,30 @@ TEST(PipelineBeyondPaper, CancelStopsTheWholeChartSolve) {
     EXPECT_FALSE(p.run_all());
     EXPECT_TRUE(p.cancelled());
     EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
+}
+
+// femur's SCAF runs on its own thread (WholeChartBeside); a cancel there must end the stage as
+// cancelled too, every thread stopped, and leave it to run again.
+TEST(PipelineBeyondPaper, CancelStopsTheWholeChartBesideTheRounds) {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(cut_along_edges(closed, auto_cut(closed).edges).mesh, params);
+    std::atomic<int> calls{0};  // asked from both threads
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls > 0; });
+    ASSERT_TRUE(p.run_all());
+    ASSERT_NE(p.record(Stage::Repaired).result.diagnostics.notes.front().find("beside the other attempt's rounds"),
+              std::string::npos);
+    const int total = calls;
+    ASSERT_GT(total, 5);
+    p.set_params([&] { PipelineParams q = params; q.repair_polish = false; return q; }());  // stale again
+    calls = 0;
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls < total - 2; });
+    EXPECT_FALSE(p.run_all());
+    EXPECT_TRUE(p.cancelled());
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
+    p.set_progress(nullptr);
+    EXPECT_TRUE(p.run_all());
 }
 
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
