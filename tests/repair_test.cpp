@@ -634,48 +634,40 @@ TEST(Scaffold, ExteriorTriangulationTilesTheSquareMinusTheChart) {
     EXPECT_EQ(triangulate_exterior(eight, {0, 1, 2, 3}, 4).F.rows(), 0);
 }
 
-// pig's repair is SCAF's (WholeChartWhenTheRegionIsNotLocal): a "stop" at the repair's last
-// question (the one before the pipeline's own after the stage) must stop it, not hand back a map.
-TEST(PipelineBeyondPaper, CancelStopsTheWholeChartSolve) {
-    Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+// Repairs `disk` once to count its progress calls (they come from every thread of the repair),
+// then again with a cancel `from_end` calls before the last: the stage must end cancelled and
+// stale, every thread stopped, and run again. `note` must be in the first run's log.
+void expect_late_cancel_stops_the_repair(const Mesh& disk, int from_end, const std::string& note) {
     PipelineParams params;
     params.repair = true;
-    Pipeline p(pig, params);
-    int calls = 0;
+    Pipeline p(disk, params);
+    std::atomic<int> calls{0};
     p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls > 0; });
     ASSERT_TRUE(p.run_all());
+    ASSERT_NE(p.record(Stage::Repaired).result.diagnostics.notes.front().find(note), std::string::npos);
     const int total = calls;
     ASSERT_GT(total, 5);  // the rounds ask a few times, SCAF once per scaffold and Newton run
     p.set_params([&] { PipelineParams q = params; q.repair_polish = false; return q; }());  // stale again
     calls = 0;
-    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls < total - 1; });
-    EXPECT_FALSE(p.run_all());
-    EXPECT_TRUE(p.cancelled());
-    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
-}
-
-// femur's SCAF runs on its own thread (WholeChartBeside); a cancel there must end the stage as
-// cancelled too, every thread stopped, and leave it to run again.
-TEST(PipelineBeyondPaper, CancelStopsTheWholeChartBesideTheRounds) {
-    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
-    PipelineParams params;
-    params.repair = true;
-    Pipeline p(cut_along_edges(closed, auto_cut(closed).edges).mesh, params);
-    std::atomic<int> calls{0};  // asked from both threads
-    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls > 0; });
-    ASSERT_TRUE(p.run_all());
-    ASSERT_NE(p.record(Stage::Repaired).result.diagnostics.notes.front().find("beside the other attempt's rounds"),
-              std::string::npos);
-    const int total = calls;
-    ASSERT_GT(total, 5);
-    p.set_params([&] { PipelineParams q = params; q.repair_polish = false; return q; }());  // stale again
-    calls = 0;
-    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls < total - 2; });
+    p.set_progress([&](Stage s, double) { return s != Stage::Repaired || ++calls < total - from_end; });
     EXPECT_FALSE(p.run_all());
     EXPECT_TRUE(p.cancelled());
     EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
     p.set_progress(nullptr);
     EXPECT_TRUE(p.run_all());
+}
+
+// pig's repair is SCAF's (WholeChartWhenTheRegionIsNotLocal): a "stop" at the repair's last
+// question (the one before the pipeline's own after the stage) must stop it, not hand back a map.
+TEST(PipelineBeyondPaper, CancelStopsTheWholeChartSolve) {
+    expect_late_cancel_stops_the_repair(read_mesh(test::data_path("pig.off")).mesh, 1, "whole chart (SCAF");
+}
+
+// femur's SCAF runs on its own thread, beside the other attempt's rounds (WholeChartBeside).
+TEST(PipelineBeyondPaper, CancelStopsTheWholeChartBesideTheRounds) {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    expect_late_cancel_stops_the_repair(cut_along_edges(closed, auto_cut(closed).edges).mesh, 2,
+                                        "beside the other attempt's rounds");
 }
 
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
