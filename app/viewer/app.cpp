@@ -1,5 +1,6 @@
 #include "app/viewer/app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +21,12 @@ namespace bfree::viewer {
 namespace {
 
 constexpr double kFrameSeconds = 1.0 / 60.0;  // swap interval does not throttle under Xvfb
+// While the pipeline runs and nothing is dragged, frames only show its progress, and they may
+// take this share of the time at most: the cores are the solves'. Under llvmpipe a frame of
+// lion is 22-33 ms of CPU, and lion's repair took 0.66-0.99 s in the viewer at up to 60 frames a
+// second, 0.56-0.69 s at 15 and 0.29-0.36 s at 1 (the CLI: 0.32 s). With a GPU a frame takes a
+// millisecond or two, and the progress bar stays smooth. Input ends the wait at once.
+constexpr double kBusyFrameShare = 0.05;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
@@ -450,6 +457,17 @@ void App::frame(Actions& actions) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+// Waits out the rest of a frame that took `seconds`: 60 frames a second at most (none in headless
+// runs), and while the pipeline runs, frames that take kBusyFrameShare of the time at most.
+void App::pace(double seconds) {
+    double budget = options_.headless() ? 0.0 : kFrameSeconds;
+    const bool progress_only = runner_.busy() && view_.drag_pane < 0 && timed_frames_ == 0;
+    if (progress_only) budget = std::max(budget, seconds / kBusyFrameShare);
+    if (seconds >= budget) return;
+    if (progress_only && !options_.headless()) glfwWaitEventsTimeout(budget - seconds);  // input ends it
+    else std::this_thread::sleep_for(std::chrono::duration<double>(budget - seconds));
+}
+
 int App::run() {
     if (!create_window()) return 2;
     init_imgui();
@@ -505,9 +523,8 @@ int App::run() {
                 exit_code_ = 3;
                 break;
             }
-        } else if (seconds < kFrameSeconds) {
-            std::this_thread::sleep_for(std::chrono::duration<double>(kFrameSeconds - seconds));
         }
+        pace(seconds);
     }
     if (options_.timing && timed_count_ > 0)
         std::cout << "frame_ms " << timed_ms_ / timed_count_ << " over " << timed_count_ << " frames\n";
