@@ -356,9 +356,18 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     constexpr int kBins = 48;
     float bins[kBins] = {};
     for (float v : face_values(d.distortion[int(stage)], mode)) bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%.3g .. %.3g (ends include outliers)", r.lo, r.hi);
-    ImGui::PlotHistogram("##hist", bins, kBins, 0, overlay, 0.0f, FLT_MAX, ImVec2(width, 104));
+    ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, FLT_MAX, ImVec2(width, 86));
+    // The range as an axis under the bars (as an overlay the tallest bars hid it).
+    char lo[32], hi[32];
+    std::snprintf(lo, sizeof lo, "%.3g", r.lo);
+    std::snprintf(hi, sizeof hi, "%.3g", r.hi);
+    const float left = ImGui::GetCursorPosX();
+    ImGui::TextUnformatted(lo);
+    const char* note = "end bins include outliers";
+    ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
+    ImGui::TextDisabled("%s", note);
+    ImGui::SameLine(left + width - ImGui::CalcTextSize(hi).x);
+    ImGui::TextUnformatted(hi);
 }
 
 // Fig. 6 of the paper: one curve per stage along the face sequence.
