@@ -354,7 +354,7 @@ struct Attempt {
     int faults;
     RowMatrix2d UV;  // in the input's orientation
     StageDiagnostics diagnostics;  // its faults
-    int unknowns = 0;
+    int unknowns = 0;  // free chart vertices, fan centres and moving scaffold vertices of its round
     std::string log;
     std::shared_ptr<const Augmented> round;  // the problem of the round that gave UV, at its end
 };
@@ -493,7 +493,9 @@ class Rounds {
         Check c = check(in_, candidate);
         StageDiagnostics& d = c.faults;
         log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
-             << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices" : "no scaffold")
+             << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices (" +
+                                           std::to_string(moving - a.free_chart - a.fans) + " moving)"
+                                     : "no scaffold")
              << ", " << u.inner_iterations << " Newton steps" << (u.hopeless ? " (given up as hopeless)" : "") << ", "
              << fault_count(d) << " faults left, "
              << seconds_text(seconds_since(started)) << "; ";
@@ -510,8 +512,7 @@ class Rounds {
         if (rounds_without_gain_ >= 2) untangle_params_.max_eps = std::numeric_limits<double>::infinity();
         if (improved) {
             start_ = a.X.topRows(mesh.num_vertices());
-            const int unknowns = a.free_chart + a.fans + a.scaffold_vertices;
-            best_ = {fault_count(d), candidate, std::move(d), unknowns, "",
+            best_ = {fault_count(d), candidate, std::move(d), moving, "",
                      std::make_shared<Augmented>(std::move(a))};
         }
         // A round that made things worse needed a wider region: grow it faster then (measured

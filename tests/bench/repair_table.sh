@@ -13,7 +13,7 @@ meshes=(bunny00 cow camel man hand elephant double-torus-example knot1 eight pip
 [ -n "${MESHES:-}" ] && read -r -a meshes <<<"$MESHES"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-echo "| mesh | faces | cut | flipped before → after | crossings before → after | qc_mean on unflipped faces before → after | area_log_abs_mean on unflipped faces before → after | pipeline s | repair s | free vertices (last round) |"
+echo "| mesh | faces | cut | flipped before → after | crossings before → after | qc_mean on unflipped faces before → after | area_log_abs_mean on unflipped faces before → after | pipeline s | repair s | moving vertices (last round) |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
 for m in "${meshes[@]}"; do
   f="$dir/$m.off"
