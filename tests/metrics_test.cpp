@@ -77,14 +77,24 @@ TEST(Metrics, WithoutAnglesTheRestIsTheSame) {
     for (int v = 0; v < UV.rows(); ++v) UV.row(v) += Eigen::RowVector2d(jitter(rng), jitter(rng));
     UV.row(m.F(7, 0)) = UV.row(m.F(7, 1));                                   // a degenerate face
     UV.row(m.F(20, 2)) = 2.0 * UV.row(m.F(20, 0)) - UV.row(m.F(20, 2));      // a fold
+    // A sliver whose area is not zero but under 1e-12 of its longest edge squared: degenerate
+    // only if the longest edge is measured in the quick pass too.
+    const Eigen::RowVector2d p0 = UV.row(m.F(33, 0)), p1 = UV.row(m.F(33, 1));
+    const Eigen::RowVector2d normal = Eigen::RowVector2d(p0.y() - p1.y(), p1.x() - p0.x()).normalized();
+    UV.row(m.F(33, 2)) = 0.5 * (p0 + p1) + 1e-15 * normal;
     const FaceDistortion all = face_distortion(m.V, m.F, UV, m.F);
     const FaceDistortion fast = face_distortion(m.V, m.F, UV, m.F, Measure::NoAngles);
     ASSERT_GT(std::count(all.flipped.begin(), all.flipped.end(), 1), 0);
     ASSERT_GT(std::count(all.degenerate.begin(), all.degenerate.end(), 1), 0);
+    ASSERT_TRUE(all.degenerate[33]);
+    ASSERT_NE(all.area2(33), 0.0);
     EXPECT_EQ(fast.flipped, all.flipped);
     EXPECT_EQ(fast.degenerate, all.degenerate);
     EXPECT_EQ(fast.majority_sign, all.majority_sign);
     for (int f = 0; f < m.num_faces(); ++f) {
+        EXPECT_EQ(fast.area2(f), all.area2(f));
+        EXPECT_EQ(fast.s1(f), all.s1(f));
+        EXPECT_EQ(fast.s2(f), all.s2(f));
         if (all.degenerate[f]) continue;
         EXPECT_EQ(fast.qc(f), all.qc(f));
         EXPECT_EQ(fast.log_area(f), all.log_area(f));
@@ -94,6 +104,9 @@ TEST(Metrics, WithoutAnglesTheRestIsTheSame) {
     EXPECT_EQ(b.qc_mean, a.qc_mean);
     EXPECT_EQ(b.area_log_abs_mean, a.area_log_abs_mean);
     EXPECT_EQ(b.flipped, a.flipped);
+    EXPECT_EQ(b.degenerate, a.degenerate);
+    EXPECT_EQ(b.qc_max, a.qc_max);
+    EXPECT_EQ(b.sym_dirichlet, a.sym_dirichlet);
     EXPECT_GT(a.angle_err_mean_deg, 0.0);
     EXPECT_TRUE(std::isnan(b.angle_err_mean_deg));
     EXPECT_TRUE(std::isnan(b.qc_p95));

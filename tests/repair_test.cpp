@@ -8,12 +8,14 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/cut/cut_mesh.h"
+#include "core/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mesh/shapes.h"
 #include "core/metrics/boundary_intersections.h"
@@ -382,18 +384,50 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV, local_only()).UV - first.UV).norm(), 0.0);
 }
 
-// Once the leading attempt has failed, SCAF starts on its own thread beside the other attempt's
-// rounds, on one core until they end and on both after: femur's leader and then the other
-// attempt are left to the whole chart for their size. The map must not depend on when the
-// rounds ended (the thread count changes mid-solve), so two runs give the same bits.
+// bull's fixed-qh map moved by 1e-12 of its size (repair_spread's first perturbed input): the
+// second attempt leads and is left to the whole chart in its round 3, and SCAF then runs on its
+// own thread while the first attempt's rounds 2 and 3 run beside it, on one core each until they
+// end. Nothing may depend on when they end (SCAF's thread count changes then): two runs give the
+// same bits.
+RowMatrix2d perturbed_bull_map(Mesh& cut) {
+    const Mesh closed = read_mesh(test::data_path("bull.off")).mesh;
+    cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    RowMatrix2d UV = fixed_qh_map(cut);
+    const double size = (UV.colwise().maxCoeff() - UV.colwise().minCoeff()).norm();
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < UV.size(); ++i) UV.data()[i] += 1e-12 * size * u(rng);
+    return UV;
+}
+
 TEST(Repair, WholeChartBesideTheOtherAttemptGivesTheSameMapEveryRun) {
-    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
-    const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
-    const RowMatrix2d UV = fixed_qh_map(cut);
-    const StageResult first = repair_map(cut, UV);
+    Mesh bull;
+    const RowMatrix2d UV = perturbed_bull_map(bull);
+    const StageResult first = repair_map(bull, UV);
+    expect_valid(first);
     const std::string& note = first.diagnostics.notes.front();
     EXPECT_NE(note.find("beside the other attempt's rounds): "), std::string::npos) << note;
-    EXPECT_EQ((repair_map(cut, UV).UV - first.UV).norm(), 0.0);
+    const std::string one = note.substr(0, note.find("attempt 2"));
+    EXPECT_NE(one.find("round 3:"), std::string::npos) << note;  // rounds ran beside SCAF
+    EXPECT_EQ((repair_map(bull, UV).UV - first.UV).norm(), 0.0);
+}
+
+// A cancel from SCAF's own thread must end the repair with CancelledError, the rounds beside it
+// stopped too (a thread left running would hang the test). The threads other than the caller's
+// ask the second attempt's round 1 first, SCAF after it, each a fixed number of times: a run
+// without a cancel counts them, and the cancel comes 5 asks before their end, inside SCAF.
+TEST(Repair, CancelFromTheWholeChartBesideTheRoundsStopsEverything) {
+    Mesh bull;
+    const RowMatrix2d UV = perturbed_bull_map(bull);
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<int> others{0}, limit{std::numeric_limits<int>::max()};
+    RepairParams params;
+    params.keep_going = [&] { return std::this_thread::get_id() == caller || ++others < limit; };
+    expect_valid(repair_map(bull, UV, params));
+    ASSERT_GT(others.load(), 20);
+    limit = others - 5;
+    others = 0;
+    EXPECT_THROW(repair_map(bull, UV, params), CancelledError);
 }
 
 // A round that removes the last fault by blowing the other faces up is no gain: on anchor the
@@ -661,13 +695,6 @@ void expect_late_cancel_stops_the_repair(const Mesh& disk, int from_end, const s
 // question (the one before the pipeline's own after the stage) must stop it, not hand back a map.
 TEST(PipelineBeyondPaper, CancelStopsTheWholeChartSolve) {
     expect_late_cancel_stops_the_repair(read_mesh(test::data_path("pig.off")).mesh, 1, "whole chart (SCAF");
-}
-
-// femur's SCAF runs on its own thread, beside the other attempt's rounds (WholeChartBeside).
-TEST(PipelineBeyondPaper, CancelStopsTheWholeChartBesideTheRounds) {
-    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
-    expect_late_cancel_stops_the_repair(cut_along_edges(closed, auto_cut(closed).edges).mesh, 2,
-                                        "beside the other attempt's rounds");
 }
 
 TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {

@@ -43,6 +43,7 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
     d.angle_err_deg.resize(angles ? nf : 0, 3);
     d.flipped.assign(nf, 0);
     d.degenerate.assign(nf, 0);
+    d.measure = measure;
 #pragma omp parallel for schedule(static) if (nf >= kParallelMinFaces)
     for (int f = 0; f < nf; ++f) {
         const Matrix32d q = flatten_triangle(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
@@ -155,7 +156,7 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
         s.area_log_abs_mean /= weight;
         s.sym_dirichlet /= weight;
     }
-    if (d.angle_err_deg.rows() != nf) {  // a quick check
+    if (d.measure == Measure::NoAngles) {  // a quick check
         s.qc_p95 = s.area_log_abs_p95 = s.angle_err_mean_deg = std::numeric_limits<double>::quiet_NaN();
         return s;
     }

@@ -7,6 +7,12 @@
 
 namespace bfree {
 
+// What face_distortion measures: everything, or all but the corner angles (angle_ratio and
+// angle_err_deg then stay empty), whose atan2 calls are most of its cost: a quick check, whose
+// summary has the means and counts only. The repair checks many candidate maps and needs only
+// flips, degeneracy and mean qc and area of them.
+enum class Measure { All, NoAngles };
+
 struct FaceDistortion {
     Eigen::VectorXd area3;      // #F 3D area
     Eigen::VectorXd area2;      // #F signed UV area
@@ -18,13 +24,8 @@ struct FaceDistortion {
     std::vector<char> flipped;     // #F opposite to the majority orientation (not degenerate)
     std::vector<char> degenerate;  // #F |2 A2| <= 1e-12 (longest UV edge)^2, or non-finite UV
     int majority_sign = 1;         // +1: counter-clockwise carries more 3D area
+    Measure measure = Measure::All;  // NoAngles: angle_ratio and angle_err_deg are empty
 };
-
-// What face_distortion measures: everything, or all but the corner angles (angle_ratio and
-// angle_err_deg then stay empty), whose atan2 calls are most of its cost: a quick check, whose
-// summary has the means and counts only. The repair checks many candidate maps and needs only
-// flips, degeneracy and mean qc and area of them.
-enum class Measure { All, NoAngles };
 
 // V #V by 3, F #F by 3, UV #U by 2, FUV #F by 3 (indices into UV; F itself when UV is per vertex).
 FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,

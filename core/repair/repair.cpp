@@ -33,11 +33,11 @@ namespace {
 constexpr double kSliverQC = 20.0;
 
 // A round's Tutte start with more than this share (a third, as the log says) of its triangles
-// (those with a free vertex) inverted is left to the whole chart at once: inside a rim that far from convex the rounds
-// do not untangle. Measured on the 22 CGAL meshes whose repair reaches a Tutte start:
-// lion 0.56 and mech-holes-shark 0.41, whose first rounds were then given up as hopeless
-// (0.13 and 0.15 s) before SCAF; every other one at most 0.21 (joint; head 0.20, valid after
-// its round 2).
+// (those with a free vertex) inverted is left to the whole chart at once: inside a rim that far
+// from convex the rounds do not untangle. Measured on the 22 CGAL meshes whose repair reaches a
+// Tutte start: lion 0.56 and mech-holes-shark 0.41, whose first rounds had been given up as
+// hopeless after 0.13 and 0.15 s before SCAF ran; every other one at most 0.21 (joint; head
+// 0.20, valid after its round 2).
 constexpr double kHopelessStart = 1.0 / 3.0;
 
 struct Faults {
@@ -325,8 +325,9 @@ struct Check {
 };
 
 Check check(const Setup& in, const RowMatrix2d& UV) {
-    const FaceDistortion fd = face_distortion(in.mesh.V, in.mesh.F, UV, in.mesh.F, Measure::NoAngles);
-    return {diagnose(fd, boundary_self_intersections(in.boundary.loops, in.boundary.faces, UV)), summary_on(fd, in.kept)};
+    FaceDistortion fd = face_distortion(in.mesh.V, in.mesh.F, UV, in.mesh.F, Measure::NoAngles);
+    StageDiagnostics faults = diagnose(fd, boundary_self_intersections(in.boundary.loops, in.boundary.faces, UV));
+    return {std::move(faults), summary_on(std::move(fd), in.kept)};
 }
 
 // Why a map with fewer faults is still no gain: it blows the other faces up (empty when it does
@@ -354,7 +355,7 @@ struct Attempt {
     int faults;
     RowMatrix2d UV;  // in the input's orientation
     StageDiagnostics diagnostics;  // its faults
-    int unknowns = 0;  // free chart vertices, fan centres and moving scaffold vertices of its round
+    int unknowns = 0;  // moving vertices of the round that gave UV (chart, fan centres, scaffold), or SCAF's
     std::string log;
     std::shared_ptr<const Augmented> round;  // the problem of the round that gave UV, at its end
 };
@@ -606,7 +607,8 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
 // Measured: man's slow path, 19 folds, 7 eps updates, then SCAF from there instead of the
 // circle (below); anchor 52 folds, 4 updates.
 bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det, int folded,
-                 const std::vector<char>& movable, int threads, RowMatrix2d& X) {
+                 const std::vector<char>& movable, const std::function<bool()>& keep_going, int threads,
+                 RowMatrix2d& X) {
     const RowMatrix3i& F = a.problem.F;
     Faults folds{std::vector<char>(size_t(det.size()), 0), {}, std::vector<char>(in.boundary.loops.size(), 0), false};
     std::vector<char> unpinned = movable;
@@ -623,6 +625,7 @@ bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det
     // folds, 500 Newton steps for nothing).
     if (std::count(p.free.begin(), p.free.end(), 1) > in.params.local_share * in.mesh.num_vertices()) return false;
     UntangleParams params;
+    params.keep_going = keep_going;
     params.threads = threads;
     params.max_outer = 8;
     params.hopeless_inverted = folded / 2;
@@ -634,13 +637,14 @@ bool unfold_near(const Setup& in, const Augmented& a, const Eigen::VectorXd& det
 // it; true when that map is valid: every chart and fan triangle positive and no boundary
 // crossing (then it is injective: a locally injective disk with a simple outer loop).
 // `unfolded`: the folds unfold_near() removed.
-bool embedded_inside(const Setup& in, const Augmented& a, int threads, RowMatrix2d& X, int& unfolded) {
+bool embedded_inside(const Setup& in, const Augmented& a, const std::function<bool()>& keep_going, int threads,
+                     RowMatrix2d& X, int& unfolded) {
     std::vector<char> movable(X.rows(), 1);
     for (int v : in.boundary.loops[in.boundary.outer]) movable[v] = 0;
     if (!mean_value_embedding(a.problem, movable, X)) return false;
     const Eigen::VectorXd det = jacobian_determinants(a.problem, X);
     unfolded = int((!(det.array() > 0)).count());  // NaN counts as a fold
-    if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, threads, X)) return false;
+    if (unfolded > 0 && !unfold_near(in, a, det, unfolded, movable, keep_going, threads, X)) return false;
     RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
     chart.col(0) *= in.sign;
     return fault_count(check(in, chart).faults) == 0;
@@ -675,7 +679,7 @@ struct WholeChart {
 //     8 -> 5 scaffolds (SCAF 5.5 -> 3.8 s), anchor 4 -> 3, femur inside its loop too (1 fault
 //     left, not 160); elephant-with-holes, couplingdown and turbine still start in the circle.
 // Sets w.input_loop, w.curls and w.unfolded.
-Augmented whole_chart_start(const Setup& in, int threads, WholeChart& w) {
+Augmented whole_chart_start(const Setup& in, const std::function<bool()>& keep_going, int threads, WholeChart& w) {
     const Mesh& mesh = in.mesh;
     const Boundary& b = in.boundary;
     const int n = mesh.num_vertices();
@@ -687,7 +691,7 @@ Augmented whole_chart_start(const Setup& in, int threads, WholeChart& w) {
     RowMatrix2d inside_input = a.X;
     const std::vector<int>& outer = b.loops[b.outer];
     w.curls = straighten_curls(outer, mesh.V, int(outer.size()) / 8, inside_input);
-    w.input_loop = w.curls >= 0 && embedded_inside(in, a, threads, inside_input, w.unfolded);
+    w.input_loop = w.curls >= 0 && embedded_inside(in, a, keep_going, threads, inside_input, w.unfolded);
     if (w.input_loop) {
         a.X = inside_input;
         return a;
@@ -725,12 +729,13 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
 // (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
 // stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
 // after 27 iterations, 20 reach 1.18 in 5).
-// keep_going: asked between Newton steps; threads: read before each scaffold's Newton run (it
-// may change while this runs beside the rounds: WholeChartBeside).
+// keep_going: asked between Newton steps, the start's included; threads: read for the start and
+// before each scaffold's Newton run (it may change while this runs beside the rounds:
+// WholeChartBeside).
 WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going, const std::atomic<int>& threads) {
     const auto started = std::chrono::steady_clock::now();
     WholeChart w;
-    const Augmented a = whole_chart_start(in, threads, w);
+    const Augmented a = whole_chart_start(in, keep_going, threads, w);
     w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
@@ -782,9 +787,14 @@ class WholeChartBeside {
             return whole_chart(in_, [this] { return !stopped_ && permission_.keep_going(); }, threads_);
         });
     }
-    bool running() const { return future_.valid(); }
-    void stop() { stopped_ = true; }       // its map is not needed
-    void use_both_cores() { threads_ = 2; }  // the rounds are over
+    bool started() const { return future_.valid(); }  // and its map not taken yet
+    void stop() { stopped_ = true; }                  // its map is not needed
+    void use_both_cores() { threads_ = 2; }           // the rounds are over
+    // Stops it and waits for its end (within a Newton step), before the cores go to other work.
+    void finish() {
+        stop();
+        if (future_.valid()) future_.wait();
+    }
     WholeChart get() {
         WholeChart w = future_.get();
         w.beside_rounds = true;
@@ -799,8 +809,6 @@ class WholeChartBeside {
     std::future<WholeChart> future_;
 };
 
-// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
-// (the rounds' rule).
 // X rotated and moved onto `target` (least squares over the vertices of the faces in `kept`),
 // so that a map solved from scratch lies where the input did when the stages are compared side
 // by side. A rigid motion: no metric of METRICS.md changes.
@@ -829,6 +837,8 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
+// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
+// (the rounds' rule), and logs it.
 void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
@@ -854,7 +864,8 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
 }
 
 // Both attempts (see repair_map). Their first rounds run side by side on the two cores; the one
-// whose round left fewer faults goes on alone (the first on a tie), and the other resumes only
+// whose round left fewer faults goes on alone (the first on a tie; one whose round 1 was left to
+// the whole chart hands over at once, whatever it counts), and the other resumes only
 // if the leader runs out of rounds with faults left, with SCAF beside it (`whole`, when SCAF
 // may run). When the first attempt's round leaves no fault, the second's is stopped: the first
 // wins a tie anyway. So every choice depends on the rounds' fault counts, never on which thread
@@ -892,8 +903,8 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
             other->set_threads(1);
         }
         while (!done(*other)) other->next_round();  // a CancelledError leaves ~WholeChartBeside to stop SCAF
-        if (whole && other->faults() == 0) whole->stop();
-        if (whole) whole->use_both_cores();
+        if (whole && other->faults() == 0) whole->finish();
+        else if (whole) whole->use_both_cores();
     }
     const Attempt a = first.result(), b = second.result();
     log = "attempt 1: " + a.log;
@@ -940,9 +951,11 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     std::string log;
     WholeChartBeside beside(in, permission);
     Attempt best = race_attempts(in, flips, permission, params.scaf_iterations > 0 ? &beside : nullptr, log);
-    if (best.faults > 0 && params.scaf_iterations > 0 && !permission.past_deadline()) {
+    // A whole-chart solve started beside the rounds counts even past the deadline: it stopped
+    // there with a valid map (SCAF's steps keep it injective).
+    if (best.faults > 0 && params.scaf_iterations > 0 && (beside.started() || !permission.past_deadline())) {
         const std::atomic<int> both{2};
-        const WholeChart w = beside.running() ? beside.get() : whole_chart(in, [&] { return permission.keep_going(); }, both);
+        const WholeChart w = beside.started() ? beside.get() : whole_chart(in, [&] { return permission.keep_going(); }, both);
         if (permission.cancelled()) throw CancelledError("repaired: cancelled");
         take_whole_chart(in, w, best, log);
     }

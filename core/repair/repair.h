@@ -15,8 +15,9 @@
 // best map so far; a round's map counts as better only with fewer faults and without blowing up
 // the other faces' area distortion. When the input has UV slivers, a second attempt also lets them aim for their
 // 3D shape: both attempts' first rounds run on two threads, the one that left fewer faults goes
-// on, the other only if it fails, and the better attempt is returned (the choice follows the
-// fault counts alone, so the result does not depend on thread timing).
+// on, the other only if it fails (with the whole-chart solve beside it, below), and the better
+// attempt is returned (the choice follows the fault counts alone, so the result does not depend
+// on thread timing).
 //
 // POLISH: a valid map's region was only asked to keep its input shape, and where a collapsed
 // hole reopened that shape is far from the surface. So the winning round's problem runs once
@@ -29,7 +30,8 @@
 //
 // WHOLE CHART: rounds are for local faults. One that would free more than local_share of the
 // chart's vertices, or move more than moving_share of that count (chart, fans and scaffold
-// together), stops the rounds, and so does a last round with faults left. Then SCAF
+// together), stops the rounds, and so does a Tutte start with over a third of its triangles
+// inverted, or a last round with faults left. Then SCAF
 // (Jiang, Schaefer, Jin, Panozzo 2017) maps the whole chart, hole fans included. It starts from
 // Floater's mean value embedding (embedding.h) inside the input's own outer loop
 // where that is valid (its curls straightened first, straighten_curls.h), else with the outer
