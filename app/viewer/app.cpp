@@ -25,8 +25,10 @@ constexpr double kFrameSeconds = 1.0 / 60.0;  // swap interval does not throttle
 // take this share of the time at most: the cores are the solves'. Under llvmpipe a frame of
 // lion is 22-33 ms of CPU, and lion's repair took 0.66-0.99 s in the viewer at up to 60 frames a
 // second, 0.56-0.69 s at 15 and 0.29-0.36 s at 1 (the CLI: 0.32 s). With a GPU a frame takes a
-// millisecond or two, and the progress bar stays smooth. Input ends the wait at once.
+// millisecond or two, and the progress bar stays smooth. Input and the job's end end the wait,
+// and a progress frame comes at least every kBusyFrameWait seconds.
 constexpr double kBusyFrameShare = 0.05;
+constexpr double kBusyFrameWait = 0.25;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
@@ -457,15 +459,29 @@ void App::frame(Actions& actions) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-// Waits out the rest of a frame that took `seconds`: 60 frames a second at most (none in headless
-// runs), and while the pipeline runs, frames that take kBusyFrameShare of the time at most.
-void App::pace(double seconds) {
-    double budget = options_.headless() ? 0.0 : kFrameSeconds;
+// Waits out the rest of a loop pass that took `seconds`, of which `render_seconds` drawing: 60
+// frames a second at most (none in headless runs); while the pipeline runs, drawing takes
+// kBusyFrameShare of the time at most, until input comes or the job ends.
+void App::pace(double seconds, double render_seconds) {
+    using Clock = std::chrono::steady_clock;
     const bool progress_only = runner_.busy() && view_.drag_pane < 0 && timed_frames_ == 0;
-    if (progress_only) budget = std::max(budget, seconds / kBusyFrameShare);
-    if (seconds >= budget) return;
-    if (progress_only && !options_.headless()) glfwWaitEventsTimeout(budget - seconds);  // input ends it
-    else std::this_thread::sleep_for(std::chrono::duration<double>(budget - seconds));
+    if (!progress_only) {
+        const double rest = (options_.headless() ? 0.0 : kFrameSeconds) - seconds;
+        if (rest > 0) std::this_thread::sleep_for(std::chrono::duration<double>(rest));
+        return;
+    }
+    const double wait = std::min(render_seconds / kBusyFrameShare, kBusyFrameWait) - seconds;
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
+    constexpr double kSlice = 0.01;  // how soon the job's end is seen
+    while (Clock::now() < until && !runner_.result_ready()) {
+        if (options_.headless()) {
+            std::this_thread::sleep_for(std::chrono::duration<double>(kSlice));
+            continue;
+        }
+        const auto t = Clock::now();
+        glfwWaitEventsTimeout(kSlice);
+        if (Clock::now() - t < std::chrono::duration<double>(0.5 * kSlice)) return;  // an event came
+    }
 }
 
 int App::run() {
@@ -505,10 +521,12 @@ int App::run() {
         if (timed_frames_ > 0 && spin_pane_ != kSpinNone)
             for (int i = 0; i < view_.pane_count; ++i)
                 if (spin_pane_ == kSpinAll || spin_pane_ == i) view_.panes[i].camera3d.rotate(2.0f, 0.0f);
+        const auto drawn = std::chrono::steady_clock::now();
         frame(actions);
         take_screenshots();
         if (timed_frames_ > 0) glFinish();
         glfwSwapBuffers(window_);
+        const double render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawn).count();
         for (const Action& a : actions) apply(a);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (timed_frames_ > 0) {
@@ -524,7 +542,7 @@ int App::run() {
                 break;
             }
         }
-        pace(seconds);
+        pace(seconds, render_seconds);
     }
     if (options_.timing && timed_count_ > 0)
         std::cout << "frame_ms " << timed_ms_ / timed_count_ << " over " << timed_count_ << " frames\n";

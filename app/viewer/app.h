@@ -51,7 +51,7 @@ class App {
     void poll_runner();
     void refresh_statistics();
     void take_screenshots();
-    void pace(double frame_seconds);
+    void pace(double seconds, double render_seconds);
     void log(const std::string& message);
     int pane_at(const glm::vec2& p) const;
     glm::vec2 to_ndc(const PaneState& pane, const glm::vec2& p) const;

@@ -55,6 +55,7 @@ class PipelineRunner {
     std::optional<PipelineOutcome> poll();
     void cancel() { cancel_ = true; }
     bool busy() const { return worker_.joinable(); }
+    bool result_ready() const { return finished_; }  // the next poll() hands it over
     double progress() const { return progress_; }
     int running_stage() const { return stage_; }
 
