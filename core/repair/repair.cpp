@@ -447,22 +447,11 @@ class Rounds {
             return;
         }
         // Until a round improves on the input, the chart's free part starts from Tutte; later
-        // rounds go on from the best map so far, which is nearly valid. The scaffold keeps its
-        // outward strips while part of the chart is fixed (Tutte would drag it across the fixed
-        // part); with the whole chart free only the circle is fixed, and Tutte's theorem makes
-        // the start valid.
-        if (best_.faults == before_) {
-            std::vector<char> movable = a.problem.free;
-            if (a.free_chart < mesh.num_vertices())
-                std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
-            if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
-                for (int v : b.loops[b.outer]) movable[v] = 0;
-            tutte_embedding(a.problem.F, movable, a.X);
-            if (in_.params.scaf_iterations > 0 && hopeless_start(a)) {
-                log_ << "round " << round_ << " starts with over a third of its triangles inverted: left to the whole chart; ";
-                finished_ = true;
-                return;
-            }
+        // rounds go on from the best map so far, which is nearly valid.
+        if (best_.faults == before_ && !tutte_start(a)) {
+            log_ << "round " << round_ << " starts with over a third of its triangles inverted: left to the whole chart; ";
+            finished_ = true;
+            return;
         }
         // A round still far more tangled than the best map after 5 eps updates will not beat it:
         // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
@@ -525,6 +514,20 @@ class Rounds {
     }
 
   private:
+    // Places a's free chart part by Tutte's embedding. The scaffold keeps its outward strips
+    // while part of the chart is fixed (Tutte would drag it across the fixed part); with the
+    // whole chart free only the circle is fixed, and Tutte's theorem makes the start valid.
+    // False when the start is hopeless (hopeless_start) and a whole-chart solve may follow.
+    bool tutte_start(Augmented& a) const {
+        const Boundary& b = in_.boundary;
+        std::vector<char> movable = a.problem.free;
+        if (a.free_chart < in_.mesh.num_vertices()) std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
+        if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
+            for (int v : b.loops[b.outer]) movable[v] = 0;
+        tutte_embedding(a.problem.F, movable, a.X);
+        return in_.params.scaf_iterations == 0 || !hopeless_start(a);
+    }
+
     const Setup& in_;
     Permission& permission_;
     Faults faults_;
