@@ -21,12 +21,12 @@ namespace bfree::viewer {
 namespace {
 
 constexpr double kFrameSeconds = 1.0 / 60.0;  // swap interval does not throttle under Xvfb
-// While the pipeline runs and nothing is dragged, frames only show its progress, and they may
-// take this share of the time at most: the cores are the solves'. Under llvmpipe a frame of
+// While the pipeline runs and nothing is dragged, frames only show its progress, and drawing
+// may take this share of the time at most (but a progress frame comes at least every
+// kBusyFrameWait seconds): the cores are the solves'. Under llvmpipe a frame of
 // lion is 22-33 ms of CPU, and lion's repair took 0.66-0.99 s in the viewer at up to 60 frames a
 // second, 0.56-0.69 s at 15 and 0.29-0.36 s at 1 (the CLI: 0.32 s). With a GPU a frame takes a
-// millisecond or two, and the progress bar stays smooth. Input and the job's end end the wait,
-// and a progress frame comes at least every kBusyFrameWait seconds.
+// millisecond or two, and the progress bar stays smooth. Input and the job's end end the wait.
 constexpr double kBusyFrameShare = 0.05;
 constexpr double kBusyFrameWait = 0.25;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";

@@ -7,18 +7,9 @@
 
 namespace bfree {
 
-namespace {
-
-StageDiagnostics diagnose_with(const Mesh& mesh, const RowMatrix2d& UV, std::vector<std::pair<int, int>> crossings,
-                               DistortionSummary* summary) {
-    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, int>> crossings,
+                          DistortionSummary* summary) {
     if (summary) *summary = summarize(fd, static_cast<int>(crossings.size()));
-    return diagnose(fd, std::move(crossings));
-}
-
-}  // namespace
-
-StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, int>> crossings) {
     StageDiagnostics d;
     for (int f = 0; f < int(fd.flipped.size()); ++f) {
         if (fd.flipped[f]) d.flipped_faces.push_back(f);
@@ -30,12 +21,13 @@ StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, i
 }
 
 StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary) {
-    return diagnose_with(mesh, UV, boundary_self_intersections(mesh.F, UV), summary);
+    return diagnose(face_distortion(mesh.V, mesh.F, UV, mesh.F), boundary_self_intersections(mesh.F, UV), summary);
 }
 
 StageDiagnostics diagnose(const Mesh& mesh, const Boundary& boundary, const RowMatrix2d& UV,
                           DistortionSummary* summary) {
-    return diagnose_with(mesh, UV, boundary_self_intersections(boundary.loops, boundary.faces, UV), summary);
+    return diagnose(face_distortion(mesh.V, mesh.F, UV, mesh.F),
+                    boundary_self_intersections(boundary.loops, boundary.faces, UV), summary);
 }
 
 }  // namespace bfree

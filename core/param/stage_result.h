@@ -39,9 +39,9 @@ StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSum
 // stages and the repair's rounds have them.
 StageDiagnostics diagnose(const Mesh& mesh, const Boundary& boundary, const RowMatrix2d& UV,
                           DistortionSummary* summary = nullptr);
-// The same from a per-face pass already made (face_distortion) and the crossings found; no
-// summary (summarize() gives it from the same fd).
-StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, int>> crossings);
+// The same from a per-face pass already made (face_distortion) and the crossings found.
+StageDiagnostics diagnose(const FaceDistortion& fd, std::vector<std::pair<int, int>> crossings,
+                          DistortionSummary* summary = nullptr);
 
 inline StageDiagnostics diagnose(const DiskGeometry& disk, const RowMatrix2d& UV, DistortionSummary* summary = nullptr) {
     return diagnose(disk.mesh(), disk.boundary(), UV, summary);

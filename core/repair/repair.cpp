@@ -577,9 +577,13 @@ Augmented without_scaffold(const Augmented& round, int num_chart) {
 // for its 3D shape at the chart's global scale. Started valid, f_eps is a barrier (eps tiny), so
 // no face flips; a step must also leave the boundary loops without crossings, which is what the
 // round's scaffold was for, so it is left out (measured on man: polish 0.48 s -> 0.05 s, qc
-// 1.2777 -> 1.2783, area 0.3084 -> 0.3080). Returns the map in the input's orientation, or
-// nothing when it is not valid after all.
-RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permission) {
+// 1.2777 -> 1.2783, area 0.3084 -> 0.3080). Returns the map in the input's orientation with its
+// (empty) faults, or no map when it is not valid after all.
+struct Polished {
+    RowMatrix2d UV;  // no rows: not valid
+    StageDiagnostics faults;
+};
+Polished polish(const Setup& in, const Augmented& round, Permission& permission) {
     const Mesh& mesh = in.mesh;
     const int n = mesh.num_vertices();
     Augmented a = without_scaffold(round, n);
@@ -599,8 +603,9 @@ RowMatrix2d polish(const Setup& in, const Augmented& round, Permission& permissi
     untangle(a.problem, a.X, params);
     RowMatrix2d candidate = a.X.topRows(n);
     candidate.col(0) *= in.sign;
-    if (fault_count(check(in, candidate).faults) > 0) return {};
-    return candidate;
+    Check c = check(in, candidate);
+    if (fault_count(c.faults) > 0) return {};
+    return {std::move(candidate), std::move(c.faults)};
 }
 
 // Inside a concave loop the mean value embedding can fold, near the loop's reflex corners:
@@ -922,8 +927,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     StageResult r;
     r.solve.method = "none";
     const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
-    r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV));
-    r.metrics = summarize(fd, int(r.diagnostics.boundary_crossings.size()));
+    r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV), &r.metrics);
     r.UV = UV;
     if (fault_count(r.diagnostics) == 0) {
         r.values = {{"faults_before", 0}, {"faults_after", 0}};
@@ -964,12 +968,13 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     }
     if (best.faults == 0 && params.polish && best.round) {
         const auto started = std::chrono::steady_clock::now();
-        const RowMatrix2d polished = polish(in, *best.round, permission);
-        if (polished.rows()) {
-            best.UV = polished;
-            best.diagnostics = check(in, polished).faults;
+        Polished polished = polish(in, *best.round, permission);
+        const bool valid = polished.UV.rows() > 0;
+        if (valid) {
+            best.UV = std::move(polished.UV);
+            best.diagnostics = std::move(polished.faults);
         }
-        log += (polished.rows() ? "polished, " : "polish left a fault, not used, ") + seconds_text(seconds_since(started)) + "; ";
+        log += (valid ? "polished, " : "polish left a fault, not used, ") + seconds_text(seconds_since(started)) + "; ";
     }
     const int before = fault_count(in.input);
     // Rounds that end with faults left and slivers in place of folds are no repair at all.
