@@ -331,15 +331,49 @@ bool newton_step(const Energy& energy, Hessian& hessian, const Eigen::VectorXd& 
     return false;
 }
 
+struct Orientation {
+    double min_det = std::numeric_limits<double>::infinity();
+    int inverted = 0;  // det <= 0
+};
+
+Orientation orientation(const UntangleProblem& p, const Packing& k, const RowMatrix2d& X) {
+    Orientation o;
+    for (int t : k.active) {
+        const double d = (edges(X, p.F.row(t).transpose()) * p.ref_inverse[t]).determinant();
+        o.min_det = std::min(o.min_det, d);
+        o.inverted += d <= 0;
+    }
+    return o;
+}
+
+// Whether a Newton run above the barrier has settled where it is (UntangleParams::quiet_*): as
+// many triangles inverted as after the step before, the smallest det J and the energy nearly
+// still, for quiet_steps steps in a row.
+struct Quiet {
+    const UntangleParams& params;
+    Orientation last{-std::numeric_limits<double>::infinity(), -1};
+    int steps = 0;
+
+    bool settled(const Orientation& o, double drop, double energy) {
+        const bool still = drop <= params.quiet_drop * energy && o.inverted == last.inverted &&
+                           o.min_det - last.min_det <= params.quiet_det * std::abs(last.min_det);
+        steps = still ? steps + 1 : 0;
+        last = o;
+        return steps >= params.quiet_steps;
+    }
+};
+
 // Stops when a step moves no coordinate by more than 1e-12 of `length` (a typical edge): a
-// relative energy test would stop early where a few tiny inverted triangles carry a negligible
-// share of the energy. With none inverted (eps at the barrier) it does stop on the energy.
+// relative energy test alone would stop early where a few tiny inverted triangles carry a
+// negligible share of the energy, so above the barrier it also needs the inverted triangles
+// settled (Quiet). With none inverted (eps at the barrier) it does stop on the energy.
 NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::VectorXd& x, int max_iterations,
                              double length, const UntangleParams& params) {
     Eigen::VectorXd g(x.size()), x_new;
     NewtonResult r{energy.evaluate(x, nullptr, nullptr), 0};
     const bool barrier = energy.eps <= kBarrierEps;
     int stale = params.stale_steps;  // no factor at this eps yet
+    Quiet quiet{params};
     for (; r.iterations < max_iterations; ++r.iterations) {
         // Asked between steps too: on a large chart one step takes seconds.
         if (r.iterations > 0 && params.keep_going && !params.keep_going()) break;
@@ -363,28 +397,15 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         // that lowers it by under 1e-6 ends the run (measured: lion's repair 3.4-4.7 s -> 2.3-3.2 s,
         // mech-holes-shark 2.0-2.6 -> 1.5 s, README "Valid layouts" unchanged to 4 digits). Only
         // a fresh Newton step tells: one from an old factor may just be a poor direction.
-        if (moved <= 1e-12 * length || (barrier && (fresh || params.stale_steps == 0) && drop <= 1e-6 * e_new)) {
+        // energy.X holds x now (the line search left it there).
+        if (moved <= 1e-12 * length || (barrier && (fresh || params.stale_steps == 0) && drop <= 1e-6 * e_new) ||
+            (!barrier && params.quiet_steps > 0 && quiet.settled(orientation(energy.p, energy.k, energy.X), drop, e_new))) {
             ++r.iterations;
             break;
         }
     }
     energy.unpack(x);
     return r;
-}
-
-struct Orientation {
-    double min_det = std::numeric_limits<double>::infinity();
-    int inverted = 0;  // det <= 0
-};
-
-Orientation orientation(const UntangleProblem& p, const Packing& k, const RowMatrix2d& X) {
-    Orientation o;
-    for (int t : k.active) {
-        const double d = (edges(X, p.F.row(t).transpose()) * p.ref_inverse[t]).determinant();
-        o.min_det = std::min(o.min_det, d);
-        o.inverted += d <= 0;
-    }
-    return o;
 }
 
 }  // namespace

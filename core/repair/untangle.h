@@ -42,6 +42,16 @@ struct UntangleParams {
     int hopeless_inverted = std::numeric_limits<int>::max();
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
+    // Above the barrier, a Newton run also ends after `quiet_steps` steps in a row that lower
+    // f_eps by at most quiet_drop of it, with the same number of triangles inverted and the
+    // smallest det J up by at most quiet_det of itself: a region that cannot untangle with its
+    // rim fixed creeps so, and the eps update or the next, larger round is what moves it on
+    // (0: off). Measured, 8 perturbed inputs each (README "Valid layouts"): head's first round
+    // spent 80 of its 120 steps creeping, its repair 0.056 -> 0.041 s mean; elk 0.134 ->
+    // 0.074 s; bull 0.59 -> 0.35 s and man 4.0 -> 3.2 s, as more of their runs stay local.
+    int quiet_steps = 2;
+    double quiet_drop = 1e-4;
+    double quiet_det = 1e-3;
     // At the barrier, how many Newton steps in a row may reuse the last factored Hessian before
     // it is rebuilt (a step it gives must pass the line search within 3 halvings, else the
     // Hessian is rebuilt at once). The directions stay descent directions, as the factor is
