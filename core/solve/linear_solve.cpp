@@ -31,6 +31,12 @@ void configure_blas() {
         // up by name, as other BLAS builds do not have it.
         using SetThreads = void (*)(int);
         if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+        // Its pthread build has started those threads at load time, and each spins (sched_yield)
+        // for its timeout, about 0.1 s, before it sleeps: a core taken from the pipeline and
+        // the repair in every short run (perf: a quarter of `bfree param head --repair`'s
+        // samples). With one thread set they have no more work, so they are ended here.
+        using Shutdown = int (*)();
+        if (auto stop = reinterpret_cast<Shutdown>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"))) stop();
     });
 }
 
