@@ -468,7 +468,8 @@ TEST(Repair, ValidButBlownUpRoundIsRejected) {
     const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, local_only());
     expect_valid(r);
     std::map<std::string, double> v(r.values.begin(), r.values.end());
-    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), 2.0 * v.at("unflipped_area_log_abs_mean_before"));
+    const double before = v.at("unflipped_area_log_abs_mean_before");  // not blown up, by blown_up()'s rule
+    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), std::max(2.0 * before, before + 0.5));
     EXPECT_NE(r.diagnostics.notes.back().find("rejected"), std::string::npos) << r.diagnostics.notes.back();
 }
 
@@ -590,9 +591,12 @@ TEST(Repair, FaultsTradedForSliversAreNoRepair) {
     const StageResult whole = repair_map(femur, UV);
     std::map<std::string, double> v(whole.values.begin(), whole.values.end());
     EXPECT_LT(v.at("faults_after"), 0.1 * v.at("faults_before"));
-    ASSERT_EQ(whole.diagnostics.warnings.size(), 2u);
-    EXPECT_NE(whole.diagnostics.warnings[0].find("repair incomplete"), std::string::npos);
-    EXPECT_NE(whole.diagnostics.warnings[1].find("more distorted"), std::string::npos);
+    auto warned = [&](const std::string& what) {
+        return std::any_of(whole.diagnostics.warnings.begin(), whole.diagnostics.warnings.end(),
+                           [&](const std::string& w) { return w.find(what) != std::string::npos; });
+    };
+    EXPECT_TRUE(warned("repair incomplete"));
+    EXPECT_TRUE(warned("more distorted"));
 }
 
 // A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's

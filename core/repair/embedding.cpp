@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/solve/blas.h"
+
 namespace bfree {
 namespace {
 
@@ -78,6 +80,7 @@ bool mean_value_embedding(const UntangleProblem& p, const std::vector<char>& mov
             c.add(i, p.F(t, (k + 2) % 3), half_tan / b.norm(), X);
         }
     }
+    configure_blas();
     return c.solve<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>(X);
 }
 

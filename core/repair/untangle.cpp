@@ -347,8 +347,9 @@ Orientation orientation(const UntangleProblem& p, const Packing& k, const RowMat
 }
 
 // Whether a Newton run above the barrier has settled where it is (UntangleParams::quiet_*): as
-// many triangles inverted as after the step before, the smallest det J and the energy nearly
-// still, for quiet_steps steps in a row.
+// many triangles inverted as after the step before, the smallest det J up by at most quiet_det
+// of itself (or down) and the energy down by at most quiet_drop, for quiet_steps steps in a
+// row. The first step has no step before it, so such a run takes quiet_steps + 1 steps at least.
 struct Quiet {
     const UntangleParams& params;
     Orientation last{-std::numeric_limits<double>::infinity(), -1};

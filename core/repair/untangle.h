@@ -35,16 +35,20 @@ struct UntangleParams {
     // (measured on bull: 9 faults became 18 in the next round; capped at 0.1 the map is valid
     // in 0.13 s, and man, lion, pig, head, mannequin-devil become valid too).
     double max_eps = 0.1;
-    int stall_rounds = 4;    // give up after this many outer iterations without fewer inverted triangles
+    // Give up after this many outer iterations without fewer inverted triangles. (With the
+    // quiet_* rule below an outer iteration that creeps takes 3 Newton steps instead of 20, so
+    // these come sooner in time, not in eps updates.)
+    int stall_rounds = 4;
     // Give up after `hopeless_after` outer iterations with more than `hopeless_inverted`
     // triangles still inverted: the caller's bound beyond which the result is of no use to it.
     int hopeless_after = 5;
     int hopeless_inverted = std::numeric_limits<int>::max();
     int polish_rounds = 3;  // outer iterations after all are positive, if the energy still falls
     int newton_iterations = 20;  // projected Newton steps per eps
-    // Above the barrier, a Newton run also ends after `quiet_steps` steps in a row that lower
-    // f_eps by at most quiet_drop of it, with the same number of triangles inverted and the
-    // smallest det J up by at most quiet_det of itself: a region that cannot untangle with its
+    // Above the barrier, a Newton run also ends after `quiet_steps` steps in a row (not
+    // counting its first) that lower f_eps by at most quiet_drop of it, with the same number
+    // of triangles inverted and the smallest det J up by at most quiet_det of itself (or down):
+    // a region that cannot untangle with its
     // rim fixed creeps so, and the eps update or the next, larger round is what moves it on
     // (0: off). Measured, 8 perturbed inputs each (README "Valid layouts"): head's first round
     // spent 80 of its 120 steps creeping, its repair 0.056 -> 0.041 s mean; elk 0.134 ->

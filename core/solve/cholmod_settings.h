@@ -3,6 +3,7 @@
 #include <Eigen/CholmodSupport>
 
 #include "core/ops/stiffness.h"
+#include "core/solve/blas.h"
 #include "core/solve/serial_openmp.h"
 
 namespace bfree {
@@ -22,8 +23,9 @@ inline void merge_supernodes(cholmod_common& c) {
 }
 
 // bfree's CHOLMOD settings: silent (failures are reported as SolverError, not printed) and,
-// when `merge`, with merge_supernodes().
+// when `merge`, with merge_supernodes(); the BLAS configured first.
 inline void configure(cholmod_common& c, bool merge) {
+    configure_blas();
     c.print = 0;
     if (merge) merge_supernodes(c);
 }

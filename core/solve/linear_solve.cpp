@@ -2,12 +2,10 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
-#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
 #include <future>
-#include <mutex>
 
 #include "core/error.h"
 #include "core/solve/cholmod_settings.h"
@@ -16,29 +14,10 @@
 #include "core/timing.h"
 
 namespace bfree {
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// A process-wide setting of the BLAS, made once. (Memory is the executables' choice: they run
-// on jemalloc with huge pages, app/common/allocator.cpp.)
-void configure_blas() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        // OpenBLAS (Debian's default libblas.so.3) spins a thread per core in every call; with
-        // two factorizations at once (SolverCache::prefactor) the spinning threads took each
-        // from 2.1 s to 5.2 s at 1.25M faces, and alone a second thread gains under 3%. Looked
-        // up by name, as other BLAS builds do not have it.
-        using SetThreads = void (*)(int);
-        if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
-        // Its pthread build has started those threads at load time, and each spins (sched_yield)
-        // for its timeout, about 0.1 s, before it sleeps: a core taken from the pipeline and
-        // the repair in every short run (perf: a quarter of `bfree param head --repair`'s
-        // samples). With one thread set they have no more work, so they are ended here.
-        using Shutdown = int (*)();
-        if (auto stop = reinterpret_cast<Shutdown>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"))) stop();
-    });
-}
 
 struct Pattern {
     std::vector<int> outer, inner;
@@ -324,7 +303,6 @@ struct SolverCache::Impl {
 
 SolverCache::SolverCache(SolverOptions options) : impl_(std::make_unique<Impl>()) {
     impl_->options = options;
-    configure_blas();
 }
 SolverCache::~SolverCache() = default;
 int SolverCache::analyses() const { return impl_->analyses; }
@@ -441,6 +419,7 @@ std::vector<int> free_index(int n, const std::vector<int>& fixed, const std::str
 }
 
 RowMatrix2d solve_umfpack(const SparseMatrix& A, const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
+    configure_blas();
     Eigen::UmfPackLU<SparseMatrix> lu;
     auto t0 = Clock::now();
     lu.analyzePattern(A);
