@@ -14,7 +14,6 @@
 #include "core/timing.h"
 
 namespace bfree {
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
