@@ -18,10 +18,12 @@ double corner_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
 
-// Singular values of a 2x2 matrix, closed form of METRICS.md.
+// Singular values of a 2x2 matrix, closed form of METRICS.md. sqrt, not std::hypot: hypot's
+// guard against overflow (entries past 1e150) was a sixth of a repair check's time.
 void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
     const double a = J(0, 0), b = J(0, 1), c = J(1, 0), d = J(1, 1);
-    const double cq = std::hypot(a + d, c - b) / 2.0, aq = std::hypot(a - d, c + b) / 2.0;
+    const double cq = std::sqrt((a + d) * (a + d) + (c - b) * (c - b)) / 2.0,
+                 aq = std::sqrt((a - d) * (a - d) + (c + b) * (c + b)) / 2.0;
     s1 = cq + aq;
     s2 = std::abs(cq - aq);
 }
