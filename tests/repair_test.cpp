@@ -497,7 +497,7 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
 // A region that would hold more than a quarter of the chart is not local any more: SCAF solves
 // the whole chart from a mean value embedding. pig's first region would hold 375 of 468 vertices;
 // SCAF must end valid, and below the input's area distortion, as it aims for the surface
-// everywhere (measured: 0.92 -> 0.76, qc 8.8 -> 2.2).
+// everywhere (measured: 0.92 -> 0.88, qc 8.8 -> 2.1; it stops there: the test below).
 TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     const RowMatrix2d UV = fixed_qh_map(pig);
@@ -537,6 +537,33 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     RepairParams none;
     none.scaf_iterations = 0;
     EXPECT_GT(repair_map(pig, UV, none).metrics.flipped, 0);
+}
+
+// SCAF stops once the whole chart is as good as its input was on the faces that were no fault
+// (WholeChartGoal::Input): no flipped or degenerate face, and qc_mean and area_log_abs_mean over
+// all faces at most the input's there. Settled goes on to SCAF's own end: more scaffolds and a
+// map less distorted still (measured on pig: area_log_abs_mean 0.90 -> 0.79 over all faces).
+TEST(Repair, WholeChartStopsOnceAsGoodAsItsInput) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    const RowMatrix2d UV = fixed_qh_map(pig);
+    RepairParams settled;
+    settled.whole_chart_goal = WholeChartGoal::Settled;
+    const StageResult near = repair_map(pig, UV), full = repair_map(pig, UV, settled);
+    expect_valid(near);
+    expect_valid(full);
+    std::map<std::string, double> v(near.values.begin(), near.values.end());
+    const DistortionSummary a = distortion_summary(pig.V, pig.F, near.UV, pig.F);
+    const DistortionSummary b = distortion_summary(pig.V, pig.F, full.UV, pig.F);
+    EXPECT_LE(a.qc_mean, v.at("unflipped_qc_mean_before"));
+    EXPECT_LE(a.area_log_abs_mean, v.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LT(b.area_log_abs_mean, 0.95 * a.area_log_abs_mean);
+    auto scaffolds = [](const StageResult& r) {
+        const std::string& note = r.diagnostics.notes.back();
+        const size_t at = note.find(" scaffolds, ");
+        EXPECT_NE(at, std::string::npos) << note;
+        return std::stoi(note.substr(note.rfind(' ', at - 1) + 1));
+    };
+    EXPECT_LT(scaffolds(near), scaffolds(full));
 }
 
 // Whatever the repair gives back, the user must hear of a shortfall: faults left, or the faces

@@ -32,6 +32,9 @@ PipelineParams params_from(const Args& args) {
     p.repair = args.has("--repair");
     p.repair_polish = !args.has("--no-polish");
     if (!p.repair_polish && !p.repair) throw UsageError("--no-polish goes with --repair");
+    if (args.has("--whole-chart") && !p.repair) throw UsageError("--whole-chart goes with --repair");
+    p.repair_whole_chart = args.choice("--whole-chart", {"input", "settled"}) == "settled" ? WholeChartGoal::Settled
+                                                                                          : WholeChartGoal::Input;
     if (args.has("--repair-from")) {
         if (!p.repair) throw UsageError("--repair-from goes with --repair");
         const std::string name = args.get("--repair-from");
@@ -68,7 +71,7 @@ int cmd_param(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     std::set<std::string> values = kCutValueOptions, flags = kCutFlags;
     values.insert({"-o", "--stages-dir", "--report", "--final", "--holes", "--weights", "--tensor", "--spacing",
-                   "--refine", "--refine-from", "--refine-tol", "--repair-from"});
+                   "--refine", "--refine-from", "--refine-tol", "--repair-from", "--whole-chart"});
     flags.insert({"--no-fixed-qh", "--repair", "--no-polish"});
     values.insert(kExportValueOptions.begin(), kExportValueOptions.end());
     flags.insert(kExportFlags.begin(), kExportFlags.end());

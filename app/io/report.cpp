@@ -9,6 +9,8 @@ const char* spacing_name(Spacing s) {
     return s == Spacing::ArcLength ? "arc-length" : s == Spacing::Uniform ? "uniform" : "sqrt-length";
 }
 
+const char* whole_chart_goal_name(WholeChartGoal g) { return g == WholeChartGoal::Input ? "input" : "settled"; }
+
 nlohmann::json to_json(const MeshReport& r) {
     nlohmann::json loops = nlohmann::json::array();
     for (const auto& l : r.boundary_loops) loops.push_back({{"vertices", l.vertices}, {"length", l.length}});
@@ -54,7 +56,8 @@ nlohmann::json to_json(const PipelineParams& p) {
             {"refine", {{"iterations", p.refine_iterations},
                         {"from", stage_name(p.refine_from)},
                         {"tolerance", p.refine_tolerance}}},
-            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}, {"polish", p.repair_polish}}
+            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}, {"polish", p.repair_polish},
+                                                              {"whole_chart", whole_chart_goal_name(p.repair_whole_chart)}}
                               : nlohmann::json(false)}};
 }
 

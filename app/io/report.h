@@ -18,5 +18,6 @@ const char* holes_name(Holes h);
 const char* weights_name(Weights w);
 const char* tensor_name(Tensor t);
 const char* spacing_name(Spacing s);
+const char* whole_chart_goal_name(WholeChartGoal g);
 
 }  // namespace bfree

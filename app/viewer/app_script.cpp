@@ -2,6 +2,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "app/io/report.h"
 #include "app/viewer/app.h"
 
 namespace bfree::viewer {
@@ -18,6 +19,16 @@ int number(const ScriptCommand& c, size_t i) {
 bool on_off(const ScriptCommand& c) {
     if (c.words.size() < 2 || (c.words[1] != "on" && c.words[1] != "off")) throw std::invalid_argument("expected on|off");
     return c.words[1] == "on";
+}
+
+// The index of v in `allowed`, else an error that lists them: a typo in a script must not
+// quietly run the default.
+int one_of(const std::string& key, const std::string& v, const std::vector<std::string>& allowed) {
+    for (size_t i = 0; i < allowed.size(); ++i)
+        if (allowed[i] == v) return int(i);
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : "|") + a;
+    throw std::invalid_argument("set " + key + " " + list + ", got '" + v + "'");
 }
 
 int pane_index(const ScriptCommand& c, int pane_count) {
@@ -38,6 +49,7 @@ void App::print_state() const {
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
+    std::cout << "params: " << to_json(doc_->params).dump() << "\n";  // as the CLI's report has them
     for (int k = 0; k < kNumStages; ++k)
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(doc_->records[k].state) << " flipped "
                   << doc_->records[k].metrics.flipped << "\n";
@@ -197,17 +209,21 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         PipelineParams p = doc_->params;
         const std::string& key = c.words.at(1);
         const std::string& v = c.words.at(2);
-        if (key == "holes") p.holes = v == "fill" ? Holes::Fill : Holes::Natural;
-        else if (key == "weights") p.weights = v == "mean-value" ? Weights::MeanValue : Weights::Cotan;
-        else if (key == "tensor") p.tensor = v == "literal" ? Tensor::Literal : Tensor::Inverse;
-        else if (key == "fixed-qh") p.fixed_qh = v == "on";
-        else if (key == "spacing")
-            p.spacing = v == "uniform" ? Spacing::Uniform : v == "sqrt-length" ? Spacing::SqrtLength : Spacing::ArcLength;
+        const std::vector<std::string> off_on{"off", "on"};
+        if (key == "holes") p.holes = Holes(one_of(key, v, {"natural", "fill"}));
+        else if (key == "weights") p.weights = Weights(one_of(key, v, {"cotan", "mean-value"}));
+        else if (key == "tensor") p.tensor = Tensor(one_of(key, v, {"inverse", "literal"}));
+        else if (key == "fixed-qh") p.fixed_qh = one_of(key, v, off_on);
+        else if (key == "spacing") p.spacing = Spacing(one_of(key, v, {"arc-length", "uniform", "sqrt-length"}));
         else if (key == "refine") p.refine_iterations = std::stoi(v);
-        else if (key == "refine-from") p.refine_from = v == "free-qh" ? Stage::FreeQH : Stage::FreeConformal;
-        else if (key == "repair") p.repair = v == "on";
-        else if (key == "repair-polish") p.repair_polish = v == "on";
-        else throw std::invalid_argument("set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-polish VALUE");
+        else if (key == "refine-from")
+            p.refine_from = one_of(key, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
+        else if (key == "repair") p.repair = one_of(key, v, off_on);
+        else if (key == "repair-polish") p.repair_polish = one_of(key, v, off_on);
+        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(key, v, {"input", "settled"}));
+        else
+            throw std::invalid_argument(
+                "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-polish|repair-whole-chart VALUE");
         Action a = make_action(T::SetParams);
         a.params = p;
         actions.push_back(a);

@@ -103,12 +103,21 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
         p.refine_from = from ? Stage::FreeQH : Stage::FreeConformal;
     }
     changed |= ImGui::Checkbox("repair flips and overlaps", &p.repair);
-    if (p.repair) changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
+    int whole_chart = int(p.repair_whole_chart);
+    if (p.repair) {
+        changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
+        changed |= ImGui::Combo("whole chart", &whole_chart, "until as good as input\0until settled\0");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("When the trouble is not local, SCAF maps the whole chart: it stops once the\n"
+                              "chart is as good as the input was, or goes on until it settles (slower,\n"
+                              "often less distorted).");
+    }
     if (!changed) return;
     p.holes = Holes(holes);
     p.weights = Weights(weights);
     p.tensor = Tensor(tensor);
     p.spacing = Spacing(spacing);
+    p.repair_whole_chart = WholeChartGoal(whole_chart);
     Action a = make_action(Action::Type::SetParams);
     a.params = p;
     actions.push_back(a);

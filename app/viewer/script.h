@@ -10,14 +10,14 @@
 //   open MESH | loadcut FILE | savecut FILE | drop FILE...   (drop: as if dropped on the window)
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
 //   set spacing arc-length|uniform|sqrt-length | set refine N | set refine-from free-conformal|free-qh
-//   set repair on|off
+//   set repair on|off | set repair-polish on|off | set repair-whole-chart input|settled
 //   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
 //   screenshot-now FILE                the window at once, even while the pipeline runs
 //   help on|off | openui [PATH]        the shortcut overlay, the Open dialog
 //   frames N                           render N frames (timed: --timing prints ms per frame)
 //   spin PANE|all N                    N timed frames orbiting one pane (or all) 2 degrees each
-//   print                              write the cut check, stage states and messages to stdout
+//   print                              write the cut check, options, stage states and messages to stdout
 #include <string>
 #include <vector>
 

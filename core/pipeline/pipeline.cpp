@@ -85,6 +85,7 @@ struct Pipeline::Impl {
     RepairParams repair_params() const {
         RepairParams r;
         r.polish = params.repair_polish;
+        r.whole_chart_goal = params.repair_whole_chart;
         if (progress) r.keep_going = [this] { return progress(Stage::Repaired, double(kNumStages - 1) / kNumStages); };
         return r;
     }
@@ -189,7 +190,9 @@ void Pipeline::set_params(const PipelineParams& p) {
     else if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
              p.refine_tolerance != old.refine_tolerance)
         first = 4;
-    else if (p.repair != old.repair || p.repair_source() != old.repair_source() || p.repair_polish != old.repair_polish) first = 5;
+    else if (p.repair != old.repair || p.repair_source() != old.repair_source() || p.repair_polish != old.repair_polish ||
+             p.repair_whole_chart != old.repair_whole_chart)
+        first = 5;
     impl_->params = p;
     impl_->mark_stale_from(first);
 }

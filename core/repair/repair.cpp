@@ -660,7 +660,7 @@ bool embedded_inside(const Setup& in, const Augmented& a, const std::function<bo
 
 struct WholeChart {
     RowMatrix2d UV;              // in the input's orientation
-    int scaffolds = 0;           // scaffold rebuilds taken
+    int scaffolds = 0;           // scaffold rebuilds taken (not the last of a settled run, which gained nothing)
     double start_min_det = 0.0;  // smallest det J of the start: how squeezed SCAF begins
     bool input_loop = false;     // started inside the input's outer loop, not a circle
     int curls = 0;               // of that loop, straightened first (straighten_curls)
@@ -732,10 +732,25 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
 }
 
 
+// WholeChartGoal::Input: no flipped or degenerate face, and qc_mean and area_log_abs_mean over
+// all faces at most the input's over in.kept. Asked after every Newton step: lion reaches it
+// at the 16th of its first scaffold's 20 and needed a second scaffold to settle. The check
+// (one pass over the faces, 0.3 ms on elephant-with-holes' 4.5K) costs that solve, which never
+// reaches it (circle start, +8% qc at its end), about 5%. chart: the chart's rows, in either
+// orientation (no measure here sees it).
+bool as_good_as_input(const Setup& in, const RowMatrix2d& chart) {
+    const FaceDistortion fd = face_distortion(in.mesh.V, in.mesh.F, chart, in.mesh.F, Measure::NoAngles);
+    if (std::find(fd.flipped.begin(), fd.flipped.end(), 1) != fd.flipped.end() ||
+        std::find(fd.degenerate.begin(), fd.degenerate.end(), 1) != fd.degenerate.end())
+        return false;
+    const DistortionSummary s = summarize(fd, 0);
+    return s.qc_mean <= in.kept_qc && s.area_log_abs_mean <= in.kept_area;
+}
+
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
-// 2017) on the whole chart from whole_chart_start(). Each iteration re-triangulates the outside
-// (triangulate_exterior) and takes barrier Newton steps on chart + scaffold, so the chart
-// stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
+// 2017) on the whole chart from whole_chart_start(), until in.params.whole_chart_goal. Each
+// iteration re-triangulates the outside (triangulate_exterior) and takes barrier Newton steps
+// on chart + scaffold, so the chart stays injective throughout (measured: 3 Newton steps per scaffold left couplingdown at qc 12.6
 // after 27 iterations, 20 reach 1.18 in 5).
 // keep_going: asked between Newton steps, the start's included; threads: read for the start and
 // before each scaffold's Newton run (it may change while this runs beside the rounds:
@@ -756,6 +771,9 @@ WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going,
     params.keep_going = keep_going;
     RowMatrix2d X = a.X;  // chart and fan centres
     double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);
+    bool good = false;  // as good as the input: the goal reached
+    if (in.params.whole_chart_goal == WholeChartGoal::Input)
+        params.step_done = [&](const RowMatrix2d& Z) { return good = as_good_as_input(in, Z.topRows(in.mesh.num_vertices())); };
     for (; w.scaffolds < in.params.scaf_iterations && keep_going(); ++w.scaffolds) {
         const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
         if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
@@ -769,6 +787,10 @@ WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going,
         params.threads = threads;
         untangle(p, Y, params);
         X = Y.topRows(X.rows());
+        if (good) {
+            ++w.scaffolds;
+            break;
+        }
         const double e = untangle_energy(a.problem, X, params.lambda, 1e-8);
         const bool settled = energy - e <= 1e-4 * energy;
         energy = e;

@@ -292,6 +292,7 @@ constexpr double kBarrierEps = 1e-8;
 struct NewtonResult {
     double energy;
     int iterations;
+    bool done = false;  // UntangleParams::step_done said so
 };
 
 // Backtracking (Armijo) along d from x at energy e, halving the step up to `tries` times; the
@@ -394,11 +395,15 @@ NewtonResult newton_minimize(const Energy& energy, Hessian& hessian, Eigen::Vect
         x.swap(x_new);
         const double drop = r.energy - e_new;
         r.energy = e_new;
+        if (params.step_done && params.step_done(energy.X)) {  // energy.X holds x (the line search left it there)
+            ++r.iterations;
+            r.done = true;
+            break;
+        }
         // With every triangle positive (eps at the barrier) the energy says it all, and a step
         // that lowers it by under 1e-6 ends the run (measured: lion's repair 3.4-4.7 s -> 2.3-3.2 s,
         // mech-holes-shark 2.0-2.6 -> 1.5 s, README "Valid layouts" unchanged to 4 digits). Only
         // a fresh Newton step tells: one from an old factor may just be a poor direction.
-        // energy.X holds x now (the line search left it there).
         if (moved <= 1e-12 * length || (barrier && (fresh || params.stale_steps == 0) && drop <= 1e-6 * e_new) ||
             (!barrier && params.quiet_steps > 0 && quiet.settled(orientation(energy.p, energy.k, energy.X), drop, e_new))) {
             ++r.iterations;
@@ -455,7 +460,7 @@ UntangleResult untangle(const UntangleProblem& p, RowMatrix2d& X, const Untangle
         const NewtonResult inner = newton_minimize(energy, hessian, x, params.newton_iterations, length, params);
         r.inner_iterations += inner.iterations;
         energy.unpack(x);
-        if (params.done && params.done(X)) break;
+        if (inner.done || (params.done && params.done(X))) break;
         o = orientation(p, k, X);
         // Done once every triangle is positive and the energy has settled; given up when the
         // number of inverted triangles stops falling (the fixed rest leaves no room).

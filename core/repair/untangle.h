@@ -77,6 +77,9 @@ struct UntangleParams {
     // Asked with X (all rows) after each outer iteration; true ends the untangling there: the
     // caller's own test of success, e.g. a chart without faults while its scaffold still folds.
     std::function<bool(const RowMatrix2d&)> done;
+    // The same, asked after each Newton step: for a caller whose test is cheap and whose steps
+    // are not (SCAF's whole chart, which stops once it is as good as its input).
+    std::function<bool(const RowMatrix2d&)> step_done;
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
     // boundary crossings; the start must be accepted too.
     std::function<bool(const RowMatrix2d&)> admissible;
