@@ -305,15 +305,15 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
     EXPECT_NEAR(metrics["qc_mean"].get<double>(), j["stages"][5]["metrics"]["qc_mean"].get<double>(), 1e-9);
     EXPECT_EQ(metrics["flipped"], 0);
 
-    const CliResult plain = run_cli("param " + data_path("head.off") + " --repair --repair-from fixed-qh --no-polish --whole-chart settled --report " +
+    const CliResult plain = run_cli("param " + data_path("head.off") + " --repair --repair-from fixed-qh --no-polish --whole-chart input --report " +
                                     d + "/r2.json");
     ASSERT_EQ(plain.code, 0) << plain.err;
     const auto j2 = nlohmann::json::parse(read_text(d + "/r2.json"));
     EXPECT_EQ(j2["options"]["repair"]["from"], "fixed-qh");
     EXPECT_EQ(j2["options"]["repair"]["polish"], false);
     EXPECT_EQ(j["options"]["repair"]["polish"], true);
-    EXPECT_EQ(j2["options"]["repair"]["whole_chart"], "settled");
-    EXPECT_EQ(j["options"]["repair"]["whole_chart"], "input");
+    EXPECT_EQ(j2["options"]["repair"]["whole_chart"], "input");
+    EXPECT_EQ(j["options"]["repair"]["whole_chart"], "settled");
     EXPECT_EQ(j2["options"]["spacing"], "arc-length");
     EXPECT_EQ(j2["stages"][4]["state"], "skipped");
     EXPECT_GT(j2["stages"][3]["metrics"]["flipped"].get<int>(), 0);  // head's free holes collapse...
@@ -356,7 +356,7 @@ TEST(Cli, BeyondPaperUsageErrorsExit1) {
     for (const char* bad : {"--refine 0", "--refine x", "--refine 2 --refine-tol -1", "--refine 2 --refine-tol nan",
                             "--refine 2 --refine-from circle", "--refine-from free-qh", "--repair --repair-from repaired", "--no-polish",
                             "--repair-from fixed-qh", "--repair --repair-from refined", "--final repaired",
-                            "--final refined", "--spacing bogus", "--whole-chart settled", "--repair --whole-chart bogus", "--repair --no-fixed-qh --repair-from fixed-qh"}) {
+                            "--final refined", "--spacing bogus", "--whole-chart input", "--repair --whole-chart bogus", "--repair --no-fixed-qh --repair-from fixed-qh"}) {
         const CliResult r = run_cli("param " + mesh + " " + bad);
         EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
         EXPECT_FALSE(r.err.empty()) << bad;

@@ -497,7 +497,7 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
 // A region that would hold more than a quarter of the chart is not local any more: SCAF solves
 // the whole chart from a mean value embedding. pig's first region would hold 375 of 468 vertices;
 // SCAF must end valid, and below the input's area distortion, as it aims for the surface
-// everywhere (measured: 0.92 -> 0.88, qc 8.8 -> 2.1; it stops there: the test below).
+// everywhere (measured: 0.92 -> 0.77, qc 8.8 -> 2.2).
 TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     const RowMatrix2d UV = fixed_qh_map(pig);
@@ -539,16 +539,17 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     EXPECT_GT(repair_map(pig, UV, none).metrics.flipped, 0);
 }
 
-// SCAF stops once the whole chart is as good as its input was on the faces that were no fault
-// (WholeChartGoal::Input): no flipped or degenerate face, and qc_mean and area_log_abs_mean over
-// all faces at most the input's there. Settled goes on to SCAF's own end: more scaffolds and a
-// map less distorted still (measured on pig: area_log_abs_mean 0.90 -> 0.79 over all faces).
+// With WholeChartGoal::Input, SCAF stops once the whole chart is as good as its input was on
+// the faces that were no fault: no flipped or degenerate face, and qc_mean and area_log_abs_mean
+// over all faces at most the input's there. Settled (the default) goes on to SCAF's own end:
+// more scaffolds and a map less distorted still (measured on pig: area_log_abs_mean 0.90 ->
+// 0.79 over all faces).
 TEST(Repair, WholeChartStopsOnceAsGoodAsItsInput) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     const RowMatrix2d UV = fixed_qh_map(pig);
-    RepairParams settled;
-    settled.whole_chart_goal = WholeChartGoal::Settled;
-    const StageResult near = repair_map(pig, UV), full = repair_map(pig, UV, settled);
+    RepairParams input;
+    input.whole_chart_goal = WholeChartGoal::Input;
+    const StageResult near = repair_map(pig, UV, input), full = repair_map(pig, UV);
     expect_valid(near);
     expect_valid(full);
     std::map<std::string, double> v(near.values.begin(), near.values.end());

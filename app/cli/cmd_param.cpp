@@ -33,8 +33,8 @@ PipelineParams params_from(const Args& args) {
     p.repair_polish = !args.has("--no-polish");
     if (!p.repair_polish && !p.repair) throw UsageError("--no-polish goes with --repair");
     if (args.has("--whole-chart") && !p.repair) throw UsageError("--whole-chart goes with --repair");
-    p.repair_whole_chart = args.choice("--whole-chart", {"input", "settled"}) == "settled" ? WholeChartGoal::Settled
-                                                                                          : WholeChartGoal::Input;
+    p.repair_whole_chart = args.choice("--whole-chart", {"settled", "input"}) == "input" ? WholeChartGoal::Input
+                                                                                        : WholeChartGoal::Settled;
     if (args.has("--repair-from")) {
         if (!p.repair) throw UsageError("--repair-from goes with --repair");
         const std::string name = args.get("--repair-from");

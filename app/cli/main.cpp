@@ -19,14 +19,14 @@ commands:
              [--weights cotan|mean-value] [--tensor inverse|literal] [--no-fixed-qh]
              [--spacing arc-length|uniform|sqrt-length]
              [--refine N [--refine-from free-conformal|free-qh] [--refine-tol T]]
-             [--repair [--repair-from STAGE] [--no-polish] [--whole-chart input|settled]]
+             [--repair [--repair-from STAGE] [--no-polish] [--whole-chart settled|input]]
              [--texture-size N] [--checkers N] [--all-stages-uv] [--bake-heatmap qc|area]
              [--layout-png FILE.png] [--faces-csv FILE.csv]
       run the boundary-free pipeline and print the per-stage table;
       --refine adds N more local/global (ARAP) steps as stage 'refined', --repair removes flips
       and boundary overlaps as stage 'repaired' (from the last stage run), then lets the freed region
       aim for its 3D shape (--no-polish: only its input shape); a repair of the whole chart
-      stops once it is as good as its input (--whole-chart settled: where SCAF settles);
+      goes on until SCAF settles (--whole-chart input: stops once it is as good as its input);
       -o writes the last stage;
       -o also takes OUT.glb or OUT.gltf (textured with a checker, like OUT.obj's .mtl/.png)
   metrics UVMESH.obj|UVMESH.glb|UVMESH.gltf [--json]

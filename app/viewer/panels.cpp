@@ -108,9 +108,9 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
         changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
         changed |= ImGui::Combo("whole chart", &whole_chart, "until as good as input\0until settled\0");
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("When the trouble is not local, SCAF maps the whole chart: it stops once the\n"
-                              "chart is as good as the input was, or goes on until it settles (slower,\n"
-                              "often less distorted).");
+            ImGui::SetTooltip("When the trouble is not local, SCAF maps the whole chart: until it settles,\n"
+                              "or only until the chart is as good as the input was (sooner, but often\n"
+                              "more distorted).");
     }
     if (!changed) return;
     p.holes = Holes(holes);

@@ -38,7 +38,7 @@ struct PipelineParams {
     double refine_tolerance = 1e-3;
     bool repair = false;
     bool repair_polish = true;           // RepairParams::polish: the repaired region then aims for its 3D shape
-    WholeChartGoal repair_whole_chart = WholeChartGoal::Input;  // RepairParams::whole_chart_goal
+    WholeChartGoal repair_whole_chart = WholeChartGoal::Settled;  // RepairParams::whole_chart_goal
     std::optional<Stage> repair_from;    // default: the last stage before Repaired that runs
 
     // The stage whose map the repair takes.

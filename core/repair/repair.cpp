@@ -734,10 +734,10 @@ UntangleProblem with_scaffold(const UntangleProblem& chart, const Scaffold& sc, 
 
 // WholeChartGoal::Input: no flipped or degenerate face, and qc_mean and area_log_abs_mean over
 // all faces at most the input's over in.kept. Asked after every Newton step: lion reaches it
-// at the 16th of its first scaffold's 20 and needed a second scaffold to settle. The check
-// (one pass over the faces, 0.3 ms on elephant-with-holes' 4.5K) costs that solve, which never
-// reaches it (circle start, +8% qc at its end), about 5%. chart: the chart's rows, in either
-// orientation (no measure here sees it).
+// at the 16th of its first scaffold's 20 steps, where Settled takes two scaffolds more. Where
+// it is never reached (elephant-with-holes from the circle, +8% qc at SCAF's end) its checks,
+// one pass over the faces each (0.3 ms on its 4.5K), add 6%. chart: the chart's rows, in
+// either orientation (no measure here sees it).
 bool as_good_as_input(const Setup& in, const RowMatrix2d& chart) {
     const FaceDistortion fd = face_distortion(in.mesh.V, in.mesh.F, chart, in.mesh.F, Measure::NoAngles);
     if (std::find(fd.flipped.begin(), fd.flipped.end(), 1) != fd.flipped.end() ||

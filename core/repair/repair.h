@@ -40,8 +40,8 @@
 // takes barrier Newton steps that keep every triangle positive, so the chart stays injective.
 // Measured on README "Valid layouts": elephant-with-holes 14.9 s -> 1.1 s, lion 5.6 -> 3.5 s,
 // pig 0.44 -> 0.13 s, all valid and within 10% of the input's distortion. couplingdown had 4
-// crossings left after 45 s of rounds and is now valid in 1 s. It stops once the chart is as
-// good as its input was (WholeChartGoal::Input), or where SCAF itself would (Settled).
+// crossings left after 45 s of rounds and is now valid in 1 s. It stops where SCAF itself
+// would (WholeChartGoal::Settled), or sooner, once the chart is as good as its input was (Input).
 #include <functional>
 
 #include "core/param/stage_result.h"
@@ -52,11 +52,12 @@ namespace bfree {
 enum class WholeChartGoal {
     // Until the chart has no flipped or degenerate face and its qc_mean and area_log_abs_mean
     // over all faces are at most the input's over the faces that were no fault: a map as good
-    // as the input was where it was fine, and as near to it as SCAF's path allows. Measured
-    // (README "Valid layouts"): lion 0.35 -> 0.17-0.26 s, mech-holes-shark 0.19 -> 0.10 s.
+    // as the input was where it was fine, sooner. Measured (README "Valid layouts"): lion 0.31
+    // -> 0.19 s, mech-holes-shark 0.15 -> 0.10 s; their area_log_abs_mean on the unflipped
+    // faces 0.58 -> 0.70 and 0.55 -> 0.62 (input 0.70 both).
     Input,
     // Until a scaffold lowers the energy by under 1e-4 of it: SCAF's own end, the least
-    // distorted map it gives (lion's area_log_abs_mean on the unflipped faces 0.58, not 0.70).
+    // distorted map it gives.
     Settled,
 };
 
@@ -77,7 +78,7 @@ struct RepairParams {
     // stays within 1% of its input, where SCAF's map has qc_mean +27% (at 0.25 it went there).
     double moving_share = 0.5;
     int scaf_iterations = 100;  // scaffold rebuilds at most; 0: no whole-chart solve
-    WholeChartGoal whole_chart_goal = WholeChartGoal::Input;
+    WholeChartGoal whole_chart_goal = WholeChartGoal::Settled;
     // The polish's area term against its angle term (UntangleParams::lambda). Measured on README
     // "Valid layouts", unflipped faces' qc_mean / area_log_abs_mean against the input's:
     // elephant-with-holes +10.8% / +1.3% at 1, +9.2% / +5.7% at 0.9, +7.5% / +10.7% at 0.8;

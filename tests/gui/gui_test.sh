@@ -54,10 +54,10 @@ repair_pig)
 repair_settings)
     # The repair's settings from a script reach the pipeline (print shows them as the CLI's
     # report does), and a bad value is an error that names the choices, not the default run.
-    script "set repair on" "set repair-whole-chart settled" "set repair-polish off" "wait" "print" \
+    script "set repair on" "set repair-whole-chart input" "set repair-polish off" "wait" "print" \
            "set spacing bogus" "screenshot $out.png"
     if view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"; then exit 1; fi
-    grep -q '"polish":false,"whole_chart":"settled"' "$out.log"
+    grep -q '"polish":false,"whole_chart":"input"' "$out.log"
     grep -q "stage repaired done flipped 0" "$out.log"
     grep -q "error: script line 6 (set): set spacing arc-length|uniform|sqrt-length, got 'bogus'" "$out.log"
     test -s "$out.png" ;;
