@@ -42,6 +42,11 @@
 // pig 0.44 -> 0.13 s, all valid and within 10% of the input's distortion. couplingdown had 4
 // crossings left after 45 s of rounds and is now valid in 1 s. It stops where SCAF itself
 // would (WholeChartGoal::Settled), or sooner, once the chart is as good as its input was (Input).
+//
+// Files: setup.h (the input and the checks every part shares), region.h (a region's untangling
+// problem), rounds.h (the rounds and the polish), whole_chart.h (SCAF), repair.cpp (the two
+// attempts and the choice between maps); untangle.h, scaffold.h, embedding.h and
+// straighten_curls.h below them.
 #include <functional>
 
 #include "core/param/stage_result.h"

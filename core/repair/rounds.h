@@ -1,0 +1,92 @@
+#pragma once
+// The rounds of growing regions (repair.h) and the polish of a valid round. Internal to
+// core/repair.
+#include <atomic>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "core/repair/region.h"
+#include "core/repair/setup.h"
+
+namespace bfree::repair_detail {
+
+// An attempt's best map so far (or SCAF's, when that did better), and how it came about.
+struct Attempt {
+    int faults;
+    RowMatrix2d UV;  // in the input's orientation
+    StageDiagnostics diagnostics;  // its faults
+    int unknowns = 0;  // moving vertices of the round that gave UV (chart, fans, scaffold), or SCAF's
+    std::string log;
+    std::shared_ptr<const Augmented> round;  // the problem of the round that gave UV, at its end
+};
+
+// One attempt's rounds of growing regions (see repair.h), one round per call of next_round().
+// `sliver_targets`: UV slivers aim for their 3D shape.
+class Rounds {
+  public:
+    Rounds(const Setup& in, bool sliver_targets, Permission& permission)
+        : in_(in),
+          permission_(permission),
+          faults_{std::vector<char>(in.mesh.num_faces(), 0),
+                  sliver_targets ? in.sliver : std::vector<char>(in.mesh.num_faces(), 0),
+                  std::vector<char>(in.boundary.loops.size(), 0), false},
+          before_(fault_count(in.input)),
+          best_{before_, RowMatrix2d(), in.input, 0, "", nullptr},
+          start_(in.X0),
+          rings_(in.params.rings) {
+        add_faults(in.mesh, in.input, in.boundary, in.loop_of, faults_);
+        untangle_params_.keep_going = [this] { return !abandoned_ && permission_.keep_going(); };
+    }
+
+    // Threads for its untangling: 1 while the other attempt runs beside it.
+    void set_threads(int threads) { untangle_params_.threads = threads; }
+
+    // Ends the running round early (from another thread); its outcome no longer matters.
+    void abandon_round() { abandoned_ = true; }
+
+    bool finished() const { return finished_ || abandoned_ || best_.faults == 0 || round_ >= in_.params.max_rounds; }
+    int faults() const { return best_.faults; }          // of the best map so far
+    int last_faults() const { return last_faults_; }     // the last round's, which may be worse
+    Attempt result() const {
+        Attempt a = best_;
+        a.log = log_.str();
+        return a;
+    }
+
+    void next_round();
+
+  private:
+    // Places a's free chart part by Tutte's embedding. The scaffold keeps its outward strips
+    // while part of the chart is fixed (Tutte would drag it across the fixed part); with the
+    // whole chart free only the circle is fixed, and Tutte's theorem makes the start valid.
+    // False when the start is hopeless (hopeless_start) and a whole-chart solve may follow.
+    bool tutte_start(Augmented& a) const;
+
+    const Setup& in_;
+    Permission& permission_;
+    Faults faults_;
+    int before_;
+    Attempt best_;
+    RowMatrix2d start_;  // the best map so far, counter-clockwise
+    UntangleParams untangle_params_;
+    int round_ = 0, rounds_without_gain_ = 0, rings_, last_faults_ = 0;
+    bool finished_ = false;
+    std::atomic<bool> abandoned_{false};
+    std::ostringstream log_;
+};
+
+// After a valid round (see repair.h, "polish"): the round's own problem once more, from its end,
+// where chart and hole fans are all positive, but now every chart face with a free vertex aims
+// for its 3D shape at the chart's global scale. Started valid, f_eps is a barrier (eps tiny), so
+// no face flips; a step must also leave the boundary loops without crossings, which is what the
+// round's scaffold was for, so it is left out (measured on man: polish 0.48 s -> 0.05 s, qc
+// 1.2777 -> 1.2783, area 0.3084 -> 0.3080). Returns the map in the input's orientation with its
+// (empty) faults, or no map when it is not valid after all.
+struct Polished {
+    RowMatrix2d UV;  // no rows: not valid
+    StageDiagnostics faults;
+};
+Polished polish(const Setup& in, const Augmented& round, Permission& permission);
+
+}  // namespace bfree::repair_detail
