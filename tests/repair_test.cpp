@@ -561,7 +561,10 @@ TEST(Repair, WholeChartStopsOnceAsGoodAsItsInput) {
     auto scaffolds = [](const StageResult& r) {
         const std::string& note = r.diagnostics.notes.back();
         const size_t at = note.find(" scaffolds, ");
-        EXPECT_NE(at, std::string::npos) << note;
+        if (at == std::string::npos) {
+            ADD_FAILURE() << "no scaffold count in: " << note;
+            return -1;
+        }
         return std::stoi(note.substr(note.rfind(' ', at - 1) + 1));
     };
     EXPECT_LT(scaffolds(near), scaffolds(full));
@@ -850,6 +853,11 @@ TEST(PipelineBeyondPaper, OffByDefaultAndStaleOnlyWhereChanged) {
     ASSERT_TRUE(p.run_all());
     EXPECT_EQ(params.repair_source(), Stage::Refined);
     EXPECT_EQ(p.record(Stage::Repaired).result.UV, p.record(Stage::Refined).result.UV);
+    params.repair_whole_chart = WholeChartGoal::Input;
+    p.set_params(params);
+    EXPECT_EQ(p.record(Stage::Refined).state, StageState::Done);
+    EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);
+    ASSERT_TRUE(p.run_all());
     params.spacing = Spacing::Uniform;
     p.set_params(params);
     EXPECT_EQ(p.record(Stage::Circle).state, StageState::Stale);

@@ -9,7 +9,7 @@ const char* spacing_name(Spacing s) {
     return s == Spacing::ArcLength ? "arc-length" : s == Spacing::Uniform ? "uniform" : "sqrt-length";
 }
 
-const char* whole_chart_goal_name(WholeChartGoal g) { return g == WholeChartGoal::Input ? "input" : "settled"; }
+const char* whole_chart_goal_name(WholeChartGoal g) { return g == WholeChartGoal::Settled ? "settled" : "input"; }
 
 nlohmann::json to_json(const MeshReport& r) {
     nlohmann::json loops = nlohmann::json::array();

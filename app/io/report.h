@@ -5,6 +5,7 @@
 #include "core/mesh/validate.h"
 #include "core/metrics/distortion.h"
 #include "core/pipeline/pipeline.h"
+#include "core/repair/repair.h"
 
 namespace bfree {
 

@@ -11,9 +11,17 @@ namespace {
 constexpr int kSettleFrames = 2;  // ImGui sizes auto-resized windows one frame late
 constexpr std::chrono::seconds kWaitLimit(40);  // waitpicks / waitdone give up after this
 
+// The whole word as an integer: "3x" is an error, not 3.
+int integer(const std::string& word) {
+    size_t used = 0;
+    const int v = std::stoi(word, &used);
+    if (used != word.size()) throw std::invalid_argument("not an integer: '" + word + "'");
+    return v;
+}
+
 int number(const ScriptCommand& c, size_t i) {
     if (i >= c.words.size()) throw std::invalid_argument("missing argument");
-    return std::stoi(c.words[i]);
+    return integer(c.words[i]);
 }
 
 bool on_off(const ScriptCommand& c) {
@@ -215,12 +223,12 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else if (key == "tensor") p.tensor = Tensor(one_of(key, v, {"inverse", "literal"}));
         else if (key == "fixed-qh") p.fixed_qh = one_of(key, v, off_on);
         else if (key == "spacing") p.spacing = Spacing(one_of(key, v, {"arc-length", "uniform", "sqrt-length"}));
-        else if (key == "refine") p.refine_iterations = std::stoi(v);
+        else if (key == "refine") p.refine_iterations = integer(v);
         else if (key == "refine-from")
             p.refine_from = one_of(key, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
         else if (key == "repair") p.repair = one_of(key, v, off_on);
         else if (key == "repair-polish") p.repair_polish = one_of(key, v, off_on);
-        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(key, v, {"input", "settled"}));
+        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(key, v, {"settled", "input"}));
         else
             throw std::invalid_argument(
                 "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-polish|repair-whole-chart VALUE");

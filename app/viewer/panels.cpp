@@ -106,7 +106,7 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     int whole_chart = int(p.repair_whole_chart);
     if (p.repair) {
         changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
-        changed |= ImGui::Combo("whole chart", &whole_chart, "until as good as input\0until settled\0");
+        changed |= ImGui::Combo("whole chart", &whole_chart, "until settled\0until as good as input\0");
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("When the trouble is not local, SCAF maps the whole chart: until it settles,\n"
                               "or only until the chart is as good as the input was (sooner, but often\n"

@@ -18,12 +18,18 @@ double corner_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
 
-// Singular values of a 2x2 matrix, closed form of METRICS.md. sqrt, not std::hypot: hypot's
-// guard against overflow (entries past 1e150) was a sixth of a repair check's time.
+// |(x, y)|: sqrt of the sum of squares, and std::hypot only where that would overflow or
+// underflow (entries beyond 1e150 or below 1e-150). hypot's guard on every face had made the
+// repair's quick check of lion's 15K faces take 1.93 ms instead of 1.23.
+double norm2(double x, double y) {
+    const double q = x * x + y * y;
+    return q > 1e-300 && q < 1e300 ? std::sqrt(q) : std::hypot(x, y);
+}
+
+// Singular values of a 2x2 matrix, closed form of METRICS.md.
 void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
     const double a = J(0, 0), b = J(0, 1), c = J(1, 0), d = J(1, 1);
-    const double cq = std::sqrt((a + d) * (a + d) + (c - b) * (c - b)) / 2.0,
-                 aq = std::sqrt((a - d) * (a - d) + (c + b) * (c + b)) / 2.0;
+    const double cq = norm2(a + d, c - b) / 2.0, aq = norm2(a - d, c + b) / 2.0;
     s1 = cq + aq;
     s2 = std::abs(cq - aq);
 }

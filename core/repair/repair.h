@@ -55,15 +55,15 @@ namespace bfree {
 
 // How far SCAF's whole-chart solve goes.
 enum class WholeChartGoal {
-    // Until the chart has no flipped or degenerate face and its qc_mean and area_log_abs_mean
-    // over all faces are at most the input's over the faces that were no fault: a map as good
-    // as the input was where it was fine, sooner. Measured (README "Valid layouts"): lion 0.31
-    // -> 0.19 s, mech-holes-shark 0.15 -> 0.10 s; their area_log_abs_mean on the unflipped
-    // faces 0.58 -> 0.70 and 0.55 -> 0.62 (input 0.70 both).
-    Input,
     // Until a scaffold lowers the energy by under 1e-4 of it: SCAF's own end, the least
     // distorted map it gives.
     Settled,
+    // Until the chart has no flipped or degenerate face and its qc_mean and area_log_abs_mean
+    // over all faces are at most the input's over the faces that were neither flipped nor
+    // degenerate: a map as good as the input was where it was fine, sooner. Measured (README
+    // "Valid layouts", 5 runs each): lion's repair 0.43 -> 0.24 s, mech-holes-shark's 0.22 ->
+    // 0.15 s; their area_log_abs_mean on those faces 0.58 -> 0.70 and 0.55 -> 0.62 (input 0.70).
+    Input,
 };
 
 struct RepairParams {

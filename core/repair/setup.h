@@ -48,9 +48,9 @@ Check check(const Setup& in, const RowMatrix2d& UV);
 // Why a map with fewer faults is still no gain: it blows the other faces up (empty when it does
 // not); s: its Check::kept. Measured: anchor, valid but one arm at area_log_abs_mean 4.07
 // where the input had 0.22; femur cut with --landmarks 2, 191 -> 148 faults left but qc_mean
-// 1.74 -> 4.4e6. qc counts only
-// for a map that is final (`with_qc`): a round's slivers are the next round's to mend (man's
-// first round ends at qc_mean 26, and rejecting it made the repair 1.0 s -> 4.0 s).
+// 1.74 -> 4.4e6. qc counts only for a map that is final (`with_qc`): a round's slivers are the
+// next round's to mend (man's first round ends at qc_mean 26, and rejecting it made the repair
+// 1.0 s -> 4.0 s).
 std::string blown_up(const Setup& in, const DistortionSummary& s, bool with_qc);
 
 // "0.123 s" for the log.

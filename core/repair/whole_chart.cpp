@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/metrics/boundary_intersections.h"
 #include "core/repair/embedding.h"
 #include "core/repair/region.h"
 #include "core/repair/scaffold.h"
@@ -158,9 +157,10 @@ WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going,
         // f_eps at eps tiny is finite for a slightly inverted triangle, so a long step could
         // pass one through another; all positive with the square fixed is injective, however
         // the step got there.
-        params.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
-        params.threads = threads;
-        untangle(p, Y, params);
+        UntangleParams run = params;  // its test holds this scaffold's problem
+        run.admissible = [&p](const RowMatrix2d& Z) { return jacobian_determinants(p, Z).minCoeff() > 0; };
+        run.threads = threads;
+        untangle(p, Y, run);
         X = Y.topRows(X.rows());
         if (good) {
             ++w.scaffolds;
