@@ -83,7 +83,7 @@ struct RepairParams {
     // stays within 1% of its input, where SCAF's map has qc_mean +27% (at 0.25 it went there).
     double moving_share = 0.5;
     int scaf_iterations = 100;  // scaffold rebuilds at most; 0: no whole-chart solve
-    WholeChartGoal whole_chart_goal = WholeChartGoal::Settled;
+    WholeChartGoal whole_chart_goal = WholeChartGoal::Settled;  // how far SCAF goes (above)
     // The polish's area term against its angle term (UntangleParams::lambda). Measured on README
     // "Valid layouts", unflipped faces' qc_mean / area_log_abs_mean against the input's:
     // elephant-with-holes +10.8% / +1.3% at 1, +9.2% / +5.7% at 0.9, +7.5% / +10.7% at 0.8;
