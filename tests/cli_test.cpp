@@ -321,12 +321,21 @@ TEST(Cli, RefineRepairAndSpacingRoundTrip) {
 }
 
 // A repair that fell short still writes its map (exit 0) but says so on stderr and in the report
-// (femur: SCAF starts squeezed to det J 1e-21 and leaves 1 of its 160 faults, and the faces that
-// needed no repair more distorted: two warnings; README "Valid layouts").
+// (femur's fixed-qh, asked for by name: SCAF starts squeezed to det J 1e-21 and leaves 1 of its
+// 160 faults, and the faces that needed no repair more distorted: two warnings; README "Valid
+// layouts"). By default the repair then takes an earlier stage's map, and the report names it.
 TEST(Cli, RepairShortfallIsAWarning) {
     const std::string d = temp_dir();
-    const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d + "/f.obj --report " +
-                                d + "/f.json");
+    const CliResult fallback = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d +
+                                       "/g.obj --report " + d + "/g.json");
+    ASSERT_EQ(fallback.code, 0) << fallback.err;
+    EXPECT_NE(fallback.err.find("repaired: repaired free-conformal's map instead"), std::string::npos) << fallback.err;
+    const auto g = nlohmann::json::parse(read_text(d + "/g.json"));
+    EXPECT_EQ(g["stages"][5]["from"], "free-conformal");
+    EXPECT_EQ(g["options"]["repair"]["from"], "fixed-qh");
+    EXPECT_EQ(g["stages"][5]["metrics"]["flipped"], 0);
+    const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair --repair-from fixed-qh -o " +
+                                d + "/f.obj --report " + d + "/f.json");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("bfree: warning: " + data_path("femur.off") + ": repaired: repair incomplete: "),
               std::string::npos)

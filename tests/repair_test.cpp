@@ -874,3 +874,47 @@ TEST(PipelineBeyondPaper, RepairFromASkippedStageFailsWithItsName) {
     EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Failed);
     EXPECT_NE(p.record(Stage::Repaired).error.find("fixed-qh"), std::string::npos) << p.record(Stage::Repaired).error;
 }
+
+// femur, cut by --auto-cut: fixed-qh squeezes the shaft (det J 1e-21 in SCAF's start) and its
+// repair leaves a fault; by default the Pipeline then repairs the earlier stages' maps, nearest
+// first, and takes free-conformal's (free-qh's ends valid but its other faces more distorted),
+// saying so. Asked for by name, the source is kept, faults and all.
+TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    const Mesh femur = cut_along_edges(closed, auto_cut(closed).edges).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(femur, params);
+    ASSERT_TRUE(p.run_all());
+    const StageRecord& rec = p.record(Stage::Repaired);
+    ASSERT_TRUE(rec.source.has_value());
+    EXPECT_EQ(*rec.source, Stage::FreeConformal);
+    expect_valid(rec.result);
+    ASSERT_FALSE(rec.result.diagnostics.warnings.empty());
+    const std::string& w = rec.result.diagnostics.warnings.front();
+    EXPECT_NE(w.find("repaired free-conformal's map instead: fixed-qh's repair left "), std::string::npos) << w;
+    EXPECT_NE(w.find("free-qh's made its other faces more distorted"), std::string::npos) << w;
+    std::map<std::string, double> v(rec.result.values.begin(), rec.result.values.end());
+    EXPECT_LE(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LE(v.at("unflipped_qc_mean_after"), 1.1 * v.at("unflipped_qc_mean_before"));
+    // The fallback's before-values are free-conformal's own faces.
+    EXPECT_NEAR(v.at("faults_before"), double(fault_count(p.record(Stage::FreeConformal).result.diagnostics)), 0.0);
+
+    params.repair_from = Stage::FixedQH;
+    p.set_params(params);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(*p.record(Stage::Repaired).source, Stage::FixedQH);
+    EXPECT_GT(fault_count(p.record(Stage::Repaired).result.diagnostics), 0);
+}
+
+// A repair that succeeds from its default source is not repeated from another.
+TEST(PipelineBeyondPaper, ValidRepairKeepsItsDefaultSource) {
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(read_mesh(test::data_path("head.off")).mesh, params);
+    ASSERT_TRUE(p.run_all());
+    EXPECT_EQ(*p.record(Stage::Repaired).source, Stage::FixedQH);
+    expect_valid(p.record(Stage::Repaired).result);
+    for (const std::string& w : p.record(Stage::Repaired).result.diagnostics.warnings)
+        EXPECT_EQ(w.find("instead"), std::string::npos) << w;
+}

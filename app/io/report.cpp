@@ -68,6 +68,7 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
     if (rec.state != StageState::Done) return j;
     const StageResult& r = rec.result;
     j["seconds"] = r.seconds;
+    if (rec.source) j["from"] = stage_name(*rec.source);
     j["solve"] = {{"method", r.solve.method},
                   {"unknowns", r.solve.unknowns},
                   {"residual", r.solve.residual},

@@ -31,6 +31,12 @@ struct StageResult {
     std::vector<std::pair<std::string, double>> values;
 };
 
+// Flipped and degenerate faces and boundary crossings: what makes a map no valid layout (and
+// what the repair removes).
+inline int fault_count(const StageDiagnostics& d) {
+    return int(d.flipped_faces.size() + d.degenerate_faces.size() + d.boundary_crossings.size());
+}
+
 // Flips, degenerate faces and boundary crossings of UV on mesh; `summary`, when given, receives
 // the METRICS.md summary from the same per-face pass.
 StageDiagnostics diagnose(const Mesh& mesh, const RowMatrix2d& UV, DistortionSummary* summary = nullptr);

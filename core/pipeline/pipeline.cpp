@@ -64,6 +64,7 @@ struct Pipeline::Impl {
     std::unique_ptr<DiskGeometry> geometry, filled_geometry;
     double geometry_seconds = 0.0;  // building them, not yet counted in a stage's time
     bool cancelled = false;
+    Stage repaired_from = Stage::FixedQH;  // set by repair_stage()
 
     // Stages 0-2 see the filled mesh; stage 3 and those beyond the paper the real one.
     bool on_work_mesh(Stage s) const { return filled && int(s) < int(Stage::FixedQH); }
@@ -140,11 +141,68 @@ struct Pipeline::Impl {
                 check_source(s, params.refine_from);
                 return refine_arap(disk(s), original_uv(params.refine_from),
                                    RefineParams{params.refine_iterations, params.refine_tolerance}, cache.get());
-            case Stage::Repaired:
-                check_source(s, params.repair_source());
-                return repair_map(mesh, original_uv(params.repair_source()), repair_params());
+            case Stage::Repaired: return repair_stage();
         }
         throw InvalidInputError("Pipeline: unknown stage");
+    }
+
+    // The repair of the source stage's map. When that source is the default one (not asked for)
+    // and its repair leaves faults, the earlier stages' maps are repaired in turn, nearest first:
+    // the first valid one that kept its other faces within 10% is taken (else the first valid
+    // one), with a warning that names it; all share one time limit. Measured: femur's fixed-qh
+    // squeezes the shaft to det J 1e-21 (as stage 0 does), where SCAF's Newton steps cannot
+    // move, and 1 of 160 faults stays; free-qh's repair starts SCAF as squeezed and ends valid
+    // at area +133%; free-conformal's map is not squeezed and is valid after one local round.
+    StageResult repair_stage() {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Stage asked = params.repair_source();
+        check_source(Stage::Repaired, asked);
+        repaired_from = asked;
+        StageResult first = repair_map(mesh, original_uv(asked), repair_params());
+        if (params.repair_from || fault_count(first.diagnostics) == 0) return first;
+        std::optional<StageResult> valid;
+        std::string tried = std::string(stage_name(asked)) + "'s repair left " + faults_text(first);
+        for (int k = int(asked) - 1; k >= 0 && !(valid && kept_the_rest(*valid)); --k) {
+            RepairParams rp = repair_params();
+            rp.max_seconds -= seconds_since(t0);
+            if (rp.max_seconds <= 0.0) break;
+            if (records[k].state != StageState::Done) continue;
+            StageResult r = repair_map(mesh, original_uv(Stage(k)), rp);
+            const bool better = fault_count(r.diagnostics) == 0 && (!valid || kept_the_rest(r));
+            if (!better || !kept_the_rest(r))
+                tried += std::string("; ") + stage_name(Stage(k)) + "'s " +
+                         (fault_count(r.diagnostics) > 0 ? "left " + faults_text(r) : "made its other faces more distorted");
+            if (better) {
+                valid = std::move(r);
+                repaired_from = Stage(k);
+            }
+        }
+        StageResult& r = valid ? *valid : first;
+        if (valid)
+            r.diagnostics.warnings.insert(r.diagnostics.warnings.begin(),
+                                          "repaired " + std::string(stage_name(repaired_from)) + "'s map instead: " + tried);
+        else
+            r.diagnostics.notes.push_back("repair: no earlier stage's map did better: " + tried);
+        if (!valid) repaired_from = asked;
+        r.seconds = seconds_since(t0);
+        return std::move(r);
+    }
+
+    static std::string faults_text(const StageResult& r) {
+        const int n = fault_count(r.diagnostics);
+        return std::to_string(n) + (n == 1 ? " fault" : " faults");
+    }
+
+    // The bar for a repair: the faces that needed none within 10% of their input's
+    // qc_mean and area_log_abs_mean (repair_map's values).
+    static bool kept_the_rest(const StageResult& r) {
+        auto value = [&](const std::string& name) {
+            for (const auto& [n, v] : r.values)
+                if (n == name) return v;
+            return 0.0;
+        };
+        return value("unflipped_qc_mean_after") <= 1.1 * value("unflipped_qc_mean_before") &&
+               value("unflipped_area_log_abs_mean_after") <= 1.1 * value("unflipped_area_log_abs_mean_before");
     }
 
     void record_result(Stage s, StageResult result) {
@@ -159,6 +217,7 @@ struct Pipeline::Impl {
             result.diagnostics.warnings = notes.warnings;
         }
         rec.metrics = result.metrics;
+        rec.source = s == Stage::Repaired ? std::optional<Stage>(repaired_from) : std::nullopt;
         rec.result = std::move(result);
         rec.state = StageState::Done;
     }
@@ -190,7 +249,7 @@ void Pipeline::set_params(const PipelineParams& p) {
     else if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
              p.refine_tolerance != old.refine_tolerance)
         first = 4;
-    else if (p.repair != old.repair || p.repair_source() != old.repair_source() || p.repair_polish != old.repair_polish ||
+    else if (p.repair != old.repair || p.repair_from != old.repair_from || p.repair_polish != old.repair_polish ||
              p.repair_whole_chart != old.repair_whole_chart)
         first = 5;
     impl_->params = p;

@@ -8,10 +8,6 @@
 
 namespace bfree::repair_detail {
 
-int fault_count(const StageDiagnostics& d) {
-    return int(d.flipped_faces.size() + d.degenerate_faces.size() + d.boundary_crossings.size());
-}
-
 DistortionSummary summary_on(FaceDistortion fd, const std::vector<char>& mask) {
     for (size_t f = 0; f < mask.size(); ++f)
         if (!mask[f]) fd.degenerate[f] = 1;

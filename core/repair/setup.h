@@ -13,9 +13,6 @@
 
 namespace bfree::repair_detail {
 
-// Flipped and degenerate faces and boundary crossings: what the repair removes.
-int fault_count(const StageDiagnostics& d);
-
 // METRICS.md summary of fd over the faces with mask = 1 only (the others count as degenerate,
 // which summarize() leaves out of every mean).
 DistortionSummary summary_on(FaceDistortion fd, const std::vector<char>& mask);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Before/after table of the foldover repair (issue 7, README "Valid layouts") on real meshes
 # from Debian's libcgal-demo: closed and higher-genus meshes are cut with --auto-cut, disks with
-# holes are taken as they are. "before" is the stage the repair starts from (fixed-qh).
+# holes are taken as they are. "before" is the stage the repair starts from (fixed-qh; an earlier
+# one, named beside the mesh, where fixed-qh's repair left faults).
 #   apt-get install libcgal-demo && mkdir -p /tmp/cgal && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal
 #   tests/bench/repair_table.sh build/app/bfree /tmp/cgal/data/meshes [extra bfree options]
 # MESHES="pig lion" limits the table to those meshes.
@@ -28,7 +29,8 @@ for m in "${meshes[@]}"; do
 import json, sys
 j = json.load(open(sys.argv[1]))
 st = {s["name"]: s for s in j["stages"]}
-src, rep = st[j["options"]["repair"]["from"]], st["repaired"]
+rep = st["repaired"]
+src = st[rep.get("from", j["options"]["repair"]["from"])]  # an earlier stage where the default source could not be repaired
 v = rep.get("values", {})
 pipe = sum(s.get("seconds", 0) for s in j["stages"] if s["name"] in ("circle", "free-conformal", "free-qh", "fixed-qh"))
 free = rep["solve"]["unknowns"]
@@ -37,7 +39,8 @@ if "unflipped_qc_mean_before" not in v:  # nothing to repair: the map came back 
     v = {"unflipped_qc_mean_before": src["metrics"]["qc_mean"], "unflipped_qc_mean_after": rep["metrics"]["qc_mean"],
          "unflipped_area_log_abs_mean_before": src["metrics"]["area_log_abs_mean"],
          "unflipped_area_log_abs_mean_after": rep["metrics"]["area_log_abs_mean"]}
-print(f"| {sys.argv[2]} | {j['mesh']['faces']} | {sys.argv[3]} | {src['metrics']['flipped']} → {rep['metrics']['flipped']} | "
+name = sys.argv[2] + ("" if src["name"] == j["options"]["repair"]["from"] else f" (from {src['name']})")
+print(f"| {name} | {j['mesh']['faces']} | {sys.argv[3]} | {src['metrics']['flipped']} → {rep['metrics']['flipped']} | "
       f"{src['metrics']['boundary_self_intersections']} → {rep['metrics']['boundary_self_intersections']} | "
       f"{g('unflipped_qc_mean_before'):.4f} → {g('unflipped_qc_mean_after'):.4f} | "
       f"{g('unflipped_area_log_abs_mean_before'):.4f} → {g('unflipped_area_log_abs_mean_after'):.4f} | "
