@@ -64,7 +64,7 @@ struct Pipeline::Impl {
     std::unique_ptr<DiskGeometry> geometry, filled_geometry;
     double geometry_seconds = 0.0;  // building them, not yet counted in a stage's time
     bool cancelled = false;
-    Stage repaired_from = Stage::FixedQH;  // set by repair_stage()
+    Stage repaired_from = Stage::FixedQH;  // the stage repair_stage() last repaired, for record_result()
 
     // Stages 0-2 see the filled mesh; stage 3 and those beyond the paper the real one.
     bool on_work_mesh(Stage s) const { return filled && int(s) < int(Stage::FixedQH); }
@@ -160,32 +160,42 @@ struct Pipeline::Impl {
         repaired_from = asked;
         StageResult first = repair_map(mesh, original_uv(asked), repair_params());
         if (params.repair_from || fault_count(first.diagnostics) == 0) return first;
-        std::optional<StageResult> valid;
         std::string tried = std::string(stage_name(asked)) + "'s repair left " + faults_text(first);
-        for (int k = int(asked) - 1; k >= 0 && !(valid && kept_the_rest(*valid)); --k) {
+        std::optional<StageResult> taken = repair_earlier_stage(asked, t0, tried);
+        if (taken)
+            taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(),
+                                               "repaired " + std::string(stage_name(repaired_from)) + "'s map instead: " + tried);
+        else
+            first.diagnostics.notes.push_back("repair: no earlier stage's map did better: " + tried);
+        StageResult& r = taken ? *taken : first;
+        r.seconds = seconds_since(t0);
+        return std::move(r);
+    }
+
+    // repair_stage()'s tries, nearest first: the first valid repair that kept the rest, else the
+    // first valid one (repaired_from set to its stage), else none. `tried` gets the others.
+    std::optional<StageResult> repair_earlier_stage(Stage asked, std::chrono::steady_clock::time_point t0,
+                                                    std::string& tried) {
+        std::optional<StageResult> valid;
+        for (int k = int(asked) - 1; k >= 0; --k) {
             RepairParams rp = repair_params();
-            rp.max_seconds -= seconds_since(t0);
+            rp.max_seconds -= seconds_since(t0);  // one time limit for all the tries
             if (rp.max_seconds <= 0.0) break;
             if (records[k].state != StageState::Done) continue;
             StageResult r = repair_map(mesh, original_uv(Stage(k)), rp);
-            const bool better = fault_count(r.diagnostics) == 0 && (!valid || kept_the_rest(r));
-            if (!better || !kept_the_rest(r))
-                tried += std::string("; ") + stage_name(Stage(k)) + "'s " +
-                         (fault_count(r.diagnostics) > 0 ? "left " + faults_text(r) : "made its other faces more distorted");
-            if (better) {
-                valid = std::move(r);
+            const bool is_valid = fault_count(r.diagnostics) == 0;
+            if (is_valid && kept_the_rest(r)) {
                 repaired_from = Stage(k);
+                return r;
+            }
+            tried += std::string("; ") + stage_name(Stage(k)) + "'s " +
+                     (is_valid ? "made its other faces more distorted" : "left " + faults_text(r));
+            if (is_valid && !valid) {
+                repaired_from = Stage(k);
+                valid = std::move(r);
             }
         }
-        StageResult& r = valid ? *valid : first;
-        if (valid)
-            r.diagnostics.warnings.insert(r.diagnostics.warnings.begin(),
-                                          "repaired " + std::string(stage_name(repaired_from)) + "'s map instead: " + tried);
-        else
-            r.diagnostics.notes.push_back("repair: no earlier stage's map did better: " + tried);
-        if (!valid) repaired_from = asked;
-        r.seconds = seconds_since(t0);
-        return std::move(r);
+        return valid;
     }
 
     static std::string faults_text(const StageResult& r) {
