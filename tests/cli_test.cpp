@@ -333,6 +333,7 @@ TEST(Cli, RepairShortfallIsAWarning) {
     const auto g = nlohmann::json::parse(read_text(d + "/g.json"));
     EXPECT_EQ(g["stages"][5]["from"], "free-conformal");
     EXPECT_EQ(g["options"]["repair"]["from"], "fixed-qh");
+    EXPECT_EQ(g["options"]["repair"]["fallback"], true);
     EXPECT_EQ(g["stages"][5]["metrics"]["flipped"], 0);
     const CliResult r = run_cli("param " + data_path("femur.off") + " --auto-cut --repair --repair-from fixed-qh -o " +
                                 d + "/f.obj --report " + d + "/f.json");
@@ -341,6 +342,8 @@ TEST(Cli, RepairShortfallIsAWarning) {
               std::string::npos)
         << r.err;
     const auto j = nlohmann::json::parse(read_text(d + "/f.json"));
+    EXPECT_EQ(j["options"]["repair"]["fallback"], false);  // named: kept, faults and all
+    EXPECT_EQ(j["stages"][5]["from"], "fixed-qh");
     std::string warnings;
     for (const auto& diag : j["stages"][5]["diagnostics"])
         if (diag["kind"] == "warning") warnings += diag["message"].get<std::string>() + "\n";

@@ -56,7 +56,9 @@ nlohmann::json to_json(const PipelineParams& p) {
             {"refine", {{"iterations", p.refine_iterations},
                         {"from", stage_name(p.refine_from)},
                         {"tolerance", p.refine_tolerance}}},
-            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())}, {"polish", p.repair_polish},
+            {"repair", p.repair ? nlohmann::json{{"from", stage_name(p.repair_source())},
+                                                  {"fallback", !p.repair_from.has_value()},  // earlier stages if it fails
+                                                  {"polish", p.repair_polish},
                                                               {"whole_chart", whole_chart_goal_name(p.repair_whole_chart)}}
                               : nlohmann::json(false)}};
 }

@@ -229,9 +229,14 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else if (key == "repair") p.repair = one_of(key, v, off_on);
         else if (key == "repair-polish") p.repair_polish = one_of(key, v, off_on);
         else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(key, v, {"settled", "input"}));
+        else if (key == "repair-from") {
+            const int k = one_of(key, v, {"auto", "circle", "free-conformal", "free-qh", "fixed-qh", "refined"});
+            p.repair_from = k == 0 ? std::nullopt : std::optional<Stage>(Stage(k - 1));
+        }
         else
             throw std::invalid_argument(
-                "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-polish|repair-whole-chart VALUE");
+                "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-from|repair-polish|"
+                "repair-whole-chart VALUE");
         Action a = make_action(T::SetParams);
         a.params = p;
         actions.push_back(a);

@@ -72,6 +72,34 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Combo("##target", &target, targets, 1 + view.pane_count)) view.screenshot_pane = target - 1;
 }
 
+// The repair's source: by default the last stage, and where its repair leaves faults an earlier
+// one (the Pipeline's fallback); or a stage by name. Stages that will not run are greyed out.
+bool repair_source_combo(PipelineParams& p) {
+    const std::string shown = p.repair_from ? stage_name(*p.repair_from)
+                                            : std::string("last stage: ") + stage_name(p.repair_source());
+    bool changed = false;
+    if (ImGui::BeginCombo("repair from", shown.c_str())) {
+        if (ImGui::Selectable("last stage (an earlier one if it fails)", !p.repair_from)) {
+            changed = p.repair_from.has_value();
+            p.repair_from.reset();
+        }
+        for (int k = 0; k < int(Stage::Repaired); ++k) {
+            const Stage s = Stage(k);
+            const bool runs = (s != Stage::FixedQH || p.fixed_qh) && (s != Stage::Refined || p.refine_iterations > 0);
+            if (ImGui::Selectable(stage_name(s), p.repair_from == s, runs ? 0 : ImGuiSelectableFlags_Disabled) &&
+                p.repair_from != s) {
+                p.repair_from = s;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The map the repair starts from. By default the last stage's, and where its repair\n"
+                          "leaves faults the earlier stages' in turn (a warning names the one taken).");
+    return changed;
+}
+
 void params_controls(const PanelContext& ctx, Actions& actions) {
     PipelineParams p = ctx.doc ? ctx.doc->params : PipelineParams{};
     bool changed = false;
@@ -105,6 +133,7 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     changed |= ImGui::Checkbox("repair flips and overlaps", &p.repair);
     int whole_chart = int(p.repair_whole_chart);
     if (p.repair) {
+        changed |= repair_source_combo(p);
         changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
         changed |= ImGui::Combo("whole chart", &whole_chart, "until settled\0until as good as input\0");
         if (ImGui::IsItemHovered())

@@ -54,13 +54,13 @@ repair_pig)
 repair_settings)
     # The repair's settings from a script reach the pipeline (print shows them as the CLI's
     # report does), and a bad value is an error that names the choices, not the default run.
-    script "set repair on" "set repair-whole-chart input" "set repair-polish off" "wait" "print" \
-           "set spacing bogus" "set refine 3x" "print" "screenshot $out.png"
+    script "set repair on" "set repair-whole-chart input" "set repair-polish off" "set repair-from free-qh" "wait" \
+           "print" "set spacing bogus" "set refine 3x" "print" "screenshot $out.png"
     if view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"; then exit 1; fi
-    grep -q '"polish":false,"whole_chart":"input"' "$out.log"
+    grep -q '"repair":{"fallback":false,"from":"free-qh","polish":false,"whole_chart":"input"}' "$out.log"
     grep -q "stage repaired done flipped 0" "$out.log"
-    grep -q "error: script line 6 (set): set spacing arc-length|uniform|sqrt-length, got 'bogus'" "$out.log"
-    grep -q "error: script line 7 (set): not an integer: '3x'" "$out.log"
+    grep -q "error: script line 7 (set): set spacing arc-length|uniform|sqrt-length, got 'bogus'" "$out.log"
+    grep -q "error: script line 8 (set): not an integer: '3x'" "$out.log"
     # ...and changes nothing: both prints show the same options
     test "$(grep '^params: ' "$out.log" | sort -u | wc -l)" -eq 1
     test -s "$out.png" ;;
