@@ -329,7 +329,7 @@ TEST(Cli, RepairShortfallIsAWarning) {
     const CliResult fallback = run_cli("param " + data_path("femur.off") + " --auto-cut --repair -o " + d +
                                        "/g.obj --report " + d + "/g.json");
     ASSERT_EQ(fallback.code, 0) << fallback.err;
-    EXPECT_NE(fallback.err.find("repaired: repaired free-conformal's map instead"), std::string::npos) << fallback.err;
+    EXPECT_NE(fallback.err.find("repaired: from free-conformal's map instead"), std::string::npos) << fallback.err;
     const auto g = nlohmann::json::parse(read_text(d + "/g.json"));
     EXPECT_EQ(g["stages"][5]["from"], "free-conformal");
     EXPECT_EQ(g["options"]["repair"]["from"], "fixed-qh");

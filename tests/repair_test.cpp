@@ -878,7 +878,8 @@ TEST(PipelineBeyondPaper, RepairFromASkippedStageFailsWithItsName) {
 // femur, cut by --auto-cut: fixed-qh squeezes the shaft (det J 1e-21 in SCAF's start) and its
 // repair leaves a fault; by default the Pipeline then repairs the earlier stages' maps, nearest
 // first, and takes free-conformal's (free-qh's ends valid but its other faces more distorted),
-// saying so. Asked for by name, the source is kept, faults and all.
+// saying so. Asked for by name, the source is kept, faults and all. A valid but squeezed repair
+// falls back too.
 TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
     const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
     const Mesh femur = cut_along_edges(closed, auto_cut(closed).edges).mesh;
@@ -892,7 +893,7 @@ TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
     expect_valid(rec.result);
     ASSERT_FALSE(rec.result.diagnostics.warnings.empty());
     const std::string& w = rec.result.diagnostics.warnings.front();
-    EXPECT_NE(w.find("repaired free-conformal's map instead: fixed-qh's repair left "), std::string::npos) << w;
+    EXPECT_NE(w.find("from free-conformal's map instead: fixed-qh's repair left "), std::string::npos) << w;
     EXPECT_NE(w.find("free-qh's made its other faces more distorted"), std::string::npos) << w;
     std::map<std::string, double> v(rec.result.values.begin(), rec.result.values.end());
     EXPECT_LE(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
@@ -905,6 +906,20 @@ TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
     ASSERT_TRUE(p.run_all());
     EXPECT_EQ(*p.record(Stage::Repaired).source, Stage::FixedQH);
     EXPECT_GT(fault_count(p.record(Stage::Repaired).result.diagnostics), 0);
+
+    // Without fixed-qh the default source is free-qh, whose repair is valid but squeezed
+    // (symmetric Dirichlet 1.9e22): free-conformal's is taken again.
+    params.repair_from.reset();
+    params.fixed_qh = false;
+    p.set_params(params);
+    ASSERT_TRUE(p.run_all());
+    const StageRecord& no_fixed = p.record(Stage::Repaired);
+    EXPECT_EQ(*no_fixed.source, Stage::FreeConformal);
+    expect_valid(no_fixed.result);
+    EXPECT_LT(no_fixed.result.metrics.sym_dirichlet, 10.0);
+    ASSERT_FALSE(no_fixed.result.diagnostics.warnings.empty());
+    EXPECT_NE(no_fixed.result.diagnostics.warnings.front().find("free-qh's repair left faces squeezed"), std::string::npos)
+        << no_fixed.result.diagnostics.warnings.front();
 }
 
 // A repair that succeeds from its default source is not repeated from another.

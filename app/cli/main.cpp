@@ -24,7 +24,8 @@ commands:
              [--layout-png FILE.png] [--faces-csv FILE.csv]
       run the boundary-free pipeline and print the per-stage table;
       --refine adds N more local/global (ARAP) steps as stage 'refined', --repair removes flips
-      and boundary overlaps as stage 'repaired' (from the last stage run), then lets the freed region
+      and boundary overlaps as stage 'repaired' (from the last stage run; where that repair leaves
+      faults or squeezed faces, from an earlier stage, warned; --repair-from: that stage only), then lets the freed region
       aim for its 3D shape (--no-polish: only its input shape); a repair of the whole chart
       goes on until SCAF settles (--whole-chart input: stops once it is as good as its input);
       -o writes the last stage;

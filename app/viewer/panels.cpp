@@ -197,6 +197,12 @@ void stage_list(const Document& d) {
             ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
             notes_tooltip(r.result.diagnostics.notes);
         }
+        // The repair's fallback took an earlier stage's map: say which, under the stage's name.
+        if (r.state == StageState::Done && r.source && *r.source != d.params.repair_source()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("  from %s", kStageNames[int(*r.source)]);
+        }
         if (r.state == StageState::Failed) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();

@@ -1,6 +1,8 @@
 #include "core/pipeline/pipeline.h"
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/param/boundary.h"
@@ -147,55 +149,86 @@ struct Pipeline::Impl {
     }
 
     // The repair of the source stage's map. When that source is the default one (not asked for)
-    // and its repair leaves faults, the earlier stages' maps are repaired in turn, nearest first:
-    // the first valid one that kept its other faces within 10% is taken (else the first valid
-    // one), with a warning that names it; all share one time limit. Measured: femur's fixed-qh
-    // squeezes the shaft to det J 1e-21 (as stage 0 does), where SCAF's Newton steps cannot
-    // move, and 1 of 160 faults stays; free-qh's repair starts SCAF as squeezed and ends valid
-    // at area +133%; free-conformal's map is not squeezed and is valid after one local round.
+    // and its repair leaves faults, or is valid but squeezed (below), the earlier stages' maps
+    // are repaired in turn, nearest first (one time limit for all):
+    //   - after faults, the first valid one that kept its other faces within 10% is taken, else
+    //     the first valid one;
+    //   - after a squeezed one, only one that kept its other faces within 10% and whose
+    //     symmetric Dirichlet energy over all faces (METRICS.md: angles and areas in one number)
+    //     is at least 10% below that repair's.
+    // Squeezed: the other faces over 10% more distorted and the symmetric Dirichlet energy over
+    // 100 (an isometry has 1; the valid maps of the CGAL meshes, repaired or not, have at most
+    // 3.4). Measured with --refine 20, where ARAP's flips send 14 of 117 CGAL meshes' repairs to
+    // SCAF at over 10% more area: from the other stages SCAF ends at nearly the same map (pig,
+    // lion: within 4%), so trying them all took 2-6 times as long (mannequin-devil 1.2 -> 6.1 s)
+    // for nothing but femur, whose valid map is squeezed (1e23).
+    // A warning names the stage taken and both maps' numbers. Measured: femur's fixed-qh squeezes
+    // the shaft to det J 1e-21 (as stage 0 does), where SCAF's Newton steps cannot move, and 1 of
+    // 160 faults stays; free-qh's repair starts SCAF as squeezed and ends valid at area +133%;
+    // free-conformal's map is not squeezed and is valid after one local round.
     StageResult repair_stage() {
         const auto t0 = std::chrono::steady_clock::now();
         const Stage asked = params.repair_source();
         check_source(Stage::Repaired, asked);
         repaired_from = asked;
         StageResult first = repair_map(mesh, original_uv(asked), repair_params());
-        if (params.repair_from || fault_count(first.diagnostics) == 0) return first;
-        std::string tried = std::string(stage_name(asked)) + "'s repair left " + faults_text(first);
-        std::optional<StageResult> taken = repair_earlier_stage(asked, t0, tried);
-        if (taken)
-            taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(),
-                                               "repaired " + std::string(stage_name(repaired_from)) + "'s map instead: " + tried);
-        else
-            first.diagnostics.notes.push_back("repair: no earlier stage's map did better: " + tried);
+        const bool valid = fault_count(first.diagnostics) == 0;
+        if (params.repair_from || (valid && !(squeezed(first)))) return first;
+        std::string tried = std::string(stage_name(asked)) + "'s repair " +
+                            (valid ? "left faces squeezed" : "left " + faults_text(first));
+        std::optional<StageResult> taken = repair_earlier_stage(asked, t0, valid ? &first : nullptr, tried);
+        if (taken) {
+            std::ostringstream w;
+            w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
+              << (taken->values.front().second == 0 ? " (valid as it was)" : "") << ": " << tried
+              << " (over all faces, qc_mean / area_log_abs_mean / symmetric Dirichlet: " << stage_name(asked) << "'s repair "
+              << summary_text(first.metrics) << ", this map " << summary_text(taken->metrics) << ")";
+            taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(), w.str());
+        } else
+            first.diagnostics.notes.push_back("repair: the earlier stages' maps were tried and not taken: " + tried);
         StageResult& r = taken ? *taken : first;
         r.seconds = seconds_since(t0);
         return std::move(r);
     }
 
-    // repair_stage()'s tries, nearest first: the first valid repair that kept the rest, else the
-    // first valid one (repaired_from set to its stage), else none. `tried` gets the others.
+    // repair_stage()'s tries, nearest first (repaired_from set to the stage of the map returned).
+    // `valid_first`: the default source's repair when it was valid (then a try must beat it).
+    // `tried` gets what each try did.
     std::optional<StageResult> repair_earlier_stage(Stage asked, std::chrono::steady_clock::time_point t0,
-                                                    std::string& tried) {
+                                                    const StageResult* valid_first, std::string& tried) {
         std::optional<StageResult> valid;
         for (int k = int(asked) - 1; k >= 0; --k) {
+            if (records[k].state != StageState::Done) continue;
             RepairParams rp = repair_params();
             rp.max_seconds -= seconds_since(t0);  // one time limit for all the tries
-            if (rp.max_seconds <= 0.0) break;
-            if (records[k].state != StageState::Done) continue;
+            if (rp.max_seconds <= 0.0) {
+                tried += "; the time limit was reached before " + std::string(stage_name(Stage(k))) + "'s";
+                break;
+            }
             StageResult r = repair_map(mesh, original_uv(Stage(k)), rp);
-            const bool is_valid = fault_count(r.diagnostics) == 0;
-            if (is_valid && kept_the_rest(r)) {
+            const bool is_valid = fault_count(r.diagnostics) == 0, kept = is_valid && kept_the_rest(r);
+            if (kept && (!valid_first || r.metrics.sym_dirichlet <= 0.9 * valid_first->metrics.sym_dirichlet)) {
                 repaired_from = Stage(k);
                 return r;
             }
             tried += std::string("; ") + stage_name(Stage(k)) + "'s " +
-                     (is_valid ? "made its other faces more distorted" : "left " + faults_text(r));
-            if (is_valid && !valid) {
+                     (!is_valid ? "left " + faults_text(r)
+                      : kept    ? "was not 10% less distorted over all faces"
+                                : "made its other faces more distorted");
+            if (is_valid && !valid && !valid_first) {
                 repaired_from = Stage(k);
                 valid = std::move(r);
             }
         }
         return valid;
+    }
+
+    static bool squeezed(const StageResult& r) { return !kept_the_rest(r) && !(r.metrics.sym_dirichlet <= 100.0); }
+
+    static std::string summary_text(const DistortionSummary& m) {
+        std::ostringstream o;
+        o << std::setprecision(4) << m.qc_mean << " / " << m.area_log_abs_mean << " / " << m.sym_dirichlet;
+        return o.str();
     }
 
     static std::string faults_text(const StageResult& r) {
