@@ -157,8 +157,9 @@ struct Pipeline::Impl {
     //     symmetric Dirichlet energy over all faces (METRICS.md: angles and areas in one number)
     //     is at least 10% below that repair's.
     // Squeezed: the other faces over 10% more distorted and the symmetric Dirichlet energy over
-    // 100 (an isometry has 1; the valid maps of the CGAL meshes, repaired or not, have at most
-    // 3.4). Measured with --refine 20, where ARAP's flips send 14 of 117 CGAL meshes' repairs to
+    // 100 (an isometry has 1; a few extreme faces weigh in: the default repairs of 115 of the
+    // 117 CGAL meshes that run end at 1.0-73, mpi_triang at 1.3e4 with its other faces within
+    // 10%, cheese's from the circle at 5.2e3; femur's squeezed ones at 1e22-1e23). Measured with --refine 20, where ARAP's flips send 14 of 117 CGAL meshes' repairs to
     // SCAF at over 10% more area: from the other stages SCAF ends at nearly the same map (pig,
     // lion: within 4%), so trying them all took 2-6 times as long (mannequin-devil 1.2 -> 6.1 s)
     // for nothing but femur, whose valid map is squeezed (1e23).
