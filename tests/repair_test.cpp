@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mesh/shapes.h"
+#include "core/mesh/validate.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/ops/tensors.h"
 #include "core/param/boundary.h"
@@ -409,32 +410,27 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV, local_only()).UV - first.UV).norm(), 0.0);
 }
 
-// bull's fixed-qh map moved by 1e-12 of its size (seed 3; 5 of seeds 1-16 reach SCAF so, the
-// others stay local): the second attempt leads and is left to the whole chart in its round 3, and SCAF then runs on its
-// own thread while the first attempt's rounds 2 and 3 run beside it, on one core each until they
-// end. Nothing may depend on when they end (SCAF's thread count changes then): two runs give the
-// same bits.
-RowMatrix2d perturbed_bull_map(Mesh& cut) {
-    const Mesh closed = read_mesh(test::data_path("bull.off")).mesh;
-    cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
-    RowMatrix2d UV = fixed_qh_map(cut);
-    const double size = (UV.colwise().maxCoeff() - UV.colwise().minCoeff()).norm();
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (int i = 0; i < UV.size(); ++i) UV.data()[i] += 1e-12 * size * u(rng);
-    return UV;
+// femur (cut by auto_cut): the first attempt leads after round 1 (177 faults against 205) and
+// its round 2 would not be local, so SCAF starts on its own thread while the second attempt's
+// round 2 runs beside it (on one core each until that ends; here it is refused at once, for its
+// size). Nothing may depend on when the rounds end (SCAF's thread count changes then): two runs
+// give the same bits. (bull's perturbed maps ran so until the rounds' mean value start made
+// them valid in their first round.)
+Mesh femur_cut() {
+    const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
+    return cut_along_edges(closed, auto_cut(closed).edges).mesh;
 }
 
 TEST(Repair, WholeChartBesideTheOtherAttemptGivesTheSameMapEveryRun) {
-    Mesh bull;
-    const RowMatrix2d UV = perturbed_bull_map(bull);
-    const StageResult first = repair_map(bull, UV);
-    expect_valid(first);
-    const std::string& note = first.diagnostics.notes.front();
+    const Mesh femur = femur_cut();
+    const RowMatrix2d UV = fixed_qh_map(femur);
+    const StageResult first = repair_map(femur, UV);
+    const std::string& note = first.diagnostics.notes.back();
     EXPECT_NE(note.find("beside the other attempt's rounds): "), std::string::npos) << note;
-    const std::string one = note.substr(0, note.find("attempt 2"));
-    EXPECT_NE(one.find("round 3:"), std::string::npos) << note;  // rounds ran beside SCAF
-    EXPECT_EQ((repair_map(bull, UV).UV - first.UV).norm(), 0.0);
+    const size_t two = note.find("attempt 2");
+    ASSERT_NE(two, std::string::npos) << note;
+    EXPECT_NE(note.find("round 2", two), std::string::npos) << note;  // the second attempt went on beside SCAF
+    EXPECT_EQ((repair_map(femur, UV).UV - first.UV).norm(), 0.0);
 }
 
 // A cancel from SCAF's own thread must end the repair with CancelledError, the rounds beside it
@@ -442,35 +438,33 @@ TEST(Repair, WholeChartBesideTheOtherAttemptGivesTheSameMapEveryRun) {
 // ask the second attempt's round 1 first, SCAF after it, each a fixed number of times: a run
 // without a cancel counts them, and the cancel comes 5 asks before their end, inside SCAF.
 TEST(Repair, CancelFromTheWholeChartBesideTheRoundsStopsEverything) {
-    Mesh bull;
-    const RowMatrix2d UV = perturbed_bull_map(bull);
+    const Mesh femur = femur_cut();
+    const RowMatrix2d UV = fixed_qh_map(femur);
     const std::thread::id caller = std::this_thread::get_id();
     std::atomic<int> others{0}, limit{std::numeric_limits<int>::max()};
     RepairParams params;
     params.keep_going = [&] { return std::this_thread::get_id() == caller || ++others < limit; };
-    expect_valid(repair_map(bull, UV, params));
+    repair_map(femur, UV, params);
     ASSERT_GT(others.load(), 20);
     limit = others - 5;
     others = 0;
-    EXPECT_THROW(repair_map(bull, UV, params), CancelledError);
+    EXPECT_THROW(repair_map(femur, UV, params), CancelledError);
 }
 
-// A round that removes the last fault by blowing the other faces up is no gain: on anchor the
-// fourth round's valid map has one arm at area_log_abs_mean 4.05 (input 0.22); the repair must
-// go on and end valid without it, and not blown up. (Its fifth round, the whole chart with the
-// scaffold, ends at area 0.41: +90%, measured. By default a region that large is SCAF's, which
-// ends at 0.10.)
-TEST(Repair, ValidButBlownUpRoundIsRejected) {
-    const Mesh closed = read_mesh(test::data_path("anchor.off")).mesh;
-    const Mesh cut = cut_along_edges(closed, auto_cut(closed).edges).mesh;
-    Pipeline p(cut);
-    ASSERT_TRUE(p.run_all());
-    const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, local_only());
+// A round that cuts the faults by blowing the other faces up is no gain: with rounds only, pig's
+// first attempt's round 1 leaves 23 of its 222 faults but takes the other faces' area from 0.92
+// to 1.86; it is rejected, and the repair goes on (the second attempt) to a valid map that is
+// not blown up. (anchor's fourth round, valid at area 4.05, showed it until the rounds' mean
+// value start made anchor valid in its second round.)
+TEST(Repair, BlownUpRoundIsRejected) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    const StageResult r = repair_map(pig, fixed_qh_map(pig), local_only());
     expect_valid(r);
     std::map<std::string, double> v(r.values.begin(), r.values.end());
     const double before = v.at("unflipped_area_log_abs_mean_before");  // not blown up, by blown_up()'s rule
     EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), std::max(2.0 * before, before + 0.5));
-    EXPECT_NE(r.diagnostics.notes.back().find("rejected"), std::string::npos) << r.diagnostics.notes.back();
+    const std::string& note = r.diagnostics.notes.back();
+    EXPECT_NE(note.find("(rejected: area_log_abs_mean"), std::string::npos) << note;
 }
 
 // pig's four holes collapse in fixed-qh (222 flips). Reopened by a region that keeps its input
@@ -933,3 +927,4 @@ TEST(PipelineBeyondPaper, ValidRepairKeepsItsDefaultSource) {
     for (const std::string& w : p.record(Stage::Repaired).result.diagnostics.warnings)
         EXPECT_EQ(w.find("instead"), std::string::npos) << w;
 }
+

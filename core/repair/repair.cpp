@@ -73,6 +73,12 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
+// The bar: qc_mean and area_log_abs_mean on the faces that needed no repair within 10%
+// of the input's there.
+bool within_bar(const Setup& in, const DistortionSummary& kept) {
+    return kept.qc_mean <= 1.1 * in.kept_qc && kept.area_log_abs_mean <= 1.1 * in.kept_area;
+}
+
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
 // (the rounds' rule), and logs it.
 void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
@@ -198,11 +204,18 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         const auto started = std::chrono::steady_clock::now();
         Polished polished = polish(in, *best.round, permission);
         const bool valid = polished.UV.rows() > 0;
-        if (valid) {
+        // Aiming for 3D at the chart's global scale can distort a small region whose map scale
+        // differs (bull's first region: qc_mean on the other faces +0.1% unpolished, +27%
+        // polished); such a polish is kept only where the unpolished map is no better.
+        const bool kept = valid && (within_bar(in, polished.kept) || !within_bar(in, check(in, best.UV).kept));
+        if (kept) {
             best.UV = std::move(polished.UV);
             best.diagnostics = std::move(polished.faults);
         }
-        log += (valid ? "polished, " : "polish left a fault, not used, ") + seconds_text(seconds_since(started)) + "; ";
+        log += (!valid  ? "polish left a fault, not used, "
+                : !kept ? "polish made the other faces over 10% more distorted, not used, "
+                        : "polished, ") +
+               seconds_text(seconds_since(started)) + "; ";
     }
     const int before = fault_count(in.input);
     // Rounds that end with faults left and slivers in place of folds are no repair at all.

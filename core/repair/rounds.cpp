@@ -63,9 +63,9 @@ void Rounds::next_round() {
         finished_ = true;
         return;
     }
-    // Until a round improves on the input, the chart's free part starts from Tutte; later
-    // rounds go on from the best map so far, which is nearly valid.
-    if (best_.faults == before_ && !tutte_start(a)) {
+    // Until a round improves on the input, the chart's free part starts from an embedding;
+    // later rounds go on from the best map so far, which is nearly valid.
+    if (best_.faults == before_ && !embedded_start(a)) {
         log_ << "round " << round_ << " starts with over a third of its triangles inverted: left to the whole chart; ";
         finished_ = true;
         return;
@@ -130,13 +130,13 @@ void Rounds::next_round() {
     rings_ *= worse ? 4 : 2;
 }
 
-bool Rounds::tutte_start(Augmented& a) const {
+bool Rounds::embedded_start(Augmented& a) const {
     const Boundary& b = in_.boundary;
     std::vector<char> movable = a.problem.free;
     if (a.free_chart < in_.mesh.num_vertices()) std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
     if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
         for (int v : b.loops[b.outer]) movable[v] = 0;
-    tutte_embedding(a.problem.F, movable, a.X);
+    if (!mean_value_embedding(a.problem, movable, a.X)) tutte_embedding(a.problem.F, movable, a.X);
     return in_.params.scaf_iterations == 0 || !hopeless_start(a);
 }
 
@@ -162,7 +162,7 @@ Polished polish(const Setup& in, const Augmented& round, Permission& permission)
     candidate.col(0) *= in.sign;
     Check c = check(in, candidate);
     if (fault_count(c.faults) > 0) return {};
-    return {std::move(candidate), std::move(c.faults)};
+    return {std::move(candidate), std::move(c.faults), c.kept};
 }
 
 }  // namespace bfree::repair_detail

@@ -57,11 +57,15 @@ class Rounds {
     void next_round();
 
   private:
-    // Places a's free chart part by Tutte's embedding. The scaffold keeps its outward strips
-    // while part of the chart is fixed (Tutte would drag it across the fixed part); with the
-    // whole chart free only the circle is fixed, and Tutte's theorem makes the start valid.
-    // False when the start is hopeless (hopeless_start) and a whole-chart solve may follow.
-    bool tutte_start(Augmented& a) const;
+    // Places a's free chart part by Floater's mean value embedding of the round's references
+    // (the good faces' own shapes, the faults' 3D ones), Tutte's if that solve fails. The
+    // scaffold keeps its outward strips while part of the chart is fixed (the embedding would
+    // drag it across the fixed part). Mean value weights reproduce a valid planar input (linear
+    // precision), so around interior folds the start is nearly the input and often valid
+    // already: bull's first region 2 triangles inverted with Tutte, none with mean value
+    // weights; elk 24 -> 0, man 47 -> 7-12. False when the start is hopeless (hopeless_start)
+    // and a whole-chart solve may follow.
+    bool embedded_start(Augmented& a) const;
 
     const Setup& in_;
     Permission& permission_;
@@ -86,6 +90,7 @@ class Rounds {
 struct Polished {
     RowMatrix2d UV;  // no rows: not valid
     StageDiagnostics faults;
+    DistortionSummary kept;  // on the faces that needed no repair (Check::kept)
 };
 Polished polish(const Setup& in, const Augmented& round, Permission& permission);
 
