@@ -30,7 +30,7 @@
 //
 // WHOLE CHART: rounds are for local faults. One that would free more than local_share of the
 // chart's vertices, or move more than moving_share of that count (chart, fans and scaffold
-// together), stops the rounds, and so does a Tutte start with over a third of its triangles
+// together), stops the rounds, and so does a start with over a third of its triangles
 // inverted, or a last round with faults left. Then SCAF
 // (Jiang, Schaefer, Jin, Panozzo 2017) maps the whole chart, hole fans included. It starts from
 // Floater's mean value embedding (embedding.h) inside the input's own outer loop

@@ -136,7 +136,7 @@ bool Rounds::embedded_start(Augmented& a) const {
     if (a.free_chart < in_.mesh.num_vertices()) std::fill(movable.end() - a.scaffold_vertices, movable.end(), 0);
     if (!a.scaffold_vertices)  // the outer loop is the only fixed ring then
         for (int v : b.loops[b.outer]) movable[v] = 0;
-    if (!mean_value_embedding(a.problem, movable, a.X)) tutte_embedding(a.problem.F, movable, a.X);
+    if (!mean_value_start_ || !mean_value_embedding(a.problem, movable, a.X)) tutte_embedding(a.problem.F, movable, a.X);
     return in_.params.scaf_iterations == 0 || !hopeless_start(a);
 }
 

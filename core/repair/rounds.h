@@ -22,7 +22,8 @@ struct Attempt {
 };
 
 // One attempt's rounds of growing regions (see repair.h), one round per call of next_round().
-// `sliver_targets`: UV slivers aim for their 3D shape.
+// `sliver_targets`: UV slivers aim for their 3D shape, and the rounds start from Tutte's
+// embedding (embedded_start): the second attempt differs from the first in both.
 class Rounds {
   public:
     Rounds(const Setup& in, bool sliver_targets, Permission& permission)
@@ -34,6 +35,7 @@ class Rounds {
           before_(fault_count(in.input)),
           best_{before_, RowMatrix2d(), in.input, 0, "", nullptr},
           start_(in.X0),
+          mean_value_start_(!sliver_targets),
           rings_(in.params.rings) {
         add_faults(in.mesh, in.input, in.boundary, in.loop_of, faults_);
         untangle_params_.keep_going = [this] { return !abandoned_ && permission_.keep_going(); };
@@ -58,13 +60,19 @@ class Rounds {
 
   private:
     // Places a's free chart part by Floater's mean value embedding of the round's references
-    // (the good faces' own shapes, the faults' 3D ones), Tutte's if that solve fails. The
-    // scaffold keeps its outward strips while part of the chart is fixed (the embedding would
-    // drag it across the fixed part). Mean value weights reproduce a valid planar input (linear
-    // precision), so around interior folds the start is nearly the input and often valid
-    // already: bull's first region 2 triangles inverted with Tutte, none with mean value
-    // weights; elk 24 -> 0, man 47 -> 7-12. False when the start is hopeless (hopeless_start)
-    // and a whole-chart solve may follow.
+    // (the good faces' own shapes, the faults' 3D ones; the first attempt) or by Tutte's (the
+    // second, and where the mean value solve fails). The scaffold keeps its outward strips
+    // while part of the chart is fixed (the embedding would drag it across the fixed part).
+    // Mean value weights reproduce a valid planar input (linear precision), so around interior
+    // folds the start is nearly the input and often valid already: bull's first region has 2
+    // triangles inverted with Tutte, none with mean value weights; elk 24 -> 0, man 47 -> 7-12.
+    // Both kinds race (repair.h): dino's first round is valid only from Tutte's start (0.02 s;
+    // with mean value starts in both attempts it went to SCAF, 0.5 s), bull's only from the mean
+    // value one. Measured over the 117 CGAL meshes: with both attempts from mean value starts
+    // only dino's map differs, and man's repair is 0.35 instead of 0.46 s (mean of 8 inputs),
+    // as the second attempt's Tutte round 1 (0.13 s) no longer holds back the first one's
+    // (0.02 s); turbine 3.16 -> 3.06 s. False when the start is hopeless (hopeless_start) and
+    // a whole-chart solve may follow.
     bool embedded_start(Augmented& a) const;
 
     const Setup& in_;
@@ -73,6 +81,7 @@ class Rounds {
     int before_;
     Attempt best_;
     RowMatrix2d start_;  // the best map so far, counter-clockwise
+    bool mean_value_start_;  // else Tutte's (embedded_start)
     UntangleParams untangle_params_;
     int round_ = 0, rounds_without_gain_ = 0, rings_, last_faults_ = 0;
     bool finished_ = false;
