@@ -58,9 +58,12 @@ void App::print_state() const {
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << to_json(doc_->params).dump() << "\n";  // as the CLI's report has them
-    for (int k = 0; k < kNumStages; ++k)
-        std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(doc_->records[k].state) << " flipped "
-                  << doc_->records[k].metrics.flipped << "\n";
+    for (int k = 0; k < kNumStages; ++k) {
+        const StageRecord& r = doc_->records[k];
+        std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;
+        if (r.state == StageState::Done && r.source) std::cout << " from " << stage_name(*r.source);
+        std::cout << "\n";
+    }
     std::cout << std::flush;
 }
 

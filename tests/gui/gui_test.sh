@@ -64,6 +64,13 @@ repair_settings)
     # ...and changes nothing: both prints show the same options
     test "$(grep '^params: ' "$out.log" | sort -u | wc -l)" -eq 1
     test -s "$out.png" ;;
+repair_fallback)
+    # femur's fixed-qh repair leaves a fault; the viewer takes free-conformal's repaired map, says
+    # so in its stage list (print) and keeps the warning (README "Valid layouts").
+    script "autocut 0" "wait" "set repair on" "wait" "print" "screenshot $out.png"
+    view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
+    grep -q "stage repaired done flipped 0 from free-conformal" "$out.log"
+    test -s "$out.png" ;;
 panes_differ)
     script "view 1 uv" "view 2 uv" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
