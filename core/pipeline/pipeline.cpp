@@ -149,20 +149,11 @@ struct Pipeline::Impl {
     }
 
     // The repair of the source stage's map. When that source is the default one (not asked for)
-    // and its repair leaves faults, or is valid but squeezed (below), the earlier stages' maps
-    // are repaired in turn, nearest first (one time limit for all):
-    //   - after faults, the first valid one that kept its other faces within 10% is taken, else
-    //     the first valid one;
-    //   - after a squeezed one, only one that kept its other faces within 10% and whose
-    //     symmetric Dirichlet energy over all faces (METRICS.md: angles and areas in one number)
-    //     is at least 10% below that repair's.
-    // Squeezed: the other faces over 10% more distorted and the symmetric Dirichlet energy over
-    // 100 (an isometry has 1; a few extreme faces weigh in: the default repairs of 115 of the
-    // 117 CGAL meshes that run end at 1.0-73, mpi_triang at 1.3e4 with its other faces within
-    // 10%, cheese's from the circle at 5.2e3; femur's squeezed ones at 1e22-1e23). Measured with --refine 20, where ARAP's flips send 14 of 117 CGAL meshes' repairs to
-    // SCAF at over 10% more area: from the other stages SCAF ends at nearly the same map (pig,
-    // lion: within 4%), so trying them all took 2-6 times as long (mannequin-devil 1.2 -> 6.1 s)
-    // for nothing but femur, whose valid map is squeezed (1e23).
+    // and its repair leaves faults, or is valid but squeezed (squeezed()), the earlier stages'
+    // maps are repaired in turn, nearest first (one time limit for all):
+    //   - after faults, the first valid one within the bar (kept_the_rest), else the first valid;
+    //   - after a squeezed one, only one within the bar whose symmetric Dirichlet energy over all
+    //     faces (METRICS.md: angles and areas in one number) is at least 10% below that repair's.
     // A warning names the stage taken and both maps' numbers. Measured: femur's fixed-qh squeezes
     // the shaft to det J 1e-21 (as stage 0 does), where SCAF's Newton steps cannot move, and 1 of
     // 160 faults stays; free-qh's repair starts SCAF as squeezed and ends valid at area +133%;
@@ -174,7 +165,7 @@ struct Pipeline::Impl {
         repaired_from = asked;
         StageResult first = repair_map(mesh, original_uv(asked), repair_params());
         const bool valid = fault_count(first.diagnostics) == 0;
-        if (params.repair_from || (valid && !(squeezed(first)))) return first;
+        if (params.repair_from || (valid && !squeezed(first))) return first;
         std::string tried = std::string(stage_name(asked)) + "'s repair " +
                             (valid ? "left faces squeezed" : "left " + faults_text(first));
         std::optional<StageResult> taken = repair_earlier_stage(asked, t0, valid ? &first : nullptr, tried);
@@ -224,6 +215,13 @@ struct Pipeline::Impl {
         return valid;
     }
 
+    // Valid but squeezed: the other faces past the bar and a symmetric Dirichlet energy over 100.
+    // An isometry has 1, and a few extreme faces weigh in: the default repairs of 115 of the 117
+    // CGAL meshes that run end at 1.0-73, mpi_triang at 1.3e4 within the bar, cheese's from the
+    // circle at 5.2e3; femur's squeezed ones at 1e22-1e23. Not for every repair past the bar:
+    // with --refine 20, ARAP's flips send 14 of the 117 to SCAF at over 10% more area, and SCAF
+    // ends at nearly the same map from the other stages (pig, lion: within 4%), so trying them
+    // took 2-6 times as long (mannequin-devil 1.2 -> 6.1 s) for femur alone.
     static bool squeezed(const StageResult& r) { return !kept_the_rest(r) && !(r.metrics.sym_dirichlet <= 100.0); }
 
     static std::string summary_text(const DistortionSummary& m) {
@@ -235,18 +233,6 @@ struct Pipeline::Impl {
     static std::string faults_text(const StageResult& r) {
         const int n = fault_count(r.diagnostics);
         return std::to_string(n) + (n == 1 ? " fault" : " faults");
-    }
-
-    // The bar for a repair: the faces that needed none within 10% of their input's
-    // qc_mean and area_log_abs_mean (repair_map's values).
-    static bool kept_the_rest(const StageResult& r) {
-        auto value = [&](const std::string& name) {
-            for (const auto& [n, v] : r.values)
-                if (n == name) return v;
-            return 0.0;
-        };
-        return value("unflipped_qc_mean_after") <= 1.1 * value("unflipped_qc_mean_before") &&
-               value("unflipped_area_log_abs_mean_after") <= 1.1 * value("unflipped_area_log_abs_mean_before");
     }
 
     void record_result(Stage s, StageResult result) {

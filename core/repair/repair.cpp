@@ -73,10 +73,11 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
-// The bar: qc_mean and area_log_abs_mean on the faces that needed no repair within 10%
-// of the input's there.
 bool within_bar(const Setup& in, const DistortionSummary& kept) {
-    return kept.qc_mean <= 1.1 * in.kept_qc && kept.area_log_abs_mean <= 1.1 * in.kept_area;
+    DistortionSummary input;
+    input.qc_mean = in.kept_qc;
+    input.area_log_abs_mean = in.kept_area;
+    return bfree::within_bar(kept, input);
 }
 
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
@@ -155,6 +156,24 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
 }
 
 }  // namespace
+
+bool within_bar(const DistortionSummary& after, const DistortionSummary& before) {
+    return after.qc_mean <= 1.1 * before.qc_mean && after.area_log_abs_mean <= 1.1 * before.area_log_abs_mean;
+}
+
+bool kept_the_rest(const StageResult& repaired) {
+    auto value = [&](const std::string& name) {
+        for (const auto& [n, v] : repaired.values)
+            if (n == name) return v;
+        return 0.0;
+    };
+    DistortionSummary after, before;
+    after.qc_mean = value("unflipped_qc_mean_after");
+    after.area_log_abs_mean = value("unflipped_area_log_abs_mean_after");
+    before.qc_mean = value("unflipped_qc_mean_before");
+    before.area_log_abs_mean = value("unflipped_area_log_abs_mean_before");
+    return within_bar(after, before);
+}
 
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -248,7 +267,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     // A valid map is returned even when the rest paid for it (blown_up() only catches blow-ups),
     // but the user is told (measured: elk's SCAF map at qc_mean +27%, before moving_share kept
     // its repair local; pig's rounds without the polish, area +21%).
-    if (now.qc_mean > 1.1 * was.qc_mean || now.area_log_abs_mean > 1.1 * was.area_log_abs_mean) {
+    if (!within_bar(now, was)) {
         std::ostringstream w;
         w << std::setprecision(4) << "repair made the faces that needed none more distorted: qc_mean " << was.qc_mean
           << " -> " << now.qc_mean << ", area_log_abs_mean " << was.area_log_abs_mean << " -> " << now.area_log_abs_mean;

@@ -102,4 +102,11 @@ struct RepairParams {
 // CancelledError when params.keep_going returns false.
 StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params = {});
 
+// The bar for a repair: qc_mean and area_log_abs_mean on the faces that needed none
+// (neither flipped nor degenerate before) at most 10% above their input's.
+bool within_bar(const DistortionSummary& after, const DistortionSummary& before);
+
+// The same for a result of repair_map(), from its values (true when it had nothing to repair).
+bool kept_the_rest(const StageResult& repaired);
+
 }  // namespace bfree
