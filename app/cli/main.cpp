@@ -25,9 +25,10 @@ commands:
       run the boundary-free pipeline and print the per-stage table;
       --refine adds N more local/global (ARAP) steps as stage 'refined', --repair removes flips
       and boundary overlaps as stage 'repaired' (from the last stage run; where that repair leaves
-      faults or squeezed faces, from an earlier stage, warned; --repair-from: that stage only), then lets the freed region
-      aim for its 3D shape (--no-polish: only its input shape); a repair of the whole chart
-      goes on until SCAF settles (--whole-chart input: stops once it is as good as its input);
+      faults or squeezed faces, from an earlier stage, warned; --repair-from: that stage only),
+      then lets the freed region aim for its 3D shape (--no-polish: only its input shape); a
+      repair of the whole chart goes on until SCAF settles (--whole-chart input: stops once it is
+      as good as its input);
       -o writes the last stage;
       -o also takes OUT.glb or OUT.gltf (textured with a checker, like OUT.obj's .mtl/.png)
   metrics UVMESH.obj|UVMESH.glb|UVMESH.gltf [--json]

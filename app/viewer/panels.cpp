@@ -72,8 +72,9 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Combo("##target", &target, targets, 1 + view.pane_count)) view.screenshot_pane = target - 1;
 }
 
-// The repair's source: by default the last stage, and where its repair leaves faults an earlier
-// one (the Pipeline's fallback); or a stage by name. Stages that will not run are greyed out.
+// The repair's source: by default the last stage, and where its repair leaves faults or squeezed
+// faces an earlier one (the Pipeline's fallback); or a stage by name. Stages that will not run are
+// greyed out.
 bool repair_source_combo(PipelineParams& p) {
     const std::string shown = p.repair_from ? stage_name(*p.repair_from)
                                             : std::string("last stage: ") + stage_name(p.repair_source());
@@ -96,7 +97,8 @@ bool repair_source_combo(PipelineParams& p) {
     }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("The map the repair starts from. By default the last stage's, and where its repair\n"
-                          "leaves faults the earlier stages' in turn (a warning names the one taken).");
+                          "leaves faults or squeezed faces the earlier stages' in turn (a warning names the\n"
+                          "one taken). A stage chosen here is kept, faults and all.");
     return changed;
 }
 

@@ -2,7 +2,7 @@
 # Before/after table of the foldover repair (issue 7, README "Valid layouts") on real meshes
 # from Debian's libcgal-demo: closed and higher-genus meshes are cut with --auto-cut, disks with
 # holes are taken as they are. "before" is the stage the repair starts from (fixed-qh; an earlier
-# one, named beside the mesh, where fixed-qh's repair left faults).
+# one, named beside the mesh, where fixed-qh's repair left faults or squeezed faces).
 #   apt-get install libcgal-demo && mkdir -p /tmp/cgal && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal
 #   tests/bench/repair_table.sh build/app/bfree /tmp/cgal/data/meshes [extra bfree options]
 # MESHES="pig lion" limits the table to those meshes.
