@@ -31,6 +31,13 @@ struct StageResult {
     std::vector<std::pair<std::string, double>> values;
 };
 
+// The value `name` of r.values, or `otherwise` when r has none by that name.
+inline double stage_value(const StageResult& r, const std::string& name, double otherwise = 0.0) {
+    for (const auto& [n, v] : r.values)
+        if (n == name) return v;
+    return otherwise;
+}
+
 // Flipped and degenerate faces and boundary crossings: what makes a map no valid layout (and
 // what the repair removes).
 inline int fault_count(const StageDiagnostics& d) {

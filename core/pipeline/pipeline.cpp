@@ -172,7 +172,7 @@ struct Pipeline::Impl {
         if (taken) {
             std::ostringstream w;
             w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
-              << (taken->values.front().second == 0 ? " (valid as it was)" : "") << ": " << tried
+              << (stage_value(*taken, "faults_before") == 0 ? " (valid as it was)" : "") << ": " << tried
               << " (over all faces, qc_mean / area_log_abs_mean / symmetric Dirichlet: " << stage_name(asked) << "'s repair "
               << summary_text(first.metrics) << ", this map " << summary_text(taken->metrics) << ")";
             taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(), w.str());

@@ -162,11 +162,7 @@ bool within_bar(const DistortionSummary& after, const DistortionSummary& before)
 }
 
 bool kept_the_rest(const StageResult& repaired) {
-    auto value = [&](const std::string& name) {
-        for (const auto& [n, v] : repaired.values)
-            if (n == name) return v;
-        return 0.0;
-    };
+    auto value = [&](const std::string& name) { return stage_value(repaired, name); };
     DistortionSummary after, before;
     after.qc_mean = value("unflipped_qc_mean_after");
     after.area_log_abs_mean = value("unflipped_area_log_abs_mean_after");
