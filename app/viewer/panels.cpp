@@ -354,12 +354,36 @@ void log_section(const ViewState& view) {
     }
 }
 
+// A count, in the flip colour when not zero: detection's numbers stand out.
+void fault_cell(int count) {
+    ImGui::TableNextColumn();
+    if (count > 0) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%d", count);
+    else ImGui::Text("0");
+}
+
+// Compact, so that every column fits beside the histogram in a 1280-pixel window (with the
+// crossings last, they were cut off there); the headers' tooltips say what each one counts.
 void metrics_table(const Document& d) {
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("metrics", 9, flags)) return;
-    for (const char* h : {"stage", "seconds", "flipped", "qc mean", "qc p95", "|log area|", "angle err", "sym dir", "bnd x"})
-        ImGui::TableSetupColumn(h);
-    ImGui::TableHeadersRow();
+    if (!ImGui::BeginTable("metrics", 10, flags)) return;
+    const char* columns[][2] = {
+        {"stage", "pipeline stage"},
+        {"s", "seconds of its solve"},
+        {"flip", "flipped faces: UV orientation opposite to the one carrying more 3D area"},
+        {"degen", "degenerate faces: UV area zero (to 1e-12 of the longest edge squared) or not finite"},
+        {"bnd x", "UV boundary self-intersections (pairs of crossing boundary edges)"},
+        {"qc mean", "conformal distortion s1/s2, mean weighted by 3D area (METRICS.md)"},
+        {"qc p95", "conformal distortion s1/s2, 95th percentile by 3D area"},
+        {"|log A|", "area distortion: mean |log| of the normalized UV / 3D area ratio"},
+        {"angle", "angle error: mean over corners of |UV angle - 3D angle|, degrees"},
+        {"sym dir", "symmetric Dirichlet energy, (s1^2 + s2^2 + s1^-2 + s2^-2) / 4 at equal total area (1: isometry)"}};
+    for (const auto& c : columns) ImGui::TableSetupColumn(c[0]);
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+    for (int c = 0; c < 10; ++c) {
+        ImGui::TableSetColumnIndex(c);
+        ImGui::TableHeader(columns[c][0]);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", columns[c][1]);
+    }
     const int rows = d.file_map.empty() ? kNumStages : 1;  // the file's own map: one row
     for (int k = 0; k < rows; ++k) {
         const StageRecord& r = d.records[k];
@@ -374,15 +398,14 @@ void metrics_table(const Document& d) {
         }
         const DistortionSummary& m = r.metrics;
         ImGui::TableNextColumn(); ImGui::Text("%.3f", r.result.seconds);
-        ImGui::TableNextColumn();
-        if (m.flipped > 0) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%d", m.flipped);
-        else ImGui::Text("0");
+        fault_cell(m.flipped);
+        fault_cell(m.degenerate);
+        fault_cell(m.boundary_self_intersections);
         ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_mean);
         ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_p95);
         ImGui::TableNextColumn(); ImGui::Text("%.4f", m.area_log_abs_mean);
-        ImGui::TableNextColumn(); ImGui::Text("%.2f deg", m.angle_err_mean_deg);
-        ImGui::TableNextColumn(); ImGui::Text("%.5g", m.sym_dirichlet);
-        ImGui::TableNextColumn(); ImGui::Text("%d", m.boundary_self_intersections);
+        ImGui::TableNextColumn(); ImGui::Text("%.2f", m.angle_err_mean_deg);
+        ImGui::TableNextColumn(); ImGui::Text("%.3g", m.sym_dirichlet);
     }
     ImGui::EndTable();
 }
@@ -553,7 +576,7 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
         ImGui::End();
         return;
     }
-    const float table_w = 600;
+    const float table_w = 640;
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc);
     ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey");

@@ -266,6 +266,9 @@ BENCHMARK_CAPTURE(repair_spread, bull, "bull", true)->Unit(benchmark::kSecond)->
 BENCHMARK_CAPTURE(repair_spread, elk, "elk", true)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(repair_spread, lion, "lion", false)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(repair_spread, mech_holes_shark, "mech-holes-shark", false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, pig, "pig", false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, head, "head", false)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(repair_spread, elephant_with_holes, "elephant-with-holes", true)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
