@@ -121,8 +121,8 @@ TEST(Cli, ParamWritesObjStagesAndReport) {
     const CliResult r = run_cli("param " + data_path("hand.off") + " --cut " + data_path("hand.cut") + " -o " + d +
                                 "/out.obj --stages-dir " + d + "/stages --report " + d + "/r.json");
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const char* col : {"stage", "seconds", "flipped", "qc_mean", "area_log_abs_mean", "angle_err_mean_deg",
-                            "boundary_self_intersections"})
+    for (const char* col : {"stage", "seconds", "flipped", "degenerate", "qc_mean", "area_log_abs_mean",
+                            "angle_err_mean_deg", "boundary_self_intersections"})
         EXPECT_NE(r.out.find(col), std::string::npos) << col;
     EXPECT_EQ(r.out.find("nan"), std::string::npos);
     for (const char* s : {"circle", "free-conformal", "free-qh", "fixed-qh"}) EXPECT_TRUE(fs::exists(d + "/stages/" + s + ".obj"));

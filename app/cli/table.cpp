@@ -39,15 +39,16 @@ std::string stage_table(const Pipeline& p) {
         const Stage s = Stage(k);
         const StageRecord& rec = p.record(s);
         if (rec.state != StageState::Done) {
-            rows.push_back({stage_name(s), state_name(rec.state), "-", "-", "-", "-", "-"});
+            rows.push_back({stage_name(s), state_name(rec.state), "-", "-", "-", "-", "-", "-"});
             continue;
         }
         const DistortionSummary& m = rec.metrics;
-        rows.push_back({stage_name(s), num(rec.result.seconds, "%.3f"), std::to_string(m.flipped), num(m.qc_mean),
+        rows.push_back({stage_name(s), num(rec.result.seconds, "%.3f"), std::to_string(m.flipped),
+                        std::to_string(m.degenerate), num(m.qc_mean),
                         num(m.area_log_abs_mean), num(m.angle_err_mean_deg, "%.3f"),
                         std::to_string(m.boundary_self_intersections)});
     }
-    return format_table({"stage", "seconds", "flipped", "qc_mean", "area_log_abs_mean", "angle_err_mean_deg",
+    return format_table({"stage", "seconds", "flipped", "degenerate", "qc_mean", "area_log_abs_mean", "angle_err_mean_deg",
                          "boundary_self_intersections"},
                         rows);
 }

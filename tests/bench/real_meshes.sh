@@ -22,8 +22,10 @@ for m in "${meshes[@]}"; do
     continue
   fi
   echo "$out" | awk -v m="$m" -v n="$faces" -v c="${cut:-none}" '
-    NR > 1 && NR <= 5 && NF == 7 { k = NR - 2;  # the four stages (refined, repaired follow)
-      flip[k] = $3; qc[k] = $4; area[k] = $5; cross = $7; t += $2 }
+    $1 == "stage" && !head { head = NR; for (i = 1; i <= NF; ++i) col[$i] = i; next }  # columns by name
+    head && NR <= head + 4 { k = NR - head - 1;  # the four stages (refined, repaired follow)
+      flip[k] = $col["flipped"]; qc[k] = $col["qc_mean"]; area[k] = $col["area_log_abs_mean"];
+      cross = $col["boundary_self_intersections"]; t += $col["seconds"] }
     END { printf "| %s | %s | %s | %s/%s/%s/%s | %s → %s → %s | %s → %s → %s | %s | %.2f |\n",
                  m, n, c, flip[0], flip[1], flip[2], flip[3], qc[0], qc[1], qc[3], area[0], area[1], area[3], cross, t }'
 done
