@@ -361,6 +361,14 @@ void fault_cell(int count) {
     else ImGui::Text("0");
 }
 
+// A distortion value in a table cell: 4 decimals, or 3 significant digits where that would be
+// wide (a circle stage's qc_mean can reach 1e8).
+void value_cell(double v) {
+    ImGui::TableNextColumn();
+    if (std::abs(v) < 1e4) ImGui::Text("%.4f", v);
+    else ImGui::Text("%.3g", v);
+}
+
 // Compact, so that every column fits beside the histogram in a 1280-pixel window (with the
 // crossings last, they were cut off there); the headers' tooltips say what each one counts.
 void metrics_table(const Document& d) {
@@ -401,9 +409,9 @@ void metrics_table(const Document& d) {
         fault_cell(m.flipped);
         fault_cell(m.degenerate);
         fault_cell(m.boundary_self_intersections);
-        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_mean);
-        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.qc_p95);
-        ImGui::TableNextColumn(); ImGui::Text("%.4f", m.area_log_abs_mean);
+        value_cell(m.qc_mean);
+        value_cell(m.qc_p95);
+        value_cell(m.area_log_abs_mean);
         ImGui::TableNextColumn(); ImGui::Text("%.2f", m.angle_err_mean_deg);
         ImGui::TableNextColumn(); ImGui::Text("%.3g", m.sym_dirichlet);
     }
@@ -496,6 +504,19 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);
 }
 
+// A pane's faults: flips always, degenerate faces and boundary crossings where there are any,
+// in the flip colour; "valid" where there is nothing to repair.
+void fault_summary(const DistortionSummary& m) {
+    if (m.flipped + m.degenerate + m.boundary_self_intersections == 0) {
+        ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.45f, 1), "flips 0, valid");
+        return;
+    }
+    std::string text = "flips " + std::to_string(m.flipped);
+    if (m.degenerate > 0) text += "  degenerate " + std::to_string(m.degenerate);
+    if (m.boundary_self_intersections > 0) text += "  crossings " + std::to_string(m.boundary_self_intersections);
+    ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%s", text.c_str());
+}
+
 void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
     PaneState& pane = view.panes[i];
     char name[24];
@@ -520,12 +541,11 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         pane.view = PaneView(v);
         pane.fit_uv_pending = true;
     }
-    if (ctx.doc && !ctx.doc->file_map.empty()) {
+    if (ctx.doc && (!ctx.doc->file_map.empty() || ctx.doc->records[stage].state == StageState::Done)) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
-        ImGui::Text("file map  QC %.3f  |log A| %.3f  flips %d", m.qc_mean, m.area_log_abs_mean, m.flipped);
-    } else if (ctx.doc && ctx.doc->records[stage].state == StageState::Done) {
-        const DistortionSummary& m = ctx.doc->records[stage].metrics;
-        ImGui::Text("QC %.3f  |log A| %.3f  flips %d", m.qc_mean, m.area_log_abs_mean, m.flipped);
+        ImGui::Text("%sQC %.3f  |log A| %.3f", ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
+        ImGui::SameLine();
+        fault_summary(m);
     } else {
         ImGui::TextDisabled("stage %s", ctx.doc ? state_name(ctx.doc->records[stage].state) : "-");
     }
