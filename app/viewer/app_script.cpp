@@ -199,6 +199,7 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else if (m == "angle") view_.color = ColorMode::Angle;
         else throw std::invalid_argument("color checker|qc|area|angle");
     } else if (w == "wireframe") view_.wireframe = on_off(c);
+    else if (w == "marks") view_.mark_faults = on_off(c);
     else if (w == "flat") view_.flat_shading = on_off(c);
     else if (w == "lock") view_.lock_range = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);

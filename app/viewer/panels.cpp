@@ -280,6 +280,10 @@ void view_section(ViewState& view, Actions& actions) {
     ImGui::Checkbox("seams and picks", &view.show_seams);
     ImGui::SameLine();
     button_action("Fit (F)", actions, Action::Type::FitAll);
+    ImGui::Checkbox("mark faults", &view.mark_faults);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a magenta dot on each flipped, degenerate or boundary-crossing face (and its outline in UV):\n"
+                          "slivers and faces folded under others show too");
 }
 
 void cut_status(const Document& d) {
@@ -599,7 +603,7 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     const float table_w = 640;
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc);
-    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey");
+    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; dots: every fault");
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));

@@ -39,6 +39,8 @@ void Scene::init() {
     for (int k = 0; k < kNumStages; ++k) {
         stage_mesh_[k] = std::make_unique<render::GpuMesh>();
         uv_lines_[k] = std::make_unique<render::LineBatch>();
+        faults_[k] = {std::make_unique<render::LineBatch>(), std::make_unique<render::LineBatch>(),
+                      std::make_unique<render::LineBatch>()};
     }
     seams_ = std::make_unique<render::LineBatch>();
     boundary_ = std::make_unique<render::LineBatch>();
@@ -50,6 +52,7 @@ void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges
     if (doc.result_revision != result_revision_) {
         upload_stages(doc);
         upload_uv_lines(doc);
+        upload_fault_marks(doc);
     }
     if (doc.cut_revision != cut_revision_) {
         upload_cut_overlay(doc);
@@ -133,6 +136,44 @@ void Scene::upload_uv_lines(const Document& doc) {
             }
         }
         uv_lines_[k]->upload(lines);
+    }
+}
+
+// Faces of the stage's map that make it invalid, each once.
+std::vector<int> fault_faces(const Document& doc, int stage) {
+    const FaceDistortion& d = doc.distortion[stage];
+    std::vector<char> fault(d.flipped.size(), 0);
+    for (size_t f = 0; f < fault.size(); ++f) fault[f] = d.flipped[f] || d.degenerate[f];
+    for (const auto& [a, b] : doc.records[stage].result.diagnostics.boundary_crossings)
+        for (int f : {a, b})
+            if (f >= 0 && f < int(fault.size())) fault[f] = 1;
+    std::vector<int> faces;
+    for (size_t f = 0; f < fault.size(); ++f)
+        if (fault[f]) faces.push_back(int(f));
+    return faces;
+}
+
+void Scene::upload_fault_marks(const Document& doc) {
+    const Mesh& disk = doc.disk.mesh;
+    for (int k = 0; k < kNumStages; ++k) {
+        std::vector<render::ColoredVertex> outlines, uv_dots, dots_3d;
+        if (stage_ready_[k] && int(doc.distortion[k].flipped.size()) == disk.num_faces()) {
+            const RowMatrix2d& UV = doc.records[k].result.UV;
+            for (int f : fault_faces(doc, k)) {
+                glm::vec3 uv[3], centre_3d(0);
+                for (int c = 0; c < 3; ++c) {
+                    const int v = disk.F(f, c);
+                    uv[c] = glm::vec3(UV(v, 0), UV(v, 1), 0);
+                    centre_3d += row3(disk.V, v) / 3.0f;
+                }
+                for (int c = 0; c < 3; ++c) add_segment(outlines, uv[c], uv[(c + 1) % 3], render::kFlipColor);
+                uv_dots.push_back({(uv[0] + uv[1] + uv[2]) / 3.0f, render::kFlipColor});
+                dots_3d.push_back({centre_3d, render::kFlipColor});
+            }
+        }
+        faults_[k].uv_outlines->upload(outlines);
+        faults_[k].uv_dots->upload(uv_dots);
+        faults_[k].dots_3d->upload(dots_3d);
     }
 }
 
@@ -226,8 +267,22 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
         line_.set("point_size", 11.0f * pixel_scale);
         picks_->draw(GL_POINTS);
     }
+    if (view.mark_faults) draw_fault_marks(pane, pixel_scale);
     glLineWidth(1.0f);
     glDisable(GL_DEPTH_TEST);
+}
+
+// On top of everything in UV (a fold hides faces under others); in 3D the depth test keeps the
+// far side's dots hidden.
+void Scene::draw_fault_marks(const PaneState& pane, float pixel_scale) const {
+    const FaultMarks& m = faults_[int(pane.stage)];
+    const bool uv = pane.view == PaneView::UV;
+    line_.set("round_points", 0);
+    glLineWidth(std::max(1.5f * pixel_scale, 1.0f));
+    if (uv) m.uv_outlines->draw(GL_LINES);
+    line_.set("round_points", 1);
+    line_.set("point_size", 7.0f * pixel_scale);
+    (uv ? m.uv_dots : m.dots_3d)->draw(GL_POINTS);
 }
 
 }  // namespace bfree::viewer

@@ -30,6 +30,8 @@ class Scene {
     void upload_stages(const Document& doc);
     void upload_cut_overlay(const Document& doc);
     void upload_uv_lines(const Document& doc);
+    void upload_fault_marks(const Document& doc);
+    void draw_fault_marks(const PaneState& pane, float pixel_scale) const;
     void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
     void render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const;
 
@@ -38,6 +40,13 @@ class Scene {
     std::array<bool, kNumStages> stage_ready_{};
     std::array<glm::vec2, kNumStages> uv_lo_{}, uv_hi_{};
     std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;
+    // Per stage, its faults (flipped, degenerate and boundary-crossing faces): outlines in UV and
+    // a dot at each one's centre in UV and in 3D, so that a sliver or a face folded under others
+    // still shows where the fill alone would not.
+    struct FaultMarks {
+        std::unique_ptr<render::LineBatch> uv_outlines, uv_dots, dots_3d;
+    };
+    std::array<FaultMarks, kNumStages> faults_;
     std::unique_ptr<render::LineBatch> seams_, boundary_, picks_, preview_;
     glm::vec3 center_ = glm::vec3(0);
     float radius_ = 1;

@@ -5,7 +5,7 @@
 //   newpath | undo | redo | clear | autocut K
 //   run | step | reset | wait | cancel (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
-//   wireframe on|off | flat on|off | cells N | style checker|grid | lock on|off
+//   wireframe on|off | flat on|off | marks on|off | cells N | style checker|grid | lock on|off
 //   orbit PANE YAW PITCH | zoom PANE F | fit
 //   open MESH | loadcut FILE | savecut FILE | drop FILE...   (drop: as if dropped on the window)
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off

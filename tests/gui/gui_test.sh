@@ -43,6 +43,13 @@ flips_pig)
     check magenta "$out-3d.png" 806 0 474 301 200
     # pane 1 (circle, 1 flip) has far fewer magenta pixels than pane 2
     if check magenta "$out-3d.png" 330 0 474 301 200; then exit 1; fi ;;
+fault_marks)
+    # lion.off's fixed-qh map: 101 flips and 6 crossings, mostly slivers and faces folded under
+    # others, so the magenta fill alone shows a few pixels; each fault's dot and outline show.
+    script "panes 1" "stage 1 fixed-qh" "view 1 uv" "screenshot $out.png" "marks off" "screenshot $out-off.png"
+    view "$src/tests/data/lion.off" --script "$out.txt" > "$out.log"
+    check color "$out.png" 330 60 950 540 255 0 255 8 400
+    if check color "$out-off.png" 330 60 950 540 255 0 255 8 100; then exit 1; fi ;;
 repair_pig)
     # Repair on: pane 1 shows fixed-qh (222 flips, magenta), pane 2 the repaired map (none).
     script "set repair on" "wait" "stage 1 fixed-qh" "view 1 uv" "stage 2 repaired" "view 2 uv" \
