@@ -39,7 +39,7 @@ glm::vec3 seam_color(int index) {
     static constexpr std::array<glm::vec3, 8> kPalette = {
         glm::vec3(1.00, 0.50, 0.05), glm::vec3(0.10, 0.75, 0.95), glm::vec3(0.75, 0.45, 0.15),
         glm::vec3(0.20, 0.85, 0.30), glm::vec3(0.95, 0.35, 0.35), glm::vec3(0.60, 0.45, 0.95),
-        glm::vec3(0.95, 0.60, 0.80), glm::vec3(0.55, 0.95, 0.85)};
+        glm::vec3(0.65, 0.75, 0.10), glm::vec3(0.55, 0.95, 0.85)};  // no pink: faults are magenta
     return kPalette[size_t(index) % kPalette.size()];
 }
 

@@ -436,7 +436,7 @@ void App::frame(Actions& actions) {
     layout_panes(layout.panes, view_);
     if (doc_) scene_->sync(*doc_, view_, ranges_);
     for (int i = 0; i < view_.pane_count; ++i)
-        if (view_.panes[i].fit_pending || view_.panes[i].fit_uv_pending) scene_->fit(view_.panes[i]);
+        if (view_.panes[i].fit_pending || view_.panes[i].fit_uv_pending) scene_->fit(view_.panes[i], view_.color != ColorMode::Checker);
 
     view_.widgets.clear();
     const PanelContext ctx{doc_.get(), runner_, ranges_, curves_, *scene_};

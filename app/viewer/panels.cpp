@@ -26,9 +26,10 @@ const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)
 ImU32 to_u32(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
 // Stage colours of the Fig. 6 curves and the table's first column.
+// No stage in pink or magenta: that colour means a fault (flip counts stand beside the names).
 glm::vec3 stage_color(int k) {
-    static constexpr glm::vec3 kColors[kNumStages] = {glm::vec3(0.95, 0.55, 0.2), glm::vec3(0.4, 0.75, 1.0),
-                                                      glm::vec3(0.5, 0.9, 0.4),   glm::vec3(0.95, 0.4, 0.7),
+    static constexpr glm::vec3 kColors[kNumStages] = {glm::vec3(0.95, 0.55, 0.2), glm::vec3(0.45, 0.65, 1.0),
+                                                      glm::vec3(0.5, 0.9, 0.4),   glm::vec3(0.3, 0.9, 0.85),
                                                       glm::vec3(0.75, 0.6, 1.0),  glm::vec3(1.0, 0.9, 0.35)};
     return kColors[k];
 }
@@ -123,6 +124,8 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     changed |= ImGui::RadioButton("literal", &tensor, 1);
     changed |= ImGui::Checkbox("fixed-qh stage", &p.fixed_qh);
     int spacing = int(p.spacing);
+    // The label's own width, so that it is not clipped once the sidebar scrolls.
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("circle spacing").x - ImGui::GetStyle().ItemInnerSpacing.x);
     changed |= ImGui::Combo("circle spacing", &spacing, "arc-length\0uniform\0sqrt-length\0");
     ImGui::Separator();
     ImGui::TextDisabled("beyond the paper");
@@ -282,8 +285,9 @@ void view_section(ViewState& view, Actions& actions) {
     button_action("Fit (F)", actions, Action::Type::FitAll);
     ImGui::Checkbox("mark faults", &view.mark_faults);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("a magenta dot on each flipped, degenerate or boundary-crossing face (and its outline in UV):\n"
-                          "slivers and faces folded under others show too");
+        ImGui::SetTooltip("flipped, degenerate and boundary-crossing faces outlined in magenta over everything (UV)\n"
+                          "and dotted where they are specks on screen (UV and 3D): slivers and faces folded\n"
+                          "under others show too");
 }
 
 void cut_status(const Document& d) {
@@ -375,9 +379,14 @@ void value_cell(double v) {
 
 // Compact, so that every column fits beside the histogram in a 1280-pixel window (with the
 // crossings last, they were cut off there); the headers' tooltips say what each one counts.
-void metrics_table(const Document& d) {
-    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("metrics", 10, flags)) return;
+// `scroll`: the table is narrower than its columns (a small window), which then scroll
+// sideways with the stage names kept in view.
+void metrics_table(const Document& d, bool scroll) {
+    ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+    if (scroll) flags |= ImGuiTableFlags_ScrollX;
+    const ImVec2 size(0, scroll ? -ImGui::GetTextLineHeightWithSpacing() : 0);  // the caption below stays
+    if (!ImGui::BeginTable("metrics", 10, flags, size)) return;
+    if (scroll) ImGui::TableSetupScrollFreeze(1, 0);
     const char* columns[][2] = {
         {"stage", "pipeline stage"},
         {"s", "seconds of its solve"},
@@ -550,8 +559,10 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         ImGui::Text("%sQC %.3f  |log A| %.3f", ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         ImGui::SameLine();
         fault_summary(m);
+    } else if (ctx.doc) {
+        ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
-        ImGui::TextDisabled("stage %s", ctx.doc ? state_name(ctx.doc->records[stage].state) : "-");
+        ImGui::TextDisabled("no mesh: Open... (Ctrl+O) or drop a mesh file on the window");
     }
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
@@ -600,10 +611,13 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
         ImGui::End();
         return;
     }
-    const float table_w = 640;
+    // The table's natural width where the plots keep 280 pixels, else a share of the window.
+    constexpr float kTableWidth = 640, kPlotsWidth = 280;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
-    metrics_table(*ctx.doc);
-    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; dots: every fault");
+    metrics_table(*ctx.doc, table_w < kTableWidth);
+    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));

@@ -153,22 +153,30 @@ std::vector<int> fault_faces(const Document& doc, int stage) {
     return faces;
 }
 
+// Below this share of the layout's (or the mesh's) diagonal a face is a speck on screen, and
+// gets a dot; larger faulty faces show by their fill and outline.
+constexpr float kSpeck = 0.004f;
+
 void Scene::upload_fault_marks(const Document& doc) {
     const Mesh& disk = doc.disk.mesh;
     for (int k = 0; k < kNumStages; ++k) {
         std::vector<render::ColoredVertex> outlines, uv_dots, dots_3d;
         if (stage_ready_[k] && int(doc.distortion[k].flipped.size()) == disk.num_faces()) {
             const RowMatrix2d& UV = doc.records[k].result.UV;
+            const float uv_speck = kSpeck * glm::length(uv_hi_[k] - uv_lo_[k]), speck_3d = kSpeck * 2.0f * radius_;
             for (int f : fault_faces(doc, k)) {
-                glm::vec3 uv[3], centre_3d(0);
+                glm::vec3 uv[3], p[3];
                 for (int c = 0; c < 3; ++c) {
                     const int v = disk.F(f, c);
                     uv[c] = glm::vec3(UV(v, 0), UV(v, 1), 0);
-                    centre_3d += row3(disk.V, v) / 3.0f;
+                    p[c] = row3(disk.V, v);
                 }
                 for (int c = 0; c < 3; ++c) add_segment(outlines, uv[c], uv[(c + 1) % 3], render::kFlipColor);
-                uv_dots.push_back({(uv[0] + uv[1] + uv[2]) / 3.0f, render::kFlipColor});
-                dots_3d.push_back({centre_3d, render::kFlipColor});
+                auto longest = [](const glm::vec3* q) {
+                    return std::max({glm::length(q[1] - q[0]), glm::length(q[2] - q[1]), glm::length(q[0] - q[2])});
+                };
+                if (longest(uv) < uv_speck) uv_dots.push_back({(uv[0] + uv[1] + uv[2]) / 3.0f, render::kFlipColor});
+                if (longest(p) < speck_3d) dots_3d.push_back({(p[0] + p[1] + p[2]) / 3.0f, render::kFlipColor});
             }
         }
         faults_[k].uv_outlines->upload(outlines);
@@ -184,13 +192,16 @@ void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
     preview_->upload(lines);
 }
 
-void Scene::fit(PaneState& pane) const {
+void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (!stage_ready_[k]) return;  // stays pending until the stage has results
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
     if (pane.fit_pending) pane.camera3d.fit(center_, radius_, aspect);
-    // Keep the layout mostly clear of the pane's header (top) and colorbar (bottom).
-    const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - 100.0f) / pane.rect.h, 0.5f, 0.92f) : 0.9f;
+    // Keep the layout clear of the pane's header (top, 56 px) and of its colorbar where one is
+    // shown (bottom right, 66 px): centred, it needs the larger margin on both sides (at 100 px
+    // in all the colorbar covered the layout's bottom).
+    const float margin = 2.0f * (colorbar ? 66.0f : 58.0f);
+    const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - margin) / pane.rect.h, 0.45f, 0.92f) : 0.9f;
     pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill);
     pane.fit_pending = pane.fit_uv_pending = false;
 }
@@ -281,7 +292,7 @@ void Scene::draw_fault_marks(const PaneState& pane, float pixel_scale) const {
     glLineWidth(std::max(1.5f * pixel_scale, 1.0f));
     if (uv) m.uv_outlines->draw(GL_LINES);
     line_.set("round_points", 1);
-    line_.set("point_size", 7.0f * pixel_scale);
+    line_.set("point_size", 6.0f * pixel_scale);
     (uv ? m.uv_dots : m.dots_3d)->draw(GL_POINTS);
 }
 

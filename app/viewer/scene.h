@@ -22,8 +22,9 @@ class Scene {
     void set_preview(const Document& doc, const std::vector<int>& path);
     // Draws pane.rect (window pixels) with `pixel_scale` framebuffer pixels per window pixel.
     void draw_pane(const ViewState& view, const PaneState& pane, int framebuffer_height, float pixel_scale) const;
-    // Fits the pane's pending cameras to the mesh and the stage's UV layout.
-    void fit(PaneState& pane) const;
+    // Fits the pane's pending cameras to the mesh and the stage's UV layout, clear of the pane's
+    // header and, when `colorbar`, of its colorbar.
+    void fit(PaneState& pane, bool colorbar) const;
     bool has_stage(Stage s) const { return stage_ready_[int(s)]; }
 
   private:

@@ -46,7 +46,7 @@ struct ViewState {
     bool wireframe = false;
     bool flat_shading = false;
     bool show_seams = true;
-    bool mark_faults = true;      // a dot on each flipped, degenerate or boundary-crossing face
+    bool mark_faults = true;      // outline (UV) and dot (specks) on flipped, degenerate, crossing faces
     bool lock_range = true;       // one colormap range for every pane
     bool manual_range = false;
     ValueRange manual;            // when manual_range

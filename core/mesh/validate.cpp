@@ -151,11 +151,11 @@ void require_disk(const MeshReport& r, const std::string& name, bool allow_annul
                             " connected components; parameterize one piece at a time");
     if (r.boundary_loops.empty())
         throw TopologyError(prefix + "mesh is closed (genus " + std::to_string(r.genus) +
-                            "); give a cut with --cut FILE to open it into a disk");
+                            "); give a cut to open it into a disk (CLI: --cut FILE or --auto-cut; viewer: the cut tool or Auto cut)");
     if (r.genus > 0)
         throw TopologyError(prefix + "mesh has genus " + std::to_string(r.genus) + " with " +
                             std::to_string(r.boundary_loops.size()) +
-                            " boundary loops; cut through every handle (--cut FILE) to make a disk");
+                            " boundary loops; cut through every handle to make a disk (CLI: --cut FILE or --auto-cut; viewer: the cut tool or Auto cut)");
     if (r.boundary_loops.size() == 2 && !allow_annulus)
         throw TopologyError(prefix + "mesh is an annulus (2 boundary loops, 3D lengths " +
                             std::to_string(r.boundary_loops[0].length) + " and " +

@@ -81,7 +81,7 @@ repair_fallback)
 panes_differ)
     script "view 1 uv" "view 2 uv" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
-    check differ "$out.png" 330 60 474 230 806 60 20
+    check differ "$out.png" 400 60 334 200 876 60 20  # the layouts' middle (the fit leaves room for overlays)
     view --screenshot "$out-3d.png" > "$out-3d.log"
     check differ "$out-3d.png" 330 60 474 230 806 60 5 ;;
 one_pane_uv)
