@@ -200,6 +200,13 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         else throw std::invalid_argument("color checker|qc|area|angle");
     } else if (w == "wireframe") view_.wireframe = on_off(c);
     else if (w == "marks") view_.mark_faults = on_off(c);
+    else if (w == "plot") {
+        const std::string& m = c.words.at(1);
+        if (m == "histogram") view_.plot_request = 0;
+        else if (m == "area") view_.plot_request = 1;
+        else if (m == "angle") view_.plot_request = 2;
+        else throw std::invalid_argument("plot histogram|area|angle");
+    }
     else if (w == "flat") view_.flat_shading = on_off(c);
     else if (w == "lock") view_.lock_range = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);

@@ -461,11 +461,21 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
 }
 
 // Fig. 6 of the paper: one curve per stage along the face sequence.
+// An axis label on a dark patch, so that it stays readable over the curves.
+void plot_label(ImDrawList* dl, ImVec2 at, float value) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2g", value);
+    const ImVec2 size = ImGui::CalcTextSize(label);
+    dl->AddRectFilled(at, ImVec2(at.x + size.x + 4, at.y + size.y), IM_COL32(30, 32, 38, 220));
+    dl->AddText(ImVec2(at.x + 2, at.y), IM_COL32(200, 200, 200, 255), label);
+}
+
 void curve_plot(const char* title, const std::array<std::vector<float>, kNumStages>& curves, float lo, float hi,
                 ImVec2 size) {
     ImGui::TextUnformatted(title);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p = ImGui::GetCursorScreenPos();
+    dl->PushClipRect(p, ImVec2(p.x + size.x, p.y + size.y), true);
     dl->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(30, 32, 38, 255));
     const float y1 = p.y + size.y * (1 - (1 - lo) / (hi - lo));
     dl->AddLine(ImVec2(p.x, y1), ImVec2(p.x + size.x, y1), IM_COL32(120, 120, 120, 255));
@@ -479,12 +489,20 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
             dl->AddLine(at(i - 1), at(i), to_u32(stage_color(k)), 1.2f);
         }
     }
-    char label[32];
-    std::snprintf(label, sizeof label, "%.2g", hi);
-    dl->AddText(ImVec2(p.x + 2, p.y), IM_COL32(200, 200, 200, 255), label);
-    std::snprintf(label, sizeof label, "%.2g", lo);
-    dl->AddText(ImVec2(p.x + 2, p.y + size.y - ImGui::GetFontSize()), IM_COL32(200, 200, 200, 255), label);
+    plot_label(dl, p, hi);
+    plot_label(dl, ImVec2(p.x, y1 - ImGui::GetFontSize() * 0.5f), 1.0f);
+    plot_label(dl, ImVec2(p.x, p.y + size.y - ImGui::GetFontSize()), lo);
+    dl->PopClipRect();
     ImGui::Dummy(size);
+    // The legend: the stage list's numbers in their curves' colours (stages without results draw no curve).
+    ImGui::TextDisabled("faces in order; stages");
+    for (int k = 0; k < kNumStages; ++k) {
+        if (curves[k].empty()) continue;
+        ImGui::SameLine();
+        const glm::vec3 c = stage_color(k);
+        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%d", k);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kStageNames[k]);
+    }
 }
 
 void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
@@ -622,24 +640,24 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));
     const float w = ImGui::GetContentRegionAvail().x;
+    auto tab_flags = [&](int tab) { return view.plot_request == tab ? ImGuiTabItemFlags_SetSelected : 0; };
     if (ImGui::BeginTabBar("plots")) {
-        if (ImGui::BeginTabItem("histogram")) {
+        if (ImGui::BeginTabItem("histogram", nullptr, tab_flags(0))) {
             histogram(ctx, view, w);
             ImGui::EndTabItem();
         }
         // The paper's Fig. 6: per-face ratios along the face sequence, one curve per stage.
-        if (ImGui::BeginTabItem("area ratio")) {
-            curve_plot("UV / 3D area per face (normalized), along the face order", ctx.curves.area_ratio, 0.0f, 3.0f,
-                       ImVec2(w, 118));
+        if (ImGui::BeginTabItem("area ratio", nullptr, tab_flags(1))) {
+            curve_plot("UV / 3D area per face (normalized)", ctx.curves.area_ratio, 0.0f, 3.0f, ImVec2(w, 100));
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("angle ratio")) {
-            curve_plot("largest UV / 3D corner angle per face, along the face order", ctx.curves.angle_ratio, 0.8f,
-                       2.0f, ImVec2(w, 118));
+        if (ImGui::BeginTabItem("angle ratio", nullptr, tab_flags(2))) {
+            curve_plot("largest UV / 3D corner angle per face", ctx.curves.angle_ratio, 0.8f, 2.0f, ImVec2(w, 100));
             ImGui::EndTabItem();
         }
         ImGui::EndTabBar();
     }
+    view.plot_request = -1;
     ImGui::EndChild();
     ImGui::End();
 }
