@@ -56,7 +56,9 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ctx.doc) {
         const Document& d = *ctx.doc;
         ImGui::TextUnformatted(std::filesystem::path(d.path).filename().string().c_str());
-        ImGui::TextDisabled("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
+        ImGui::PopStyleColor();
     } else {
         ImGui::TextDisabled("no mesh loaded");
     }
@@ -392,11 +394,11 @@ void metrics_table(const Document& d, bool scroll) {
         {"s", "seconds of its solve"},
         {"flip", "flipped faces: UV orientation opposite to the one carrying more 3D area"},
         {"degen", "degenerate faces: UV area zero (to 1e-12 of the longest edge squared) or not finite"},
-        {"bnd x", "UV boundary self-intersections (pairs of crossing boundary edges)"},
+        {"crossings", "UV boundary self-intersections (pairs of crossing boundary edges)"},
         {"qc mean", "conformal distortion s1/s2, mean weighted by 3D area (METRICS.md)"},
         {"qc p95", "conformal distortion s1/s2, 95th percentile by 3D area"},
         {"|log A|", "area distortion: mean |log| of the normalized UV / 3D area ratio"},
-        {"angle", "angle error: mean over corners of |UV angle - 3D angle|, degrees"},
+        {"angle\xC2\xB0", "angle error: mean over corners of |UV angle - 3D angle|, degrees"},
         {"sym dir", "symmetric Dirichlet energy, (s1^2 + s2^2 + s1^-2 + s2^-2) / 4 at equal total area (1: isometry)"}};
     for (const auto& c : columns) ImGui::TableSetupColumn(c[0]);
     ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
