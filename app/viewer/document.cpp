@@ -124,6 +124,7 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
 
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_seconds = out.seconds;
+    doc.last_run_stages = out.stages_computed;
     doc.pipeline_error = out.error;
     if (!out.pipeline)
         return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");

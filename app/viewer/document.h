@@ -36,6 +36,7 @@ struct Document {
     int result_revision = 0;             // bumps when disk or records change
     std::string pipeline_error;          // last failure, shown in the pipeline panel
     double last_run_seconds = 0;
+    int last_run_stages = 0;  // stages that run computed (0: all were up to date)
     // Non-empty while the screen shows the texture coordinates the file came with (an exported
     // glTF/OBJ re-imported, or a map made elsewhere) instead of stages; a run replaces them.
     std::string file_map;

@@ -241,7 +241,11 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         std::snprintf(label, sizeof label, "running %s", s >= 0 ? kStageNames[s] : "cut");
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
-        ImGui::TextDisabled("last run %.2f s", ctx.doc->last_run_seconds);
+        const Document& d = *ctx.doc;
+        if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
+        else
+            ImGui::TextDisabled("last run %.2f s: %d stage%s computed", d.last_run_seconds, d.last_run_stages,
+                                d.last_run_stages == 1 ? "" : "s");
     }
     if (!ctx.doc) return;
     stage_list(*ctx.doc);

@@ -75,8 +75,11 @@ PipelineOutcome PipelineRunner::run(PipelineJob job) {
             progress_ = f;
             return !cancel_.load();
         });
+        std::array<bool, kNumStages> was_done{};
+        for (int k = 0; k < kNumStages; ++k) was_done[k] = p.done(Stage(k));
         if (job.mode == PipelineJob::Mode::Step) p.step();
         else p.run_all();
+        for (int k = 0; k < kNumStages; ++k) out.stages_computed += p.done(Stage(k)) && !was_done[k];
         p.set_progress(nullptr);
         out.cancelled = p.cancelled();
         out.error = failure_of(p);

@@ -37,6 +37,7 @@ struct PipelineOutcome {
     std::string error;                                  // input refused, or a stage failed
     bool cancelled = false;
     double seconds = 0;
+    int stages_computed = 0;  // by this run; the others were still valid from before
     int tag = 0;
 };
 
