@@ -154,7 +154,10 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "undo") actions.push_back(make_action(T::Undo));
     else if (w == "redo") actions.push_back(make_action(T::Redo));
     else if (w == "clear") actions.push_back(make_action(T::ClearCut));
-    else if (w == "autocut") actions.push_back(make_action(T::AutoCut, number(c, 1)));
+    else if (w == "autocut") {
+        view_.auto_cut_landmarks = number(c, 1);  // the sidebar's slider shows what the cut used
+        actions.push_back(make_action(T::AutoCut, view_.auto_cut_landmarks));
+    }
     else if (w == "run" || w == "step") {
         if (!idle) return false;
         actions.push_back(make_action(w == "run" ? T::Run : T::Step));
