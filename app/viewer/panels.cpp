@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -541,9 +543,24 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);
 }
 
+// "label: 3, 17, 42, ... (N)": the first items of a fault list, as the report has them.
+std::string id_list(const char* label, const std::vector<std::string>& items) {
+    std::string text = std::string(label) + ":";
+    constexpr size_t kShown = 12;
+    for (size_t i = 0; i < std::min(items.size(), kShown); ++i) text += (i ? ", " : " ") + items[i];
+    if (items.size() > kShown) text += ", ... (" + std::to_string(items.size()) + ")";
+    return text;
+}
+
+std::vector<std::string> ids(const std::vector<int>& faces) {
+    std::vector<std::string> out;
+    for (int f : faces) out.push_back(std::to_string(f));
+    return out;
+}
+
 // A pane's faults: flips always, degenerate faces and boundary crossings where there are any,
-// in the flip colour; "valid" where there is nothing to repair.
-void fault_summary(const DistortionSummary& m) {
+// in the flip colour, with their face ids on hover; "valid" where there is nothing to repair.
+void fault_summary(const DistortionSummary& m, const StageDiagnostics& d) {
     if (m.flipped + m.degenerate + m.boundary_self_intersections == 0) {
         ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.45f, 1), "flips 0, valid");
         return;
@@ -552,6 +569,16 @@ void fault_summary(const DistortionSummary& m) {
     if (m.degenerate > 0) text += "  degenerate " + std::to_string(m.degenerate);
     if (m.boundary_self_intersections > 0) text += "  crossings " + std::to_string(m.boundary_self_intersections);
     ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%s", text.c_str());
+    if (!ImGui::IsItemHovered()) return;
+    std::string lists;
+    if (!d.flipped_faces.empty()) lists += id_list("flipped faces", ids(d.flipped_faces)) + "\n";
+    if (!d.degenerate_faces.empty()) lists += id_list("degenerate faces", ids(d.degenerate_faces)) + "\n";
+    if (!d.boundary_crossings.empty()) {
+        std::vector<std::string> pairs;
+        for (const auto& [a, b] : d.boundary_crossings) pairs.push_back(std::to_string(a) + "/" + std::to_string(b));
+        lists += id_list("crossing boundary edges, by their faces", pairs) + "\n";
+    }
+    ImGui::SetTooltip("%s(face ids of the cut mesh, as in the CLI's --report and --faces-csv)", lists.c_str());
 }
 
 void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
@@ -582,7 +609,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
         ImGui::Text("%sQC %.3f  |log A| %.3f", ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         ImGui::SameLine();
-        fault_summary(m);
+        fault_summary(m, ctx.doc->records[stage].result.diagnostics);
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
