@@ -24,6 +24,13 @@ void Camera3D::fit(const glm::vec3& center, float radius, float aspect) {
     distance_ = radius_ / std::sin(half_fov) * 0.8f;
 }
 
+void Camera3D::face_broad_side(const glm::vec3& extent) {
+    // The rotation takes the thinnest axis to +z, toward the camera (view(): z is depth).
+    if (extent.z <= extent.x && extent.z <= extent.y) rotation_ = glm::quat(1, 0, 0, 0);
+    else if (extent.x <= extent.y) rotation_ = glm::angleAxis(-0.5f * float(M_PI), glm::vec3(0, 1, 0));
+    else rotation_ = glm::angleAxis(0.5f * float(M_PI), glm::vec3(1, 0, 0));
+}
+
 void Camera3D::orbit(const glm::vec2& from, const glm::vec2& to) {
     const glm::vec3 a = on_sphere(from), b = on_sphere(to);
     const glm::vec3 axis = glm::cross(a, b);

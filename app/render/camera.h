@@ -19,6 +19,9 @@ class Camera3D {
     void orbit(const glm::vec2& from, const glm::vec2& to);
     void pan(const glm::vec2& from, const glm::vec2& to);
     void zoom(float factor);  // > 1 moves closer
+    // Turns to look at a box of this extent along its thinnest axis (z, the default, when that
+    // is thinnest), so that a long shape is seen from the side rather than end-on.
+    void face_broad_side(const glm::vec3& extent);
     // Turntable step, for scripts: yaw and pitch in degrees.
     void rotate(float yaw_deg, float pitch_deg);
 

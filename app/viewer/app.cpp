@@ -269,7 +269,7 @@ void App::poll_runner() {
     log(adopt_outcome(*doc_, std::move(*out)));
     for (auto& p : view_.panes) {
         p.fit_uv_pending = true;
-        if (!had_results) p.fit_pending = true;
+        if (!had_results) p.fit_pending = p.face_pending = true;
     }
 }
 

@@ -79,6 +79,7 @@ void Scene::upload_stages(const Document& doc) {
         hi = glm::max(hi, row3(doc.mesh.V, v));
     }
     center_ = (lo + hi) * 0.5f;
+    extent_ = hi - lo;
     radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
     std::vector<unsigned> triangles(size_t(disk.num_faces()) * 3);
     for (int f = 0; f < disk.num_faces(); ++f)
@@ -196,6 +197,7 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (!stage_ready_[k]) return;  // stays pending until the stage has results
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
+    if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
     if (pane.fit_pending) pane.camera3d.fit(center_, radius_, aspect);
     // Keep the layout clear of the pane's header (top, 56 px) and of its colorbar where one is
     // shown (bottom right, 66 px): centred, it needs the larger margin on both sides (at 100 px
@@ -203,7 +205,7 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const float margin = 2.0f * (colorbar ? 66.0f : 58.0f);
     const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - margin) / pane.rect.h, 0.45f, 0.92f) : 0.9f;
     pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill);
-    pane.fit_pending = pane.fit_uv_pending = false;
+    pane.fit_pending = pane.fit_uv_pending = pane.face_pending = false;
 }
 
 void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {

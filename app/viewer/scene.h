@@ -49,7 +49,7 @@ class Scene {
     };
     std::array<FaultMarks, kNumStages> faults_;
     std::unique_ptr<render::LineBatch> seams_, boundary_, picks_, preview_;
-    glm::vec3 center_ = glm::vec3(0);
+    glm::vec3 center_ = glm::vec3(0), extent_ = glm::vec3(1);
     float radius_ = 1;
     int result_revision_ = -1, cut_revision_ = -1;
 

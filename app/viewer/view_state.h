@@ -27,6 +27,7 @@ struct PaneState {
     render::Camera3D camera3d;
     render::Camera2D camera2d;
     bool fit_pending = true;     // fit both cameras when the stage is ready (new mesh, key F)
+    bool face_pending = true;    // and turn the 3D one to the mesh's broad side (new mesh only)
     bool fit_uv_pending = true;  // fit the UV camera (new results, new stage)
     Rect rect;                // where it was drawn this frame
 };
