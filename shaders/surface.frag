@@ -4,7 +4,7 @@ in vec3 v_normal;
 in vec2 v_uv;
 
 uniform samplerBuffer face_colors;  // RGBA per face; alpha 1: forced (flipped, degenerate)
-uniform int solid;                  // 1: wireframe pass, every fragment `solid_color`
+uniform int solid;                  // 1: wireframe pass, every fragment `solid_color`; 2: every face `solid_color`, lit
 uniform vec3 solid_color;
 
 uniform int uv_mode;
@@ -37,9 +37,11 @@ void main() {
         frag_color = vec4(solid_color, 1.0);
         return;
     }
-    vec4 face = texelFetch(face_colors, gl_PrimitiveID);
+    vec4 face = solid == 2 ? vec4(solid_color, 0.0) : texelFetch(face_colors, gl_PrimitiveID);
     vec3 base;
-    if (use_checker == 1 && face.a < 0.5) {
+    if (solid == 2) {
+        base = face.rgb;
+    } else if (use_checker == 1 && face.a < 0.5) {
         vec2 p = (v_uv - checker_origin) * checker_freq;
         if (checker_style == 0) {
             base = mix(checker_dark, checker_light, checker(p));
@@ -55,7 +57,9 @@ void main() {
         n = normalize(n);
         vec3 l = normalize(vec3(0.3, 0.5, 1.0));
         float diffuse = abs(dot(n, l));  // two-sided: cut surfaces show their inside
-        c = base * (0.35 + 0.65 * diffuse);
+        // Forced colours (faults) keep most of their brightness: lit like the rest, a flip
+        // facing away read as viridis's dark end.
+        c = base * (face.a > 0.5 ? 0.7 + 0.3 * diffuse : 0.35 + 0.65 * diffuse);
     }
     frag_color = vec4(c, 1.0);
 }

@@ -16,19 +16,28 @@ glm::vec3 on_sphere(const glm::vec2& p) {
 
 }  // namespace
 
-void Camera3D::fit(const glm::vec3& center, float radius, float aspect) {
+void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect) {
     target_ = center;
-    radius_ = std::max(radius, 1e-6f);
-    const float half_fov = std::min(kFovY * 0.5f, std::atan(std::tan(kFovY * 0.5f) * std::max(aspect, 0.1f)));
-    // radius is the box's half diagonal, which overestimates most shapes: fit a bit tighter.
-    distance_ = radius_ / std::sin(half_fov) * 0.8f;
+    radius_ = std::max(glm::length(extent) * 0.5f, 1e-6f);
+    // The box's half sizes along the screen's axes and its depth, as the camera now faces it:
+    // a long shape seen from the side fills the pane (a sphere around the box left the femur
+    // at a third of it, and a tighter sphere cut a long shape off).
+    glm::vec3 half(0);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1 ? 0.5f : -0.5f) * extent.x, (corner & 2 ? 0.5f : -0.5f) * extent.y,
+                          (corner & 4 ? 0.5f : -0.5f) * extent.z);
+        half = glm::max(half, glm::abs(rotation_ * p));
+    }
+    const float tan_y = std::tan(kFovY * 0.5f), tan_x = tan_y * std::max(aspect, 0.1f);
+    // 8% to spare on each side: the pane's header and colorbar sit over its edges.
+    distance_ = std::max({half.x / tan_x, half.y / tan_y, 1e-6f}) * 1.08f + half.z;
 }
 
 void Camera3D::face_broad_side(const glm::vec3& extent) {
-    // The rotation takes the thinnest axis to +z, toward the camera (view(): z is depth).
-    if (extent.z <= extent.x && extent.z <= extent.y) rotation_ = glm::quat(1, 0, 0, 0);
-    else if (extent.x <= extent.y) rotation_ = glm::angleAxis(-0.5f * float(M_PI), glm::vec3(0, 1, 0));
-    else rotation_ = glm::angleAxis(0.5f * float(M_PI), glm::vec3(1, 0, 0));
+    // The default front view unless it looks along the longest axis (end-on); then from the
+    // side, along x, keeping y up (view(): z is depth).
+    const bool end_on = extent.z >= extent.x && extent.z >= extent.y;
+    rotation_ = end_on ? glm::angleAxis(-0.5f * float(M_PI), glm::vec3(0, 1, 0)) : glm::quat(1, 0, 0, 0);
 }
 
 void Camera3D::orbit(const glm::vec2& from, const glm::vec2& to) {

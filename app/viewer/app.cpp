@@ -167,7 +167,7 @@ void App::open_file(const std::string& path) {
         doc->generation = next_generation_++;
         doc_ = std::move(doc);
         runner_.cancel();
-        for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true;
+        for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = p.face_pending = true;
         log("opened " + path + " (" + doc_->check.message + ")");
         add_recent(path);
         if (!doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
@@ -292,7 +292,7 @@ glm::vec2 App::to_ndc(const PaneState& pane, const glm::vec2& p) const {
 }
 
 std::optional<int> App::vertex_under(const PaneState& pane, const glm::vec2& mouse) const {
-    if (!doc_ || pane.view != PaneView::Surface3D || !scene_->has_stage(pane.stage)) return std::nullopt;
+    if (!doc_ || pane.view != PaneView::Surface3D || !scene_->has_mesh()) return std::nullopt;
     const render::Ray ray = pane.camera3d.ray(to_ndc(pane, mouse), pane.rect.w / pane.rect.h);
     const auto hit = doc_->picker->pick(ray.origin, ray.direction);
     if (!hit) return std::nullopt;

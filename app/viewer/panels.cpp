@@ -514,7 +514,7 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
 }
 
 void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
-    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float w = std::min(260.0f, pane.w - 40), h = 14;
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
     dl->AddRectFilled(ImVec2(p.x - 8, p.y - ImGui::GetFontSize() - 8), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
@@ -607,7 +607,9 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
     }
     if (ctx.doc && (!ctx.doc->file_map.empty() || ctx.doc->records[stage].state == StageState::Done)) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
-        ImGui::Text("%sQC %.3f  |log A| %.3f", ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
+        // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
+        const char* format = m.qc_mean < 1e4 ? "%sQC %.3f  |log A| %.3f" : "%sQC %.3g  |log A| %.3f";
+        ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         ImGui::SameLine();
         fault_summary(m, ctx.doc->records[stage].result.diagnostics);
     } else if (ctx.doc) {
@@ -619,7 +621,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
         colorbar(view, shown_range(view, ctx.ranges, pane.stage), pane.rect);
     if (i == view.active_pane && view.pane_count > 1)
-        ImGui::GetForegroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
+        ImGui::GetBackgroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
                                                 ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),
                                                 IM_COL32(90, 140, 220, 200), 0, 0, 2.0f);
 }

@@ -42,6 +42,7 @@ void Scene::init() {
         faults_[k] = {std::make_unique<render::LineBatch>(), std::make_unique<render::LineBatch>(),
                       std::make_unique<render::LineBatch>()};
     }
+    original_ = std::make_unique<render::GpuMesh>();
     seams_ = std::make_unique<render::LineBatch>();
     boundary_ = std::make_unique<render::LineBatch>();
     picks_ = std::make_unique<render::LineBatch>();
@@ -49,6 +50,7 @@ void Scene::init() {
 }
 
 void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges& ranges) {
+    if (doc.generation != original_generation_) upload_original(doc);
     if (doc.result_revision != result_revision_) {
         upload_stages(doc);
         upload_uv_lines(doc);
@@ -70,17 +72,31 @@ void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges
     }
 }
 
-void Scene::upload_stages(const Document& doc) {
-    const Mesh& disk = doc.disk.mesh;
-    const std::vector<glm::vec3> normals = vertex_normals(doc.mesh);
+// The loaded mesh and its bounding box (the 3D cameras' fit).
+void Scene::upload_original(const Document& doc) {
+    const Mesh& mesh = doc.mesh;
+    const std::vector<glm::vec3> normals = vertex_normals(mesh);
     glm::vec3 lo(1e30f), hi(-1e30f);
-    for (int v = 0; v < doc.mesh.num_vertices(); ++v) {
-        lo = glm::min(lo, row3(doc.mesh.V, v));
-        hi = glm::max(hi, row3(doc.mesh.V, v));
+    std::vector<render::MeshVertex> vertices(mesh.num_vertices());
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+        vertices[v] = {row3(mesh.V, v), normals[v], glm::vec2(0)};
+        lo = glm::min(lo, vertices[v].position);
+        hi = glm::max(hi, vertices[v].position);
     }
     center_ = (lo + hi) * 0.5f;
     extent_ = hi - lo;
     radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
+    std::vector<unsigned> triangles(size_t(mesh.num_faces()) * 3);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+        for (int c = 0; c < 3; ++c) triangles[size_t(f) * 3 + c] = unsigned(mesh.F(f, c));
+    original_->upload(vertices, triangles);
+    original_->upload_colors(std::vector<glm::vec4>(size_t(mesh.num_faces()), glm::vec4(0)));
+    original_generation_ = doc.generation;
+}
+
+void Scene::upload_stages(const Document& doc) {
+    const Mesh& disk = doc.disk.mesh;
+    const std::vector<glm::vec3> normals = vertex_normals(doc.mesh);
     std::vector<unsigned> triangles(size_t(disk.num_faces()) * 3);
     for (int f = 0; f < disk.num_faces(); ++f)
         for (int c = 0; c < 3; ++c) triangles[size_t(f) * 3 + c] = unsigned(disk.F(f, c));
@@ -195,17 +211,19 @@ void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
 
 void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
-    if (!stage_ready_[k]) return;  // stays pending until the stage has results
+    if (original_generation_ < 0) return;  // no mesh yet
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
     if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
-    if (pane.fit_pending) pane.camera3d.fit(center_, radius_, aspect);
+    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect);
+    pane.fit_pending = pane.face_pending = false;
+    if (!stage_ready_[k]) return;  // the UV fit stays pending until the stage has results
     // Keep the layout clear of the pane's header (top, 56 px) and of its colorbar where one is
     // shown (bottom right, 66 px): centred, it needs the larger margin on both sides (at 100 px
     // in all the colorbar covered the layout's bottom).
     const float margin = 2.0f * (colorbar ? 66.0f : 58.0f);
     const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - margin) / pane.rect.h, 0.45f, 0.92f) : 0.9f;
     pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill);
-    pane.fit_pending = pane.fit_uv_pending = pane.face_pending = false;
+    pane.fit_uv_pending = false;
 }
 
 void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {
@@ -239,6 +257,18 @@ void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+void Scene::draw_original(const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {
+    surface_.use();
+    surface_.set("mvp", mvp);
+    surface_.set("model_view", mv);
+    surface_.set("uv_mode", 0);
+    surface_.set("flat_shading", view.flat_shading ? 1 : 0);
+    surface_.set("face_colors", 0);
+    surface_.set("solid", 2);
+    surface_.set("solid_color", glm::vec3(0.72f, 0.73f, 0.76f));
+    original_->draw(0);
+}
+
 void Scene::draw_pane(const ViewState& view, const PaneState& pane, int framebuffer_height, float pixel_scale) const {
     // Straight into the back buffer: per-pane offscreen caches were tried and are 2-3x slower
     // on llvmpipe (every framebuffer switch is a sync point).
@@ -256,13 +286,14 @@ void Scene::draw_pane(const ViewState& view, const PaneState& pane, int framebuf
 void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const {
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!stage_ready_[int(pane.stage)]) return;
+    const bool ready = stage_ready_[int(pane.stage)], uv = pane.view == PaneView::UV;
+    if (!ready && (uv || original_generation_ < 0)) return;
     const float aspect = float(w) / float(h);
-    const bool uv = pane.view == PaneView::UV;
     const glm::mat4 mv = uv ? glm::mat4(1) : pane.camera3d.view();
     const glm::mat4 mvp = uv ? pane.camera2d.matrix(aspect) : pane.camera3d.projection(aspect) * mv;
     glEnable(GL_DEPTH_TEST);
-    draw_surface(pane, view, mvp, mv);
+    if (ready) draw_surface(pane, view, mvp, mv);
+    else draw_original(view, mvp, mv);
     line_.use();
     line_.set("mvp", mvp);
     line_.set("round_points", 0);
@@ -272,6 +303,9 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     glLineWidth(std::max(2.0f * pixel_scale, 1.0f));
     if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
     else boundary_->draw(GL_LINES);
+    // Fault outlines over the boundary and seam lines (faults sit on collapsed holes' loops) but
+    // half as wide, so that those keep their colours beside them.
+    if (ready && uv && view.mark_faults) draw_fault_outlines(pane, pixel_scale);
     if (!uv && view.show_seams) {
         glLineWidth(4.0f * pixel_scale);
         seams_->draw(GL_LINES);
@@ -280,22 +314,24 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
         line_.set("point_size", 11.0f * pixel_scale);
         picks_->draw(GL_POINTS);
     }
-    if (view.mark_faults) draw_fault_marks(pane, pixel_scale);
+    if (ready && view.mark_faults) draw_fault_dots(pane, pixel_scale);
     glLineWidth(1.0f);
     glDisable(GL_DEPTH_TEST);
 }
 
-// On top of everything in UV (a fold hides faces under others); in 3D the depth test keeps the
-// far side's dots hidden.
-void Scene::draw_fault_marks(const PaneState& pane, float pixel_scale) const {
-    const FaultMarks& m = faults_[int(pane.stage)];
-    const bool uv = pane.view == PaneView::UV;
+// Over the layout in UV, so that a face folded under others shows.
+void Scene::draw_fault_outlines(const PaneState& pane, float pixel_scale) const {
     line_.set("round_points", 0);
-    glLineWidth(std::max(1.5f * pixel_scale, 1.0f));
-    if (uv) m.uv_outlines->draw(GL_LINES);
+    glLineWidth(std::max(1.0f * pixel_scale, 1.0f));
+    faults_[int(pane.stage)].uv_outlines->draw(GL_LINES);
+}
+
+// On top in UV; in 3D the depth test keeps the far side's dots hidden.
+void Scene::draw_fault_dots(const PaneState& pane, float pixel_scale) const {
+    const FaultMarks& m = faults_[int(pane.stage)];
     line_.set("round_points", 1);
     line_.set("point_size", 6.0f * pixel_scale);
-    (uv ? m.uv_dots : m.dots_3d)->draw(GL_POINTS);
+    (pane.view == PaneView::UV ? m.uv_dots : m.dots_3d)->draw(GL_POINTS);
 }
 
 }  // namespace bfree::viewer

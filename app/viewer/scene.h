@@ -26,14 +26,18 @@ class Scene {
     // header and, when `colorbar`, of its colorbar.
     void fit(PaneState& pane, bool colorbar) const;
     bool has_stage(Stage s) const { return stage_ready_[int(s)]; }
+    bool has_mesh() const { return original_generation_ >= 0; }  // drawn in 3D, stages or not
 
   private:
     void upload_stages(const Document& doc);
     void upload_cut_overlay(const Document& doc);
     void upload_uv_lines(const Document& doc);
     void upload_fault_marks(const Document& doc);
-    void draw_fault_marks(const PaneState& pane, float pixel_scale) const;
+    void draw_fault_outlines(const PaneState& pane, float pixel_scale) const;
+    void draw_fault_dots(const PaneState& pane, float pixel_scale) const;
+    void upload_original(const Document& doc);
     void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
+    void draw_original(const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
     void render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const;
 
     render::ShaderProgram surface_, line_;
@@ -49,6 +53,10 @@ class Scene {
     };
     std::array<FaultMarks, kNumStages> faults_;
     std::unique_ptr<render::LineBatch> seams_, boundary_, picks_, preview_;
+    // The mesh as loaded, drawn in 3D where a pane's stage has no result yet: a closed mesh has
+    // none until it is cut, and the cut is drawn on it.
+    std::unique_ptr<render::GpuMesh> original_;
+    int original_generation_ = -1;
     glm::vec3 center_ = glm::vec3(0), extent_ = glm::vec3(1);
     float radius_ = 1;
     int result_revision_ = -1, cut_revision_ = -1;

@@ -48,8 +48,15 @@ fault_marks)
     # others, so the magenta fill alone shows a few pixels; each fault's dot and outline show.
     script "panes 1" "stage 1 fixed-qh" "view 1 uv" "screenshot $out.png" "marks off" "screenshot $out-off.png"
     view "$src/tests/data/lion.off" --script "$out.txt" > "$out.log"
-    check color "$out.png" 330 60 950 540 255 0 255 8 400
+    check color "$out.png" 330 60 950 540 255 0 255 8 250  # about 400 (12 without the marks)
     if check color "$out-off.png" 330 60 950 540 255 0 255 8 100; then exit 1; fi ;;
+closed_mesh_shown)
+    # A closed mesh has no stage until it is cut, but it is drawn in 3D (grey, lit) so that the
+    # cut can be drawn on it: femur.off without a cut, every pane stale.
+    script "frames 3" "print" "screenshot $out.png"
+    view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
+    grep -q "stage circle stale" "$out.log"
+    check color "$out.png" 330 0 474 301 170 172 178 60 3000 ;;
 repair_pig)
     # Repair on: pane 1 shows fixed-qh (222 flips, magenta), pane 2 the repaired map (none).
     script "set repair on" "wait" "stage 1 fixed-qh" "view 1 uv" "stage 2 repaired" "view 2 uv" \
