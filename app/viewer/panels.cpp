@@ -244,7 +244,8 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
         const Document& d = *ctx.doc;
-        if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
+        if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
+        else if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
         else
             ImGui::TextDisabled("last run %.2f s: %d stage%s computed", d.last_run_seconds, d.last_run_stages,
                                 d.last_run_stages == 1 ? "" : "s");
