@@ -314,9 +314,11 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (!ctx.doc) return;
     const Document& d = *ctx.doc;
     cut_status(d);
-    if (!view.preview_path.empty() && view.preview_checked)
-        ImGui::TextColored(view.preview_is_disk ? kOkColor : kErrorColor, "with the hovered path: %s",
-                           view.preview_message.c_str());
+    if (!view.preview_path.empty() && view.preview_checked) {
+        ImGui::PushStyleColor(ImGuiCol_Text, view.preview_is_disk ? kOkColor : kErrorColor);
+        ImGui::TextWrapped("with the hovered path: %s", view.preview_message.c_str());
+        ImGui::PopStyleColor();
+    }
     ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
                         d.cut.drawing() ? ", drawing" : "");
     button_action("New path (N)", actions, Action::Type::NewPolyline, d.cut.drawing());
