@@ -2,7 +2,11 @@
 // documented exit code, and no output file; good input gets the table and the files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "core/cut/cut_io.h"
@@ -231,6 +235,41 @@ TEST(Cli, DefaultMeshIsFlipFreeInEveryStage) {
         EXPECT_EQ(s["metrics"]["boundary_self_intersections"], 0) << s["name"];
     }
     EXPECT_EQ(done, 4);  // the paper's stages; refined and repaired are off by default
+}
+
+// The table's fault columns and the report's counts are the same numbers, read two ways; lion's
+// circle stage has degenerate faces (12), so the degenerate column is seen non-zero.
+TEST(Cli, TableFaultColumnsMatchTheReport) {
+    const std::string report = temp_dir() + "/r.json";
+    const CliResult r = run_cli("param " + data_path("lion.off") + " --report " + report);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(read_text(report));
+    std::istringstream table(r.out);
+    std::string line;
+    std::getline(table, line);
+    std::istringstream header(line);
+    std::vector<std::string> columns{std::istream_iterator<std::string>(header), {}};
+    auto column = [&](const std::string& name) {
+        return int(std::find(columns.begin(), columns.end(), name) - columns.begin());
+    };
+    ASSERT_LT(column("degenerate"), int(columns.size()));
+    int degenerate = 0, rows = 0;
+    while (std::getline(table, line)) {
+        std::istringstream in(line);
+        std::vector<std::string> cells{std::istream_iterator<std::string>(in), {}};
+        if (cells.size() != columns.size()) continue;
+        for (const auto& s : j["stages"]) {
+            if (s["name"] != cells[0] || s["state"] != "done") continue;
+            ++rows;
+            EXPECT_EQ(std::stoi(cells[column("flipped")]), s["metrics"]["flipped"]) << cells[0];
+            EXPECT_EQ(std::stoi(cells[column("degenerate")]), s["metrics"]["degenerate"]) << cells[0];
+            EXPECT_EQ(std::stoi(cells[column("boundary_self_intersections")]), s["metrics"]["boundary_self_intersections"])
+                << cells[0];
+            degenerate += int(s["metrics"]["degenerate"]);
+        }
+    }
+    EXPECT_EQ(rows, 4);
+    EXPECT_GT(degenerate, 0);
 }
 
 TEST(CliCut, ThroughAutoAndFormats) {
