@@ -39,6 +39,7 @@ void Scene::init() {
     for (int k = 0; k < kNumStages; ++k) {
         stage_mesh_[k] = std::make_unique<render::GpuMesh>();
         uv_lines_[k] = std::make_unique<render::LineBatch>();
+        uv_boundary_[k] = std::make_unique<render::LineBatch>();
         faults_[k] = {std::make_unique<render::LineBatch>(), std::make_unique<render::LineBatch>(),
                       std::make_unique<render::LineBatch>()};
     }
@@ -141,18 +142,20 @@ void Scene::upload_uv_lines(const Document& doc) {
     for (int k = 0; k < kNumStages; ++k) {
         if (!stage_ready_[k]) continue;
         const RowMatrix2d& UV = doc.records[k].result.UV;
-        std::vector<render::ColoredVertex> lines;
+        std::vector<render::ColoredVertex> seams, boundary;
         for (const auto& loop : loops) {
             for (size_t i = 0; i < loop.size(); ++i) {
                 const int a = loop[i], b = loop[(i + 1) % loop.size()];
                 const int chain = doc.disk.to_original.empty()
                                       ? -1
                                       : doc.seams.chain_of(doc.disk.to_original[a], doc.disk.to_original[b]);
-                const glm::vec3 color = chain >= 0 ? render::seam_color(chain) : kBoundaryColor;
-                add_segment(lines, glm::vec3(UV(a, 0), UV(a, 1), 0), glm::vec3(UV(b, 0), UV(b, 1), 0), color);
+                const glm::vec3 pa(UV(a, 0), UV(a, 1), 0), pb(UV(b, 0), UV(b, 1), 0);
+                if (chain >= 0) add_segment(seams, pa, pb, render::seam_color(chain));
+                else add_segment(boundary, pa, pb, kBoundaryColor);
             }
         }
-        uv_lines_[k]->upload(lines);
+        uv_lines_[k]->upload(seams);
+        uv_boundary_[k]->upload(boundary);
     }
 }
 
@@ -301,8 +304,13 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     line_.set("point_size", 1.0f);
     if (uv) glDisable(GL_DEPTH_TEST);
     glLineWidth(std::max(2.0f * pixel_scale, 1.0f));
+    // The mesh's own boundary: yellow, but white over viridis (QC, angle), whose top is yellow.
+    const bool viridis = view.color == ColorMode::QC || view.color == ColorMode::Angle;
+    line_.set("use_override", viridis ? 1 : 0);
+    line_.set("override_color", glm::vec3(1.0f));
+    (uv ? uv_boundary_[int(pane.stage)] : boundary_)->draw(GL_LINES);
+    line_.set("use_override", 0);
     if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
-    else boundary_->draw(GL_LINES);
     // Fault outlines over the boundary and seam lines (faults sit on collapsed holes' loops) but
     // half as wide, so that those keep their colours beside them.
     if (ready && uv && view.mark_faults) draw_fault_outlines(pane, pixel_scale);

@@ -44,7 +44,8 @@ class Scene {
     std::array<std::unique_ptr<render::GpuMesh>, kNumStages> stage_mesh_;
     std::array<bool, kNumStages> stage_ready_{};
     std::array<glm::vec2, kNumStages> uv_lo_{}, uv_hi_{};
-    std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;
+    std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;     // seams, in their chains' colours
+    std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_boundary_;  // the mesh's own boundary loops
     // Per stage, its faults (flipped, degenerate and boundary-crossing faces): outlines in UV and
     // a dot at each one's centre in UV and in 3D, so that a sliver or a face folded under others
     // still shows where the fill alone would not.
