@@ -394,6 +394,7 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_G)) view_.color = ColorMode::Angle;
     if (pressed(GLFW_KEY_W)) view_.wireframe = !view_.wireframe;
     if (pressed(GLFW_KEY_L)) view_.flat_shading = !view_.flat_shading;
+    if (pressed(GLFW_KEY_M)) view_.mark_faults = !view_.mark_faults;
     if (pressed(GLFW_KEY_C)) view_.cut_tool = !view_.cut_tool;
     if (pressed(GLFW_KEY_N)) actions.push_back(make_action(T::NewPolyline));
     if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));

@@ -292,7 +292,7 @@ void view_section(ViewState& view, Actions& actions) {
     ImGui::Checkbox("seams and picks", &view.show_seams);
     ImGui::SameLine();
     button_action("Fit (F)", actions, Action::Type::FitAll);
-    ImGui::Checkbox("mark faults", &view.mark_faults);
+    ImGui::Checkbox("mark faults (M)", &view.mark_faults);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("flipped, degenerate and boundary-crossing faces outlined in magenta over everything (UV)\n"
                           "and dotted where they are specks on screen (UV and 3D): slivers and faces folded\n"
@@ -713,6 +713,7 @@ void draw_help(ViewState& view) {
         {"F", "fit all panes"}, {"1 / 2 / 4", "number of panes"}, {"Tab", "next pane (histogram, stage keys)"},
         {"[ / ]", "previous / next stage in the active pane"}, {"V", "3D / UV in the active pane"},
         {"K Q A G", "colour: checker, QC, area, angle"}, {"W / L", "wireframe / flat shading"},
+        {"M", "mark faults (outlines, dots) on/off"},
         {"C", "cut tool on/off"}, {"click (cut tool)", "pick a vertex, path follows the mouse"},
         {"N", "start a new polyline"}, {"Ctrl+Z / Ctrl+Y", "undo / redo cut"}, {"R / S", "run / step pipeline"},
         {"Esc", "cancel the run"}, {"Ctrl+O", "open a mesh or cut file"}, {"F12", "screenshot"},
