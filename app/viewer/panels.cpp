@@ -563,16 +563,16 @@ std::vector<std::string> ids(const std::vector<int>& faces) {
 
 // A pane's faults: flips always, degenerate faces and boundary crossings where there are any,
 // in the flip colour, with their face ids on hover; "valid" where there is nothing to repair.
-void fault_summary(const DistortionSummary& m, const StageDiagnostics& d) {
-    if (m.flipped + m.degenerate + m.boundary_self_intersections == 0) {
-        ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.45f, 1), "flips 0, valid");
-        return;
-    }
-    std::string text = "flips " + std::to_string(m.flipped);
+// `room`: the width left on the line; the summary goes on a line of its own where it does not fit
+// (a 1024-pixel window's 4 panes, where it ran under the next pane's header).
+void fault_summary(const DistortionSummary& m, const StageDiagnostics& d, float room) {
+    const bool valid = m.flipped + m.degenerate + m.boundary_self_intersections == 0;
+    std::string text = valid ? "flips 0, valid" : "flips " + std::to_string(m.flipped);
     if (m.degenerate > 0) text += "  degenerate " + std::to_string(m.degenerate);
     if (m.boundary_self_intersections > 0) text += "  crossings " + std::to_string(m.boundary_self_intersections);
-    ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%s", text.c_str());
-    if (!ImGui::IsItemHovered()) return;
+    if (ImGui::CalcTextSize(text.c_str()).x + ImGui::GetStyle().ItemSpacing.x <= room) ImGui::SameLine();
+    ImGui::TextColored(valid ? ImVec4(0.45f, 0.85f, 0.45f, 1) : ImVec4(1, 0.3f, 1, 1), "%s", text.c_str());
+    if (valid || !ImGui::IsItemHovered()) return;
     std::string lists;
     if (!d.flipped_faces.empty()) lists += id_list("flipped faces", ids(d.flipped_faces)) + "\n";
     if (!d.degenerate_faces.empty()) lists += id_list("degenerate faces", ids(d.degenerate_faces)) + "\n";
@@ -613,8 +613,8 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
         const char* format = m.qc_mean < 1e4 ? "%sQC %.3f  |log A| %.3f" : "%sQC %.3g  |log A| %.3f";
         ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
-        ImGui::SameLine();
-        fault_summary(m, ctx.doc->records[stage].result.diagnostics);
+        const float used = ImGui::GetItemRectMax().x - pane.rect.x;
+        fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
