@@ -171,6 +171,28 @@ TEST(Cli, UnwritableOutputsFailBeforeAnythingIsWritten) {
     EXPECT_TRUE(fs::exists(d + "/st3/fixed-qh.mtl"));
 }
 
+// Nothing is lost: an output that names an input (in another spelling too) is refused before
+// anything runs, and the inputs stay as they were.
+TEST(Cli, OutputsNeverOverwriteTheInput) {
+    const std::string d = temp_dir();
+    ASSERT_EQ(run_cli("param " + data_path("hand.off") + " --cut " + data_path("hand.cut") + " -o " + d + "/hand.obj").code, 0);
+    fs::copy_file(data_path("hand.off"), d + "/hand.off");
+    fs::copy_file(data_path("hand.cut"), d + "/cut.json");  // an edge list, whatever its name
+    const std::string obj = read_text(d + "/hand.obj"), off = read_text(d + "/hand.off"), cut = read_text(d + "/cut.json");
+    for (const std::string& command : {"param " + d + "/hand.obj --cut " + d + "/cut.json -o " + d + "/./hand.obj",
+                                       "param " + d + "/hand.off --cut " + d + "/cut.json --report " + d + "/cut.json",
+                                       "cut " + d + "/hand.off --auto -o " + d + "/hand.off"}) {
+        const CliResult r = run_cli(command);
+        EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+        EXPECT_TRUE(r.err.find("would overwrite the input") != std::string::npos ||
+                    r.err.find("-o names a mesh file") != std::string::npos)
+            << r.err;
+    }
+    EXPECT_EQ(read_text(d + "/hand.obj"), obj);
+    EXPECT_EQ(read_text(d + "/hand.off"), off);
+    EXPECT_EQ(read_text(d + "/cut.json"), cut);
+}
+
 TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,

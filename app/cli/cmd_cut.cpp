@@ -4,12 +4,14 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/input.h"
+#include "app/cli/outputs.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_check.h"
 #include "core/cut/dijkstra.h"
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree::cli {
 namespace {
@@ -48,6 +50,9 @@ int cmd_cut(int argc, char** argv) {
     if (args.has("--through") && (args.has("--landmarks") || args.has("--cut-holes")))
         throw UsageError("--landmarks and --cut-holes go with --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
+    if (is_mesh_extension(args.get("-o")))
+        throw IoError(args.get("-o") + ": -o names a mesh file; a cut is written as an edge list, *.selection.txt or *.paths");
+    require_not_input(args.get("-o"), "-o", args.positional);
     const Input in = load_input(args.positional[0]);
     require_clean(in.report, in.path);
     std::vector<std::vector<int>> paths, picks;

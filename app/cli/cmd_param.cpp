@@ -87,11 +87,7 @@ int cmd_param(int argc, char** argv) {
     if (in.has_cut && in.disk_report.boundary_loops.empty() && in.disk_report.is_manifold())
         throw TopologyError(what + ": the cut leaves the mesh closed (a path opens only the vertices between "
                                    "two of its edges; join at least two edges, or use --auto-cut)");
-    try {
-        require_disk(in.disk_report, what, params.holes == Holes::Fill);
-    } catch (const TopologyError& e) {
-        throw TopologyError(std::string(e.what()) + (in.has_cut ? " (or use --auto-cut)" : ""));
-    }
+    require_disk(in.disk_report, what, params.holes == Holes::Fill);  // its messages name --auto-cut
 
     Pipeline pipeline(in.disk.mesh, params);
     const bool ok = pipeline.run_to(final_stage);

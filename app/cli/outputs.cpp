@@ -89,6 +89,17 @@ void require_writable(const std::vector<Output>& outputs, const std::string& sta
 
 }  // namespace
 
+void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
+    namespace fs = std::filesystem;
+    for (const std::string& input : inputs) {
+        std::error_code ec;
+        const bool same = fs::exists(output, ec) && fs::exists(input, ec)
+                              ? fs::equivalent(output, input, ec)
+                              : fs::absolute(output).lexically_normal() == fs::absolute(input).lexically_normal();
+        if (same) throw IoError(output + ": " + option + " would overwrite the input " + input + "; choose another name");
+    }
+}
+
 ExportOptions export_options_from(const Args& args) {
     ExportOptions o;
     o.texture_size = int_option(args, "--texture-size", o.texture_size);
@@ -112,6 +123,9 @@ void check_export_args(const Args& args) {
         throw IoError(args.get("--report") + ": unknown --report extension (expected .json)");
     const std::vector<Output> outputs = planned_outputs(args);
     require_distinct_outputs(outputs);
+    std::vector<std::string> inputs = args.positional;
+    if (args.has("--cut")) inputs.push_back(args.get("--cut"));
+    for (const Output& o : outputs) require_not_input(o.path, o.option, inputs);
     require_writable(outputs, args.get("--stages-dir"));
 }
 

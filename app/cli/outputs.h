@@ -4,6 +4,7 @@
 // Kept apart from cmd_param so that command only parses, runs and reports.
 #include <set>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/input.h"
@@ -24,6 +25,10 @@ ExportOptions export_options_from(const Args& args);
 // -o has a known extension (IoError, exit 2), --layout-png ends in .png, --faces-csv in .csv,
 // --report in .json, no two outputs share a name, and every output's folder is writable.
 void check_export_args(const Args& args);
+
+// IoError when `output` (written for `option`) is one of the run's input files: the run would
+// replace what it reads (`bfree cut elk.off --auto -o elk.off` had turned the mesh into an edge list).
+void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs);
 
 // DIR/<stage>.obj, the --stages-dir file of a stage.
 std::string stage_file(const std::string& dir, Stage stage);
