@@ -168,6 +168,49 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
     }
 }
 
+// A face squeezed to 1e-9 of the layout's size is a triangle in doubles and none in the file's
+// 32-bit floats: the note says so, with the file's count, which reading the file back confirms.
+// Face 0's corners a, b are put on a grid that floats hold exactly, c a hair off their midpoint.
+TEST(GltfExport, PrecisionNoteNamesWhatFloatsLose) {
+    ExportInput in = hand_export_input();
+    EXPECT_EQ(gltf_precision_note(in), "");  // an ordinary map loses nothing
+    RowMatrix2d& UV = in.maps[0].UV;
+    const UvFrame frame = unit_frame(UV);
+    auto to_uv = [&](const Eigen::RowVector2d& unit) -> Eigen::RowVector2d { return unit / frame.scale + frame.offset; };
+    int f = 0;  // a face off the frame's edge, so that the frame stays
+    for (; f < in.disk.mesh.num_faces(); ++f) {
+        bool inside = true;
+        for (int c = 0; c < 3; ++c) {
+            const Eigen::RowVector2d u = (UV.row(in.disk.mesh.F(f, c)) - frame.offset) * frame.scale;
+            inside = inside && u.minCoeff() > 0.05 && u.maxCoeff() < 0.95;
+        }
+        if (inside) break;
+    }
+    ASSERT_LT(f, in.disk.mesh.num_faces());
+    const Eigen::RowVector3i t = in.disk.mesh.F.row(f);
+    auto grid = [&](int v) {
+        const Eigen::RowVector2d u = (UV.row(v) - frame.offset) * frame.scale;
+        return Eigen::RowVector2d(std::round(u.x() * 1024) / 1024, std::round(u.y() * 1024) / 1024);
+    };
+    const Eigen::RowVector2d a = grid(t[0]), b = grid(t[1]), c = (UV.row(t[2]) - frame.offset) * frame.scale;
+    ASSERT_GT((b - a).norm(), 0.0);
+    const Eigen::RowVector2d normal = Eigen::RowVector2d(-(b - a).y(), (b - a).x()).normalized();
+    const double side = (c - a).dot(normal) > 0 ? 1.0 : -1.0;
+    UV.row(t[0]) = to_uv(a);
+    UV.row(t[1]) = to_uv(b);
+    UV.row(t[2]) = to_uv(0.5 * (a + b) + side * 1e-9 * normal);
+    const DistortionSummary map = distortion_summary(in.disk.mesh.V, in.disk.mesh.F, UV, in.disk.mesh.F);
+    EXPECT_EQ(map.degenerate, 0);
+    const std::string note = gltf_precision_note(in);
+    ASSERT_NE(note, "");
+    const std::string d = temp_dir();
+    export_gltf(in, {}, d + "/squeezed.glb");
+    const MeshFile back = read_gltf_mesh(d + "/squeezed.glb");
+    const DistortionSummary file = distortion_summary(back.mesh.V, back.mesh.F, back.UV, back.FUV);
+    EXPECT_GE(file.degenerate, 1);
+    EXPECT_NE(note.find(std::to_string(file.degenerate) + " degenerate"), std::string::npos) << note;
+}
+
 TEST(GltfExport, ClosedMeshWithAutoCutExportsValidFiles) {
     const std::string d = temp_dir();
     write_obj(d + "/ball.obj", icosphere(2));

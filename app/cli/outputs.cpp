@@ -151,6 +151,8 @@ void write_exports(const Args& args, const Input& in, const Pipeline& pipeline, 
     if (args.has("-o")) {
         export_file(input, o, args.get("-o"));
         std::cout << "wrote " << args.get("-o") << " (" << stage_name(final_stage) << ")\n";
+        const std::string note = export_precision_note(input, args.get("-o"));
+        if (!note.empty()) std::cerr << "bfree: warning: " << args.get("-o") << ": " << note << "\n";
     }
     if (args.has("--layout-png")) {
         export_layout_png(input, o, args.get("--layout-png"));

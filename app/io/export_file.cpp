@@ -33,4 +33,8 @@ void export_file(const ExportInput& input, const ExportOptions& options, const s
         export_gltf(input, options, path);
 }
 
+std::string export_precision_note(const ExportInput& input, const std::string& path) {
+    return export_format_of(path) == ExportFormat::Obj ? "" : gltf_precision_note(input);
+}
+
 }  // namespace bfree

@@ -21,4 +21,8 @@ std::vector<std::string> export_file_paths(const std::string& path);
 // export_gltf or export_obj by extension; see there. Writes all of a format's files or none.
 void export_file(const ExportInput& input, const ExportOptions& options, const std::string& path);
 
+// For the user, after export_file(…, path): what the format's precision did to the map (glTF:
+// gltf_precision_note), empty when nothing.
+std::string export_precision_note(const ExportInput& input, const std::string& path);
+
 }  // namespace bfree

@@ -5,10 +5,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "app/io/checker_texture.h"
 #include "app/io/file_set.h"
 #include "core/error.h"
+#include "core/metrics/boundary_intersections.h"
+#include "core/metrics/distortion.h"
 
 namespace bfree {
 
@@ -80,6 +83,14 @@ std::vector<float> texcoords(const RowMatrix2d& UV) {
     RowMatrix2d unit = to_unit(UV, unit_frame(UV));
     unit.col(1) = (1.0 - unit.col(1).array()).matrix();
     return to_floats(unit);
+}
+
+// TEXCOORD_0 as a reader gets it back, in unit coordinates (t flipped again).
+RowMatrix2d stored_unit_uv(const RowMatrix2d& UV) {
+    const std::vector<float> st = texcoords(UV);
+    RowMatrix2d unit(UV.rows(), 2);
+    for (Eigen::Index v = 0; v < UV.rows(); ++v) unit.row(v) << double(st[2 * v]), 1.0 - double(st[2 * v + 1]);
+    return unit;
 }
 
 std::vector<float> linear_colors(const ExportInput& in, const HeatmapScale& scale) {
@@ -212,6 +223,25 @@ void export_gltf(const ExportInput& input, const ExportOptions& options, const s
     } else {
         throw IoError(path + ": unknown glTF extension '" + ext + "' (expected .gltf or .glb)");
     }
+}
+
+std::string gltf_precision_note(const ExportInput& in) {
+    if (in.maps.empty()) return "";
+    const Mesh& disk = in.disk.mesh;
+    auto faults = [&](const RowMatrix2d& UV, DistortionSummary& s) {
+        const FaceDistortion fd = face_distortion(disk.V, disk.F, UV, disk.F, Measure::NoAngles);
+        s = summarize(fd, int(boundary_self_intersections(disk.F, UV).size()));
+        return s.flipped + s.degenerate + s.boundary_self_intersections;
+    };
+    DistortionSummary map, stored;
+    const int before = faults(in.maps[0].UV, map), after = faults(stored_unit_uv(in.maps[0].UV), stored);
+    if (after <= before) return "";
+    std::ostringstream note;
+    note << "glTF's 32-bit texture coordinates round squeezed faces of the " << in.maps[0].name << " map: "
+         << stored.flipped << " flipped, " << stored.degenerate << " degenerate, " << stored.boundary_self_intersections
+         << " boundary crossings in the file, against " << map.flipped << ", " << map.degenerate << ", "
+         << map.boundary_self_intersections << " in the map (an .obj keeps full precision)";
+    return note.str();
 }
 
 }  // namespace bfree

@@ -18,4 +18,10 @@ void export_gltf(const ExportInput& input, const ExportOptions& options, const s
 // The .glb file as bytes.
 std::string glb_bytes(const ExportInput& input, const ExportOptions& options);
 
+// What glTF's 32-bit float texture coordinates cost maps[0]: empty when the stored coordinates
+// have no more flipped, degenerate or crossing faces than the map, else a sentence saying how
+// many (a map squeezed to 1e-10 of a face's area rounds to zero: bull's repaired map gains 5
+// degenerate faces). OBJ writes the full precision.
+std::string gltf_precision_note(const ExportInput& input);
+
 }  // namespace bfree

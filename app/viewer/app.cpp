@@ -257,6 +257,8 @@ void App::export_map(const std::string& path, Stage stage) {
         for (const std::string& f : export_file_paths(path))
             files += (files.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
         log(std::string("exported ") + stage_name(stage) + ": " + files);
+        const std::string note = export_precision_note(input, path);
+        if (!note.empty()) log("warning: " + note);
     } catch (const std::exception& e) {
         log(std::string("error: export: ") + e.what());
     }

@@ -366,10 +366,10 @@ void log_section(const ViewState& view) {
     const int n = int(view.messages.size());
     for (int i = std::max(0, n - 3); i < n; ++i) {
         const std::string& m = view.messages[i];
-        const bool error = m.rfind("error", 0) == 0;
-        if (error) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        const bool error = m.rfind("error", 0) == 0, warning = m.rfind("warning", 0) == 0;
+        if (error || warning) ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
         ImGui::TextWrapped("%s", m.c_str());
-        if (error) ImGui::PopStyleColor();
+        if (error || warning) ImGui::PopStyleColor();
     }
 }
 
