@@ -53,6 +53,29 @@ void expect_param_refused(const std::string& extra, int code, const std::string&
 
 }  // namespace
 
+// A degenerate face has no qc and no area ratio: its CSV cells are empty, not 0 (lion's circle
+// stage has 12 such faces); the texture-size floor takes the default checkers with it.
+TEST(ExportCli, FaceCsvLeavesDegenerateFacesEmptyAndSmallTexturesWork) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + data_path("lion.off") + " --faces-csv " + d + "/f.csv -o " + d +
+                                "/l.glb --texture-size 8");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream csv(read_text(d + "/f.csv"));
+    std::string line;
+    int degenerate = 0;
+    while (std::getline(csv, line)) {
+        if (line.size() < 2 || line.substr(line.size() - 2) != ",1") continue;  // degenerate = 1
+        ++degenerate;
+        std::vector<std::string> cells;
+        std::istringstream row(line);
+        for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+        ASSERT_EQ(cells.size(), 9u) << line;
+        EXPECT_EQ(cells[2], "") << line;  // qc
+        EXPECT_EQ(cells[3], "") << line;  // log_area
+    }
+    EXPECT_GE(degenerate, 12);
+}
+
 TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     const std::string d = temp_dir();
     const CliResult r =

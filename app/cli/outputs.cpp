@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -103,7 +104,8 @@ void require_not_input(const std::string& output, const std::string& option, con
 ExportOptions export_options_from(const Args& args) {
     ExportOptions o;
     o.texture_size = int_option(args, "--texture-size", o.texture_size);
-    o.checkers = int_option(args, "--checkers", o.checkers);
+    // The default 16 squares shrink with a texture under 16 pixels (--texture-size 8 had failed on it).
+    o.checkers = int_option(args, "--checkers", std::min(o.checkers, o.texture_size));
     o.all_stages_uv = args.has("--all-stages-uv");
     if (args.has("--bake-heatmap")) o.heatmap = *heatmap_from_name(args.choice("--bake-heatmap", {"qc", "area"}));
     try {

@@ -25,7 +25,8 @@ void write_face_csv(std::ostream& out, const ExportInput& in) {
         for (Eigen::Index f = 0; f < d.qc.size(); ++f) {
             int n = std::snprintf(buf, sizeof buf, "%ld,%s", long(f), stage.c_str());
             n += put_value(buf + n, sizeof buf - n, d.qc[f]);
-            n += put_value(buf + n, sizeof buf - n, d.log_area[f]);
+            // A degenerate face has no area ratio (the summaries leave it out too); 0 read as "exact".
+            n += put_value(buf + n, sizeof buf - n, d.degenerate[f] ? NAN : d.log_area[f]);
             for (int c = 0; c < 3; ++c) n += put_value(buf + n, sizeof buf - n, d.angle_err_deg(f, c));
             n += std::snprintf(buf + n, sizeof buf - n, ",%d,%d\n", int(d.flipped[f]), int(d.degenerate[f]));
             out.write(buf, n);

@@ -2,8 +2,8 @@
 // Per-face distortion of every exported map as CSV, for plotting elsewhere: one row per face and
 // stage, columns
 //   face,stage,qc,log_area,angle_err_deg_0,angle_err_deg_1,angle_err_deg_2,flipped,degenerate
-// (METRICS.md definitions; angle_err_deg_k at the face's k-th corner). Values that are not
-// finite (qc of a degenerate face) are left empty.
+// (METRICS.md definitions; angle_err_deg_k at the face's k-th corner), maps[0] (the exported
+// stage) first. Values that are not finite, and a degenerate face's qc and log_area, are left empty.
 #include <ostream>
 #include <string>
 
