@@ -59,7 +59,11 @@ int cmd_cut(int argc, char** argv) {
     std::string how;
     try {
         if (args.has("--auto")) {
-            const AutoCut cut = auto_cut(in.file.mesh, {args.integer("--landmarks", 0, 2), args.has("--cut-holes")});
+            const int landmarks = args.integer("--landmarks", 0, 2);
+            if (landmarks > in.file.mesh.num_vertices())
+                throw UsageError("--landmarks " + std::to_string(landmarks) + " is more than " + in.path + "'s " +
+                                 std::to_string(in.file.mesh.num_vertices()) + " vertices");
+            const AutoCut cut = auto_cut(in.file.mesh, {landmarks, args.has("--cut-holes")});
             paths = picks = cut.paths;
             how = cut.method;
             if (!cut.landmarks.empty()) how += ": landmarks";

@@ -57,6 +57,9 @@ Input load_input(const std::string& path, const CutRequest& request) {
         in.cut_edges = edges_from_file(request.file, in.file.mesh);
     } else if (request.automatic) {
         require_clean(in.report, path);
+        if (request.auto_options.landmarks > in.file.mesh.num_vertices())
+            throw UsageError("--landmarks " + std::to_string(request.auto_options.landmarks) + " is more than " + path +
+                             "'s " + std::to_string(in.file.mesh.num_vertices()) + " vertices");
         try {
             const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);
             in.has_cut = true;

@@ -71,7 +71,7 @@ std::vector<std::vector<int>> join_loops(const Mesh& mesh) {
             };
             if (!p.empty() && (best.empty() || length(p) < length(best))) best = p;
         }
-        if (best.empty()) throw TopologyError("auto_cut: a boundary loop is not connected to the outer one");
+        if (best.empty()) throw TopologyError("automatic cut: a boundary loop is not connected to the outer one");
         for (int v : best) reached[v] = 1;
         for (int v : b.loops[k]) reached[v] = 1;
         paths.push_back(best);
@@ -130,7 +130,7 @@ int default_landmark_count(const Mesh& mesh) {
 
 AutoCut landmark_tree_cut(const Mesh& mesh, int k) {
     if (k < 2 || k > mesh.num_vertices())
-        throw InvalidInputError("landmark_tree_cut: need 2 <= landmarks <= vertices, got " + std::to_string(k));
+        throw InvalidInputError("landmark cut: need 2 <= landmarks <= vertices, got " + std::to_string(k));
     const EdgeGraph graph(mesh);
     AutoCut cut;
     cut.landmarks.push_back(farthest(graph.distances({0})));
@@ -139,7 +139,7 @@ AutoCut landmark_tree_cut(const Mesh& mesh, int k) {
     in_tree[cut.landmarks[0]] = 1;
     for (int i = 1; i < k; ++i) {
         std::vector<int> path = graph.shortest_path_to_any(cut.landmarks[i], in_tree);
-        if (path.empty()) throw InvalidInputError("landmark_tree_cut: landmarks lie in different components");
+        if (path.empty()) throw InvalidInputError("landmark cut: landmarks lie in different components");
         for (int v : path) in_tree[v] = 1;
         cut.paths.push_back(std::move(path));
     }
@@ -222,11 +222,11 @@ EdgeList handle_cut(const Mesh& mesh) {
 
 AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
     if (options.landmarks == 1 || options.landmarks < 0)
-        throw InvalidInputError("auto_cut: landmarks must be 0 (automatic) or at least 2");
+        throw InvalidInputError("automatic cut: landmarks must be 0 (automatic) or at least 2");
     const MeshReport r = inspect(mesh);
-    if (!r.is_manifold()) throw TopologyError("auto_cut: mesh is non-manifold");
+    if (!r.is_manifold()) throw TopologyError("automatic cut: mesh is non-manifold");
     if (r.components != 1)
-        throw TopologyError("auto_cut: mesh has " + std::to_string(r.components) + " components; cut one piece at a time");
+        throw TopologyError("automatic cut: mesh has " + std::to_string(r.components) + " components; cut one piece at a time");
     AutoCut cut;
     std::vector<std::string> steps;
     if (r.boundary_loops.empty() && r.genus == 0) {
@@ -263,7 +263,7 @@ AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
     cut.method = steps.empty() ? "no cut needed" : steps[0];
     for (size_t i = 1; i < steps.size(); ++i) cut.method += ", then " + steps[i];
     const CutCheck check = check_cut(mesh, cut.edges);
-    if (!check.is_disk) throw TopologyError("auto_cut: the automatic cut left " + check.message);
+    if (!check.is_disk) throw TopologyError("automatic cut: it left " + check.message);
     return cut;
 }
 

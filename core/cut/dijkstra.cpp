@@ -80,7 +80,7 @@ std::vector<int> EdgeGraph::shortest_path(int source, int target) const {
     const int n = num_vertices();
     for (int v : {source, target})
         if (v < 0 || v >= n)
-            throw InvalidInputError("shortest_path: vertex " + std::to_string(v) + " out of range (mesh has " +
+            throw InvalidInputError("path: vertex " + std::to_string(v) + " out of range (mesh has " +
                                     std::to_string(n) + " vertices)");
     const Eigen::RowVector3d t = V_.row(target);
     const int hit = search({source}, [&](int v) { return (V_.row(v) - t).norm(); }, [&](int v) { return v == target; });
