@@ -58,6 +58,11 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
                        "face references vertex 4 but the file has 3 vertices (line 4)");
     expect_param_fails(write_text(d + "/huge.obj", "v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"), "", 2,
                        "beyond 1e150");
+    // metrics on a map with a NaN texture coordinate: an error, not one more degenerate face.
+    const CliResult nan_vt =
+        run_cli("metrics " + write_text(d + "/nanvt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt nan 1\nvt 0 1\nf 1/1 2/2 3/3\n"));
+    EXPECT_EQ(nan_vt.code, 2) << nan_vt.out;
+    EXPECT_NE(nan_vt.err.find("nanvt.obj: texture coordinate 2 is NaN or infinite"), std::string::npos) << nan_vt.err;
 }
 
 TEST(Cli, DefectiveMeshesExit2) {

@@ -18,6 +18,9 @@ int cmd_metrics(int argc, char** argv) {
     const MeshFile file = load_mesh_file(path);  // glTF/GLB too: TEXCOORD_0 is measured
     if (file.FUV.rows() == 0) throw IoError(path + ": no texture coordinates (OBJ: every face needs f v/vt; glTF: TEXCOORD_0)");
     if (!file.mesh.V.allFinite()) throw IoError(path + ": NaN or infinite vertex coordinates");
+    for (Eigen::Index t = 0; t < file.UV.rows(); ++t)  // a NaN vt had counted as one degenerate face
+        if (!file.UV.row(t).allFinite())
+            throw IoError(path + ": texture coordinate " + std::to_string(t + 1) + " is NaN or infinite");
     const DistortionSummary s = distortion_summary(file.mesh.V, file.mesh.F, file.UV, file.FUV);
     if (args.has("--json")) {
         std::cout << to_json(s).dump(2) << "\n";
