@@ -16,10 +16,15 @@ const Eigen::Vector3d kFaceFill(0.80, 0.86, 0.95);
 const Eigen::Vector3d kEdge(0.25, 0.30, 0.40);
 const Eigen::Vector3d kBoundary(0.0, 0.0, 0.0);
 
-// Pixel coordinates of every vertex: the unit square inset by a small margin, v up.
+// Pixel coordinates of every vertex: the unit square inset by a small margin, v up, and the
+// layout centred in it (the unit square starts at its corner: a wide map sat at the bottom).
 RowMatrix2d to_pixels(const RowMatrix2d& UV, int size) {
     const double margin = std::max(2.0, 0.02 * size), span = size - 2 * margin;
     RowMatrix2d P = to_unit(UV, unit_frame(UV));
+    if (P.rows() > 0) {
+        const Eigen::RowVector2d centring = 0.5 * (Eigen::RowVector2d::Ones() - P.colwise().maxCoeff() - P.colwise().minCoeff());
+        P.rowwise() += centring;
+    }
     P.col(0) = (margin + span * P.col(0).array()).matrix();
     P.col(1) = (margin + span * (1.0 - P.col(1).array())).matrix();
     return P;
