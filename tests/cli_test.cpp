@@ -123,6 +123,9 @@ TEST(Cli, UsageErrorsExit1) {
     EXPECT_EQ(run_cli("param x.obj --final fixed-qh --no-fixed-qh").code, 1);
     EXPECT_EQ(run_cli("param x.obj --bogus").code, 1);
     EXPECT_EQ(run_cli("--help").code, 0);
+    const CliResult help = run_cli("param --help");  // after a command too, as users type it
+    EXPECT_EQ(help.code, 0);
+    EXPECT_NE(help.out.find("usage: bfree"), std::string::npos);
 }
 
 TEST(Cli, ParamWritesObjStagesAndReport) {

@@ -105,11 +105,14 @@ int cmd_param(int argc, char** argv) {
             for (const std::string& w : pipeline.record(Stage(k)).result.diagnostics.warnings)
                 std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
     // Everything is computed and every output was checked writable; now write, each atomically.
+    for (const std::string& note : in.file.notes) std::cout << "note: " << in.path << ": " << note << "\n";
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) {
         nlohmann::json j;
         j["mesh"] = to_json(in.report);
         j["mesh"]["file"] = in.path;
+        j["mesh"]["polygons_triangulated"] = in.file.polygons_triangulated;
+        j["mesh"]["notes"] = in.file.notes;
         if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
         j["options"] = to_json(params);
         j["options"]["final"] = stage_name(final_stage);
@@ -121,6 +124,7 @@ int cmd_param(int argc, char** argv) {
         getrusage(RUSAGE_SELF, &usage);
         j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
         write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+        std::cout << "wrote " << args.get("--report") << " (report)\n";
     }
     return kExitOk;
 }

@@ -50,6 +50,11 @@ int main(int argc, char** argv) {
         (argc < 2 ? std::cerr : std::cout) << kUsage;
         return argc < 2 ? kExitUsage : kExitOk;
     }
+    for (int i = 2; i < argc; ++i)  // `bfree param --help`, as users type it
+        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
+            std::cout << kUsage;
+            return kExitOk;
+        }
     const std::string command = argv[1];
     try {
         if (command == "info") return cmd_info(argc, argv);

@@ -143,10 +143,14 @@ void write_exports(const Args& args, const Input& in, const Pipeline& pipeline, 
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
         if (ec) throw IoError(dir + ": cannot create folder: " + ec.message());
+        int written = 0;
         for (int k = 0; k < kNumStages; ++k)
-            if (pipeline.done(Stage(k)))
+            if (pipeline.done(Stage(k))) {
                 export_file(export_input(in.file.mesh, in.disk, pipeline, Stage(k), options, in.path), o,
                             stage_file(dir, Stage(k)));
+                ++written;
+            }
+        std::cout << "wrote " << dir << "/ (" << written << " stages, <stage>.obj each)\n";
     }
     if (!args.has("-o") && !args.has("--layout-png") && !args.has("--faces-csv")) return;
     const ExportInput input = export_input(in.file.mesh, in.disk, pipeline, final_stage, options, in.path);
