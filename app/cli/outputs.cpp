@@ -116,8 +116,21 @@ ExportOptions export_options_from(const Args& args) {
     return o;
 }
 
+// Options that change nothing in this run: said, so that a user does not look for their effect.
+void warn_unused_export_options(const Args& args) {
+    auto warn = [](const std::string& text) { std::cerr << "bfree: warning: " << text << "\n"; };
+    const bool textured = args.has("-o") || args.has("--stages-dir");
+    for (const char* option : {"--texture-size", "--checkers", "--bake-heatmap", "--all-stages-uv"})
+        if (args.has(option) && !textured && !(args.has("--layout-png") && std::string(option) != "--all-stages-uv"))
+            warn(std::string(option) + " has no effect without -o or --stages-dir");
+    if (args.has("--all-stages-uv") && args.has("-o") && !args.has("--stages-dir") &&
+        export_format_of(args.get("-o")) == ExportFormat::Obj)
+        warn("--all-stages-uv has no effect on an .obj (one vt set); it adds TEXCOORD_n to .glb/.gltf");
+}
+
 void check_export_args(const Args& args) {
     export_options_from(args);
+    warn_unused_export_options(args);
     if (args.has("-o")) export_format_of(args.get("-o"));
     require_suffix(args, "--layout-png", ".png");
     require_suffix(args, "--faces-csv", ".csv");
