@@ -84,8 +84,16 @@ int cmd_cut(int argc, char** argv) {
     const CutCheck check = check_cut(in.file.mesh, edges);
     std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
               << edges.rows() << " cut edges)\n";
-    if (!check.is_disk)
-        throw TopologyError(in.path + ": the cut leaves no disk: " + check.message + "; nothing written (try --auto)");
+    if (!check.is_disk) {
+        // Pruned away: on a closed genus-0 mesh a cut is a tree, every branch ends inside, and
+        // --prune removes them all; the advice is then to drop it, not to add --auto.
+        const bool pruned_all = args.has("--prune") && edges.rows() == 0 && !paths.empty();
+        throw TopologyError(in.path + ": the cut leaves no disk: " + check.message + "; nothing written (" +
+                            (pruned_all ? "--prune removed every branch: a closed mesh's cut ends inside the "
+                                          "surface everywhere; drop --prune"
+                                        : args.has("--auto") ? "try --auto with other --landmarks" : "try --auto") +
+                            ")");
+    }
     if (check.message != check.after.topology()) std::cout << "note:   " << check.message << "\n";
     const std::string comment = "bfree cut of " + in.path + ", " + how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
