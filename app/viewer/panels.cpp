@@ -22,6 +22,7 @@ constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowF
                                           ImGuiWindowFlags_NoBringToFrontOnFocus;
 const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kOkColor(0.45f, 0.9f, 0.45f, 1.0f);
+const ImVec4 kFaultColor(1.0f, 0.3f, 1.0f, 1.0f);  // fault counts: the flip magenta, lightened for text
 const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh", "refined", "repaired"};
 const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)", "area (log)", "angle error"};
 
@@ -376,7 +377,7 @@ void log_section(const ViewState& view) {
 // A count, in the flip colour when not zero: detection's numbers stand out.
 void fault_cell(int count) {
     ImGui::TableNextColumn();
-    if (count > 0) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%d", count);
+    if (count > 0) ImGui::TextColored(kFaultColor, "%d", count);
     else ImGui::Text("0");
 }
 
@@ -571,7 +572,7 @@ void fault_summary(const DistortionSummary& m, const StageDiagnostics& d, float 
     if (m.degenerate > 0) text += "  degenerate " + std::to_string(m.degenerate);
     if (m.boundary_self_intersections > 0) text += "  crossings " + std::to_string(m.boundary_self_intersections);
     if (ImGui::CalcTextSize(text.c_str()).x + ImGui::GetStyle().ItemSpacing.x <= room) ImGui::SameLine();
-    ImGui::TextColored(valid ? ImVec4(0.45f, 0.85f, 0.45f, 1) : ImVec4(1, 0.3f, 1, 1), "%s", text.c_str());
+    ImGui::TextColored(valid ? kOkColor : kFaultColor, "%s", text.c_str());
     if (valid || !ImGui::IsItemHovered()) return;
     std::string lists;
     if (!d.flipped_faces.empty()) lists += id_list("flipped faces", ids(d.flipped_faces)) + "\n";

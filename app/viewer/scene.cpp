@@ -30,6 +30,20 @@ void add_segment(std::vector<render::ColoredVertex>& out, const glm::vec3& a, co
     out.push_back({b, c});
 }
 
+// Faces of the stage's map that make it invalid, each once.
+std::vector<int> fault_faces(const Document& doc, int stage) {
+    const FaceDistortion& d = doc.distortion[stage];
+    std::vector<char> fault(d.flipped.size(), 0);
+    for (size_t f = 0; f < fault.size(); ++f) fault[f] = d.flipped[f] || d.degenerate[f];
+    for (const auto& [a, b] : doc.records[stage].result.diagnostics.boundary_crossings)
+        for (int f : {a, b})
+            if (f >= 0 && f < int(fault.size())) fault[f] = 1;
+    std::vector<int> faces;
+    for (size_t f = 0; f < fault.size(); ++f)
+        if (fault[f]) faces.push_back(int(f));
+    return faces;
+}
+
 }  // namespace
 
 void Scene::init() {
@@ -76,7 +90,8 @@ void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges
 // The loaded mesh and its bounding box (the 3D cameras' fit).
 void Scene::upload_original(const Document& doc) {
     const Mesh& mesh = doc.mesh;
-    const std::vector<glm::vec3> normals = vertex_normals(mesh);
+    normals_ = vertex_normals(mesh);
+    const std::vector<glm::vec3>& normals = normals_;
     glm::vec3 lo(1e30f), hi(-1e30f);
     std::vector<render::MeshVertex> vertices(mesh.num_vertices());
     for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -97,7 +112,7 @@ void Scene::upload_original(const Document& doc) {
 
 void Scene::upload_stages(const Document& doc) {
     const Mesh& disk = doc.disk.mesh;
-    const std::vector<glm::vec3> normals = vertex_normals(doc.mesh);
+    const std::vector<glm::vec3>& normals = normals_;  // of the loaded mesh (upload_original)
     std::vector<unsigned> triangles(size_t(disk.num_faces()) * 3);
     for (int f = 0; f < disk.num_faces(); ++f)
         for (int c = 0; c < 3; ++c) triangles[size_t(f) * 3 + c] = unsigned(disk.F(f, c));
@@ -157,20 +172,6 @@ void Scene::upload_uv_lines(const Document& doc) {
         uv_lines_[k]->upload(seams);
         uv_boundary_[k]->upload(boundary);
     }
-}
-
-// Faces of the stage's map that make it invalid, each once.
-std::vector<int> fault_faces(const Document& doc, int stage) {
-    const FaceDistortion& d = doc.distortion[stage];
-    std::vector<char> fault(d.flipped.size(), 0);
-    for (size_t f = 0; f < fault.size(); ++f) fault[f] = d.flipped[f] || d.degenerate[f];
-    for (const auto& [a, b] : doc.records[stage].result.diagnostics.boundary_crossings)
-        for (int f : {a, b})
-            if (f >= 0 && f < int(fault.size())) fault[f] = 1;
-    std::vector<int> faces;
-    for (size_t f = 0; f < fault.size(); ++f)
-        if (fault[f]) faces.push_back(int(f));
-    return faces;
 }
 
 // Below this share of the layout's (or the mesh's) diagonal a face is a speck on screen, and
