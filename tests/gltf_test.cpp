@@ -201,6 +201,7 @@ TEST(GltfExport, PrecisionNoteNamesWhatFloatsLose) {
     UV.row(t[2]) = to_uv(0.5 * (a + b) + side * 1e-9 * normal);
     const DistortionSummary map = distortion_summary(in.disk.mesh.V, in.disk.mesh.F, UV, in.disk.mesh.F);
     EXPECT_EQ(map.degenerate, 0);
+    in.maps[0].metrics = map;  // as export_input would have measured this map
     const std::string note = gltf_precision_note(in);
     ASSERT_NE(note, "");
     const std::string d = temp_dir();

@@ -228,14 +228,12 @@ void export_gltf(const ExportInput& input, const ExportOptions& options, const s
 std::string gltf_precision_note(const ExportInput& in) {
     if (in.maps.empty()) return "";
     const Mesh& disk = in.disk.mesh;
-    auto faults = [&](const RowMatrix2d& UV, DistortionSummary& s) {
-        const FaceDistortion fd = face_distortion(disk.V, disk.F, UV, disk.F, Measure::NoAngles);
-        s = summarize(fd, int(boundary_self_intersections(disk.F, UV).size()));
-        return s.flipped + s.degenerate + s.boundary_self_intersections;
-    };
-    DistortionSummary map, stored;
-    const int before = faults(in.maps[0].UV, map), after = faults(stored_unit_uv(in.maps[0].UV), stored);
-    if (after <= before) return "";
+    const DistortionSummary& map = in.maps[0].metrics;  // the map's own, measured already
+    const RowMatrix2d stored_uv = stored_unit_uv(in.maps[0].UV);
+    const DistortionSummary stored = summarize(face_distortion(disk.V, disk.F, stored_uv, disk.F, Measure::NoAngles),
+                                               int(boundary_self_intersections(disk.F, stored_uv).size()));
+    auto faults = [](const DistortionSummary& s) { return s.flipped + s.degenerate + s.boundary_self_intersections; };
+    if (faults(stored) <= faults(map)) return "";
     std::ostringstream note;
     note << "glTF's 32-bit texture coordinates round squeezed faces of the " << in.maps[0].name << " map: "
          << stored.flipped << " flipped, " << stored.degenerate << " degenerate, " << stored.boundary_self_intersections
