@@ -60,9 +60,7 @@ int cmd_cut(int argc, char** argv) {
     try {
         if (args.has("--auto")) {
             const int landmarks = args.integer("--landmarks", 0, 2);
-            if (landmarks > in.file.mesh.num_vertices())
-                throw UsageError("--landmarks " + std::to_string(landmarks) + " is more than " + in.path + "'s " +
-                                 std::to_string(in.file.mesh.num_vertices()) + " vertices");
+            require_landmarks_fit(landmarks, in.file.mesh, in.path);
             const AutoCut cut = auto_cut(in.file.mesh, {landmarks, args.has("--cut-holes")});
             paths = picks = cut.paths;
             how = cut.method;

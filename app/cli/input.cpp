@@ -57,9 +57,7 @@ Input load_input(const std::string& path, const CutRequest& request) {
         in.cut_edges = edges_from_file(request.file, in.file.mesh);
     } else if (request.automatic) {
         require_clean(in.report, path);
-        if (request.auto_options.landmarks > in.file.mesh.num_vertices())
-            throw UsageError("--landmarks " + std::to_string(request.auto_options.landmarks) + " is more than " + path +
-                             "'s " + std::to_string(in.file.mesh.num_vertices()) + " vertices");
+        require_landmarks_fit(request.auto_options.landmarks, in.file.mesh, path);
         try {
             const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);
             in.has_cut = true;
@@ -77,6 +75,12 @@ Input load_input(const std::string& path, const CutRequest& request) {
         in.disk_report = inspect(in.disk.mesh);
     }
     return in;
+}
+
+void require_landmarks_fit(int landmarks, const Mesh& mesh, const std::string& path) {
+    if (landmarks > mesh.num_vertices())
+        throw UsageError("--landmarks " + std::to_string(landmarks) + " is more than " + path + "'s " +
+                         std::to_string(mesh.num_vertices()) + " vertices");
 }
 
 }  // namespace bfree::cli

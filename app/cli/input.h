@@ -42,4 +42,7 @@ inline const std::set<std::string> kCutFlags = {"--auto-cut", "--cut-holes"};
 // --cut FILE | --auto-cut [--landmarks N] [--cut-holes]; UsageError when contradictory.
 CutRequest cut_request(const Args& args);
 
+// UsageError when --landmarks asks for more landmarks than `path`'s mesh has vertices.
+void require_landmarks_fit(int landmarks, const Mesh& mesh, const std::string& path);
+
 }  // namespace bfree::cli
