@@ -1,6 +1,8 @@
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 #include "app/cli/args.h"
@@ -11,6 +13,7 @@
 #include "app/io/atomic_file.h"
 #include "app/io/report.h"
 #include "core/error.h"
+#include "core/timing.h"
 
 namespace bfree::cli {
 namespace {
@@ -65,6 +68,38 @@ Stage final_from(const Args& args, const PipelineParams& p) {
     return *stage;
 }
 
+// On a terminal, one line on stderr naming the stage that runs and the time so far, redrawn at
+// most 4 times a second and cleared at the end: a repair can take seconds (cheese 25 s) with no
+// other sign of life. Pipes and files (tests, scripts) get nothing.
+class TerminalProgress {
+  public:
+    explicit TerminalProgress(Pipeline& p) : pipeline_(p), on_(::isatty(STDERR_FILENO) == 1) {
+        if (!on_) return;
+        pipeline_.set_progress([this](Stage s, double) {
+            const double t = seconds_since(start_);
+            if (t - shown_ >= 0.25) {
+                std::fprintf(stderr, "\rbfree: %s, %.1f s   ", stage_name(s), t);
+                shown_ = t;
+                drawn_ = true;
+            }
+            return true;
+        });
+    }
+    ~TerminalProgress() {
+        if (!on_) return;
+        pipeline_.set_progress(nullptr);
+        if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    }
+    TerminalProgress(const TerminalProgress&) = delete;
+    TerminalProgress& operator=(const TerminalProgress&) = delete;
+
+  private:
+    Pipeline& pipeline_;
+    bool on_, drawn_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    double shown_ = 0.0;
+};
+
 }  // namespace
 
 int cmd_param(int argc, char** argv) {
@@ -90,7 +125,11 @@ int cmd_param(int argc, char** argv) {
     require_disk(in.disk_report, what, params.holes == Holes::Fill);  // its messages name --auto-cut
 
     Pipeline pipeline(in.disk.mesh, params);
-    const bool ok = pipeline.run_to(final_stage);
+    bool ok = false;
+    {
+        const TerminalProgress progress(pipeline);
+        ok = pipeline.run_to(final_stage);
+    }
     std::cout << stage_table(pipeline);
     if (!ok) {
         for (int k = 0; k < kNumStages; ++k)
