@@ -83,6 +83,10 @@ bool App::create_window() {
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);
+    // Headless, Xvfb's pointer starts mid-screen, over a pane or the histogram, whose hover
+    // tooltip then showed in every screenshot; the window's corner hovers nothing. (Scripts that
+    // drive the mouse with xdotool move it themselves.)
+    if (options_.headless()) glfwSetCursorPos(window_, 0.0, 0.0);
     glfwSetWindowUserPointer(window_, this);
     // Set before ImGui installs its callbacks, which chain to these.
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { app_of(w)->on_scroll(dy); });
