@@ -16,7 +16,7 @@ glm::vec3 on_sphere(const glm::vec2& p) {
 
 }  // namespace
 
-void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect) {
+void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill) {
     target_ = center;
     radius_ = std::max(glm::length(extent) * 0.5f, 1e-6f);
     // The box's half sizes along the screen's axes and its depth, as the camera now faces it:
@@ -29,14 +29,14 @@ void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspec
         half = glm::max(half, glm::abs(rotation_ * p));
     }
     const float tan_y = std::tan(kFovY * 0.5f), tan_x = tan_y * std::max(aspect, 0.1f);
-    // 8% to spare on each side: the pane's header and colorbar sit over its edges.
-    distance_ = std::max({half.x / tan_x, half.y / tan_y, 1e-6f}) * 1.08f + half.z;
+    distance_ = std::max({half.x / tan_x, half.y / tan_y, 1e-6f}) / std::clamp(fill, 0.1f, 1.0f) + half.z;
 }
 
 void Camera3D::face_broad_side(const glm::vec3& extent) {
-    // The default front view unless it looks along the longest axis (end-on); then from the
-    // side, along x, keeping y up (view(): z is depth).
-    const bool end_on = extent.z >= extent.x && extent.z >= extent.y;
+    // The default front view unless it looks along an axis clearly the longest (end-on: femur
+    // 2.5 times its width, pig 1.8); then from the side, along x, keeping y up (view(): z is
+    // depth). lion's mask (z 1.05 times its height) keeps its front view.
+    const bool end_on = extent.z > 1.5f * std::max(extent.x, extent.y);
     rotation_ = end_on ? glm::angleAxis(-0.5f * float(M_PI), glm::vec3(0, 1, 0)) : glm::quat(1, 0, 0, 0);
 }
 

@@ -14,14 +14,16 @@ struct Ray {
 class Camera3D {
   public:
     // Shows the box (center, extent) whole, as the camera faces it now, in a pane of the given
-    // aspect (width / height).
-    void fit(const glm::vec3& center, const glm::vec3& extent, float aspect);
+    // aspect (width / height), filling at most `fill` of its height and width (the rest is left
+    // to overlays, as Camera2D::fit).
+    void fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill = 0.92f);
     // Arcball (Shoemake): rotates as if dragging a sphere from `from` to `to`.
     void orbit(const glm::vec2& from, const glm::vec2& to);
     void pan(const glm::vec2& from, const glm::vec2& to);
     void zoom(float factor);  // > 1 moves closer
     // Turns to look at a box of this extent from the front (along z), or from the side (along
-    // x, y still up) where z is its longest axis, so that a long shape is not seen end-on.
+    // x, y still up) where z is over 1.5 times its other sizes, so that a long shape is not
+    // seen end-on.
     void face_broad_side(const glm::vec3& extent);
     // Turntable step, for scripts: yaw and pitch in degrees.
     void rotate(float yaw_deg, float pitch_deg);

@@ -217,15 +217,16 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (original_generation_ < 0) return;  // no mesh yet
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
-    if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
-    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect);
-    pane.fit_pending = pane.face_pending = false;
-    if (!stage_ready_[k]) return;  // the UV fit stays pending until the stage has results
-    // Keep the layout clear of the pane's header (top, 56 px) and of its colorbar where one is
-    // shown (bottom right, 66 px): centred, it needs the larger margin on both sides (at 100 px
-    // in all the colorbar covered the layout's bottom).
+    // Keep the mesh and the layout clear of the pane's header (top, 56 px) and of its colorbar
+    // where one is shown (bottom right, 66 px): centred, they need the larger margin on both
+    // sides (at 100 px in all the colorbar covered the layout's bottom; lion's ears went under
+    // the header in 4 panes).
     const float margin = 2.0f * (colorbar ? 66.0f : 58.0f);
     const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - margin) / pane.rect.h, 0.45f, 0.92f) : 0.9f;
+    if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
+    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill);
+    pane.fit_pending = pane.face_pending = false;
+    if (!stage_ready_[k]) return;  // the UV fit stays pending until the stage has results
     pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill);
     pane.fit_uv_pending = false;
 }
