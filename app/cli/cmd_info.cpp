@@ -5,8 +5,23 @@
 #include "app/cli/input.h"
 #include "app/cli/table.h"
 #include "app/io/report.h"
+#include "core/error.h"
 
 namespace bfree::cli {
+namespace {
+
+// Why param and the viewer would refuse the mesh (empty when they take it): info describes
+// any mesh, so it says so instead of failing.
+std::string refusal(const Input& in) {
+    try {
+        require_clean(in.report, in.path);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
 
 int cmd_info(int argc, char** argv) {
     std::set<std::string> flags = kCutFlags;
@@ -19,6 +34,7 @@ int cmd_info(int argc, char** argv) {
         j["file"] = in.path;
         j["polygons_triangulated"] = in.file.polygons_triangulated;
         j["notes"] = in.file.notes;
+        if (const std::string why = refusal(in); !why.empty()) j["refused"] = why;
         if (in.has_cut) {
             j["after_cut"] = to_json(in.disk_report);
             j["after_cut"]["cut_edges"] = in.cut_edges.rows();
@@ -29,6 +45,7 @@ int cmd_info(int argc, char** argv) {
     }
     std::cout << info_text(in.path, in.report);
     for (const std::string& note : in.file.notes) std::cout << "  note: " << note << "\n";
+    if (const std::string why = refusal(in); !why.empty()) std::cout << "  refused by param and the viewer: " << why << "\n";
     if (in.has_cut)
         std::cout << "after the cut (" << in.cut_edges.rows() << " edges):\n" << info_text(in.cut_source, in.disk_report);
     return kExitOk;

@@ -122,6 +122,8 @@ void App::on_drop(int count, const char** paths) {
 
 void App::log(const std::string& message) {
     view_.messages.push_back(message);
+    // The Messages list can be below the fold: errors and warnings also show over the panes.
+    if (message.rfind("error", 0) == 0 || message.rfind("warning", 0) == 0) view_.alert = message;
     if (view_.messages.size() > 200) view_.messages.erase(view_.messages.begin());
     std::cout << "[bfree-view] " << message << std::endl;
 }
@@ -148,8 +150,13 @@ void App::load_initial() {
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
     }
-    if (doc_ && !doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
-    else if (doc_) submit(rebuild_job(*doc_));
+    if (doc_) start_document();
+}
+
+void App::start_document() {
+    if (!doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
+    else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
+    else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
 }
 
 void App::add_recent(const std::string& path) {
@@ -172,11 +179,10 @@ void App::open_file(const std::string& path) {
         doc_ = std::move(doc);
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = p.face_pending = true;
+        view_.alert.clear();
         log("opened " + path + " (" + doc_->check.message + ")");
         add_recent(path);
-        if (!doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
-        else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
-        else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
+        start_document();
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what() + (doc_ ? " (the current mesh stays loaded)" : ""));
     }
@@ -249,6 +255,10 @@ void App::apply(const Action& a) {
 }
 
 void App::export_map(const std::string& path, Stage stage) {
+    if (results_outdated(*doc_)) {
+        log("error: not exported: the maps on screen were computed before the last cut edit; run the pipeline first");
+        return;
+    }
     try {
         nlohmann::json options = to_json(doc_->params);
         options["final"] = stage_name(stage);
@@ -260,23 +270,23 @@ void App::export_map(const std::string& path, Stage stage) {
         std::string files;
         for (const std::string& f : export_file_paths(path))
             files += (files.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
-        log(std::string("exported ") + stage_name(stage) + ": " + files);
+        const std::string folder = std::filesystem::absolute(path).parent_path().string();
+        log(std::string("exported ") + stage_name(stage) + ": " + files + " in " + folder);
         const std::string note = export_precision_note(input, path);
         if (!note.empty()) log("warning: " + note);
     } catch (const std::exception& e) {
-        log(std::string("error: export: ") + e.what());
+        const std::string what = e.what();
+        log("error: " + (what.rfind("export", 0) == 0 ? what : "export: " + what));
     }
 }
 
 void App::poll_runner() {
     std::optional<PipelineOutcome> out = runner_.poll();
     if (!out || !doc_ || out->tag != doc_->generation) return;
-    const bool had_results = doc_->result_revision > 0;
     log(adopt_outcome(*doc_, std::move(*out)));
-    for (auto& p : view_.panes) {
-        p.fit_uv_pending = true;
-        if (!had_results) p.fit_pending = p.face_pending = true;
-    }
+    // Only the layouts refit: the 3D cameras were fitted to the mesh when it opened, and the
+    // user may have turned them since (to draw a cut on a closed mesh).
+    for (auto& p : view_.panes) p.fit_uv_pending = true;
 }
 
 void App::refresh_statistics() {
@@ -405,7 +415,10 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_N)) actions.push_back(make_action(T::NewPolyline));
     if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));
     if (pressed(GLFW_KEY_S) && !runner_.busy()) actions.push_back(make_action(T::Step));
-    if (pressed(GLFW_KEY_ESCAPE)) actions.push_back(make_action(T::Cancel));
+    if (pressed(GLFW_KEY_ESCAPE)) {
+        actions.push_back(make_action(T::Cancel));
+        view_.alert.clear();
+    }
     if (pressed(GLFW_KEY_F12)) actions.push_back(make_action(T::Screenshot, view_.screenshot_pane, view_.screenshot_path));
 }
 
@@ -450,6 +463,7 @@ void App::frame(Actions& actions) {
     draw_sidebar(ctx, layout.sidebar, view_, actions);
     draw_stats(ctx, layout.stats, view_);
     draw_pane_overlays(ctx, view_);
+    draw_alert(layout.panes, view_);
     draw_open_dialog(view_, actions);
     draw_help(view_);
     handle_mouse(actions);

@@ -44,6 +44,7 @@ class App {
     void apply(const Action& action);
     void apply_cut_action(const Action& action);
     void open_file(const std::string& path);
+    void start_document();  // after a load: run the stages, or say what the mesh needs first
     void add_recent(const std::string& path);
     void cut_edited();
     void submit(PipelineJob job);

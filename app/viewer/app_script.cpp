@@ -29,14 +29,14 @@ bool on_off(const ScriptCommand& c) {
     return c.words[1] == "on";
 }
 
-// The index of v in `allowed`, else an error that lists them: a typo in a script must not
-// quietly run the default.
-int one_of(const std::string& key, const std::string& v, const std::vector<std::string>& allowed) {
+// The index of v in `allowed`, else an error naming `what` and the choices: a typo in a script
+// must not quietly run the default.
+int one_of(const std::string& what, const std::string& v, const std::vector<std::string>& allowed) {
     for (size_t i = 0; i < allowed.size(); ++i)
         if (allowed[i] == v) return int(i);
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : "|") + a;
-    throw std::invalid_argument("set " + key + " " + list + ", got '" + v + "'");
+    throw std::invalid_argument(what + " " + list + ", got '" + v + "'");
 }
 
 int pane_index(const ScriptCommand& c, int pane_count) {
@@ -58,6 +58,8 @@ void App::print_state() const {
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << to_json(doc_->params).dump() << "\n";  // as the CLI's report has them
+    const char* colors[] = {"checker", "qc", "area", "angle"};  // as the script's `color` names them
+    std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << "\n";
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = doc_->records[k];
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;
@@ -155,7 +157,8 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "redo") actions.push_back(make_action(T::Redo));
     else if (w == "clear") actions.push_back(make_action(T::ClearCut));
     else if (w == "autocut") {
-        view_.auto_cut_landmarks = number(c, 1);  // the sidebar's slider shows what the cut used
+        // `auto` (or 0): landmarks chosen from the shape; the sidebar's slider shows what the cut used.
+        view_.auto_cut_landmarks = c.words.size() > 1 && c.words[1] == "auto" ? 0 : number(c, 1);
         actions.push_back(make_action(T::AutoCut, view_.auto_cut_landmarks));
     }
     else if (w == "run" || w == "step") {
@@ -172,7 +175,7 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         // export FILE [STAGE] [none|qc|area]
         const auto s = c.words.size() > 2 ? stage_from_name(c.words[2]) : std::optional<Stage>(Stage::FixedQH);
         if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
-        if (c.words.size() > 3) view_.export_heatmap = c.words[3] == "qc" ? 1 : c.words[3] == "area" ? 2 : 0;
+        if (c.words.size() > 3) view_.export_heatmap = one_of("export colours", c.words[3], {"none", "qc", "area"});
         actions.push_back(make_action(T::Export, int(*s), c.words.at(1)));
     } else if (w == "drop") {
         // The path a file dropped on the window takes (glfwSetDropCallback).
@@ -232,19 +235,19 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         const std::string& key = c.words.at(1);
         const std::string& v = c.words.at(2);
         const std::vector<std::string> off_on{"off", "on"};
-        if (key == "holes") p.holes = Holes(one_of(key, v, {"natural", "fill"}));
-        else if (key == "weights") p.weights = Weights(one_of(key, v, {"cotan", "mean-value"}));
-        else if (key == "tensor") p.tensor = Tensor(one_of(key, v, {"inverse", "literal"}));
-        else if (key == "fixed-qh") p.fixed_qh = one_of(key, v, off_on);
-        else if (key == "spacing") p.spacing = Spacing(one_of(key, v, {"arc-length", "uniform", "sqrt-length"}));
+        if (key == "holes") p.holes = Holes(one_of("set " + key, v, {"natural", "fill"}));
+        else if (key == "weights") p.weights = Weights(one_of("set " + key, v, {"cotan", "mean-value"}));
+        else if (key == "tensor") p.tensor = Tensor(one_of("set " + key, v, {"inverse", "literal"}));
+        else if (key == "fixed-qh") p.fixed_qh = one_of("set " + key, v, off_on);
+        else if (key == "spacing") p.spacing = Spacing(one_of("set " + key, v, {"arc-length", "uniform", "sqrt-length"}));
         else if (key == "refine") p.refine_iterations = integer(v);
         else if (key == "refine-from")
-            p.refine_from = one_of(key, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
-        else if (key == "repair") p.repair = one_of(key, v, off_on);
-        else if (key == "repair-polish") p.repair_polish = one_of(key, v, off_on);
-        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(key, v, {"settled", "input"}));
+            p.refine_from = one_of("set " + key, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
+        else if (key == "repair") p.repair = one_of("set " + key, v, off_on);
+        else if (key == "repair-polish") p.repair_polish = one_of("set " + key, v, off_on);
+        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of("set " + key, v, {"settled", "input"}));
         else if (key == "repair-from") {
-            const int k = one_of(key, v, {"auto", "circle", "free-conformal", "free-qh", "fixed-qh", "refined"});
+            const int k = one_of("set " + key, v, {"auto", "circle", "free-conformal", "free-qh", "fixed-qh", "refined"});
             p.repair_from = k == 0 ? std::nullopt : std::optional<Stage>(Stage(k - 1));
         }
         else

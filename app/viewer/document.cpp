@@ -104,6 +104,7 @@ PipelineJob rebuild_job(const Document& doc) {
     job.params = doc.params;
     job.name = job_name(doc);
     job.tag = doc.generation;
+    job.cut_revision = doc.cut_revision;
     return job;
 }
 
@@ -119,6 +120,7 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
     job.disk = doc.disk;
     job.name = job_name(doc);
     job.tag = doc.generation;
+    job.cut_revision = doc.results_cut_revision;
     return job;
 }
 
@@ -131,6 +133,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.pipeline = std::move(out.pipeline);
     doc.file_map.clear();
     doc.disk = std::move(out.disk);
+    doc.results_cut_revision = out.cut_revision;
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);
     ++doc.result_revision;
@@ -139,6 +142,10 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     else if (out.cancelled) msg << "pipeline cancelled";
     else msg << "pipeline finished in " << out.seconds << " s";
     return msg.str();
+}
+
+bool results_outdated(const Document& doc) {
+    return doc.result_revision > 0 && doc.file_map.empty() && doc.results_cut_revision != doc.cut_revision;
 }
 
 void reset_stages(Document& doc) {

@@ -22,6 +22,7 @@ constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowF
                                           ImGuiWindowFlags_NoBringToFrontOnFocus;
 const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kOkColor(0.45f, 0.9f, 0.45f, 1.0f);
+const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
 const ImVec4 kFaultColor(1.0f, 0.3f, 1.0f, 1.0f);  // fault counts: the flip magenta, lightened for text
 const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh", "refined", "repaired"};
 const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)", "area (log)", "angle error"};
@@ -55,6 +56,18 @@ void button_action(const char* label, Actions& actions, Action::Type type, bool 
     if (!enabled) ImGui::EndDisabled();
 }
 
+// Where the mesh still needs a cut, the way to make one, at the top of the sidebar: the Cut
+// section itself is below the fold in small windows.
+void cut_prompt(const Document& d, ViewState& view, Actions& actions) {
+    if (d.check.is_disk) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("needs a cut to a disk: %s", d.check.message.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("Auto cut##top")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    ImGui::SameLine();
+    ImGui::Checkbox("cut tool (C): click vertices##top", &view.cut_tool);
+}
+
 void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ctx.doc) {
         const Document& d = *ctx.doc;
@@ -62,6 +75,7 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         ImGui::TextWrapped("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
         ImGui::PopStyleColor();
+        cut_prompt(d, view, actions);
     } else {
         ImGui::TextDisabled("no mesh loaded");
     }
@@ -162,7 +176,6 @@ void params_controls(const PanelContext& ctx, Actions& actions) {
     actions.push_back(a);
 }
 
-const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
 
 // A stage's notes (the repair's rounds, a mirrored map...) as the tooltip of its last item.
 void notes_tooltip(const std::vector<std::string>& notes) {
@@ -245,7 +258,8 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
         const Document& d = *ctx.doc;
-        if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
+        if (d.result_revision == 0 && d.pipeline_error.empty()) ImGui::TextDisabled("not run yet");
+        else if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
         else if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
         else
             ImGui::TextDisabled("last run %.2f s: %d stage%s computed", d.last_run_seconds, d.last_run_stages,
@@ -314,14 +328,8 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::Checkbox("cut tool: click vertices (C)", &view.cut_tool);
     if (!ctx.doc) return;
     const Document& d = *ctx.doc;
-    cut_status(d);
-    if (!view.preview_path.empty() && view.preview_checked) {
-        ImGui::PushStyleColor(ImGuiCol_Text, view.preview_is_disk ? kOkColor : kErrorColor);
-        ImGui::TextWrapped("with the hovered path: %s", view.preview_message.c_str());
-        ImGui::PopStyleColor();
-    }
-    ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
-                        d.cut.drawing() ? ", drawing" : "");
+    // The buttons come before the status lines, whose length changes while drawing (the hovered
+    // path's check, wrapped messages): buttons below them moved under the pointer.
     button_action("New path (N)", actions, Action::Type::NewPolyline, d.cut.drawing());
     ImGui::SameLine();
     button_action("Undo", actions, Action::Type::Undo, d.cut.can_undo());
@@ -341,6 +349,25 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Button("Save")) actions.push_back(make_action(Action::Type::SaveCut, -1, view.cut_path));
     ImGui::SameLine();
     if (ImGui::Button("Load")) actions.push_back(make_action(Action::Type::LoadCut, -1, view.cut_path));
+    ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
+                        d.cut.drawing() ? ", drawing" : "");
+    cut_status(d);
+    if (!view.preview_path.empty() && view.preview_checked) {
+        ImGui::PushStyleColor(ImGuiCol_Text, view.preview_is_disk ? kOkColor : kErrorColor);
+        ImGui::TextWrapped("with the hovered path: %s", view.preview_message.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+// Why the map of `stage` cannot be exported now (empty when it can).
+std::string export_blocker(const Document* doc, int stage) {
+    if (!doc) return "no mesh loaded";
+    const StageRecord& r = doc->records[stage];
+    if (r.state != StageState::Done)
+        return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
+               (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
+    if (results_outdated(*doc)) return "the cut changed since this map was computed: Run (R) first";
+    return "";
 }
 
 void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
@@ -356,11 +383,14 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SameLine();
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
-    const bool ready = ctx.doc && ctx.doc->records[view.export_stage].state == StageState::Done;
-    if (!ready) ImGui::BeginDisabled();
+    const std::string why = export_blocker(ctx.doc, view.export_stage);
+    if (!why.empty()) ImGui::BeginDisabled();
     if (ImGui::Button("Export (.glb .gltf .obj)"))
         actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
-    if (!ready) ImGui::EndDisabled();
+    if (!why.empty()) {
+        ImGui::EndDisabled();
+        ImGui::TextDisabled("%s", why.c_str());
+    }
 }
 
 void log_section(const ViewState& view) {
@@ -616,6 +646,12 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
+        if (results_outdated(*ctx.doc))
+            ImGui::TextColored(kWarningColor, "outdated: the cut changed since%s",
+                               ctx.doc->check.is_disk ? " (Run, R, updates it)" : ", and is no disk now");
+    } else if (ctx.doc && !ctx.doc->check.is_disk) {
+        ImGui::TextDisabled("no map yet: the mesh needs a cut%s",
+                            pane.view == PaneView::UV ? " (Auto cut, or the cut tool in a 3D pane)" : "");
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
@@ -674,7 +710,8 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc, table_w < kTableWidth);
-    ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
+    if (results_outdated(*ctx.doc)) ImGui::TextColored(kWarningColor, "outdated: these maps are of the cut before the last edit");
+    else ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));
@@ -703,6 +740,29 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
 
 void draw_pane_overlays(const PanelContext& ctx, ViewState& view) {
     for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i);
+}
+
+void draw_alert(const Rect& panes, ViewState& view) {
+    if (view.alert.empty()) return;
+    const bool error = view.alert.rfind("error", 0) == 0;
+    const float width = std::min(panes.w - 40.0f, 620.0f);
+    // At the bottom of the panes, clear of their headers (which hold up to three lines).
+    ImGui::SetNextWindowPos(ImVec2(panes.x + 0.5f * panes.w, panes.y + panes.h - 12), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, 0));
+    ImGui::PushStyleColor(ImGuiCol_Border, error ? kErrorColor : kWarningColor);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 2.0f);
+    ImGui::Begin("##alert", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
+    ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
+    ImGui::TextWrapped("%s", view.alert.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("OK")) view.alert.clear();
+    remember_widget(view, "alert_ok");
+    ImGui::SameLine();
+    ImGui::TextDisabled("(also under Messages)");
+    ImGui::End();
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor();
 }
 
 void draw_help(ViewState& view) {
@@ -739,6 +799,8 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
     ImGui::Begin("Open", &view.show_open, ImGuiWindowFlags_NoSavedSettings);
     ImGui::TextDisabled("mesh (.obj .off .ply .stl) or cut file (edge list, .selection.txt)");
     ImGui::SetNextItemWidth(-70);
+    // Typing goes to the path at once (Ctrl+O then a path): else the keys act as shortcuts.
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("##path", &view.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("Open") || enter) && !view.open_path.empty()) {

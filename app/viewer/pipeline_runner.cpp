@@ -61,6 +61,7 @@ PipelineOutcome PipelineRunner::run(PipelineJob job) {
     const auto t0 = std::chrono::steady_clock::now();
     PipelineOutcome out;
     out.tag = job.tag;
+    out.cut_revision = job.cut_revision;
     try {
         if (!job.pipeline) {
             job.disk = cut_along_edges(job.mesh, job.edges);

@@ -27,6 +27,7 @@ struct PipelineJob {
     PipelineParams params;
     std::string name;  // for messages: "bunny.off cut by 3 polylines"
     int tag = 0;       // handed back in the outcome: which document asked
+    int cut_revision = -1;  // Document::cut_revision of the cut the disk comes from, handed back too
 };
 
 struct PipelineOutcome {
@@ -39,6 +40,7 @@ struct PipelineOutcome {
     double seconds = 0;
     int stages_computed = 0;  // by this run; the others were still valid from before
     int tag = 0;
+    int cut_revision = -1;
 };
 
 class PipelineRunner {

@@ -2,7 +2,9 @@
 // Headless scripts: one command per line, words separated by spaces, `#` comments.
 //   pick V...            pick vertices (cut tool); each extends the open polyline
 //   preview V            show the live path from the last pick to V (as when hovering V)
-//   newpath | undo | redo | clear | autocut K
+//   newpath | undo | redo | clear | autocut auto|K | cuttool on|off
+//   waitpicks N | waitdone STAGE   (wait until the cut has N picks / STAGE is done)
+//   layout                         print the panes' and named widgets' rectangles (for xdotool)
 //   run | step | reset | wait | cancel (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
 //   wireframe on|off | flat on|off | marks on|off | cells N | style checker|grid | lock on|off

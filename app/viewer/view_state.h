@@ -78,6 +78,7 @@ struct ViewState {
     bool export_all_uv = false;  // glTF: one UV set per stage
 
     std::vector<std::string> messages;  // newest last; errors start with "error: "
+    std::string alert;  // the last error or warning, shown over the panes until dismissed
     // Widget rectangles by name ("run", "step"), printed by the script command `layout`.
     std::vector<std::pair<std::string, Rect>> widgets;
 

@@ -26,7 +26,7 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
                                       : "cut does not open the mesh yet: a path needs two or more edges";
     } else if (r.genus > 0) {
         c.message = "still genus " + std::to_string(r.genus) + ": add a cut through " +
-                    (r.genus == 1 ? "the handle" : "each handle") + " (or use --auto-cut)";
+                    (r.genus == 1 ? "the handle" : "each handle") + " (or cut it automatically)";
     }
     return c;
 }

@@ -119,7 +119,25 @@ bad_input)
     view --script "$out.txt" > "$out.log"
     test "$(grep -c 'error:' "$out.log")" -ge 3
     grep -q "state: mesh .*bunny.off .* disk 1" "$out.log"
-    check contrast "$out.png" 430 60 280 200 300 ;;
+    check contrast "$out.png" 430 60 280 200 300
+    # The last error shows over the panes (the Messages list can be below the fold): its red
+    # text and frame, about 1,900 pixels; none in the panes without it.
+    check color "$out.png" 330 0 950 604 255 115 102 30 300 ;;
+outdated_cut)
+    # Results of an earlier cut stay on screen, marked outdated (orange, about 570 pixels in the
+    # pane headers), and are not exported; the 3D camera the user turned stays as it was.
+    script "frames 2" "orbit 1 90 0" "screenshot $out-turned.png" "autocut auto" "wait" \
+           "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png"
+    view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
+    grep -q "error: not exported: the maps on screen were computed before the last cut edit" "$out.log"
+    test ! -e "$out.glb"
+    check color "$out.png" 330 0 950 300 255 191 77 30 300
+    if check color "$out-cut.png" 330 0 950 300 255 191 77 30 100; then exit 1; fi
+    # Pane 1 keeps its turned (end-on) view when the first results come: the left part of the
+    # pane, where the side view's long bone lies (pane 2: about 2,000 pixels of it), stays nearly
+    # empty (about 340).
+    mesh_pixels() { echo $((40800 - $(check color "$out-cut.png" "$1" 60 170 240 33 36 41 4 0 | sed 's/.*: \([0-9]*\) .*/\1/'))); }
+    test "$(mesh_pixels 335)" -lt "$(($(mesh_pixels 811) / 3))" ;;
 drop_files)
     # Files dropped on the window: a mesh replaces the mesh, a cut file applies to it.
     script "drop $src/tests/data/pig.off" "wait" "print" "drop $src/assets/bunny.off" "wait" \
@@ -181,6 +199,27 @@ EOS
     timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
     grep -q "picks 1 polylines" "$out.log"
     tail -6 "$out.log" | grep -q "stage circle done" ;;
+xdotool_open_typed)
+    # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
+    # shortcuts (A would switch the colour to area), and the mesh opens.
+    script "wait" "reset" "layout" "waitdone circle" "print"
+    cat > "$out-drive.sh" <<EOS
+set -eu
+"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
+app=\$!
+until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
+wid=\$(xdotool search --sync --name bfree-view | head -1)
+set -- \$(grep "layout pane1" "$out.log" | head -1)
+xdotool mousemove --window \$wid \$((\$3 + \$5 / 2)) \$((\$4 + \$6 / 2)); sleep 0.3
+# Held for a while: ImGui 1.86 reads key state once a frame, and a quick tap can fall between.
+xdotool keydown ctrl; xdotool keydown o; sleep 0.2; xdotool keyup o; xdotool keyup ctrl; sleep 0.5
+xdotool type --delay 30 "$src/tests/data/pig.off"; sleep 0.3
+xdotool keydown Return; sleep 0.2; xdotool keyup Return
+wait \$app
+EOS
+    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+    grep -q "opened .*pig.off" "$out.log"
+    tail -12 "$out.log" | grep -q "color checker" ;;
 *)
     echo "unknown case $case_name"; exit 2 ;;
 esac
