@@ -225,6 +225,14 @@ TEST(Cli, InfoReportsTopologyAndJson) {
     EXPECT_NE(b.out.find("genus undefined: not a manifold"), std::string::npos) << b.out;
     const CliResult bj = run_cli("info " + bowtie + " --json");
     EXPECT_TRUE(nlohmann::json::parse(bj.out)["genus"].is_null()) << bj.out;
+    // info describes a mesh that param refuses, and says that it would (exit 0 all the same).
+    const std::string nan = write_text(temp_dir() + "/nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
+    const CliResult n = run_cli("info " + nan);
+    EXPECT_EQ(n.code, 0);
+    EXPECT_NE(n.out.find("refused by param and the viewer: " + nan + ": 1 vertices have NaN"), std::string::npos) << n.out;
+    EXPECT_EQ(nlohmann::json::parse(run_cli("info " + nan + " --json").out)["refused"],
+              nan + ": 1 vertices have NaN or infinite coordinates");
+    EXPECT_FALSE(nlohmann::json::parse(r.out).contains("refused"));
 }
 
 TEST(Cli, EveryMeshRunsWithEveryOption) {
