@@ -12,6 +12,23 @@ src=$BFREE_SOURCE_DIR
 view() { timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' "$BFREE_VIEW" --timeout 90 "$@"; }
 script() { printf '%s\n' "$@" > "$out.txt"; }
 check() { "$PNG_CHECK" "$@"; }
+# Real input through xdotool: the viewer runs $out.txt in the background; once it has printed
+# its `layout`, the shell commands $1 run ($wid the window, $px $py the middle of pane 1), then
+# the viewer is waited for.
+drive() {
+    cat > "$out-drive.sh" <<EOS
+set -eu
+"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
+app=\$!
+until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
+wid=\$(xdotool search --sync --name bfree-view | head -1)
+set -- \$(grep "layout pane1" "$out.log" | head -1)
+px=\$((\$3 + \$5 / 2)); py=\$((\$4 + \$6 / 2))
+$1
+wait \$app
+EOS
+    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+}
 
 case $case_name in
 checker)
@@ -180,44 +197,23 @@ xdotool_pick_run)
     # Real input: a click on the mesh picks a vertex (cut tool on), a click on Run runs stage 0.
     script "cuttool on" "wait" "layout" "waitpicks 1" "print" "wait" "reset" "print" "layout" \
            "waitdone circle" "print"
-    cat > "$out-drive.sh" <<EOS
-set -eu
-"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
-app=\$!
-until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
-wid=\$(xdotool search --sync --name bfree-view | head -1)
-set -- \$(grep "layout pane1" "$out.log" | head -1)
-x=\$((\$3 + \$5 / 2)); y=\$((\$4 + \$6 / 2))
-xdotool mousemove --window \$wid \$x \$y; sleep 0.3; xdotool click 1
-until grep -q "stage circle stale" "$out.log" 2>/dev/null; do sleep 0.2; done
+    drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3; xdotool click 1
+until grep -q 'stage circle stale' '$out.log' 2>/dev/null; do sleep 0.2; done
 sleep 0.5
-set -- \$(grep "layout run" "$out.log" | tail -1)
-x=\$((\$3 + \$5 / 2)); y=\$((\$4 + \$6 / 2))
-xdotool mousemove --window \$wid \$x \$y; sleep 0.3; xdotool click 1
-wait \$app
-EOS
-    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+set -- \$(grep 'layout run' '$out.log' | tail -1)
+xdotool mousemove --window \$wid \$((\$3 + \$5 / 2)) \$((\$4 + \$6 / 2)); sleep 0.3; xdotool click 1"
     grep -q "picks 1 polylines" "$out.log"
     tail -6 "$out.log" | grep -q "stage circle done" ;;
 xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
-    # shortcuts (A would switch the colour to area), and the mesh opens.
+    # shortcuts (A would switch the colour to area), and the mesh opens. Keys are held for a
+    # second: ImGui 1.86 reads key state once a frame, and under load (a frame 0.2-0.3 s) a tap
+    # of 0.2 s fell between two.
     script "wait" "reset" "layout" "waitdone circle" "print"
-    cat > "$out-drive.sh" <<EOS
-set -eu
-"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
-app=\$!
-until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
-wid=\$(xdotool search --sync --name bfree-view | head -1)
-set -- \$(grep "layout pane1" "$out.log" | head -1)
-xdotool mousemove --window \$wid \$((\$3 + \$5 / 2)) \$((\$4 + \$6 / 2)); sleep 0.3
-# Held for a while: ImGui 1.86 reads key state once a frame, and a quick tap can fall between.
-xdotool keydown ctrl; xdotool keydown o; sleep 0.2; xdotool keyup o; xdotool keyup ctrl; sleep 0.5
-xdotool type --delay 30 "$src/tests/data/pig.off"; sleep 0.3
-xdotool keydown Return; sleep 0.2; xdotool keyup Return
-wait \$app
-EOS
-    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+    drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3
+xdotool keydown ctrl; xdotool keydown o; sleep 1; xdotool keyup o; xdotool keyup ctrl; sleep 1
+xdotool type --delay 30 '$src/tests/data/pig.off'; sleep 0.3
+xdotool keydown Return; sleep 1; xdotool keyup Return"
     grep -q "opened .*pig.off" "$out.log"
     tail -12 "$out.log" | grep -q "color checker" ;;
 *)
