@@ -255,8 +255,8 @@ void App::apply(const Action& a) {
 }
 
 void App::export_map(const std::string& path, Stage stage) {
-    if (results_outdated(*doc_)) {
-        log("error: not exported: the maps on screen were computed before the last cut edit; run the pipeline first");
+    if (const std::string what = outdated(*doc_); !what.empty()) {
+        log("error: not exported: " + what + " changed since the maps on screen were computed; run the pipeline first");
         return;
     }
     try {

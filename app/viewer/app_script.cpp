@@ -216,6 +216,7 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "flat") view_.flat_shading = on_off(c);
     else if (w == "lock") view_.lock_range = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);
+    else if (w == "rerun") view_.auto_run = on_off(c);  // the sidebar's "re-run after edits"
     else if (w == "help") view_.show_help = on_off(c);
     else if (w == "openui") {
         view_.show_open = true;

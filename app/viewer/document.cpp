@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
+#include "app/io/report.h"
 
 namespace bfree::viewer {
 namespace {
@@ -134,6 +135,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.file_map.clear();
     doc.disk = std::move(out.disk);
     doc.results_cut_revision = out.cut_revision;
+    doc.results_params = to_json(doc.pipeline->params()).dump();
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);
     ++doc.result_revision;
@@ -144,8 +146,11 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     return msg.str();
 }
 
-bool results_outdated(const Document& doc) {
-    return doc.result_revision > 0 && doc.file_map.empty() && doc.results_cut_revision != doc.cut_revision;
+std::string outdated(const Document& doc) {
+    if (doc.result_revision == 0 || !doc.file_map.empty()) return "";
+    const bool cut = doc.results_cut_revision != doc.cut_revision;
+    const bool options = to_json(doc.params).dump() != doc.results_params;
+    return cut && options ? "the cut and the options" : cut ? "the cut" : options ? "the options" : "";
 }
 
 void reset_stages(Document& doc) {

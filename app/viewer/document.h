@@ -27,6 +27,7 @@ struct Document {
     SeamChains seams;
     int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
     int results_cut_revision = -1;  // cut_revision of the cut the results on screen were computed on
+    std::string results_params;     // the options they were computed with (as the report writes them)
 
     PipelineParams params;
     // On screen: the disk the stages were computed on and their results.
@@ -61,9 +62,10 @@ PipelineJob rebuild_job(const Document& doc);
 PipelineJob continue_job(Document& doc, PipelineJob::Mode mode);
 // Takes a finished job's results onto the screen; returns the message for the log.
 std::string adopt_outcome(Document& doc, PipelineOutcome outcome);
-// The results on screen come from an earlier cut than the one being edited (the cut changed
-// since, and no run has caught up): they are shown marked so, and not exported.
-bool results_outdated(const Document& doc);
+// What changed since the results on screen were computed, when a run has not caught up yet:
+// "the cut", "the options", "the cut and the options", else empty. Outdated results are shown
+// marked so, and not exported.
+std::string outdated(const Document& doc);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
 

@@ -366,7 +366,8 @@ std::string export_blocker(const Document* doc, int stage) {
     if (r.state != StageState::Done)
         return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
                (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
-    if (results_outdated(*doc)) return "the cut changed since this map was computed: Run (R) first";
+    if (const std::string what = outdated(*doc); !what.empty())
+        return what + " changed since this map was computed: Run (R) first";
     return "";
 }
 
@@ -646,9 +647,9 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
-        if (results_outdated(*ctx.doc))
-            ImGui::TextColored(kWarningColor, "outdated: the cut changed since%s",
-                               ctx.doc->check.is_disk ? " (Run, R, updates it)" : ", and is no disk now");
+        if (const std::string what = outdated(*ctx.doc); !what.empty())
+            ImGui::TextColored(kWarningColor, "outdated: %s changed since%s", what.c_str(),
+                               ctx.doc->check.is_disk ? " (Run, R, updates it)" : "; the cut is no disk now");
     } else if (ctx.doc && !ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut%s",
                             pane.view == PaneView::UV ? " (Auto cut, or the cut tool in a 3D pane)" : "");
@@ -710,7 +711,8 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc, table_w < kTableWidth);
-    if (results_outdated(*ctx.doc)) ImGui::TextColored(kWarningColor, "outdated: these maps are of the cut before the last edit");
+    if (const std::string what = outdated(*ctx.doc); !what.empty())
+        ImGui::TextColored(kWarningColor, "outdated: %s changed since these maps were computed", what.c_str());
     else ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
     ImGui::EndChild();
     ImGui::SameLine();

@@ -146,10 +146,16 @@ outdated_cut)
     script "frames 2" "orbit 1 90 0" "screenshot $out-turned.png" "autocut auto" "wait" \
            "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png"
     view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
-    grep -q "error: not exported: the maps on screen were computed before the last cut edit" "$out.log"
+    grep -q "error: not exported: the cut changed since the maps on screen were computed" "$out.log"
     test ! -e "$out.glb"
     check color "$out.png" 330 0 950 300 255 191 77 30 300
     if check color "$out-cut.png" 330 0 950 300 255 191 77 30 100; then exit 1; fi
+    # Options changed with "re-run after edits" off: outdated too, and not exported.
+    script "wait" "rerun off" "set holes fill" "frames 3" "export $out-options.glb" "screenshot-now $out-options.png"
+    view --script "$out.txt" > "$out-options.log"
+    grep -q "error: not exported: the options changed since" "$out-options.log"
+    test ! -e "$out-options.glb"
+    check color "$out-options.png" 330 0 950 300 255 191 77 30 300
     # Pane 1 keeps its turned (end-on) view when the first results come: the left part of the
     # pane, where the side view's long bone lies (pane 2: about 2,000 pixels of it), stays nearly
     # empty (about 340).
