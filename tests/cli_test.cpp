@@ -67,15 +67,15 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
 
 TEST(Cli, DefectiveMeshesExit2) {
     const std::string d = temp_dir();
-    expect_param_fails(write_obj(d + "/fin.obj", finned_grid()), "", 2, "non-manifold edges");
+    expect_param_fails(write_obj(d + "/fin.obj", finned_grid()), "", 2, "1 non-manifold edge (");
     expect_param_fails(write_text(d + "/bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n"),
-                       "", 2, "non-manifold vertices");
+                       "", 2, "1 non-manifold vertex (");
     expect_param_fails(write_text(d + "/dup.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nf 2 3 1\n"), "",
-                       2, "duplicate faces");
+                       2, "1 duplicate face (");
     expect_param_fails(write_text(d + "/zero.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\nf 1 3 2\n"),
                        "", 2, "");
     expect_param_fails(write_text(d + "/flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 4 3\nf 1 2 2\n"), "",
-                       2, "zero-area faces");
+                       2, "1 zero-area face (");
 }
 
 TEST(Cli, WrongTopologyExits3WithAdvice) {
@@ -229,9 +229,9 @@ TEST(Cli, InfoReportsTopologyAndJson) {
     const std::string nan = write_text(temp_dir() + "/nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
     const CliResult n = run_cli("info " + nan);
     EXPECT_EQ(n.code, 0);
-    EXPECT_NE(n.out.find("refused by param and the viewer: " + nan + ": 1 vertices have NaN"), std::string::npos) << n.out;
+    EXPECT_NE(n.out.find("refused by param and the viewer: " + nan + ": 1 vertex has NaN"), std::string::npos) << n.out;
     EXPECT_EQ(nlohmann::json::parse(run_cli("info " + nan + " --json").out)["refused"],
-              nan + ": 1 vertices have NaN or infinite coordinates");
+              nan + ": 1 vertex has NaN or infinite coordinates");
     EXPECT_FALSE(nlohmann::json::parse(r.out).contains("refused"));
 }
 

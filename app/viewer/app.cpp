@@ -256,7 +256,8 @@ void App::apply(const Action& a) {
 
 void App::export_map(const std::string& path, Stage stage) {
     if (const std::string what = outdated(*doc_); !what.empty()) {
-        log("error: not exported: " + what + " changed since the maps on screen were computed; run the pipeline first");
+        log("error: not exported: " + what + " changed since the maps on screen were computed; " +
+            (doc_->check.is_disk ? "run the pipeline first" : "the cut is no disk now: finish it, then run"));
         return;
     }
     try {
@@ -415,10 +416,9 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_N)) actions.push_back(make_action(T::NewPolyline));
     if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));
     if (pressed(GLFW_KEY_S) && !runner_.busy()) actions.push_back(make_action(T::Step));
-    if (pressed(GLFW_KEY_ESCAPE)) {
-        actions.push_back(make_action(T::Cancel));
-        view_.alert.clear();
-    }
+    // Esc dismisses a message box first; only without one does it cancel the run.
+    if (pressed(GLFW_KEY_ESCAPE) && !view_.alert.empty()) view_.alert.clear();
+    else if (pressed(GLFW_KEY_ESCAPE)) actions.push_back(make_action(T::Cancel));
     if (pressed(GLFW_KEY_F12)) actions.push_back(make_action(T::Screenshot, view_.screenshot_pane, view_.screenshot_path));
 }
 
@@ -462,7 +462,7 @@ void App::frame(Actions& actions) {
     const PanelContext ctx{doc_.get(), runner_, ranges_, curves_, *scene_};
     draw_sidebar(ctx, layout.sidebar, view_, actions);
     draw_stats(ctx, layout.stats, view_);
-    draw_pane_overlays(ctx, view_);
+    draw_pane_overlays(ctx, view_, actions);
     draw_alert(layout.panes, view_);
     draw_open_dialog(view_, actions);
     draw_help(view_);

@@ -60,6 +60,8 @@ void App::print_state() const {
     std::cout << "params: " << to_json(doc_->params).dump() << "\n";  // as the CLI's report has them
     const char* colors[] = {"checker", "qc", "area", "angle"};  // as the script's `color` names them
     std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << "\n";
+    const std::string what = outdated(*doc_);
+    std::cout << "results: " << (what.empty() ? "current" : "outdated (" + what + " changed)") << "\n";
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = doc_->records[k];
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;

@@ -56,18 +56,6 @@ void button_action(const char* label, Actions& actions, Action::Type type, bool 
     if (!enabled) ImGui::EndDisabled();
 }
 
-// Where the mesh still needs a cut, the way to make one, at the top of the sidebar: the Cut
-// section itself is below the fold in small windows.
-void cut_prompt(const Document& d, ViewState& view, Actions& actions) {
-    if (d.check.is_disk) return;
-    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-    ImGui::TextWrapped("needs a cut to a disk: %s", d.check.message.c_str());
-    ImGui::PopStyleColor();
-    if (ImGui::Button("Auto cut##top")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
-    ImGui::SameLine();
-    ImGui::Checkbox("cut tool (C): click vertices##top", &view.cut_tool);
-}
-
 void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ctx.doc) {
         const Document& d = *ctx.doc;
@@ -75,7 +63,6 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         ImGui::TextWrapped("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
         ImGui::PopStyleColor();
-        cut_prompt(d, view, actions);
     } else {
         ImGui::TextDisabled("no mesh loaded");
     }
@@ -266,6 +253,8 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
                                 d.last_run_stages == 1 ? "" : "s");
     }
     if (!ctx.doc) return;
+    if (const std::string what = outdated(*ctx.doc); !what.empty())
+        ImGui::TextColored(kWarningColor, "outdated: %s changed since this run", what.c_str());
     stage_list(*ctx.doc);
     if (!ctx.doc->pipeline_error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
@@ -336,7 +325,7 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::SameLine();
     button_action("Redo", actions, Action::Type::Redo, d.cut.can_redo());
     ImGui::SameLine();
-    button_action("Clear", actions, Action::Type::ClearCut);
+    button_action("Clear", actions, Action::Type::ClearCut, !d.cut.polylines().empty());
     if (ImGui::Button("Auto cut")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-90);
@@ -367,7 +356,8 @@ std::string export_blocker(const Document* doc, int stage) {
         return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
                (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
     if (const std::string what = outdated(*doc); !what.empty())
-        return what + " changed since this map was computed: Run (R) first";
+        return what + " changed since this map was computed: " +
+               (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
     return "";
 }
 
@@ -390,7 +380,9 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
         actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
     if (!why.empty()) {
         ImGui::EndDisabled();
-        ImGui::TextDisabled("%s", why.c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", why.c_str());
+        ImGui::PopStyleColor();
     }
 }
 
@@ -616,7 +608,15 @@ void fault_summary(const DistortionSummary& m, const StageDiagnostics& d, float 
     ImGui::SetTooltip("%s(face ids of the cut mesh, as in the CLI's --report and --faces-csv)", lists.c_str());
 }
 
-void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
+// The ways to cut a mesh that is no disk, in the active pane's header: the sidebar's Cut section
+// can be below the fold.
+void cut_buttons(ViewState& view, Actions& actions) {
+    if (ImGui::Button("Auto cut##pane")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    ImGui::SameLine();
+    ImGui::Checkbox("cut tool (C): click vertices##pane", &view.cut_tool);
+}
+
+void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& actions) {
     PaneState& pane = view.panes[i];
     char name[24];
     std::snprintf(name, sizeof name, "##pane%d", i);
@@ -647,12 +647,18 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i) {
         ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
-        if (const std::string what = outdated(*ctx.doc); !what.empty())
-            ImGui::TextColored(kWarningColor, "outdated: %s changed since%s", what.c_str(),
-                               ctx.doc->check.is_disk ? " (Run, R, updates it)" : "; the cut is no disk now");
+        if (const std::string what = outdated(*ctx.doc); !what.empty()) {
+            const std::string state = !ctx.doc->check.is_disk ? "it is no disk now"
+                                      : ctx.runner.busy()    ? "running"
+                                                             : "Run (R) updates it";
+            ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
+            ImGui::TextColored(kWarningColor, "outdated: %s changed (%s)", what.c_str(), state.c_str());
+            ImGui::PopTextWrapPos();
+        }
+        if (!ctx.doc->check.is_disk && i == view.active_pane) cut_buttons(view, actions);
     } else if (ctx.doc && !ctx.doc->check.is_disk) {
-        ImGui::TextDisabled("no map yet: the mesh needs a cut%s",
-                            pane.view == PaneView::UV ? " (Auto cut, or the cut tool in a 3D pane)" : "");
+        ImGui::TextDisabled("no map yet: the mesh needs a cut");
+        if (i == view.active_pane) cut_buttons(view, actions);
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
@@ -740,16 +746,16 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     ImGui::End();
 }
 
-void draw_pane_overlays(const PanelContext& ctx, ViewState& view) {
-    for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i);
+void draw_pane_overlays(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i, actions);
 }
 
 void draw_alert(const Rect& panes, ViewState& view) {
     if (view.alert.empty()) return;
     const bool error = view.alert.rfind("error", 0) == 0;
     const float width = std::min(panes.w - 40.0f, 620.0f);
-    // At the bottom of the panes, clear of their headers (which hold up to three lines).
-    ImGui::SetNextWindowPos(ImVec2(panes.x + 0.5f * panes.w, panes.y + panes.h - 12), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    // Low in the panes, clear of their headers (up to three lines) and of the colorbars below.
+    ImGui::SetNextWindowPos(ImVec2(panes.x + 0.5f * panes.w, panes.y + panes.h - 76), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
     ImGui::SetNextWindowSize(ImVec2(width, 0));
     ImGui::PushStyleColor(ImGuiCol_Border, error ? kErrorColor : kWarningColor);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 2.0f);
@@ -779,7 +785,7 @@ void draw_help(ViewState& view) {
         {"M", "mark faults (outlines, dots) on/off"},
         {"C", "cut tool on/off"}, {"click (cut tool)", "pick a vertex, path follows the mouse"},
         {"N", "start a new polyline"}, {"Ctrl+Z / Ctrl+Y", "undo / redo cut"}, {"R / S", "run / step pipeline"},
-        {"Esc", "cancel the run"}, {"Ctrl+O", "open a mesh or cut file"}, {"F12", "screenshot"},
+        {"Esc", "dismiss the message, else cancel the run"}, {"Ctrl+O", "open a mesh or cut file"}, {"F12", "screenshot"},
         {"H or F1", "this help"}, {"drop a file", "open a mesh, or load a cut onto the mesh"}};
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
         for (const auto& r : rows) {
@@ -803,7 +809,8 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
     ImGui::SetNextItemWidth(-70);
     // Typing goes to the path at once (Ctrl+O then a path): else the keys act as shortcuts.
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("##path", &view.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter =
+        ImGui::InputText("##path", &view.open_path, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     ImGui::SameLine();
     if ((ImGui::Button("Open") || enter) && !view.open_path.empty()) {
         actions.push_back(make_action(Action::Type::OpenMesh, -1, view.open_path));

@@ -29,7 +29,7 @@ void layout_panes(const Rect& area, ViewState& view);
 
 void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Actions& actions);
 void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view);
-void draw_pane_overlays(const PanelContext& ctx, ViewState& view);
+void draw_pane_overlays(const PanelContext& ctx, ViewState& view, Actions& actions);
 // The last error or warning (ViewState::alert) over the top of the panes, with an OK button.
 void draw_alert(const Rect& panes, ViewState& view);
 void draw_help(ViewState& view);

@@ -114,31 +114,40 @@ std::string MeshReport::topology() const {
     return s;
 }
 
+namespace {
+
+// "1 vertex has" / "3 vertices have": the count with its noun and verb agreeing.
+std::string count_of(int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
 void require_clean(const MeshReport& r, const std::string& name) {
     const std::string prefix = name + ": ";
     if (r.faces == 0) throw InvalidInputError(prefix + "mesh has no faces");
     if (r.non_finite_vertices > 0)
-        throw InvalidInputError(prefix + std::to_string(r.non_finite_vertices) +
-                                " vertices have NaN or infinite coordinates");
+        throw InvalidInputError(prefix + count_of(r.non_finite_vertices, "vertex has", "vertices have") +
+                                " NaN or infinite coordinates");
     if (r.huge_vertices > 0)
-        throw InvalidInputError(prefix + std::to_string(r.huge_vertices) +
-                                " vertices have coordinates beyond 1e150, where areas overflow; rescale the mesh");
+        throw InvalidInputError(prefix + count_of(r.huge_vertices, "vertex has", "vertices have") +
+                                " coordinates beyond 1e150, where areas overflow; rescale the mesh");
     if (r.duplicate_faces > 0)
-        throw InvalidInputError(prefix + std::to_string(r.duplicate_faces) + " duplicate faces (first: face " +
-                                std::to_string(r.duplicate_face_ids.front()) + ")");
+        throw InvalidInputError(prefix + count_of(r.duplicate_faces, "duplicate face", "duplicate faces") +
+                                " (first: face " + std::to_string(r.duplicate_face_ids.front()) + ")");
     if (r.zero_area_faces > 0)
-        throw InvalidInputError(prefix + std::to_string(r.zero_area_faces) + " zero-area faces (first: face " +
-                                std::to_string(r.zero_area_face_ids.front()) + ")");
+        throw InvalidInputError(prefix + count_of(r.zero_area_faces, "zero-area face", "zero-area faces") +
+                                " (first: face " + std::to_string(r.zero_area_face_ids.front()) + ")");
     if (r.non_manifold_edges > 0)
-        throw InvalidInputError(prefix + std::to_string(r.non_manifold_edges) +
-                                " non-manifold edges (more than two faces on one edge)");
+        throw InvalidInputError(prefix + count_of(r.non_manifold_edges, "non-manifold edge", "non-manifold edges") +
+                                " (more than two faces on one edge)");
     if (r.inconsistent_edges > 0)
-        throw InvalidInputError(prefix + std::to_string(r.inconsistent_edges) +
-                                " edges with inconsistently oriented faces (fix the winding)");
+        throw InvalidInputError(prefix + count_of(r.inconsistent_edges, "edge", "edges") +
+                                " with inconsistently oriented faces (fix the winding)");
     if (r.non_manifold_vertices > 0)
-        throw InvalidInputError(prefix + std::to_string(r.non_manifold_vertices) +
-                                " non-manifold vertices (first: vertex " +
-                                std::to_string(r.non_manifold_vertex_ids.front()) + ")");
+        throw InvalidInputError(prefix +
+                                count_of(r.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
+                                " (first: vertex " + std::to_string(r.non_manifold_vertex_ids.front()) + ")");
     if (r.faces == 1)
         throw InvalidInputError(prefix + "mesh is a single triangle: there is nothing to parameterize");
 }

@@ -147,6 +147,7 @@ outdated_cut)
            "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png"
     view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
     grep -q "error: not exported: the cut changed since the maps on screen were computed" "$out.log"
+    grep -q "results: outdated (the cut changed)" "$out.log"
     test ! -e "$out.glb"
     check color "$out.png" 330 0 950 300 255 191 77 30 300
     if check color "$out-cut.png" 330 0 950 300 255 191 77 30 100; then exit 1; fi
