@@ -284,7 +284,11 @@ void App::export_map(const std::string& path, Stage stage) {
 void App::poll_runner() {
     std::optional<PipelineOutcome> out = runner_.poll();
     if (!out || !doc_ || out->tag != doc_->generation) return;
-    log(adopt_outcome(*doc_, std::move(*out)));
+    const std::string message = adopt_outcome(*doc_, std::move(*out));
+    // A run that went through answers an earlier message ("not exported: run first"); a stage's
+    // own warnings stay in its notes and the stage list.
+    if (message.rfind("error", 0) != 0) view_.alert.clear();
+    log(message);
     // Only the layouts refit: the 3D cameras were fitted to the mesh when it opened, and the
     // user may have turned them since (to draw a cut on a closed mesh).
     for (auto& p : view_.panes) p.fit_uv_pending = true;
