@@ -196,6 +196,10 @@ void App::cut_edited() {
         log("cut: " + doc_->check.message + " (the pipeline waits for a disk)");
         return;
     }
+    if (!runner_.busy() && cut_matches_results(*doc_)) {
+        log("cut: the one the results on screen were computed on, so they are current again");
+        return;
+    }
     if (view_.auto_run) submit(rebuild_job(*doc_));
 }
 

@@ -135,6 +135,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.file_map.clear();
     doc.disk = std::move(out.disk);
     doc.results_cut_revision = out.cut_revision;
+    if (out.rebuilt) doc.results_edges = out.edges;
     doc.results_params = to_json(doc.pipeline->params()).dump();
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);
@@ -151,6 +152,15 @@ std::string outdated(const Document& doc) {
     const bool cut = doc.results_cut_revision != doc.cut_revision;
     const bool options = to_json(doc.params).dump() != doc.results_params;
     return cut && options ? "the cut and the options" : cut ? "the cut" : options ? "the options" : "";
+}
+
+bool cut_matches_results(Document& doc) {
+    if (doc.result_revision == 0 || !doc.file_map.empty() || !doc.pipeline) return false;
+    const EdgeList edges = doc.cut.edges();
+    if (edges.rows() != doc.results_edges.rows() || edges != doc.results_edges) return false;
+    if (to_json(doc.params).dump() != doc.results_params) return false;
+    doc.results_cut_revision = doc.cut_revision;
+    return true;
 }
 
 void reset_stages(Document& doc) {

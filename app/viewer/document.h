@@ -28,6 +28,7 @@ struct Document {
     int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
     int results_cut_revision = -1;  // cut_revision of the cut the results on screen were computed on
     std::string results_params;     // the options they were computed with (as the report writes them)
+    EdgeList results_edges = EdgeList(0, 2);  // and the cut's edges
 
     PipelineParams params;
     // On screen: the disk the stages were computed on and their results.
@@ -66,6 +67,9 @@ std::string adopt_outcome(Document& doc, PipelineOutcome outcome);
 // "the cut", "the options", "the cut and the options", else empty. Outdated results are shown
 // marked so, and not exported.
 std::string outdated(const Document& doc);
+// After a cut edit that leads back to the cut on screen (Undo after Clear, say): marks the results
+// current again and returns true, so nothing needs to re-run.
+bool cut_matches_results(Document& doc);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
 

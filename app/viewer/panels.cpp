@@ -542,7 +542,7 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
 
 void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const float w = std::min(260.0f, pane.w - 40), h = 14;
+    const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
     dl->AddRectFilled(ImVec2(p.x - 8, p.y - ImGui::GetFontSize() - 8), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
                       IM_COL32(20, 20, 24, 200), 4.0f);

@@ -64,6 +64,8 @@ PipelineOutcome PipelineRunner::run(PipelineJob job) {
     out.cut_revision = job.cut_revision;
     try {
         if (!job.pipeline) {
+            out.rebuilt = true;
+            out.edges = job.edges;
             job.disk = cut_along_edges(job.mesh, job.edges);
             const MeshReport report = inspect(job.disk.mesh);
             require_clean(report, job.name);

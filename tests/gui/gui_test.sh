@@ -144,10 +144,14 @@ outdated_cut)
     # Results of an earlier cut stay on screen, marked outdated (orange, about 570 pixels in the
     # pane headers), and are not exported; the 3D camera the user turned stays as it was.
     script "frames 2" "orbit 1 90 0" "screenshot $out-turned.png" "autocut auto" "wait" \
-           "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png"
+           "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png" "undo" "print"
     view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
     grep -q "error: not exported: the cut changed since the maps on screen were computed" "$out.log"
     grep -q "results: outdated (the cut changed)" "$out.log"
+    # Undo brings back the cut the results were computed on: current again, without a re-run.
+    grep -q "cut: the one the results on screen were computed on" "$out.log"
+    test "$(grep -c "pipeline finished" "$out.log")" -eq 1
+    tail -9 "$out.log" | grep -q "results: current"
     test ! -e "$out.glb"
     check color "$out.png" 330 0 950 300 255 191 77 30 300
     if check color "$out-cut.png" 330 0 950 300 255 191 77 30 100; then exit 1; fi
