@@ -128,6 +128,17 @@ TEST(Cli, UsageErrorsExit1) {
     EXPECT_NE(help.out.find("usage: bfree"), std::string::npos);
 }
 
+TEST(Cli, StagesPastFinalAreWarnedAndNotRun) {
+    const CliResult r = run_cli("param " + data_path("pig.off") + " --refine 3 --repair --final free-qh");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("bfree: warning: --refine 3 does not run: --final free-qh stops the pipeline there"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bfree: warning: --repair does not run: --final free-qh"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("refined           stale"), std::string::npos) << r.out;
+    const CliResult quiet = run_cli("param " + data_path("pig.off") + " --refine 3 --final refined");
+    EXPECT_EQ(quiet.err.find("does not run"), std::string::npos) << quiet.err;
+}
+
 TEST(Cli, ParamWritesObjStagesAndReport) {
     const std::string d = temp_dir();
     const CliResult r = run_cli("param " + data_path("hand.off") + " --cut " + data_path("hand.cut") + " -o " + d +

@@ -68,6 +68,18 @@ Stage final_from(const Args& args, const PipelineParams& p) {
     return *stage;
 }
 
+// --final S stops the pipeline at S: the stages asked for after it (--refine, --repair) do not
+// run, which the user is told before the run.
+void warn_stages_past_final(const Args& args, const PipelineParams& p, Stage final_stage) {
+    auto warn = [&](const std::string& option, Stage stage) {
+        if (int(stage) > int(final_stage))
+            std::cerr << "bfree: warning: " << option << " does not run: --final " << stage_name(final_stage)
+                      << " stops the pipeline there\n";
+    };
+    if (p.refine_iterations > 0) warn("--refine " + args.get("--refine", ""), Stage::Refined);
+    if (p.repair) warn("--repair", Stage::Repaired);
+}
+
 // On a terminal, one line on stderr naming the stage that runs and the time so far, redrawn at
 // most 4 times a second and cleared at the end: a repair can take seconds (cheese 25 s) with no
 // other sign of life. Pipes and files (tests, scripts) get nothing.
@@ -114,6 +126,7 @@ int cmd_param(int argc, char** argv) {
     if (args.positional.size() != 1) throw UsageError("param takes one MESH");
     const PipelineParams params = params_from(args);
     const Stage final_stage = final_from(args, params);
+    warn_stages_past_final(args, params, final_stage);
     check_export_args(args);
 
     const Input in = load_input(args.positional[0], cut_request(args));
