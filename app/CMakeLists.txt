@@ -75,6 +75,10 @@ if(BFREE_BUILD_VIEWER)
       viewer/heatmap.cpp
       viewer/options.cpp
       viewer/panels.cpp
+      viewer/pane_overlays.cpp
+      viewer/sidebar.cpp
+      viewer/stats_panel.cpp
+      viewer/widgets.cpp
       viewer/picker.cpp
       viewer/pipeline_runner.cpp
       viewer/recent_files.cpp

@@ -1,0 +1,179 @@
+// Over each pane: its stage, view and numbers, the colorbar, the fault summary; the message box.
+#include "app/viewer/panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "app/viewer/widgets.h"
+
+namespace bfree::viewer {
+namespace {
+
+void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
+    const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
+    dl->AddRectFilled(ImVec2(p.x - 8, p.y - ImGui::GetFontSize() - 8), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
+                      IM_COL32(20, 20, 24, 200), 4.0f);
+    const render::Colormap map = colormap_of(view.color);
+    constexpr int kSteps = 64;
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
+        dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
+    }
+    const ImU32 text = IM_COL32(235, 235, 235, 255);
+    dl->AddText(ImVec2(p.x, p.y - ImGui::GetFontSize() - 3), text, quantity_label(view.color));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", r.lo);
+    dl->AddText(ImVec2(p.x, p.y + h + 2), text, buf);
+    std::snprintf(buf, sizeof buf, "%.3g", r.hi);
+    dl->AddText(ImVec2(p.x + w - ImGui::CalcTextSize(buf).x, p.y + h + 2), text, buf);
+    if (view.color == ColorMode::Area) {
+        dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
+    }
+    // Legend of the flip colour, right-aligned above the bar.
+    const char* flip = "flipped";
+    const ImVec2 fs = ImGui::CalcTextSize(flip);
+    const float fx = p.x + w - fs.x;
+    dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y + 1), ImVec2(fx - 4, p.y - 7), to_u32(render::kFlipColor));
+    dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);
+}
+
+// "label: 3, 17, 42, ... (N)": the first items of a fault list, as the report has them.
+std::string id_list(const char* label, const std::vector<std::string>& items) {
+    std::string text = std::string(label) + ":";
+    constexpr size_t kShown = 12;
+    for (size_t i = 0; i < std::min(items.size(), kShown); ++i) text += (i ? ", " : " ") + items[i];
+    if (items.size() > kShown) text += ", ... (" + std::to_string(items.size()) + ")";
+    return text;
+}
+
+std::vector<std::string> ids(const std::vector<int>& faces) {
+    std::vector<std::string> out;
+    for (int f : faces) out.push_back(std::to_string(f));
+    return out;
+}
+
+// A pane's faults: flips always, degenerate faces and boundary crossings where there are any,
+// in the flip colour, with their face ids on hover; "valid" where there is nothing to repair.
+// `room`: the width left on the line; the summary goes on a line of its own where it does not fit
+// (a 1024-pixel window's 4 panes, where it ran under the next pane's header).
+void fault_summary(const DistortionSummary& m, const StageDiagnostics& d, float room) {
+    const bool valid = m.flipped + m.degenerate + m.boundary_self_intersections == 0;
+    std::string text = valid ? "flips 0, valid" : "flips " + std::to_string(m.flipped);
+    if (m.degenerate > 0) text += "  degenerate " + std::to_string(m.degenerate);
+    if (m.boundary_self_intersections > 0) text += "  crossings " + std::to_string(m.boundary_self_intersections);
+    if (ImGui::CalcTextSize(text.c_str()).x + ImGui::GetStyle().ItemSpacing.x <= room) ImGui::SameLine();
+    ImGui::TextColored(valid ? kOkColor : kFaultColor, "%s", text.c_str());
+    if (valid || !ImGui::IsItemHovered()) return;
+    std::string lists;
+    if (!d.flipped_faces.empty()) lists += id_list("flipped faces", ids(d.flipped_faces)) + "\n";
+    if (!d.degenerate_faces.empty()) lists += id_list("degenerate faces", ids(d.degenerate_faces)) + "\n";
+    if (!d.boundary_crossings.empty()) {
+        std::vector<std::string> pairs;
+        for (const auto& [a, b] : d.boundary_crossings) pairs.push_back(std::to_string(a) + "/" + std::to_string(b));
+        lists += id_list("crossing boundary edges, by their faces", pairs) + "\n";
+    }
+    ImGui::SetTooltip("%s(face ids of the cut mesh, as in the CLI's --report and --faces-csv)", lists.c_str());
+}
+
+// The ways to cut a mesh that is no disk, in the active pane's header: the sidebar's Cut section
+// can be below the fold.
+void cut_buttons(ViewState& view, Actions& actions) {
+    if (ImGui::Button("Auto cut##pane")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    ImGui::SameLine();
+    ImGui::Checkbox("cut tool (C): click vertices##pane", &view.cut_tool);
+}
+
+void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& actions) {
+    PaneState& pane = view.panes[i];
+    char name[24];
+    std::snprintf(name, sizeof name, "##pane%d", i);
+    ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                    ImGuiWindowFlags_NoMove);
+    int stage = int(pane.stage);
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::Combo("##stage", &stage, kStageNames, kNumStages)) {
+        pane.stage = Stage(stage);
+        pane.fit_uv_pending = true;
+    }
+    ImGui::SameLine();
+    int v = int(pane.view);
+    ImGui::RadioButton("3D", &v, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("UV", &v, 1);
+    if (v != int(pane.view)) {
+        pane.view = PaneView(v);
+        pane.fit_uv_pending = true;
+    }
+    if (ctx.doc && (!ctx.doc->file_map.empty() || ctx.doc->records[stage].state == StageState::Done)) {
+        const DistortionSummary& m = ctx.doc->records[stage].metrics;
+        // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
+        const char* format = m.qc_mean < 1e4 ? "%sQC %.3f  |log A| %.3f" : "%sQC %.3g  |log A| %.3f";
+        ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
+        const float used = ImGui::GetItemRectMax().x - pane.rect.x;
+        fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
+        if (const std::string what = outdated(*ctx.doc); !what.empty()) {
+            const std::string state = !ctx.doc->check.is_disk ? "it is no disk now"
+                                      : ctx.runner.busy()    ? "running"
+                                                             : "Run (R) updates it";
+            ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
+            ImGui::TextColored(kWarningColor, "outdated: %s changed (%s)", what.c_str(), state.c_str());
+            ImGui::PopTextWrapPos();
+        }
+        if (!ctx.doc->check.is_disk && i == view.active_pane) cut_buttons(view, actions);
+    } else if (ctx.doc && !ctx.doc->check.is_disk) {
+        ImGui::TextDisabled("no map yet: the mesh needs a cut");
+        if (i == view.active_pane) cut_buttons(view, actions);
+    } else if (ctx.doc) {
+        ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
+    } else {
+        ImGui::TextDisabled("no mesh: Open... (Ctrl+O) or drop a mesh file on the window");
+    }
+    ImGui::End();
+    if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
+        colorbar(view, shown_range(view, ctx.ranges, pane.stage), pane.rect);
+    if (i == view.active_pane && view.pane_count > 1)
+        ImGui::GetBackgroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
+                                                ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),
+                                                IM_COL32(90, 140, 220, 200), 0, 0, 2.0f);
+}
+
+}  // namespace
+
+void draw_pane_overlays(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i, actions);
+}
+
+void draw_alert(const Rect& panes, ViewState& view) {
+    if (view.alert.empty()) return;
+    const bool error = view.alert.rfind("error", 0) == 0;
+    const float width = std::min(panes.w - 40.0f, 620.0f);
+    // Low in the panes, clear of their headers (up to three lines) and of the colorbars below.
+    ImGui::SetNextWindowPos(ImVec2(panes.x + 0.5f * panes.w, panes.y + panes.h - 76), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, 0));
+    ImGui::PushStyleColor(ImGuiCol_Border, error ? kErrorColor : kWarningColor);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 2.0f);
+    ImGui::Begin("##alert", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
+    ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
+    ImGui::TextWrapped("%s", view.alert.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("OK")) view.alert.clear();
+    remember_widget(view, "alert_ok");
+    ImGui::SameLine();
+    ImGui::TextDisabled("(also under Messages)");
+    ImGui::End();
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor();
+}
+
+}  // namespace bfree::viewer

@@ -1,0 +1,377 @@
+// The sidebar: file, pipeline options and stages, view, cut, export, messages.
+#include "app/viewer/panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+#include <filesystem>
+
+#include <imgui_stdlib.h>
+
+#include "app/io/report.h"
+
+#include "app/viewer/widgets.h"
+
+namespace bfree::viewer {
+namespace {
+
+void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    if (ctx.doc) {
+        const Document& d = *ctx.doc;
+        ImGui::TextUnformatted(std::filesystem::path(d.path).filename().string().c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%d vertices, %d faces, %s", d.report.vertices, d.report.faces, d.report.topology().c_str());
+        ImGui::PopStyleColor();
+    } else {
+        ImGui::TextDisabled("no mesh loaded");
+    }
+    if (ImGui::Button("Open... (Ctrl+O)")) view.show_open = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot (F12)"))
+        actions.push_back(make_action(Action::Type::Screenshot, view.screenshot_pane, view.screenshot_path));
+    ImGui::SetNextItemWidth(190);
+    ImGui::InputText("##shot", &view.screenshot_path);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    const char* targets[] = {"window", "pane 1", "pane 2", "pane 3", "pane 4"};
+    int target = view.screenshot_pane + 1;
+    if (ImGui::Combo("##target", &target, targets, 1 + view.pane_count)) view.screenshot_pane = target - 1;
+}
+
+// The repair's source: by default the last stage, and where its repair leaves faults or squeezed
+// faces an earlier one (the Pipeline's fallback); or a stage by name. Stages that will not run are
+// greyed out.
+bool repair_source_combo(PipelineParams& p) {
+    const std::string shown = p.repair_from ? stage_name(*p.repair_from)
+                                            : std::string("last stage: ") + stage_name(p.repair_source());
+    bool changed = false;
+    if (ImGui::BeginCombo("repair from", shown.c_str())) {
+        if (ImGui::Selectable("last stage (an earlier one if it fails)", !p.repair_from)) {
+            changed = p.repair_from.has_value();
+            p.repair_from.reset();
+        }
+        for (int k = 0; k < int(Stage::Repaired); ++k) {
+            const Stage s = Stage(k);
+            const bool runs = (s != Stage::FixedQH || p.fixed_qh) && (s != Stage::Refined || p.refine_iterations > 0);
+            if (ImGui::Selectable(stage_name(s), p.repair_from == s, runs ? 0 : ImGuiSelectableFlags_Disabled) &&
+                p.repair_from != s) {
+                p.repair_from = s;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The map the repair starts from. By default the last stage's, and where its repair\n"
+                          "leaves faults or squeezed faces the earlier stages' in turn (a warning names the\n"
+                          "one taken). A stage chosen here is kept, faults and all.");
+    return changed;
+}
+
+void params_controls(const PanelContext& ctx, Actions& actions) {
+    PipelineParams p = ctx.doc ? ctx.doc->params : PipelineParams{};
+    bool changed = false;
+    int holes = int(p.holes), weights = int(p.weights), tensor = int(p.tensor);
+    ImGui::TextUnformatted("holes");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("natural", &holes, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("fill", &holes, 1);
+    ImGui::TextUnformatted("weights");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("cotan", &weights, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("mean-value", &weights, 1);
+    ImGui::TextUnformatted("tensor");
+    ImGui::SameLine(80);
+    changed |= ImGui::RadioButton("inverse", &tensor, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("literal", &tensor, 1);
+    changed |= ImGui::Checkbox("fixed-qh stage", &p.fixed_qh);
+    int spacing = int(p.spacing);
+    // The label's own width, so that it is not clipped once the sidebar scrolls.
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("circle spacing").x - ImGui::GetStyle().ItemInnerSpacing.x);
+    changed |= ImGui::Combo("circle spacing", &spacing, "arc-length\0uniform\0sqrt-length\0");
+    ImGui::Separator();
+    ImGui::TextDisabled("beyond the paper");
+    changed |= ImGui::SliderInt("refine steps", &p.refine_iterations, 0, 50);
+    if (p.refine_iterations > 0) {
+        int from = p.refine_from == Stage::FreeQH ? 1 : 0;
+        changed |= ImGui::Combo("refine from", &from, "free-conformal\0free-qh\0");
+        p.refine_from = from ? Stage::FreeQH : Stage::FreeConformal;
+    }
+    changed |= ImGui::Checkbox("repair flips and overlaps", &p.repair);
+    int whole_chart = int(p.repair_whole_chart);
+    if (p.repair) {
+        changed |= repair_source_combo(p);
+        changed |= ImGui::Checkbox("then polish toward 3D", &p.repair_polish);
+        changed |= ImGui::Combo("whole chart", &whole_chart, "until settled\0until as good as input\0");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("When the trouble is not local, SCAF maps the whole chart: until it settles,\n"
+                              "or only until the chart is as good as the input was (sooner, but often\n"
+                              "more distorted).");
+    }
+    if (!changed) return;
+    p.holes = Holes(holes);
+    p.weights = Weights(weights);
+    p.tensor = Tensor(tensor);
+    p.spacing = Spacing(spacing);
+    p.repair_whole_chart = WholeChartGoal(whole_chart);
+    Action a = make_action(Action::Type::SetParams);
+    a.params = p;
+    actions.push_back(a);
+}
+
+
+// A stage's notes (the repair's rounds, a mirrored map...) as the tooltip of its last item.
+void notes_tooltip(const std::vector<std::string>& notes) {
+    if (notes.empty() || !ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+    for (const std::string& note : notes) ImGui::TextUnformatted(note.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
+// Where a stage fell short ("repair incomplete: 975 faults remain"), under the stage list.
+void shortfall_notes(const Document& d) {
+    for (int k = 0; k < kNumStages; ++k) {
+        if (d.records[k].state != StageState::Done) continue;
+        for (const std::string& w : d.records[k].result.diagnostics.warnings) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+            ImGui::TextWrapped("%s: %s", kStageNames[k], w.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
+}
+
+void stage_list(const Document& d) {
+    if (!d.file_map.empty()) {
+        ImGui::TextWrapped("Showing the %s. Run computes the stages.", d.file_map.c_str());
+        return;
+    }
+    if (!ImGui::BeginTable("stages", 3, ImGuiTableFlags_SizingStretchProp)) return;
+    for (int k = 0; k < kNumStages; ++k) {
+        const StageRecord& r = d.records[k];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImVec4(stage_color(k).r, stage_color(k).g, stage_color(k).b, 1), "%d %s", k, kStageNames[k]);
+        ImGui::TableNextColumn();
+        const ImVec4 c = r.state == StageState::Done ? kOkColor
+                         : r.state == StageState::Failed ? kErrorColor
+                                                         : ImVec4(0.7f, 0.7f, 0.7f, 1);
+        ImGui::TextColored(c, "%s", state_name(r.state));
+        ImGui::TableNextColumn();
+        if (r.state == StageState::Done) {
+            ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
+            notes_tooltip(r.result.diagnostics.notes);
+        }
+        // The repair's fallback took an earlier stage's map: say which, under the stage's name.
+        if (r.state == StageState::Done && r.source && *r.source != d.params.repair_source()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("  from %s", kStageNames[int(*r.source)]);
+        }
+        if (r.state == StageState::Failed) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+            ImGui::TextWrapped("%s", r.error.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
+    ImGui::EndTable();
+    shortfall_notes(d);
+}
+
+void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    params_controls(ctx, actions);
+    ImGui::Checkbox("re-run after edits", &view.auto_run);
+    const bool busy = ctx.runner.busy();
+    button_action("Run (R)", actions, Action::Type::Run, !busy && ctx.doc);
+    remember_widget(view, "run");
+    ImGui::SameLine();
+    button_action("Step (S)", actions, Action::Type::Step, !busy && ctx.doc);
+    remember_widget(view, "step");
+    ImGui::SameLine();
+    button_action("Reset", actions, Action::Type::Reset, !busy && ctx.doc);
+    ImGui::SameLine();
+    button_action("Cancel", actions, Action::Type::Cancel, busy);
+    if (busy) {
+        char label[64];
+        const int s = ctx.runner.running_stage();
+        std::snprintf(label, sizeof label, "running %s", s >= 0 ? kStageNames[s] : "cut");
+        ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
+    } else if (ctx.doc) {
+        const Document& d = *ctx.doc;
+        if (d.result_revision == 0 && d.pipeline_error.empty()) ImGui::TextDisabled("not run yet");
+        else if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
+        else if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
+        else
+            ImGui::TextDisabled("last run %.2f s: %d stage%s computed", d.last_run_seconds, d.last_run_stages,
+                                d.last_run_stages == 1 ? "" : "s");
+    }
+    if (!ctx.doc) return;
+    if (const std::string what = outdated(*ctx.doc); !what.empty())
+        ImGui::TextColored(kWarningColor, "outdated: %s changed since this run", what.c_str());
+    stage_list(*ctx.doc);
+    if (!ctx.doc->pipeline_error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("%s", ctx.doc->pipeline_error.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void view_section(ViewState& view, Actions& actions) {
+    ImGui::TextUnformatted("panes");
+    ImGui::SameLine(80);
+    for (int n : {1, 2, 4}) {
+        char label[8];
+        std::snprintf(label, sizeof label, "%d", n);
+        if (ImGui::RadioButton(label, view.pane_count == n)) set_pane_count(view, n);
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    int color = int(view.color);
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::Combo("colour", &color, kColorNames, kNumColorModes)) view.color = ColorMode(color);
+    if (view.color == ColorMode::Checker) {
+        ImGui::SetNextItemWidth(-90);
+        ImGui::SliderFloat("cells", &view.checker_cells, 4.0f, 120.0f, "%.0f");
+        ImGui::RadioButton("checker", &view.checker_style, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("grid", &view.checker_style, 1);
+    } else {
+        ImGui::Checkbox("same range in all panes", &view.lock_range);
+        ImGui::Checkbox("manual range", &view.manual_range);
+        if (view.manual_range) {
+            ImGui::SetNextItemWidth(-90);
+            ImGui::DragFloat2("range", &view.manual.lo, 0.01f);
+        }
+    }
+    ImGui::Checkbox("wireframe (W)", &view.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("flat (L)", &view.flat_shading);
+    ImGui::Checkbox("seams and picks", &view.show_seams);
+    ImGui::SameLine();
+    button_action("Fit (F)", actions, Action::Type::FitAll);
+    ImGui::Checkbox("mark faults (M)", &view.mark_faults);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("flipped, degenerate and boundary-crossing faces outlined in magenta over everything (UV)\n"
+                          "and dotted where they are specks on screen (UV and 3D): slivers and faces folded\n"
+                          "under others show too");
+}
+
+void cut_status(const Document& d) {
+    const CutCheck& c = d.check;
+    if (c.is_disk) ImGui::TextColored(kOkColor, "%s \xE2\x9C\x93  (%d cut edges)", c.message.c_str(), c.cut_edges);
+    else {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("%s", c.message.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    ImGui::Checkbox("cut tool: click vertices (C)", &view.cut_tool);
+    if (!ctx.doc) return;
+    const Document& d = *ctx.doc;
+    // The buttons come before the status lines, whose length changes while drawing (the hovered
+    // path's check, wrapped messages): buttons below them moved under the pointer.
+    button_action("New path (N)", actions, Action::Type::NewPolyline, d.cut.drawing());
+    ImGui::SameLine();
+    button_action("Undo", actions, Action::Type::Undo, d.cut.can_undo());
+    ImGui::SameLine();
+    button_action("Redo", actions, Action::Type::Redo, d.cut.can_redo());
+    ImGui::SameLine();
+    button_action("Clear", actions, Action::Type::ClearCut, !d.cut.polylines().empty());
+    if (ImGui::Button("Auto cut")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-90);
+    // 0 lets the shape choose (AutoCutOptions::landmarks); 1 means nothing, so it reads as auto too.
+    ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 0, 12, view.auto_cut_landmarks < 2 ? "auto" : "%d");
+    if (view.auto_cut_landmarks == 1) view.auto_cut_landmarks = 0;
+    ImGui::SetNextItemWidth(-112);
+    ImGui::InputText("##cutfile", &view.cut_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) actions.push_back(make_action(Action::Type::SaveCut, -1, view.cut_path));
+    ImGui::SameLine();
+    if (ImGui::Button("Load")) actions.push_back(make_action(Action::Type::LoadCut, -1, view.cut_path));
+    ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
+                        d.cut.drawing() ? ", drawing" : "");
+    cut_status(d);
+    if (!view.preview_path.empty() && view.preview_checked) {
+        ImGui::PushStyleColor(ImGuiCol_Text, view.preview_is_disk ? kOkColor : kErrorColor);
+        ImGui::TextWrapped("with the hovered path: %s", view.preview_message.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+// Why the map of `stage` cannot be exported now (empty when it can).
+std::string export_blocker(const Document* doc, int stage) {
+    if (!doc) return "no mesh loaded";
+    const StageRecord& r = doc->records[stage];
+    if (r.state != StageState::Done)
+        return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
+               (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
+    if (const std::string what = outdated(*doc); !what.empty())
+        return what + " changed since this map was computed: " +
+               (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
+    return "";
+}
+
+void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
+    ImGui::SetNextItemWidth(-90);
+    ImGui::InputText("file", &view.export_path);
+    ImGui::SetNextItemWidth(-90);
+    ImGui::Combo("map", &view.export_stage, kStageNames, kNumStages);
+    ImGui::TextUnformatted("colours");
+    ImGui::SameLine(80);
+    ImGui::RadioButton("none##x", &view.export_heatmap, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("QC##x", &view.export_heatmap, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("area##x", &view.export_heatmap, 2);
+    ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
+    const std::string why = export_blocker(ctx.doc, view.export_stage);
+    if (!why.empty()) ImGui::BeginDisabled();
+    if (ImGui::Button("Export (.glb .gltf .obj)"))
+        actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
+    if (!why.empty()) {
+        ImGui::EndDisabled();
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", why.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void log_section(const ViewState& view) {
+    const int n = int(view.messages.size());
+    for (int i = std::max(0, n - 3); i < n; ++i) {
+        const std::string& m = view.messages[i];
+        const bool error = m.rfind("error", 0) == 0, warning = m.rfind("warning", 0) == 0;
+        if (error || warning) ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
+        ImGui::TextWrapped("%s", m.c_str());
+        if (error || warning) ImGui::PopStyleColor();
+    }
+}
+
+}  // namespace
+
+void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Actions& actions) {
+    begin_fixed("bfree-view", rect);
+    file_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
+    if (ImGui::CollapsingHeader("Cut", ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Export")) export_section(ctx, view, actions);
+    if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) log_section(view);
+    ImGui::TextDisabled("H or F1: help and shortcuts");
+    ImGui::End();
+}
+
+}  // namespace bfree::viewer
