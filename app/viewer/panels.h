@@ -1,6 +1,7 @@
 #pragma once
 // The ImGui panels. They read the document, edit ViewState and emit Actions; nothing here
-// changes the document directly.
+// changes the document directly. Defined in sidebar.cpp, stats_panel.cpp, pane_overlays.cpp and
+// panels.cpp (layout, dialogs); widgets.h holds what they share.
 #include "app/viewer/actions.h"
 #include "app/viewer/document.h"
 #include "app/viewer/heatmap.h"
