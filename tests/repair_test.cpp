@@ -564,6 +564,26 @@ TEST(Repair, WholeChartStopsOnceAsGoodAsItsInput) {
     EXPECT_LT(scaffolds(near), scaffolds(full));
 }
 
+// pig's ARAP-refined map (20 steps from stage 1) flips 211 faces and has less area distortion
+// than SCAF's minimum at the default area weight (0.44 against 0.79 on the other faces): the
+// whole-chart solve raises the weight until both ratios are within the bar (+4% each), where
+// the default weight alone missed it by 78% in area.
+TEST(Repair, AreaWeightIsRaisedWhereScafMissesTheBar) {
+    const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
+    PipelineParams params;
+    params.refine_iterations = 20;
+    params.repair = true;
+    Pipeline p(pig, params);
+    ASSERT_TRUE(p.run_all());
+    const StageResult& r = p.record(Stage::Repaired).result;
+    expect_valid(r);
+    EXPECT_TRUE(kept_the_rest(r)) << r.diagnostics.notes.back();
+    EXPECT_NE(r.diagnostics.notes.back().find("area weight raised to "), std::string::npos) << r.diagnostics.notes.back();
+    // The default map's repair is within the bar at the default weight: nothing raised there.
+    const StageResult plain = repair_map(pig, fixed_qh_map(pig));
+    EXPECT_EQ(plain.diagnostics.notes.back().find("area weight raised"), std::string::npos);
+}
+
 // Whatever the repair gives back, the user must hear of a shortfall: faults left, or the faces
 // that needed no repair made more than 10% worse. pig's rounds alone without the polish reopen
 // its holes at the cost of the faces around them (PolishBringsReopenedHolesBackToTheSurface);

@@ -97,8 +97,9 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
     if (w.input_loop && w.curls > 0) note << ", " << w.curls << " curls of it straightened";
     if (w.input_loop && w.unfolded > 0) note << ", " << w.unfolded << " folds there untangled";
     note << ", smallest det J " << std::setprecision(2) << w.start_min_det
-         << (w.beside_rounds ? ", beside the other attempt's rounds" : "") << "): " << w.scaffolds << " scaffolds, "
-         << fault_count(d) << " faults left"
+         << (w.beside_rounds ? ", beside the other attempt's rounds" : "") << "): " << w.scaffolds << " scaffolds, ";
+    if (w.area_weight > in.params.polish_area_weight) note << "area weight raised to " << w.area_weight << ", ";
+    note << fault_count(d) << " faults left"
          << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(w.seconds) << "; ";
     log += note.str();
     if (fault_count(d) >= best.faults || distorted) return;

@@ -42,6 +42,9 @@
 // pig 0.44 -> 0.13 s, all valid and within 10% of the input's distortion. couplingdown had 4
 // crossings left after 45 s of rounds and is now valid in 1 s. It stops where SCAF itself
 // would (WholeChartGoal::Settled), or sooner, once the chart is as good as its input was (Input).
+// Settled maps that miss the 10% bar on the other faces (an ARAP-refined input, whose
+// area distortion is below SCAF's minimum's) go on with a higher area weight (whole_chart.cpp,
+// AREA WEIGHT).
 //
 // Files: setup.h (the input and the checks every part shares), region.h (a region's untangling
 // problem), rounds.h (the rounds and the polish), whole_chart.h (SCAF), repair.cpp (the two

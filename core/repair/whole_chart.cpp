@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/repair/embedding.h"
 #include "core/repair/region.h"
@@ -127,28 +128,27 @@ bool as_good_as_input(const Setup& in, const RowMatrix2d& chart) {
     return s.qc_mean <= in.kept_qc && s.area_log_abs_mean <= in.kept_area;
 }
 
-}  // namespace
-
-WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going, const std::atomic<int>& threads) {
-    const auto started = std::chrono::steady_clock::now();
-    WholeChart w;
-    const Augmented a = whole_chart_start(in, keep_going, threads, w);
-    w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
+// SCAF's iterations (Jiang et al. 2017) from X, valid, at area weight `lambda`: each one
+// re-triangulates the outside and takes barrier Newton steps on chart and scaffold, until a
+// scaffold lowers the energy by under 1e-4 of it (or the goal Input is reached, or the limit).
+// Returns the scaffolds taken.
+int scaf(const Setup& in, const Augmented& a, double lambda, const std::function<bool()>& keep_going,
+         const std::atomic<int>& threads, RowMatrix2d& X) {
     const std::vector<int>& outer = in.boundary.loops[in.boundary.outer];
     UntangleParams params;
-    params.lambda = in.params.polish_area_weight;
+    params.lambda = lambda;
     params.max_outer = 1;
     // Measured on README "Valid layouts": lion 2.0 -> 1.5 s, pig 0.08 -> 0.05 s,
     // elephant-with-holes 0.62 -> 0.49 s, the maps the same to 3-4 digits. Not in the rounds:
     // there it changed the refined bunny's path from 4 local rounds (3.3 s) to SCAF (10.6 s).
     params.stale_steps = 4;
     params.keep_going = keep_going;
-    RowMatrix2d X = a.X;  // chart and fan centres
     double energy = untangle_energy(a.problem, X, params.lambda, 1e-8);
     bool good = false;  // as good as the input: the goal reached
     if (in.params.whole_chart_goal == WholeChartGoal::Input)
         params.step_done = [&](const RowMatrix2d& Z) { return good = as_good_as_input(in, Z.topRows(in.mesh.num_vertices())); };
-    for (; w.scaffolds < in.params.scaf_iterations && keep_going(); ++w.scaffolds) {
+    int scaffolds = 0;
+    for (; scaffolds < in.params.scaf_iterations && keep_going(); ++scaffolds) {
         const Scaffold sc = triangulate_exterior(X, outer, int(X.rows()));
         if (sc.F.rows() == 0) break;  // cannot happen from a valid map; the caller checks anyway
         const UntangleProblem p = with_scaffold(a.problem, sc, in.params.scaffold_weight);
@@ -162,15 +162,81 @@ WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going,
         run.threads = threads;
         untangle(p, Y, run);
         X = Y.topRows(X.rows());
-        if (good) {
-            ++w.scaffolds;
-            break;
-        }
+        if (good) return scaffolds + 1;
         const double e = untangle_energy(a.problem, X, params.lambda, 1e-8);
         const bool settled = energy - e <= 1e-4 * energy;
         energy = e;
         if (settled) break;
     }
+    return scaffolds;
+}
+
+// A SCAF map at one area weight, with its qc_mean and area_log_abs_mean on the faces that were
+// no fault in the input, over the input's (the bar: both at most 1.1).
+struct Weighed {
+    double lambda;
+    RowMatrix2d X;
+    double qc = 0.0, area = 0.0;
+    double worst() const { return std::max(qc, area); }
+};
+
+Weighed weighed(const Setup& in, double lambda, RowMatrix2d X) {
+    RowMatrix2d chart = X.topRows(in.mesh.num_vertices());
+    chart.col(0) *= in.sign;
+    const Check c = check(in, chart);
+    const double inf = std::numeric_limits<double>::infinity();
+    const bool valid = fault_count(c.faults) == 0;
+    return {lambda, std::move(X), valid ? c.kept.qc_mean / in.kept_qc : inf,
+            valid ? c.kept.area_log_abs_mean / in.kept_area : inf};
+}
+
+// AREA WEIGHT: SCAF's minimum balances angles and areas its own way; where the input was a map
+// that favours area more (an ARAP refinement: area_log_abs_mean 0.39-0.52 on CGAL's holed
+// meshes where SCAF ends at 0.55-0.79), it misses the 10% bar on the other faces. Then
+// SCAF goes on from its valid end with the area weight doubled, up to three times, while that
+// lowers the worse of the two ratios, and once more halfway (geometrically) toward the side
+// that overshot: each run from a settled map is short. Returns the best map's weight and map.
+// Measured with --refine 20 over the 117 CGAL meshes: see the README, "Valid layouts".
+Weighed raise_area_weight(const Setup& in, const Augmented& a, Weighed best, const std::function<bool()>& keep_going,
+                          const std::atomic<int>& threads, int& scaffolds) {
+    auto run = [&](double lambda, const RowMatrix2d& from) {
+        RowMatrix2d X = from;
+        scaffolds += scaf(in, a, lambda, keep_going, threads, X);
+        return weighed(in, lambda, std::move(X));
+    };
+    double below = 0.0, above = 0.0;  // weights tried next to the best one, 0: none
+    for (int k = 0; k < 3 && best.worst() > 1.1 && keep_going(); ++k) {
+        Weighed next = run(2.0 * best.lambda, best.X);
+        if (!(next.worst() < best.worst())) {
+            above = next.lambda;
+            break;
+        }
+        below = best.lambda;
+        best = std::move(next);
+    }
+    // qc over the bar: the weight is too high, so halfway down; area over it: halfway up.
+    const double toward = best.qc > best.area ? below : above;
+    if (best.worst() > 1.1 && toward > 0.0 && keep_going()) {
+        Weighed mid = run(std::sqrt(best.lambda * toward), best.X);
+        if (mid.worst() < best.worst()) best = std::move(mid);
+    }
+    return best;
+}
+
+}  // namespace
+
+WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going, const std::atomic<int>& threads) {
+    const auto started = std::chrono::steady_clock::now();
+    WholeChart w;
+    const Augmented a = whole_chart_start(in, keep_going, threads, w);
+    w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
+    RowMatrix2d X = a.X;  // chart and fan centres
+    w.scaffolds = scaf(in, a, in.params.polish_area_weight, keep_going, threads, X);
+    Weighed end = weighed(in, in.params.polish_area_weight, std::move(X));
+    if (in.params.whole_chart_goal == WholeChartGoal::Settled)  // AREA WEIGHT above
+        end = raise_area_weight(in, a, std::move(end), keep_going, threads, w.scaffolds);
+    w.area_weight = end.lambda;
+    X = std::move(end.X);
     w.UV = X.topRows(in.mesh.num_vertices());
     w.UV.col(0) *= in.sign;
     w.seconds = seconds_since(started);

@@ -18,6 +18,7 @@ struct WholeChart {
     int curls = 0;               // of that loop, straightened first (straighten_curls)
     int unfolded = 0;            // folds of the embedding there, untangled (unfold_near)
     double seconds = 0.0;        // of the whole solve
+    double area_weight = 0.0;    // SCAF's lambda at its end (raised where its minimum missed the bar)
     bool beside_rounds = false;  // started beside the other attempt's rounds (WholeChartBeside)
 };
 
