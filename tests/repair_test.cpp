@@ -393,9 +393,9 @@ RepairParams local_only() {
     return r;
 }
 
-// The two attempts' first rounds run on two threads; which one goes on must follow from their
-// fault counts alone. On pig the second attempt wins in round 1 (its note says so), and three
-// runs give the same map to the bit.
+// The two attempts' first rounds run on two threads (the first attempt's round 2 too); which
+// one goes on must follow from their fault counts alone. On pig the first attempt is valid
+// after its round 2 and leads (its note says so), and three runs give the same map to the bit.
 TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     const RowMatrix2d UV = fixed_qh_map(pig);
@@ -404,9 +404,10 @@ TEST(Repair, RacedAttemptsGiveTheSameMapEveryRun) {
     const std::string& note = first.diagnostics.notes.back();
     const size_t one = note.find("attempt 1:"), two = note.find("attempt 2");
     ASSERT_NE(two, std::string::npos) << note;
-    // The first attempt stops after its round 1 (13 faults), the second is valid after its own.
-    EXPECT_EQ(note.substr(one, two - one).find("round 2"), std::string::npos) << note;
-    EXPECT_NE(note.substr(two).find("0 faults left"), std::string::npos) << note;
+    // The first attempt's round 1 leaves faults; its round 2 runs beside the second attempt's
+    // round 1 and is valid, so the first leads, however the two threads' times fall.
+    EXPECT_NE(note.substr(one, two - one).find("round 2: 463 free vertices, 6 hole fans, no scaffold, 60 Newton steps, 0 faults left"),
+              std::string::npos) << note;
     for (int run = 0; run < 2; ++run) EXPECT_EQ((repair_map(pig, UV, local_only()).UV - first.UV).norm(), 0.0);
 }
 
@@ -656,6 +657,15 @@ TEST(Repair, MovingScaffoldCountsTowardsTheRoundsSize) {
     RepairParams half;
     half.local_share = 0.5;
     half.moving_share = 1.0;
+    // The curl that makes anchor's outer crossing is straightened before round 2, which then
+    // needs no scaffold and ends valid (OUTER CURLS in rounds.h).
+    const StageResult curled = repair_map(cut, p.record(Stage::FixedQH).result.UV, half);
+    expect_valid(curled);
+    EXPECT_NE(curled.diagnostics.notes.front().find("round 2: 299 free vertices, 0 hole fans, no scaffold (the outer "
+                                                    "loop's curls straightened)"),
+              std::string::npos)
+        << curled.diagnostics.notes.front();
+    half.straighten_outer_curls = false;  // the scaffold round, whose size is what this tests
     const StageResult r = repair_map(cut, p.record(Stage::FixedQH).result.UV, half);
     expect_valid(r);
     const std::string& note = r.diagnostics.notes.front();

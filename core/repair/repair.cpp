@@ -107,14 +107,16 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
     best = {fault_count(d), X, std::move(d), in.mesh.num_vertices() + fans, "", nullptr};
 }
 
-// Both attempts (see repair_map). Their first rounds run side by side on the two cores; the one
-// whose round left fewer faults goes on alone (the first on a tie; one whose round 1 was left to
-// the whole chart hands over at once, whatever it counts), and the other resumes only
-// if the leader runs out of rounds with faults left, with SCAF beside it (`whole`, when SCAF
-// may run). When the first attempt's round leaves no fault, the second's is stopped: the first
-// wins a tie anyway. So every choice depends on the rounds' fault counts, never on which thread
-// is faster. Measured: bull's first attempt needs 6 rounds and fails, its second is valid after
-// 2 (0.13 s instead of 3 s).
+// Both attempts (see repair_map). Their first rounds run side by side on the two cores, the
+// first attempt's round 2 too while the second's round 1 runs; the one whose last round left
+// fewer faults goes on alone (the first on a tie; one whose round 1 was left to the whole chart
+// hands over at once, whatever it counts), and the other resumes only if the leader runs out of
+// rounds with faults left, with SCAF beside it (`whole`, when SCAF may run). When the first
+// attempt reaches no fault, the second's round is stopped: the first wins a tie anyway. So every
+// choice depends on the rounds' fault counts, never on which thread is faster. Measured: bull's
+// first attempt needs 6 rounds and fails, its second is valid after 2 (0.13 s instead of 3 s);
+// man's first round (0.02 s) leaves 1 fault, its round 2 ends valid in 0.06 s, where waiting for
+// the second attempt's round 1 (300 Newton steps, 0.13-0.3 s) had set its time.
 Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, WholeChartBeside* whole, std::string& log) {
     Rounds first(in, false, permission), second(in, true, permission);
     first.set_threads(try_second ? 1 : 2);
@@ -125,6 +127,9 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
         std::exception_ptr failure;
         try {
             first.next_round();
+            // While the second attempt's round 1 runs, the first goes on with its round 2 (one
+            // round is often quick and leaves one fault: man's 0.02 s against the second's 0.13 s).
+            if (!done(first)) first.next_round();
             if (first.faults() == 0) second.abandon_round();
         } catch (...) {
             failure = std::current_exception();

@@ -73,6 +73,9 @@ struct RepairParams {
     int rings = 2;            // first free region: this many vertex rings around each bad face
     int max_rounds = 6;       // rings double after a round that improved, else quadruple
     int scaffold_rings = 8;   // vertex rings of the scaffold, its fixed circle included
+    // Before a scaffold round, small curls of the outer loop are straightened and the round runs
+    // without the scaffold (OUTER CURLS in core/repair/rounds.h).
+    bool straighten_outer_curls = true;
     double fan_weight = 0.5;  // hole fans against chart faces (per unit of reference area)
     double scaffold_weight = 1e-3;
     // Once valid, the freed region aims for its 3D shape instead of its input shape (POLISH below).

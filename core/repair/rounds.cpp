@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/repair/embedding.h"
+#include "core/repair/straighten_curls.h"
 #include "core/timing.h"
 
 namespace bfree::repair_detail {
@@ -48,10 +49,14 @@ void Rounds::next_round() {
     const Boundary& b = in_.boundary;
     const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
     // Outer crossings often come from folds at the boundary, which a first round without
-    // the (costly) scaffold removes; later rounds add it.
-    const bool scaffold = faults_.outer_crossing && round_ > 1;
+    // the (costly) scaffold removes; later rounds add it, unless the crossings left are curls
+    // of the outer loop (OUTER CURLS in rounds.h).
+    RowMatrix2d start = start_;
+    bool scaffold = faults_.outer_crossing && round_ > 1;
+    const bool curled = scaffold && in_.params.straighten_outer_curls && !curls_tried_ && straightened(start);
+    if (curled) scaffold = false;
     // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
-    Augmented a = augment(mesh, in_.X0, start_, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
+    Augmented a = augment(mesh, in_.X0, start, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
                           scaffold, rounds_without_gain_ >= 1, in_.params);
     // A round this large is no longer local: the whole chart is SCAF's (whole_chart()).
     // Moving scaffold vertices count as well, as each costs what a chart vertex does.
@@ -81,6 +86,10 @@ void Rounds::next_round() {
     // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
     // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
     UntangleParams params = untangle_params_;  // this round's
+    if (curled)  // no scaffold keeps the outer loop simple, so each step must
+        params.admissible = [&](const RowMatrix2d& X) {
+            return boundary_self_intersections(b.loops, b.faces, RowMatrix2d(X.topRows(mesh.num_vertices()))).empty();
+        };
     params.hopeless_after = a.scaffold_vertices ? 10 : 5;
     params.hopeless_inverted = 2 * best_.faults;
     // A scaffold only keeps the chart from overlapping itself; once the chart has no fault
@@ -102,10 +111,23 @@ void Rounds::next_round() {
     log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
          << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices (" +
                                        std::to_string(moving - a.free_chart - a.fans) + " moving)"
+             : curled            ? "no scaffold (the outer loop's curls straightened)"
                                  : "no scaffold")
          << ", " << u.inner_iterations << " Newton steps" << (u.hopeless ? " (given up as hopeless)" : "") << ", "
          << fault_count(d) << " faults left, "
          << seconds_text(seconds_since(started)) << "; ";
+    // Straightened curls that leave the faces around them over the bar are no repair
+    // (fandisk's refined map: qc_mean +58% on the other faces): the round is taken back, and
+    // the same round runs with the scaffold (measured: armadillo, whose round after it had
+    // doubled its rings and moved the whole scaffold, 0.65 s).
+    DistortionSummary input;
+    input.qc_mean = in_.kept_qc;
+    input.area_log_abs_mean = in_.kept_area;
+    if (curled && !within_bar(c.kept, input)) {
+        log_ << "(taken back: the other faces over 10% more distorted); ";
+        --round_;
+        return;
+    }
     add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
     last_faults_ = fault_count(d);
     const std::string why = blown_up(in_, c.kept, false);
@@ -128,6 +150,17 @@ void Rounds::next_round() {
     // Not after a round that only kept the count: the refined bunny's last crossing then
     // took a 15K- and a 38K-vertex round.
     rings_ *= worse ? 4 : 2;
+}
+
+bool Rounds::straightened(RowMatrix2d& X) {
+    curls_tried_ = true;
+    const Boundary& b = in_.boundary;
+    const std::vector<int>& outer = b.loops[b.outer];
+    RowMatrix2d Y = X;
+    if (straighten_curls(outer, in_.mesh.V, int(outer.size()) / 8, Y) <= 0) return false;
+    if (!boundary_self_intersections(b.loops, b.faces, Y).empty()) return false;  // crossings with a hole stay
+    X = std::move(Y);
+    return true;
 }
 
 bool Rounds::embedded_start(Augmented& a) const {

@@ -75,6 +75,16 @@ class Rounds {
     // a whole-chart solve may follow.
     bool embedded_start(Augmented& a) const;
 
+    // OUTER CURLS: where a scaffold round would come next, the crossings left may be small curls
+    // of the outer loop (a few edges looping over their neighbours where a cut ends), which
+    // straighten_curls lays on shallow outward arcs, as for SCAF's start. The round then runs
+    // without a scaffold, each Newton step refused if it makes a boundary crossing. Tried once
+    // per attempt; true when X (a round's start, counter-clockwise) now has no crossing.
+    // Measured: elk's second round 69 Newton steps with its 1,232-vertex scaffold -> 18 without
+    // (qc on the other faces +0.5% -> +4.2% of its input's), man's 140 with 5,744 -> 15 (+0.6%
+    // -> +1.9%).
+    bool straightened(RowMatrix2d& X);
+
     const Setup& in_;
     Permission& permission_;
     Faults faults_;
@@ -85,6 +95,7 @@ class Rounds {
     UntangleParams untangle_params_;
     int round_ = 0, rounds_without_gain_ = 0, rings_, last_faults_ = 0;
     bool finished_ = false;
+    bool curls_tried_ = false;
     std::atomic<bool> abandoned_{false};
     std::ostringstream log_;
 };
