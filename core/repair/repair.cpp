@@ -73,13 +73,6 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
-bool within_bar(const Setup& in, const DistortionSummary& kept) {
-    DistortionSummary input;
-    input.qc_mean = in.kept_qc;
-    input.area_log_abs_mean = in.kept_area;
-    return bfree::within_bar(kept, input);
-}
-
 // Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
 // (the rounds' rule), and logs it.
 void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {

@@ -120,10 +120,7 @@ void Rounds::next_round() {
     // (fandisk's refined map: qc_mean +58% on the other faces): the round is taken back, and
     // the same round runs with the scaffold (measured: armadillo, whose round after it had
     // doubled its rings and moved the whole scaffold, 0.65 s).
-    DistortionSummary input;
-    input.qc_mean = in_.kept_qc;
-    input.area_log_abs_mean = in_.kept_area;
-    if (curled && !within_bar(c.kept, input)) {
+    if (curled && !within_bar(in_, c.kept)) {
         log_ << "(taken back: the other faces over 10% more distorted); ";
         --round_;
         return;

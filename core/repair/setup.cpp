@@ -29,6 +29,13 @@ std::string blown_up(const Setup& in, const DistortionSummary& s, bool with_qc) 
     return why.str();
 }
 
+bool within_bar(const Setup& in, const DistortionSummary& s) {
+    DistortionSummary input;
+    input.qc_mean = in.kept_qc;
+    input.area_log_abs_mean = in.kept_area;
+    return bfree::within_bar(s, input);
+}
+
 std::string seconds_text(double s) {
     std::ostringstream o;
     o << std::fixed << std::setprecision(3) << s << " s";

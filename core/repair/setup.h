@@ -50,6 +50,9 @@ Check check(const Setup& in, const RowMatrix2d& UV);
 // 1.0 s -> 4.0 s).
 std::string blown_up(const Setup& in, const DistortionSummary& s, bool with_qc);
 
+// The bar (bfree::within_bar) for s, a Check::kept, against the input's kept faces.
+bool within_bar(const Setup& in, const DistortionSummary& s);
+
 // "0.123 s" for the log.
 std::string seconds_text(double s);
 
