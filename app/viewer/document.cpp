@@ -147,10 +147,17 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     return msg.str();
 }
 
+namespace {
+
+// The options on screen are not the ones the results were computed with.
+bool options_changed(const Document& doc) { return to_json(doc.params).dump() != doc.results_params; }
+
+}  // namespace
+
 std::string outdated(const Document& doc) {
     if (doc.result_revision == 0 || !doc.file_map.empty()) return "";
     const bool cut = doc.results_cut_revision != doc.cut_revision;
-    const bool options = to_json(doc.params).dump() != doc.results_params;
+    const bool options = options_changed(doc);
     return cut && options ? "the cut and the options" : cut ? "the cut" : options ? "the options" : "";
 }
 
@@ -158,7 +165,7 @@ bool cut_matches_results(Document& doc) {
     if (doc.result_revision == 0 || !doc.file_map.empty() || !doc.pipeline) return false;
     const EdgeList edges = doc.cut.edges();
     if (edges.rows() != doc.results_edges.rows() || edges != doc.results_edges) return false;
-    if (to_json(doc.params).dump() != doc.results_params) return false;
+    if (options_changed(doc)) return false;
     doc.results_cut_revision = doc.cut_revision;
     return true;
 }

@@ -157,7 +157,8 @@ Attempt race_attempts(const Setup& in, bool try_second, Permission& permission, 
 }  // namespace
 
 bool within_bar(const DistortionSummary& after, const DistortionSummary& before) {
-    return after.qc_mean <= 1.1 * before.qc_mean && after.area_log_abs_mean <= 1.1 * before.area_log_abs_mean;
+    return after.qc_mean <= kDistortionBar * before.qc_mean &&
+           after.area_log_abs_mean <= kDistortionBar * before.area_log_abs_mean;
 }
 
 bool kept_the_rest(const StageResult& repaired) {

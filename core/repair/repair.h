@@ -110,6 +110,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
 
 // The bar for a repair: qc_mean and area_log_abs_mean on the faces that needed none
 // (neither flipped nor degenerate before) at most 10% above their input's.
+constexpr double kDistortionBar = 1.1;
 bool within_bar(const DistortionSummary& after, const DistortionSummary& before);
 
 // The same for a result of repair_map(), from its values (true when it had nothing to repair).

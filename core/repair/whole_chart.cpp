@@ -172,7 +172,7 @@ int scaf(const Setup& in, const Augmented& a, double lambda, const std::function
 }
 
 // A SCAF map at one area weight, with its qc_mean and area_log_abs_mean on the faces that were
-// no fault in the input, over the input's (the bar: both at most 1.1).
+// no fault in the input, over the input's (the bar: both at most kDistortionBar).
 struct Weighed {
     double lambda;
     RowMatrix2d X;
@@ -205,7 +205,7 @@ Weighed raise_area_weight(const Setup& in, const Augmented& a, Weighed best, con
         return weighed(in, lambda, std::move(X));
     };
     double below = 0.0, above = 0.0;  // weights tried next to the best one, 0: none
-    for (int k = 0; k < 3 && best.worst() > 1.1 && keep_going(); ++k) {
+    for (int k = 0; k < 3 && best.worst() > kDistortionBar && keep_going(); ++k) {
         Weighed next = run(2.0 * best.lambda, best.X);
         if (!(next.worst() < best.worst())) {
             above = next.lambda;
@@ -216,7 +216,7 @@ Weighed raise_area_weight(const Setup& in, const Augmented& a, Weighed best, con
     }
     // qc over the bar: the weight is too high, so halfway down; area over it: halfway up.
     const double toward = best.qc > best.area ? below : above;
-    if (best.worst() > 1.1 && toward > 0.0 && keep_going()) {
+    if (best.worst() > kDistortionBar && toward > 0.0 && keep_going()) {
         Weighed mid = run(std::sqrt(best.lambda * toward), best.X);
         if (mid.worst() < best.worst()) best = std::move(mid);
     }
