@@ -26,6 +26,7 @@
 #include "core/param/free_conformal.h"
 #include "core/param/refine.h"
 #include "core/pipeline/pipeline.h"
+#include "core/repair/boundary_contact.h"
 #include "core/repair/embedding.h"
 #include "core/repair/repair.h"
 #include "core/repair/scaffold.h"
@@ -735,6 +736,28 @@ TEST(StraightenCurls, SmallCurlIsStraightenedAndFarCrossingIsLeft) {
 // SCAF's scaffold: the constrained Delaunay triangulation between a non-convex loop (a
 // five-pointed star) and the square around it must tile exactly the square minus the star,
 // every triangle positive; a loop that crosses itself (a figure eight) gets none.
+// A vertex pushed onto an edge of its own loop: the contact step is where it first touches,
+// and the real crossing test agrees on either side of it.
+TEST(BoundaryContact, FirstVertexEdgeContactBoundsTheStep) {
+    const std::vector<std::vector<int>> loops{{0, 1, 2, 3}};
+    const std::vector<std::vector<int>> faces{{0, 0, 0, 0}};
+    RowMatrix2d X(4, 2);
+    X << 0, 0, 4, 0, 4, 2, 2, 2;
+    RowMatrix2d D = RowMatrix2d::Zero(4, 2);
+    EXPECT_EQ(boundary_contact_step(loops, X, D), 1.0);  // nothing moves
+    D.row(3) << 0, -4;                                     // vertex 3 down onto edge 0-1 at t = 1/2
+    EXPECT_NEAR(boundary_contact_step(loops, X, D), 0.5, 1e-12);
+    EXPECT_TRUE(boundary_self_intersections(loops, faces, RowMatrix2d(X + 0.45 * D)).empty());
+    EXPECT_FALSE(boundary_self_intersections(loops, faces, RowMatrix2d(X + 0.55 * D)).empty());
+    EXPECT_EQ(boundary_contact_step(loops, X, RowMatrix2d(0.25 * D)), 1.0);  // stops short of it
+    D.rowwise() = Eigen::RowVector2d(3, -1);                                // a translation touches nothing
+    EXPECT_EQ(boundary_contact_step(loops, X, D), 1.0);
+    D.setZero();  // the edge moving onto a still vertex: edge 0-1 up onto vertex 3 at t = 1/4
+    D.row(0) << 0, 8;
+    D.row(1) << 0, 8;
+    EXPECT_NEAR(boundary_contact_step(loops, X, D), 0.25, 1e-12);
+}
+
 TEST(Scaffold, ExteriorTriangulationTilesTheSquareMinusTheChart) {
     const int m = 10;
     RowMatrix2d X(m, 2);

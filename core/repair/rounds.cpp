@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/metrics/boundary_intersections.h"
+#include "core/repair/boundary_contact.h"
 #include "core/repair/embedding.h"
 #include "core/repair/straighten_curls.h"
 #include "core/timing.h"
@@ -86,10 +87,12 @@ void Rounds::next_round() {
     // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
     // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
     UntangleParams params = untangle_params_;  // this round's
-    if (curled)  // no scaffold keeps the outer loop simple, so each step must
+    if (curled) {  // no scaffold keeps the outer loop simple, so each step must
         params.admissible = [&](const RowMatrix2d& X) {
             return boundary_self_intersections(b.loops, b.faces, RowMatrix2d(X.topRows(mesh.num_vertices()))).empty();
         };
+        params.max_step = [&](const RowMatrix2d& X, const RowMatrix2d& D) { return boundary_contact_step(b.loops, X, D); };
+    }
     params.hopeless_after = a.scaffold_vertices ? 10 : 5;
     params.hopeless_inverted = 2 * best_.faults;
     // A scaffold only keeps the chart from overlapping itself; once the chart has no fault
@@ -185,6 +188,7 @@ Polished polish(const Setup& in, const Augmented& round, Permission& permission)
     UntangleParams params;
     params.keep_going = [&] { return permission.keep_going(); };
     params.admissible = [&](const RowMatrix2d& X) { return boundary_self_intersections(b.loops, b.faces, X).empty(); };
+    params.max_step = [&](const RowMatrix2d& X, const RowMatrix2d& D) { return boundary_contact_step(b.loops, X, D); };
     params.lambda = in.params.polish_area_weight;
     params.threads = 2;
     untangle(a.problem, a.X, params);

@@ -83,6 +83,9 @@ struct UntangleParams {
     // When set, a Newton step is taken only to an X (all rows) it accepts, e.g. one without
     // boundary crossings; the start must be accepted too.
     std::function<bool(const RowMatrix2d&)> admissible;
+    // When set, the largest fraction of a step D (#X by 2, zero on fixed rows) from X that
+    // `admissible` could accept; the line search starts at 0.9 of it instead of a full step.
+    std::function<double(const RowMatrix2d& X, const RowMatrix2d& D)> max_step;
 };
 
 struct UntangleResult {
