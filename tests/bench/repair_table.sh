@@ -21,18 +21,28 @@ for m in "${meshes[@]}"; do
   [ -f "$f" ] || continue
   cut=""
   "$bfree" info "$f" | grep -q "topology: disk" || cut="--auto-cut"
-  if ! out=$("$bfree" param "$f" $cut --repair --report "$tmp/r.json" "$@" 2>&1); then
-    echo "| $m | | ${cut:-none} | failed: $(echo "$out" | tail -1 | cut -c1-80) | | | | | | |"
+  failed=""
+  for run in 1 2 3; do  # the seconds are the median of 3 runs: one run on this machine varies by up to 50%
+    if ! out=$("$bfree" param "$f" $cut --repair --report "$tmp/r$run.json" "$@" 2>&1); then
+      failed="$out"
+      break
+    fi
+  done
+  if [ -n "$failed" ]; then
+    echo "| $m | | ${cut:-none} | failed: $(echo "$failed" | tail -1 | cut -c1-80) | | | | | | |"
     continue
   fi
-  python3 - "$tmp/r.json" "$m" "${cut:-none}" <<'PY'
-import json, sys
-j = json.load(open(sys.argv[1]))
+  python3 - "$tmp" "$m" "${cut:-none}" <<'PY'
+import json, statistics, sys
+runs = [json.load(open(f"{sys.argv[1]}/r{k}.json")) for k in (1, 2, 3)]
+j = runs[0]
 st = {s["name"]: s for s in j["stages"]}
 rep = st["repaired"]
 src = st[rep.get("from", j["options"]["repair"]["from"])]  # an earlier stage where the default source could not be repaired
 v = rep.get("values", {})
-pipe = sum(s.get("seconds", 0) for s in j["stages"] if s["name"] in ("circle", "free-conformal", "free-qh", "fixed-qh"))
+pipe = statistics.median(sum(s.get("seconds", 0) for s in r["stages"] if s["name"] in ("circle", "free-conformal", "free-qh", "fixed-qh"))
+                         for r in runs)
+repair_seconds = statistics.median(next(s for s in r["stages"] if s["name"] == "repaired")["seconds"] for r in runs)
 free = rep["solve"]["unknowns"]
 g = lambda k: v.get(k, float("nan"))
 if "unflipped_qc_mean_before" not in v:  # nothing to repair: the map came back unchanged
@@ -44,6 +54,6 @@ print(f"| {name} | {j['mesh']['faces']} | {sys.argv[3]} | {src['metrics']['flipp
       f"{src['metrics']['boundary_self_intersections']} → {rep['metrics']['boundary_self_intersections']} | "
       f"{g('unflipped_qc_mean_before'):.4f} → {g('unflipped_qc_mean_after'):.4f} | "
       f"{g('unflipped_area_log_abs_mean_before'):.4f} → {g('unflipped_area_log_abs_mean_after'):.4f} | "
-      f"{pipe:.2f} | {rep['seconds']:.2f} | {free} |")
+      f"{pipe:.3f} | {repair_seconds:.3f} | {free} |")
 PY
 done
