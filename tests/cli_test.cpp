@@ -55,7 +55,7 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
     expect_param_fails(write_text(d + "/nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n"), "", 2, "NaN or infinite");
     expect_param_fails(write_text(d + "/inf.off", "OFF\n3 1 0\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n"), "", 2, "NaN or infinite");
     expect_param_fails(write_text(d + "/idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "", 2,
-                       "face references vertex 4 but the file has 3 vertices (line 4)");
+                       "face references vertex 4 but the file defines 3 vertices before it (line 4)");
     expect_param_fails(write_text(d + "/huge.obj", "v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"), "", 2,
                        "beyond 1e150");
     // metrics on a map with a NaN texture coordinate: an error, not one more degenerate face.
@@ -63,6 +63,44 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
         run_cli("metrics " + write_text(d + "/nanvt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt nan 1\nvt 0 1\nf 1/1 2/2 3/3\n"));
     EXPECT_EQ(nan_vt.code, 2) << nan_vt.out;
     EXPECT_NE(nan_vt.err.find("nanvt.obj: texture coordinate 2 is NaN or infinite"), std::string::npos) << nan_vt.err;
+}
+
+// Counts, names and files that once crashed or hung the CLI (a helper's bad-input sweep).
+TEST(Cli, HostileInputFailsCleanly) {
+    const std::string d = temp_dir();
+    // A count no file can hold: an error after the file's last vertex, not a failed allocation.
+    expect_param_fails(write_text(d + "/count.off", "OFF\n1000000000000000000 1 0\n0 0 0\n"), "", 2,
+                       "file ends after 1 of 1000000000000000000 vertices");
+    // An element without properties carries no data, whatever its count (it had looped 1e12 times).
+    expect_param_fails(write_text(d + "/empty.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                     "property float y\nproperty float z\nelement face 1000000000000\n"
+                                                     "end_header\n0 0 0\n1 0 0\n0 1 0\n"),
+                       "", 2, "no faces");
+    // A face repeating a corner leaves the other faces' metrics finite.
+    const CliResult rep = run_cli("metrics " + write_text(d + "/rep.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\n"
+                                                                          "vt 0 1\nvt 1 1\nf 1/1 2/2 3/3\nf 2/2 4/4 3/3\nf 1/1 1/2 3/3\n") +
+                                  " --json");
+    ASSERT_EQ(rep.code, 0) << rep.err;
+    EXPECT_EQ(rep.out.find("null"), std::string::npos) << rep.out;
+    EXPECT_EQ(nlohmann::json::parse(rep.out)["degenerate"], 1);
+    const CliResult flat = run_cli("metrics " + write_text(d + "/flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 0 0\nvt 0 0\nf 1/1 2/2 3/3\n"));
+    EXPECT_EQ(flat.code, 2);
+    EXPECT_NE(flat.err.find("every face is degenerate"), std::string::npos) << flat.err;
+    // A file name that is not UTF-8 goes into the report (as U+FFFD), not into an abort.
+    const std::string odd = d + "/\xff.off";
+    fs::copy_file(data_path("head.off"), odd);
+    const CliResult named = run_cli("param '" + odd + "' --final circle --report " + d + "/odd.json");
+    EXPECT_EQ(named.code, 0) << named.err;
+    EXPECT_NO_THROW((void)nlohmann::json::parse(read_text(d + "/odd.json")));
+    for (const auto& entry : fs::directory_iterator(d))  // and no temporary file left
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+    // Empty and repeated arguments are usage errors, devices are no cut files.
+    for (const std::string bad : {"param '' -o " + d + "/x.obj", "param " + data_path("head.off") + " --cut ''",
+                                  "param " + data_path("head.off") + " -o " + d + "/a.obj -o " + d + "/b.obj"}) {
+        const CliResult r = run_cli(bad);
+        EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
+    }
+    expect_param_fails(data_path("head.off"), "--cut /dev/zero", 2, "/dev/zero: is a device, not a cut file");
 }
 
 TEST(Cli, DefectiveMeshesExit2) {

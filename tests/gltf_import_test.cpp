@@ -191,6 +191,24 @@ TEST(GltfImport, SparseDracoAndMissingBuffersAreRefused) {
     expect_refused(write_gltf("badindex", {bad}), "index 7 out of range (4 vertices)");
 }
 
+// Accessors that would be read outside their buffer, or indices that are not integers: a NaN
+// float index had crashed the reader, a byteOffset near 2^64 had read before the buffer.
+TEST(GltfImport, HostileAccessorsAreRefused) {
+    std::string bin;
+    json doc = make_doc({square()}, bin);
+    doc["accessors"][0]["byteOffset"] = 18446744073709551612ull;  // 2^64 - 4
+    expect_refused(write_gltf("wrap", doc, bin), "accessor 0 (POSITION) reads past the end of its buffer");
+    bin.clear();
+    doc = make_doc({square()}, bin);
+    doc["accessors"][0]["count"] = 4611686018427387905ull;  // 2^62 + 1
+    expect_refused(write_gltf("count", doc, bin), "accessor 0 (POSITION) reads past the end of its buffer");
+    bin.clear();
+    doc = make_doc({square()}, bin);
+    const float nan_indices[6] = {0, 1, 2, 0, 2, std::nanf("")};
+    doc["meshes"][0]["primitives"][0]["indices"] = add_accessor(doc, bin, nan_indices, sizeof nan_indices, 5126, 6, "SCALAR");
+    expect_refused(write_gltf("floatindex", doc, bin), "glTF indices must be unsigned integers");
+}
+
 TEST(GltfImport, UnknownExtensionsListGltf) {
     const CliResult r = run_cli("info " + write_text(temp_dir() + "/mesh.fbx", "x"));
     EXPECT_EQ(r.code, 2);

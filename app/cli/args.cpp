@@ -51,12 +51,17 @@ Args parse_args(int argc, char** argv, int first, const std::set<std::string>& w
             const std::string next = argv[i + 1];
             if (with_value.count(next) || flags.count(next))
                 throw UsageError(a + " needs a value, but '" + next + "' follows it");
+            if (next.empty()) throw UsageError(a + " needs a value, got ''");
+            // Given twice, one of them would be dropped without a word (a bad first --cut ignored).
+            if (args.values.count(a)) throw UsageError(a + " given twice");
             args.values[a] = argv[++i];
         } else if (flags.count(a)) {
+            if (args.flags.count(a)) throw UsageError(a + " given twice");
             args.flags.insert(a);
         } else if (a.size() > 1 && a[0] == '-') {
             throw UsageError("unknown option '" + a + "'");
         } else {
+            if (a.empty()) throw UsageError("an empty argument where a file name belongs");
             args.positional.push_back(a);
         }
     }

@@ -92,7 +92,11 @@ int cmd_cut(int argc, char** argv) {
                                         : args.has("--auto") ? "try --auto with other --landmarks" : "try --auto") +
                             ")");
     }
-    if (check.message != check.after.topology()) std::cout << "note:   " << check.message << "\n";
+    // An annulus or an interior slit is written, but param refuses the annulus unless its hole
+    // is filled: a warning on stderr, as param's are, not a note.
+    if (check.message != check.after.topology())
+        std::cerr << "warning: " << check.message
+                  << (check.after.boundary_loops.size() == 2 ? "; param takes it only with --holes fill" : "") << "\n";
     const std::string comment = "bfree cut of " + in.path + ", " + how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
         switch (cut_format(args.get("-o"))) {

@@ -6,6 +6,7 @@
 #include "app/cli/table.h"
 #include "app/io/report.h"
 #include "core/error.h"
+#include "app/io/json_text.h"
 
 namespace bfree::cli {
 namespace {
@@ -40,7 +41,7 @@ int cmd_info(int argc, char** argv) {
             j["after_cut"]["cut_edges"] = in.cut_edges.rows();
             j["after_cut"]["cut"] = in.cut_source;
         }
-        std::cout << j.dump(2) << "\n";
+        std::cout << json_text(j, 2) << "\n";
         return kExitOk;
     }
     std::cout << info_text(in.path, in.report);

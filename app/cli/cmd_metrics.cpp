@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/metrics/distortion.h"
+#include "app/io/json_text.h"
 
 namespace bfree::cli {
 
@@ -21,14 +22,18 @@ int cmd_metrics(int argc, char** argv) {
     for (Eigen::Index t = 0; t < file.UV.rows(); ++t)  // a NaN vt had counted as one degenerate face
         if (!file.UV.row(t).allFinite())
             throw IoError(path + ": texture coordinate " + std::to_string(t + 1) + " is NaN or infinite");
+    if (file.mesh.V.cwiseAbs().maxCoeff() > 1e150)  // as param refuses them: their areas overflow
+        throw IoError(path + ": vertex coordinates beyond 1e150; rescale the mesh");
     const DistortionSummary s = distortion_summary(file.mesh.V, file.mesh.F, file.UV, file.FUV);
+    if (s.degenerate == s.faces)
+        throw IoError(path + ": every face is degenerate in 3D or in UV; there is nothing to measure");
     if (args.has("--json")) {
-        std::cout << to_json(s).dump(2) << "\n";
+        std::cout << json_text(to_json(s), 2) << "\n";
         return kExitOk;
     }
     const nlohmann::json j = to_json(s);
     std::vector<std::vector<std::string>> rows;
-    for (const auto& [key, value] : j.items()) rows.push_back({key, value.dump()});
+    for (const auto& [key, value] : j.items()) rows.push_back({key, json_text(value)});
     std::cout << format_table({"metric", "value"}, rows);
     return kExitOk;
 }

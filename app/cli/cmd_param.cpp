@@ -14,6 +14,7 @@
 #include "app/io/report.h"
 #include "core/error.h"
 #include "core/timing.h"
+#include "app/io/json_text.h"
 
 namespace bfree::cli {
 namespace {
@@ -175,7 +176,7 @@ int cmd_param(int argc, char** argv) {
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
-        write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+        write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << json_text(j, 2) << "\n"; });
         std::cout << "wrote " << args.get("--report") << " (report)\n";
     }
     return kExitOk;

@@ -77,5 +77,8 @@ int main(int argc, char** argv) {
     } catch (const std::bad_alloc&) {
         std::cerr << "bfree: error: out of memory\n";
         return kExitFailure;
+    } catch (const std::exception& e) {  // a library's own exception, never an abort
+        std::cerr << "bfree: error: " << e.what() << "\n";
+        return kExitFailure;
     }
 }

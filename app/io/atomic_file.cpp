@@ -16,7 +16,13 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
     {
         std::ofstream out(tmp, std::ios::binary);
         if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
-        write(out);
+        try {
+            write(out);
+        } catch (...) {  // nothing partial is left behind, whatever the writer threw
+            out.close();
+            std::remove(tmp.c_str());
+            throw;
+        }
         out.flush();
         if (!out) {
             std::remove(tmp.c_str());

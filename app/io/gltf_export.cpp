@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
+#include "app/io/json_text.h"
 
 namespace bfree {
 
@@ -191,7 +192,7 @@ void put_u32(std::string& out, uint32_t v) {
 }
 
 std::string glb_of(const GltfParts& g) {
-    std::string json_chunk = g.doc.dump();
+    std::string json_chunk = json_text(g.doc);
     while (json_chunk.size() % 4 != 0) json_chunk.push_back(' ');
     std::string out;
     put_u32(out, 0x46546C67);  // "glTF"
@@ -219,7 +220,7 @@ void export_gltf(const ExportInput& input, const ExportOptions& options, const s
     } else if (ext == ".gltf") {
         const std::string bin = replace_extension(path, ".bin"), png = replace_extension(path, ".png");
         const GltfParts g = build(input, options, file_name_of(bin), file_name_of(png));
-        write_files_atomic({{bin, g.bin}, {png, g.png}, {path, g.doc.dump(1) + "\n"}});
+        write_files_atomic({{bin, g.bin}, {png, g.png}, {path, json_text(g.doc, 1) + "\n"}});
     } else {
         throw IoError(path + ": unknown glTF extension '" + ext + "' (expected .gltf or .glb)");
     }

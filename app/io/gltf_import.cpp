@@ -100,10 +100,15 @@ Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std
     const int size = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
     const int stride = acc.ByteStride(view);
     if (comps <= 0 || size <= 0 || stride <= 0) throw IoError(path + ": " + name + " has an invalid type");
+    // The view inside its buffer and the accessor inside its view, checked by differences so that
+    // nothing wraps around (a byteOffset near 2^64 had read before the buffer).
+    const size_t element = size_t(comps) * size_t(size);
+    const bool view_fits = view.byteOffset <= data.size() && view.byteLength <= data.size() - view.byteOffset;
+    const size_t left = view_fits && acc.byteOffset <= view.byteLength ? view.byteLength - acc.byteOffset : 0;
+    const bool fits = view_fits && acc.byteOffset <= view.byteLength &&
+                      (acc.count == 0 || (element <= left && acc.count - 1 <= (left - element) / size_t(stride)));
+    if (!fits) throw IoError(path + ": " + name + " reads past the end of its buffer (truncated or missing .bin?)");
     const size_t start = view.byteOffset + acc.byteOffset;
-    const size_t end = acc.count == 0 ? start : start + size_t(stride) * (acc.count - 1) + size_t(comps) * size;
-    if (end > view.byteOffset + view.byteLength || end > data.size())
-        throw IoError(path + ": " + name + " reads past the end of its buffer (truncated or missing .bin?)");
     Eigen::MatrixXd out(Eigen::Index(acc.count), comps);
     for (size_t i = 0; i < acc.count; ++i)
         for (int c = 0; c < comps; ++c)
@@ -173,9 +178,15 @@ struct Collector {
         if (P.cols() != 3) throw IoError(path + ": POSITION is not VEC3");
         std::vector<int> idx;
         if (prim.indices >= 0) {
+            // glTF indices are unsigned integers; a float accessor could hold NaN or 0.5.
+            const int type = prim.indices < int(model.accessors.size()) ? model.accessors[prim.indices].componentType : -1;
+            if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && prim.indices >= 0 && type != -1)
+                throw IoError(path + ": indices accessor " + std::to_string(prim.indices) + " has component type " +
+                              std::to_string(type) + "; glTF indices must be unsigned integers (5121, 5123, 5125)");
             const Eigen::MatrixXd I = read_accessor(model, prim.indices, path, "indices");
             for (Eigen::Index i = 0; i < I.rows(); ++i) {
-                if (I(i, 0) < 0 || I(i, 0) >= double(P.rows()))
+                if (!(I(i, 0) >= 0 && I(i, 0) < double(P.rows())))
                     throw IoError(path + ": index " + std::to_string(long(I(i, 0))) + " out of range (" +
                                   std::to_string(P.rows()) + " vertices)");
                 idx.push_back(int(I(i, 0)));

@@ -9,6 +9,7 @@
 #include "app/io/checker_texture.h"
 #include "app/io/file_set.h"
 #include "core/error.h"
+#include "app/io/json_text.h"
 
 namespace bfree {
 
@@ -95,7 +96,7 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     // stay unwritten are never touched.
     out.reserve(size_t(in.original.num_vertices()) * (78 + 79 + 42) + size_t(map.UV.rows()) * 53 +
                 size_t(in.original.num_faces()) * 101 + 4096);
-    comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + in.options.dump() +
+    comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + json_text(in.options) +
                            "\nvt are in the map's own units; the material maps their bounding square onto the texture");
     out += "mtllib " + mtl_name + "\n";
     RowMatrix3d colors;

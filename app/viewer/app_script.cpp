@@ -4,6 +4,7 @@
 
 #include "app/io/report.h"
 #include "app/viewer/app.h"
+#include "app/io/json_text.h"
 
 namespace bfree::viewer {
 namespace {
@@ -57,7 +58,7 @@ void App::print_state() const {
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
-    std::cout << "params: " << to_json(doc_->params).dump() << "\n";  // as the CLI's report has them
+    std::cout << "params: " << json_text(to_json(doc_->params)) << "\n";  // as the CLI's report has them
     const char* colors[] = {"checker", "qc", "area", "angle"};  // as the script's `color` names them
     std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << "\n";
     const std::string what = outdated(*doc_);

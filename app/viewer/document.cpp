@@ -10,6 +10,7 @@
 #include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
 #include "app/io/report.h"
+#include "app/io/json_text.h"
 
 namespace bfree::viewer {
 namespace {
@@ -136,7 +137,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.disk = std::move(out.disk);
     doc.results_cut_revision = out.cut_revision;
     if (out.rebuilt) doc.results_edges = out.edges;
-    doc.results_params = to_json(doc.pipeline->params()).dump();
+    doc.results_params = json_text(to_json(doc.pipeline->params()));
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);
     ++doc.result_revision;
@@ -150,7 +151,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
 namespace {
 
 // The options on screen are not the ones the results were computed with.
-bool options_changed(const Document& doc) { return to_json(doc.params).dump() != doc.results_params; }
+bool options_changed(const Document& doc) { return json_text(to_json(doc.params)) != doc.results_params; }
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "core/cut/cut_io.h"
 
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -118,6 +119,12 @@ CutFile parse_cut_file(const std::string& name, const std::string& content, int 
 }
 
 CutFile read_cut_file(const std::string& path, int num_vertices) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) throw IoError(path + ": is a directory, not a cut file");
+    // A device never ends (/dev/zero had grown without bound); files and pipes do.
+    if (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status))
+        throw IoError(path + ": is a device, not a cut file");
     std::ifstream in(path);
     if (!in) throw IoError(path + ": cannot open cut file (missing or unreadable)");
     std::ostringstream buffer;

@@ -107,8 +107,8 @@ struct FaceBuilder {
         if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", line);
         for (long v : poly)
             if (v < 0 || v >= nv)
-                fail("face references vertex " + std::to_string(v + index_base) + " but the file has " +
-                         std::to_string(nv) + " vertices", line);
+                fail("face references vertex " + std::to_string(v + index_base) + " but the file defines " +
+                         std::to_string(nv) + " vertices before it", line);
         if (poly.size() > 3) ++polygons;
         for (size_t k = 1; k + 1 < poly.size(); ++k) {
             tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
@@ -233,7 +233,7 @@ MeshFile parse_off(std::string_view text) {
     const long nf = need_long(counts[1], reader.number, "face count");
     if (nv < 0 || nf < 0) fail("negative counts", reader.number);
     std::vector<std::array<double, 3>> verts;
-    verts.reserve(nv);
+    verts.reserve(size_t(std::min<long>(nv, long(text.size() / 6))));  // a vertex line has 6 bytes at least
     for (long i = 0; i < nv; ++i) {
         if (!next_tokens()) fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices", reader.number);
         if (tok.items.size() < (homogeneous ? 4u : 3u)) fail("vertex needs 3 coordinates", reader.number);
@@ -257,6 +257,9 @@ MeshFile parse_off(std::string_view text) {
         for (long k = 0; k < n; ++k) poly.push_back(need_long(tok.items[k + 1], ln, "vertex index"));
         faces.add(poly, {}, nv, ln);  // trailing tokens are face colours
     }
+    if (next_tokens())
+        out.notes.push_back("data after the " + std::to_string(nf) + (nf == 1 ? " face" : " faces") + " the header declares (from line " +
+                            std::to_string(reader.number) + ") ignored");
     finish(out, verts, faces);
     return out;
 }
@@ -378,16 +381,18 @@ MeshFile parse_ply(std::string_view text) {
 
     std::vector<std::array<double, 3>> verts;
     FaceBuilder faces;
-    long nv = 0;
+    long nv = 0;  // the header's: the face element may come first
+    for (const PlyElement& el : elements)
+        if (el.name == "vertex") nv = el.count;
     std::vector<long> poly;
     for (const PlyElement& el : elements) {
+        if (el.props.empty()) continue;  // no data at all, whatever its count (1e12 had looped for ever)
         const bool is_vertex = el.name == "vertex", is_face = el.name == "face";
         int xyz[3] = {-1, -1, -1};
         for (size_t k = 0; k < el.props.size(); ++k)
             for (int c = 0; c < 3; ++c)
                 if (el.props[k].name == std::string(1, char('x' + c))) xyz[c] = int(k);
         if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) fail("vertex element lacks x, y or z");
-        if (is_vertex) nv = el.count;
         for (long i = 0; i < el.count; ++i) {
             std::array<double, 3> p{0, 0, 0};
             bool got_face = false;

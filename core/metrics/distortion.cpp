@@ -79,7 +79,7 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
     // map (every face with finite UV), as METRICS.md defines them.
     double positive = 0, negative = 0, sum2 = 0, sum3 = 0;
     for (int f = 0; f < nf; ++f) {
-        if (std::isfinite(d.area2(f))) {
+        if (std::isfinite(d.area2(f)) && std::isfinite(d.area3(f))) {  // a repeated corner has NaN 3D area
             sum2 += std::abs(d.area2(f));
             sum3 += d.area3(f);
         }
@@ -140,7 +140,7 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
         valid[f] = !d.degenerate[f];
         s.flipped += d.flipped[f];
         s.degenerate += d.degenerate[f];
-        if (std::isfinite(d.area2(f))) {
+        if (std::isfinite(d.area2(f)) && std::isfinite(d.area3(f))) {  // a repeated corner has NaN 3D area
             sum2 += std::abs(d.area2(f));
             sum3 += d.area3(f);
         }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <future>
 
 #include "core/error.h"
@@ -44,9 +45,11 @@ void check_solution(const SparseMatrix& A, const Eigen::MatrixXd& X, const Eigen
     if (!X.allFinite()) throw SolverError(stage + ": solve produced non-finite values");
     const double rhs = B.norm();
     info.residual = (A * X - B).norm() / (rhs > 0.0 ? rhs : 1.0);
-    if (!(info.residual <= 1e-8))
-        throw SolverError(stage + ": relative residual " + std::to_string(info.residual) +
-                          " exceeds 1e-8 (ill-conditioned system)");
+    if (!(info.residual <= 1e-8)) {
+        char text[32];  // %g: std::to_string's %f printed 3e-7 as 0.000000
+        std::snprintf(text, sizeof text, "%.3g", info.residual);
+        throw SolverError(stage + ": relative residual " + text + " exceeds 1e-8 (ill-conditioned system)");
+    }
 }
 
 // Elimination tree of symmetric A (Liu's algorithm with path compression): parent per column.
