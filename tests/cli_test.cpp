@@ -101,6 +101,14 @@ TEST(Cli, HostileInputFailsCleanly) {
         EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
     }
     expect_param_fails(data_path("head.off"), "--cut /dev/zero", 2, "/dev/zero: is a device, not a cut file");
+    // glTF's 32-bit positions cannot hold a mesh 1e100 across: refused, where inf had been written.
+    Mesh big = disk(3, 12);
+    big.V *= 1e100;
+    const std::string glb = d + "/big.glb";
+    const CliResult r = run_cli("param " + write_obj(d + "/big.obj", big) + " -o " + glb);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("glTF stores positions as 32-bit floats"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(glb));
 }
 
 TEST(Cli, DefectiveMeshesExit2) {

@@ -114,6 +114,32 @@ TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion
     }
 }
 
+// The method is scale-free, and so must the pipeline be: a hemisphere 1e-20 or 1e100 across maps
+// to the same map, scaled (it had failed with "stiffness not finite" and "not positive definite").
+// Stages 1-3 are in 3D units up to a translation (the pinned vertex sits at its stage-0
+// position, and stage 0's circle is a unit one in the pipeline's own units).
+TEST(Pipeline, ExtremeScalesGiveTheSameMapScaled) {
+    const Mesh h = hemisphere(6, 16);
+    Pipeline unit(h);
+    ASSERT_TRUE(unit.run_all());
+    for (const double s : {1e-20, 1e-120, 1e100, 1e140}) {
+        Mesh scaled = h;
+        scaled.V *= s;
+        Pipeline p(scaled);
+        ASSERT_TRUE(p.run_all()) << s;
+        EXPECT_EQ(p.mesh().V, scaled.V) << "mesh() is the caller's";
+        for (int k = 0; k <= int(Stage::FixedQH); ++k) {
+            EXPECT_NEAR(p.record(Stage(k)).metrics.qc_mean, unit.record(Stage(k)).metrics.qc_mean, 1e-9);
+            EXPECT_NEAR(p.record(Stage(k)).metrics.area_log_abs_mean, unit.record(Stage(k)).metrics.area_log_abs_mean, 1e-9);
+            if (k == 0) continue;
+            const RowMatrix2d& a = unit.record(Stage(k)).result.UV;
+            const RowMatrix2d b = p.record(Stage(k)).result.UV / s;
+            const RowMatrix2d da = a.rowwise() - a.colwise().mean(), db = b.rowwise() - b.colwise().mean();
+            EXPECT_LT((da - db).cwiseAbs().maxCoeff(), 1e-9 * da.cwiseAbs().maxCoeff()) << s << " stage " << k;
+        }
+    }
+}
+
 TEST(Energy, Stage1MatrixEnergyEqualsPerTriangleSum) {
     const Mesh m = hemisphere(5, 12);
     const RowMatrix2d UV0 = circle_conformal(m).UV;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 
 #include "app/io/checker_texture.h"
@@ -207,6 +208,21 @@ std::string glb_of(const GltfParts& g) {
     return out;
 }
 
+// glTF keeps positions in 32-bit floats: a mesh beyond 3.4e38 across would be written as inf, one
+// whose edges are under about 1e-38 as coinciding points (silent garbage, exit 0).
+void require_float_positions(const Mesh& m, const std::string& path) {
+    const Eigen::MatrixXf P = m.V.cast<float>();
+    bool fits = P.allFinite();
+    for (int f = 0; fits && f < m.num_faces(); ++f)
+        for (int k = 0; k < 3; ++k)
+            fits = fits && P.row(m.F(f, k)) != P.row(m.F(f, (k + 1) % 3));
+    if (fits) return;
+    std::ostringstream why;
+    why << std::setprecision(3) << path << ": glTF stores positions as 32-bit floats, and this mesh's coordinates (largest "
+        << m.V.cwiseAbs().maxCoeff() << ") do not fit them; write an .obj (full precision) or rescale the mesh";
+    throw IoError(why.str());
+}
+
 }  // namespace
 
 std::string glb_bytes(const ExportInput& input, const ExportOptions& options) {
@@ -215,6 +231,7 @@ std::string glb_bytes(const ExportInput& input, const ExportOptions& options) {
 
 void export_gltf(const ExportInput& input, const ExportOptions& options, const std::string& path) {
     const std::string ext = lower_extension_of(path);
+    if (ext == ".glb" || ext == ".gltf") require_float_positions(input.disk.mesh, path);
     if (ext == ".glb") {
         write_files_atomic({{path, glb_bytes(input, options)}});
     } else if (ext == ".gltf") {

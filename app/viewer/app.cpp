@@ -128,6 +128,24 @@ void App::log(const std::string& message) {
     std::cout << "[bfree-view] " << message << std::endl;
 }
 
+namespace {
+
+// `path`, or where a file of that name exists, the first free "stem-2.ext", "stem-3.ext"...:
+// F12 twice had overwritten the first screenshot without a word. Absolute, for the message.
+std::string unused_path(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path p = fs::absolute(path, ec);
+    if (path.empty() || ec) return path;  // the save says what is wrong
+    if (!fs::exists(p)) return p.string();
+    for (int k = 2;; ++k) {
+        const fs::path q = p.parent_path() / (p.stem().string() + "-" + std::to_string(k) + p.extension().string());
+        if (!fs::exists(q)) return q.string();
+    }
+}
+
+}  // namespace
+
 void App::submit(PipelineJob job) {
     if (!runner_.submit(std::move(job))) log("the pipeline is busy; try again when it is done");
 }
@@ -238,7 +256,7 @@ void App::apply(const Action& a) {
     using T = Action::Type;
     switch (a.type) {
         case T::OpenMesh: open_file(a.text); return;
-        case T::Screenshot: screenshots_.push_back({a.text, a.index}); return;
+        case T::Screenshot: screenshots_.push_back({unused_path(a.text), a.index}); return;
         case T::FitAll: for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true; return;
         case T::Cancel: runner_.cancel(); return;
         default: break;
@@ -251,6 +269,11 @@ void App::apply(const Action& a) {
         case T::Export: export_map(a.text, Stage(a.index)); break;
         case T::SetParams:
             doc_->params = a.params;
+            if (runner_.busy()) {  // the running job has the pipeline: stop it, then go on from it
+                params_pending_ = true;
+                runner_.cancel();
+                break;
+            }
             if (doc_->pipeline) doc_->pipeline->set_params(a.params);
             if (view_.auto_run) submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
             break;
@@ -292,6 +315,14 @@ void App::poll_runner() {
     // A run that went through answers an earlier message ("not exported: run first"); a stage's
     // own warnings stay in its notes and the stage list.
     if (message.rfind("error", 0) != 0) view_.alert.clear();
+    if (params_pending_) {  // options changed while it ran (SetParams)
+        params_pending_ = false;
+        if (doc_->pipeline) doc_->pipeline->set_params(doc_->params);
+        if (view_.auto_run && doc_->check.is_disk) {
+            submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
+            return;  // "pipeline cancelled" was only the way to the new options
+        }
+    }
     log(message);
     // Only the layouts refit: the 3D cameras were fitted to the mesh when it opened, and the
     // user may have turned them since (to draw a cut on a closed mesh).

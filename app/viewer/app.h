@@ -67,6 +67,9 @@ class App {
     ViewerOptions options_;
     GLFWwindow* window_ = nullptr;
     bool imgui_ready_ = false;
+    // Options changed while a job had the pipeline: applied to it when it comes back, so the
+    // stages before the change are kept (a rebuild had recomputed all 6).
+    bool params_pending_ = false;
     ImVector<ImWchar> font_ranges_;
     ViewState view_;
     std::unique_ptr<Document> doc_;

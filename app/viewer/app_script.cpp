@@ -62,7 +62,8 @@ void App::print_state() const {
     const char* colors[] = {"checker", "qc", "area", "angle"};  // as the script's `color` names them
     std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << "\n";
     const std::string what = outdated(*doc_);
-    std::cout << "results: " << (what.empty() ? "current" : "outdated (" + what + " changed)") << "\n";
+    std::cout << "results: " << (what.empty() ? "current" : "outdated (" + what + " changed)") << " (stages computed by the last run: "
+              << doc_->last_run_stages << ")\n";
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = doc_->records[k];
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;
@@ -92,7 +93,9 @@ void App::script_step(Actions& actions) {
     }
     wait_frames_ = 0;
     ++script_pos_;
-    settle_frames_ = kSettleFrames;
+    // Around waitrunning the commands must land while the job runs, not frames later.
+    const bool next_waits = script_running() && script_[script_pos_].words[0] == "waitrunning";
+    settle_frames_ = cmd.words[0] == "waitrunning" || next_waits ? 0 : kSettleFrames;
 }
 
 // Returns false while the command waits (it runs again next frame).
@@ -141,6 +144,12 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     }
     const bool waited_enough = wait_frames_ > 0 && std::chrono::steady_clock::now() - wait_start_ > kWaitLimit;
     if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || waited_enough;
+    if (w == "waitrunning") {  // until the job is at STAGE (or done with it), for edits during a run
+        const auto s = stage_from_name(c.words.at(1));
+        if (!s) throw std::invalid_argument("unknown stage");
+        return (!idle && runner_.running_stage() == int(*s)) ||
+               (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || waited_enough;
+    }
     if (w == "waitdone") {
         const auto s = stage_from_name(c.words.at(1));
         if (!s) throw std::invalid_argument("unknown stage");

@@ -95,7 +95,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     char name[24];
     std::snprintf(name, sizeof name, "##pane%d", i);
     ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
-    ImGui::SetNextWindowBgAlpha(0.55f);
+    ImGui::SetNextWindowBgAlpha(0.85f);  // at 0.55 its green "valid" was hard to read over a light checker
     ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                     ImGuiWindowFlags_NoMove);
@@ -121,6 +121,12 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
+        // A fallback repair is of an earlier stage's map: said here too, as the pane beside may
+        // show the stage it was not made from.
+        const std::optional<Stage>& source = ctx.doc->records[stage].source;
+        if (Stage(stage) == Stage::Repaired && source && *source != ctx.doc->params.repair_source())
+            ImGui::TextColored(kWarningColor, "repaired from %s's map (%s's repair fell short)", stage_name(*source),
+                               stage_name(ctx.doc->params.repair_source()));
         if (const std::string what = outdated(*ctx.doc); !what.empty()) {
             const std::string state = !ctx.doc->check.is_disk ? "it is no disk now"
                                       : ctx.runner.busy()    ? "running"
@@ -130,6 +136,9 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
             ImGui::PopTextWrapPos();
         }
         if (!ctx.doc->check.is_disk && i == view.active_pane) cut_buttons(view, actions);
+    } else if (ctx.doc && ctx.doc->check.pieces > 1) {  // no cut can join them
+        ImGui::TextDisabled("no map: the mesh has %d separate pieces; bfree maps one connected piece", ctx.doc->check.pieces);
+        ImGui::TextDisabled("(split the file into its pieces and open one)");
     } else if (ctx.doc && !ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut");
         if (i == view.active_pane) cut_buttons(view, actions);

@@ -16,6 +16,7 @@
 //   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
 //   screenshot-now FILE                the window at once, even while the pipeline runs
+//   waitrunning STAGE                  until the running job is at STAGE; the next command follows at once
 //   help on|off | openui [PATH]        the shortcut overlay, the Open dialog
 //   frames N                           render N frames (timed: --timing prints ms per frame)
 //   spin PANE|all N                    N timed frames orbiting one pane (or all) 2 degrees each

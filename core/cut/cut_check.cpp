@@ -1,6 +1,7 @@
 #include "core/cut/cut_check.h"
 
 #include "core/cut/cut_mesh.h"
+#include "core/mesh/topology.h"
 
 namespace bfree {
 
@@ -10,6 +11,7 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
     c.after = inspect(cut_along_edges(mesh, edges).mesh);
     const MeshReport& r = c.after;
     c.is_disk = r.is_disk();
+    c.pieces = face_components(mesh.F, mesh.num_vertices()).count;
     const size_t loops_before = boundary_loops(mesh.F, mesh.num_vertices()).size();
     if (c.is_disk && loops_before > 0 && r.boundary_loops.size() > loops_before && edges.rows() > 0) {
         c.message = "cut does not touch the boundary and leaves an interior slit (" + r.topology() + ")";
@@ -17,6 +19,10 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
         c.message = r.topology() + ": its map collapses unless the hole is joined to the outer loop or filled";
     } else if (c.is_disk) {
         c.message = r.topology();
+    } else if (c.pieces > 1) {
+        // The pieces were there before any cut: no cut can join them.
+        c.message = "mesh has " + std::to_string(r.components) +
+                    " separate pieces; bfree maps one connected piece at a time (split the file)";
     } else if (r.components > 1) {
         c.message = "cut separates the mesh into " + std::to_string(r.components) + " pieces";
     } else if (!r.is_manifold()) {

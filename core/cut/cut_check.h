@@ -13,6 +13,7 @@ struct CutCheck {
     bool is_disk = false;    // one piece, genus 0, at least one boundary loop (holes allowed;
                              // the message warns about annuli and interior slits)
     int cut_edges = 0;
+    int pieces = 1;          // connected pieces of the mesh before the cut: more than 1, no cut helps
     std::string message;     // "disk", "disk with 2 holes", or what is wrong and what to do
 };
 

@@ -17,7 +17,10 @@ bool is_zero_area(const Mesh& mesh, int f) {
     const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
     if (a == b || b == c || a == c) return true;
     const double l = longest_edge(mesh, f);
-    return 2.0 * face_area(mesh, f) <= 1e-12 * l * l;
+    if (!(l > 0.0)) return true;
+    // Edges divided by the longest first: their cross product at 1e-100 had underflowed to 0.
+    const Eigen::RowVector3d p = mesh.V.row(a), e1 = (mesh.V.row(b) - p) / l, e2 = (mesh.V.row(c) - p) / l;
+    return e1.cross(e2).norm() <= 1e-12;
 }
 
 void count_face_defects(const Mesh& mesh, MeshReport& r) {

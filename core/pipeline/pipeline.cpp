@@ -1,6 +1,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -51,8 +52,34 @@ Stage PipelineParams::repair_source() const {
     return fixed_qh ? Stage::FixedQH : Stage::FreeQH;
 }
 
+// The power of two the pipeline divides a mesh by before it works on it (exactly, so the maps
+// scale back bit for bit): 1 for meshes between 2^-20 and 2^40 across, whose maps stay as they
+// were, else about the mesh's size. The solves and checks have absolute floors (a face area of
+// 1e-300, products past 1e308): a grid scaled by 1e-20 had failed with "stiffness not finite", by
+// 1e100 with "not positive definite", where the method itself is scale-free.
+double work_scale(const Mesh& m) {
+    if (m.num_vertices() == 0) return 1.0;
+    const double size = (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
+    if (!std::isfinite(size) || !(size > 0.0) || (size >= std::ldexp(1.0, -20) && size <= std::ldexp(1.0, 40))) return 1.0;
+    return std::ldexp(1.0, std::ilogb(size));
+}
+
 struct Pipeline::Impl {
-    Mesh mesh;
+    Mesh mesh;          // the one the stages work on: the caller's divided by `scale`
+    Mesh input;         // the caller's, kept only where scale != 1
+    double scale = 1.0;  // the maps in the records are the work maps times this
+
+    void adopt(Mesh disk) {
+        scale = work_scale(disk);
+        if (scale == 1.0) {
+            mesh = std::move(disk);
+            input = Mesh{};
+            return;
+        }
+        mesh = disk;
+        mesh.V /= scale;
+        input = std::move(disk);
+    }
     PipelineParams params;
     Progress progress;
     std::array<StageRecord, kNumStages> records;
@@ -174,7 +201,8 @@ struct Pipeline::Impl {
             w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
               << (stage_value(*taken, "faults_before") == 0 ? " (valid as it was)" : "") << ": " << tried
               << " (over all faces, qc_mean / area_log_abs_mean / symmetric Dirichlet: " << stage_name(asked) << "'s repair "
-              << summary_text(first.metrics) << ", this map " << summary_text(taken->metrics) << ")";
+              << summary_text(first.metrics) << "; " << stage_name(repaired_from) << "'s repair, taken, "
+              << summary_text(taken->metrics) << ")";
             taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(), w.str());
         } else
             first.diagnostics.notes.push_back("repair: the earlier stages' maps were tried and not taken: " + tried);
@@ -246,6 +274,7 @@ struct Pipeline::Impl {
             result.diagnostics.notes.insert(result.diagnostics.notes.begin(), notes.notes.begin(), notes.notes.end());
             result.diagnostics.warnings = notes.warnings;
         }
+        if (scale != 1.0) result.UV *= scale;  // the caller's units (metrics are scale-free)
         rec.metrics = result.metrics;
         rec.source = s == Stage::Repaired ? std::optional<Stage>(repaired_from) : std::nullopt;
         rec.result = std::move(result);
@@ -255,7 +284,7 @@ struct Pipeline::Impl {
 
 Pipeline::Pipeline() : impl_(std::make_unique<Impl>()) {}
 Pipeline::Pipeline(Mesh disk, PipelineParams params) : Pipeline() {
-    impl_->mesh = std::move(disk);
+    impl_->adopt(std::move(disk));
     impl_->params = params;
 }
 Pipeline::~Pipeline() = default;
@@ -263,7 +292,7 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 void Pipeline::set_mesh(Mesh disk) {
-    impl_->mesh = std::move(disk);
+    impl_->adopt(std::move(disk));
     impl_->cache = std::make_unique<SolverCache>();  // the old mesh's patterns are useless now
     impl_->geometry.reset();
     impl_->filled_geometry.reset();
@@ -287,7 +316,7 @@ void Pipeline::set_params(const PipelineParams& p) {
 }
 
 void Pipeline::set_progress(Progress progress) { impl_->progress = std::move(progress); }
-const Mesh& Pipeline::mesh() const { return impl_->mesh; }
+const Mesh& Pipeline::mesh() const { return impl_->scale == 1.0 ? impl_->mesh : impl_->input; }
 const PipelineParams& Pipeline::params() const { return impl_->params; }
 const StageRecord& Pipeline::record(Stage stage) const { return impl_->records[int(stage)]; }
 bool Pipeline::cancelled() const { return impl_->cancelled; }

@@ -140,6 +140,16 @@ bad_input)
     # The last error shows over the panes (the Messages list can be below the fold): its red
     # text and frame, about 1,900 pixels; none in the panes without it.
     check color "$out.png" 330 0 950 604 255 115 102 30 300 ;;
+options_during_run)
+    # An option changed while a run goes on (femur's repair and its fallbacks, seconds) stops it
+    # and goes on from its pipeline: the stages before the change are kept (a fresh pipeline had
+    # recomputed all six), so the last run computes the repair alone.
+    script "autocut auto" "wait" "set repair on" "waitrunning repaired" "set repair-whole-chart input" "wait" "print"
+    view "$src/tests/data/femur.off" --panes 1 --size 480x320 --script "$out.txt" > "$out.log"
+    test "$(grep -c "pipeline finished" "$out.log")" -eq 2  # the cut's run and the last: the first repair was stopped
+    grep -q "stage repaired done" "$out.log"
+    grep -q '"whole_chart":"input"' "$out.log"
+    grep -q "results: current (stages computed by the last run: 1)" "$out.log" ;;
 outdated_cut)
     # Results of an earlier cut stay on screen, marked outdated (orange, about 570 pixels in the
     # pane headers), and are not exported; the 3D camera the user turned stays as it was.
