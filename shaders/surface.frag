@@ -6,6 +6,7 @@ in vec2 v_uv;
 uniform samplerBuffer face_colors;  // RGBA per face; alpha 1: forced (flipped, degenerate)
 uniform int solid;                  // 1: wireframe pass, every fragment `solid_color`; 2: every face `solid_color`, lit
 uniform vec3 solid_color;
+uniform float solid_alpha;          // the wireframe's: faded where its edges crowd (scene.cpp)
 
 uniform int uv_mode;
 uniform int use_checker;     // 1: checkerboard through the UVs, 0: per-face heatmap colour
@@ -34,7 +35,7 @@ float grid(vec2 p) {
 
 void main() {
     if (solid == 1) {
-        frag_color = vec4(solid_color, 1.0);
+        frag_color = vec4(solid_color, solid_alpha);
         return;
     }
     vec4 face = solid == 2 ? vec4(solid_color, 0.0) : texelFetch(face_colors, gl_PrimitiveID);

@@ -87,6 +87,15 @@ void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges
     }
 }
 
+// Mean length of the faces' edges, positions by `at` (each interior edge counted twice).
+template <class At>
+float mean_edge_length(const RowMatrix3i& F, At at) {
+    double sum = 0;
+    for (int f = 0; f < F.rows(); ++f)
+        for (int c = 0; c < 3; ++c) sum += glm::length(at(F(f, c)) - at(F(f, (c + 1) % 3)));
+    return F.rows() > 0 ? float(sum / (3.0 * F.rows())) : 0.0f;
+}
+
 // The loaded mesh and its bounding box (the 3D cameras' fit).
 void Scene::upload_original(const Document& doc) {
     const Mesh& mesh = doc.mesh;
@@ -101,6 +110,7 @@ void Scene::upload_original(const Document& doc) {
     }
     center_ = (lo + hi) * 0.5f;
     extent_ = hi - lo;
+    edge_3d_ = mean_edge_length(mesh.F, [&](int v) { return vertices[v].position; });
     radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
     std::vector<unsigned> triangles(size_t(mesh.num_faces()) * 3);
     for (int f = 0; f < mesh.num_faces(); ++f)
@@ -132,6 +142,7 @@ void Scene::upload_stages(const Document& doc) {
         }
         uv_lo_[k] = uv_lo;
         uv_hi_[k] = uv_hi;
+        uv_edge_[k] = mean_edge_length(disk.F, [&](int v) { return glm::vec3(vertices[v].uv, 0.0f); });
         stage_mesh_[k]->upload(vertices, triangles);
     }
 }
@@ -231,7 +242,8 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     pane.fit_uv_pending = false;
 }
 
-void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {
+void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv,
+                         int width) const {
     const int k = int(pane.stage);
     const glm::vec2 extent = uv_hi_[k] - uv_lo_[k];
     surface_.use();
@@ -257,9 +269,28 @@ void Scene::draw_surface(const PaneState& pane, const ViewState& view, const glm
     glDisable(GL_POLYGON_OFFSET_FILL);
     surface_.set("solid", 1);
     surface_.set("solid_color", glm::vec3(0.1f, 0.1f, 0.12f));
+    surface_.set("solid_alpha", wire_alpha(pane, mvp, mv, width));
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     stage_mesh_[k]->draw(0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_BLEND);
+}
+
+// The wireframe's opacity from how far apart its edges are on screen: a mean edge projected
+// through the pane's camera at the model's centre. Under 1.5 px apart the wire is nearly gone
+// (the 75K-face bunny's had painted it black at the default zoom), from 6 px on it is opaque.
+float Scene::wire_alpha(const PaneState& pane, const glm::mat4& mvp, const glm::mat4& mv, int width) const {
+    const int k = int(pane.stage);
+    const bool uv = pane.view == PaneView::UV;
+    const glm::vec3 c = uv ? glm::vec3(0.5f * (uv_lo_[k] + uv_hi_[k]), 0.0f) : center_;
+    // Along the screen's x axis: in 3D the view's first row, in UV the map's own x.
+    const glm::vec3 across = uv ? glm::vec3(1, 0, 0) : glm::vec3(mv[0][0], mv[1][0], mv[2][0]);
+    const glm::vec4 a = mvp * glm::vec4(c, 1.0f), b = mvp * glm::vec4(c + (uv ? uv_edge_[k] : edge_3d_) * across, 1.0f);
+    if (!(a.w > 0.0f) || !(b.w > 0.0f)) return 1.0f;
+    const float pixels = 0.5f * float(width) * glm::length(glm::vec2(b) / b.w - glm::vec2(a) / a.w);
+    return std::clamp((pixels - 1.5f) / 4.5f, 0.08f, 1.0f);
 }
 
 void Scene::draw_original(const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const {
@@ -297,7 +328,7 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     const glm::mat4 mv = uv ? glm::mat4(1) : pane.camera3d.view();
     const glm::mat4 mvp = uv ? pane.camera2d.matrix(aspect) : pane.camera3d.projection(aspect) * mv;
     glEnable(GL_DEPTH_TEST);
-    if (ready) draw_surface(pane, view, mvp, mv);
+    if (ready) draw_surface(pane, view, mvp, mv, w);
     else draw_original(view, mvp, mv);
     line_.use();
     line_.set("mvp", mvp);

@@ -36,14 +36,18 @@ class Scene {
     void draw_fault_outlines(const PaneState& pane, float pixel_scale) const;
     void draw_fault_dots(const PaneState& pane, float pixel_scale) const;
     void upload_original(const Document& doc);
-    void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
+    void draw_surface(const PaneState& pane, const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv,
+                      int width) const;
     void draw_original(const ViewState& view, const glm::mat4& mvp, const glm::mat4& mv) const;
+    float wire_alpha(const PaneState& pane, const glm::mat4& mvp, const glm::mat4& mv, int width) const;
     void render_pane(const ViewState& view, const PaneState& pane, int w, int h, float pixel_scale) const;
 
     render::ShaderProgram surface_, line_;
     std::array<std::unique_ptr<render::GpuMesh>, kNumStages> stage_mesh_;
     std::array<bool, kNumStages> stage_ready_{};
     std::array<glm::vec2, kNumStages> uv_lo_{}, uv_hi_{};
+    std::array<float, kNumStages> uv_edge_{};  // mean UV edge length per stage (the wireframe's fade)
+    float edge_3d_ = 0;                        // mean 3D edge length of the loaded mesh
     std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;     // seams, in their chains' colours
     std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_boundary_;  // the mesh's own boundary loops
     // Per stage, its faults (flipped, degenerate and boundary-crossing faces): outlines in UV and

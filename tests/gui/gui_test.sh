@@ -36,6 +36,13 @@ checker)
     view --screenshot "$out.png" > "$out.log"
     check contrast "$out.png" 430 60 280 200 300
     check contrast "$out.png" 906 363 280 200 300 ;;
+wireframe_dense)
+    # The 75K-face bunny's wireframe at the default zoom fades out (its edges are about a pixel
+    # apart): the checker stays visible under it, where the opaque wire had painted it black.
+    script "wait" "wireframe on" "screenshot $out.png"
+    view --script "$out.txt" > "$out.log"
+    check contrast "$out.png" 430 60 280 200 300
+    check contrast "$out.png" 906 363 280 200 300 ;;
 heatmap_qc)
     script "view 1 uv" "color qc"  "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
