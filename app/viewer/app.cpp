@@ -172,7 +172,9 @@ void App::load_initial() {
 }
 
 void App::start_document() {
-    if (!doc_->file_map.empty()) log("showing the " + doc_->file_map + "; Run (R) computes the stages");
+    if (!doc_->file_map.empty())
+        log("showing the " + doc_->file_map + "; Run (R) computes the stages" +
+            (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
     else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
 }

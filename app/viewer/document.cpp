@@ -1,6 +1,8 @@
 #include "app/viewer/document.h"
 
+#include <array>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "app/io/atomic_file.h"
@@ -21,6 +23,34 @@ std::string job_name(const Document& doc) {
     const int lines = int(doc.cut.polylines().size());
     if (lines == 0) return file_name(doc.path);
     return file_name(doc.path) + " cut by " + std::to_string(lines) + (lines == 1 ? " polyline" : " polylines");
+}
+
+// The edges of `mesh` whose two faces give an endpoint different texture coordinates (FUV, #F by
+// 3): the seams a map made elsewhere, or an exported bfree map, was cut along.
+EdgeList uv_seam_edges(const Mesh& mesh, const RowMatrix3i& FUV) {
+    std::map<std::pair<int, int>, std::pair<int, int>> first;  // edge (lo, hi) -> its uv (lo, hi) in the first face
+    std::vector<std::array<int, 2>> seams;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+        for (int c = 0; c < 3; ++c) {
+            int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3), ua = FUV(f, c), ub = FUV(f, (c + 1) % 3);
+            if (a > b) std::swap(a, b), std::swap(ua, ub);
+            const auto [it, inserted] = first.try_emplace({a, b}, ua, ub);
+            if (!inserted && it->second != std::make_pair(ua, ub)) seams.push_back({a, b});
+        }
+    EdgeList edges(Eigen::Index(seams.size()), 2);
+    for (size_t k = 0; k < seams.size(); ++k) edges.row(Eigen::Index(k)) << seams[k][0], seams[k][1];
+    return edges;
+}
+
+// A file whose welded mesh is no disk, but whose texture seams cut it into one, gets those seams
+// as its cut, so that Run works at once (a re-imported export had needed a new cut).
+void cut_along_file_seams(Document& doc, const MeshFile& file) {
+    if (doc.check.is_disk || file.FUV.rows() != doc.mesh.num_faces()) return;
+    const EdgeList seams = uv_seam_edges(doc.mesh, file.FUV);
+    if (seams.rows() == 0 || !check_cut(doc.mesh, seams).is_disk) return;
+    doc.cut.set(SeamChains(seams, doc.mesh.num_vertices()).polylines(), {});
+    cut_changed(doc);
+    doc.cut_from_seams = true;
 }
 
 // The file's own map as what is on screen: its UV vertices become the disk's vertices (seams
@@ -60,6 +90,7 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
     doc->picker = std::make_unique<Picker>(doc->mesh);
     if (!cut_path.empty()) load_cut(*doc, cut_path);
     else cut_changed(*doc);
+    if (cut_path.empty()) cut_along_file_seams(*doc, file);
     show_file_map(*doc, file);
     return doc;
 }

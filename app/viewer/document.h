@@ -25,6 +25,7 @@ struct Document {
     CutEditor cut;
     CutCheck check;  // of cut.edges(), refreshed after every edit
     SeamChains seams;
+    bool cut_from_seams = false;  // the cut was taken from the file's texture seams (re-import)
     int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
     int results_cut_revision = -1;  // cut_revision of the cut the results on screen were computed on
     std::string results_params;     // the options they were computed with (as the report writes them)

@@ -213,9 +213,14 @@ reimport)
     # Issue 5: the viewer's own re-import of its GLB shows the checker through the file's UVs.
     script "panes 1" "stage 1 fixed-qh" "export $out.glb fixed-qh" "screenshot $out-original.png"
     view --script "$out.txt" > "$out.log"
-    script "panes 1" "screenshot $out.png"
+    script "panes 1" "screenshot $out.png" "run" "wait" "print"
     view "$out.glb" --script "$out.txt" > "$out-reimport.log"
     grep -q "showing the texture coordinates of reimport.glb" "$out-reimport.log"
+    # Its welded mesh is the closed bunny again; the file's texture seams are its cut (the
+    # bunny's 337 edges), so Run works at once.
+    grep -q "cut along the file's 337 seam edges" "$out-reimport.log"
+    grep -q "pipeline finished" "$out-reimport.log"
+    grep -q "stage fixed-qh done flipped 0" "$out-reimport.log"
     # The Export panel's file passes the Khronos validator like the CLI's.
     node "$src/tests/gltf_validator/validate.js" "$out.glb" > "$out-validator.txt"
     grep -q "errors=0 warnings=0" "$out-validator.txt"
