@@ -48,11 +48,12 @@ class Camera2D {
     // Zooms about the point under `at` (ndc) so it stays under the mouse.
     void zoom(float factor, const glm::vec2& at, float aspect);
     glm::mat4 matrix(float aspect) const;
+    // The UV point under `ndc`.
+    glm::vec2 to_world(const glm::vec2& ndc, float aspect) const;
 
   private:
     glm::vec2 center_ = glm::vec2(0);
     float half_height_ = 1.0f;
-    glm::vec2 to_world(const glm::vec2& ndc, float aspect) const;
 };
 
 }  // namespace bfree::render

@@ -349,6 +349,47 @@ glm::vec2 App::to_ndc(const PaneState& pane, const glm::vec2& p) const {
     return glm::vec2((p.x - r.x) / r.w * 2.0f - 1.0f, 1.0f - (p.y - r.y) / r.h * 2.0f);
 }
 
+// The fault face (flipped, degenerate, boundary crossing) under the mouse in a UV pane, as a
+// tooltip's text: inside its triangle, or within 8 px of its centre (a sliver is thinner than a
+// pixel); empty when none. Before, face ids were only in the header's tooltip.
+std::string App::fault_under(const PaneState& pane, const glm::vec2& mouse) const {
+    if (!doc_ || pane.view != PaneView::UV || pane.rect.h <= 0) return "";
+    const int k = int(pane.stage);
+    const StageRecord& rec = doc_->records[k];
+    const Mesh& disk = doc_->disk.mesh;
+    if (rec.state != StageState::Done || rec.result.UV.rows() != disk.num_vertices()) return "";
+    const float aspect = pane.rect.w / pane.rect.h;
+    const glm::vec2 ndc = to_ndc(pane, mouse), p = pane.camera2d.to_world(ndc, aspect);
+    const float pixel = glm::length(pane.camera2d.to_world(ndc + glm::vec2(0, 2.0f / pane.rect.h), aspect) - p);
+    const StageDiagnostics& d = rec.result.diagnostics;
+    std::vector<std::pair<int, const char*>> faults;
+    for (int f : d.flipped_faces) faults.push_back({f, "flipped"});
+    for (int f : d.degenerate_faces) faults.push_back({f, "degenerate"});
+    for (const auto& [f, g] : d.boundary_crossings) faults.push_back({f, "boundary crossing"}), faults.push_back({g, "boundary crossing"});
+    int best = -1;
+    float best_score = 8.0f * pixel;
+    for (size_t i = 0; i < faults.size(); ++i) {
+        const int f = faults[i].first;
+        if (f < 0 || f >= disk.num_faces()) continue;
+        glm::vec2 c[3];
+        for (int j = 0; j < 3; ++j) c[j] = glm::vec2(rec.result.UV(disk.F(f, j), 0), rec.result.UV(disk.F(f, j), 1));
+        auto side = [&](int j) {
+            const glm::vec2 e = c[(j + 1) % 3] - c[j], q = p - c[j];
+            return e.x * q.y - e.y * q.x;
+        };
+        const float s0 = side(0), s1 = side(1), s2 = side(2);
+        const bool inside = (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+        const float score = inside ? 0.0f : glm::length(p - (c[0] + c[1] + c[2]) / 3.0f);
+        if (score < best_score) best_score = score, best = int(i);
+    }
+    if (best < 0) return "";
+    const int f = faults[best].first;
+    char text[160];
+    const double qc = doc_->distortion[k].qc.size() > f ? doc_->distortion[k].qc[f] : NAN;
+    std::snprintf(text, sizeof text, "face %d: %s, QC %.3g (%s)", f, faults[best].second, qc, stage_name(pane.stage));
+    return text;
+}
+
 std::optional<int> App::vertex_under(const PaneState& pane, const glm::vec2& mouse) const {
     if (!doc_ || pane.view != PaneView::Surface3D || !scene_->has_mesh()) return std::nullopt;
     const render::Ray ray = pane.camera3d.ray(to_ndc(pane, mouse), pane.rect.w / pane.rect.h);
@@ -402,6 +443,8 @@ void App::handle_mouse(Actions& actions) {
         else p.camera2d.zoom(factor, to_ndc(p, mouse), p.rect.w / p.rect.h);
     }
     if (view_.cut_tool && hovered >= 0 && view_.drag_pane < 0) update_hover(view_.panes[hovered], mouse);
+    view_.hovered_fault = hovered >= 0 && view_.drag_pane < 0 && view_.mark_faults ? fault_under(view_.panes[hovered], mouse) : "";
+    if (!view_.hovered_fault.empty()) ImGui::SetTooltip("%s", view_.hovered_fault.c_str());
     if (view_.drag_pane < 0) return;
     PaneState& p = view_.panes[view_.drag_pane];
     const glm::vec2 from = to_ndc(p, view_.drag_last), to = to_ndc(p, mouse);

@@ -56,6 +56,7 @@ class App {
     void log(const std::string& message);
     int pane_at(const glm::vec2& p) const;
     glm::vec2 to_ndc(const PaneState& pane, const glm::vec2& p) const;
+    std::string fault_under(const PaneState& pane, const glm::vec2& mouse) const;
     std::optional<int> vertex_under(const PaneState& pane, const glm::vec2& mouse) const;
 
     // Headless scripts.

@@ -56,6 +56,7 @@ void App::print_state() const {
     std::cout << "state: mesh " << doc_->path << " picks " << doc_->cut.picks().size() << " polylines "
               << doc_->cut.polylines().size() << " cut_edges " << doc_->check.cut_edges << " disk "
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
+    if (!view_.hovered_fault.empty()) std::cout << "hover: " << view_.hovered_fault << "\n";
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << json_text(to_json(doc_->params)) << "\n";  // as the CLI's report has them

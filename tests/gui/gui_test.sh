@@ -14,11 +14,11 @@ script() { printf '%s\n' "$@" > "$out.txt"; }
 check() { "$PNG_CHECK" "$@"; }
 # Real input through xdotool: the viewer runs $out.txt in the background; once it has printed
 # its `layout`, the shell commands $1 run ($wid the window, $px $py the middle of pane 1), then
-# the viewer is waited for.
+# the viewer is waited for. $2: arguments before --script (a mesh).
 drive() {
     cat > "$out-drive.sh" <<EOS
 set -eu
-"$BFREE_VIEW" --timeout 90 --script "$out.txt" > "$out.log" &
+"$BFREE_VIEW" --timeout 90 ${2:-} --script "$out.txt" > "$out.log" &
 app=\$!
 until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
 wid=\$(xdotool search --sync --name bfree-view | head -1)
@@ -226,6 +226,11 @@ reimport)
     grep -q "errors=0 warnings=0" "$out-validator.txt"
     check contrast "$out-original.png" 450 100 700 400 600
     check contrast "$out.png" 450 100 700 400 600 ;;
+xdotool_fault_hover)
+    # The mouse over a flipped face of pig's fixed-qh layout: a tooltip with its id and QC.
+    script "panes 1" "stage 1 fixed-qh" "view 1 uv" "wait" "layout" "frames 80" "print" "screenshot $out.png"
+    drive 'xdotool mousemove --window $wid 650 240; sleep 0.3; xdotool mousemove --window $wid 650 241' "$src/tests/data/pig.off"
+    grep -Eq "^hover: face [0-9]+: flipped, QC .* \(fixed-qh\)" "$out.log" ;;
 xdotool_pick_run)
     # Real input: a click on the mesh picks a vertex (cut tool on), a click on Run runs stage 0.
     script "cuttool on" "wait" "layout" "waitpicks 1" "print" "wait" "reset" "print" "layout" \
