@@ -86,10 +86,12 @@ Ray Camera3D::ray(const glm::vec2& ndc, float aspect) const {
     return {glm::vec3(a), glm::normalize(glm::vec3(b - a))};
 }
 
-void Camera2D::fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill) {
-    center_ = (lo + hi) * 0.5f;
-    const float half = std::max((hi.y - lo.y) * 0.5f, (hi.x - lo.x) * 0.5f / std::max(aspect, 1e-3f));
-    half_height_ = std::max(half / std::clamp(fill, 0.1f, 1.0f), 1e-6f);
+void Camera2D::fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill, float fill_width, float shift) {
+    if (fill_width <= 0.0f) fill_width = fill;
+    const float half = std::max((hi.y - lo.y) * 0.5f / std::clamp(fill, 0.1f, 1.0f),
+                                (hi.x - lo.x) * 0.5f / std::max(aspect, 1e-3f) / std::clamp(fill_width, 0.1f, 1.0f));
+    half_height_ = std::max(half, 1e-6f);
+    center_ = (lo + hi) * 0.5f - glm::vec2(0.0f, shift * half_height_);
 }
 
 glm::vec2 Camera2D::to_world(const glm::vec2& ndc, float aspect) const {

@@ -42,8 +42,10 @@ class Camera3D {
 class Camera2D {
   public:
     // Shows the box [lo, hi] in a pane of the given aspect (width / height), filling at most
-    // `fill` of its height and width (the rest is left to overlays).
-    void fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill = 0.92f);
+    // `fill` of its height and `fill_width` of its width (the rest is left to overlays), its
+    // centre at height `shift` (NDC, -1 bottom to 1 top).
+    void fit(const glm::vec2& lo, const glm::vec2& hi, float aspect, float fill = 0.92f, float fill_width = -1.0f,
+             float shift = 0.0f);
     void pan(const glm::vec2& from, const glm::vec2& to, float aspect);
     // Zooms about the point under `at` (ndc) so it stays under the mouse.
     void zoom(float factor, const glm::vec2& at, float aspect);

@@ -439,8 +439,8 @@ void App::handle_mouse(Actions& actions) {
     if (hovered >= 0 && scroll != 0) {
         PaneState& p = view_.panes[hovered];
         const float factor = std::pow(1.15f, scroll);
-        if (p.view == PaneView::Surface3D) p.camera3d.zoom(factor);
-        else p.camera2d.zoom(factor, to_ndc(p, mouse), p.rect.w / p.rect.h);
+        if (p.view == PaneView::Surface3D) p.camera3d.zoom(factor), p.moved3d = true;
+        else p.camera2d.zoom(factor, to_ndc(p, mouse), p.rect.w / p.rect.h), p.moved_uv = true;
     }
     if (view_.cut_tool && hovered >= 0 && view_.drag_pane < 0) update_hover(view_.panes[hovered], mouse);
     view_.hovered_fault = hovered >= 0 && view_.drag_pane < 0 && view_.mark_faults ? fault_under(view_.panes[hovered], mouse) : "";
@@ -451,9 +451,9 @@ void App::handle_mouse(Actions& actions) {
     if (glm::distance(mouse, view_.drag_last) > 0.5f) {
         view_.drag_moved = true;
         const float aspect = p.rect.w / p.rect.h;
-        if (p.view == PaneView::UV) p.camera2d.pan(from, to, aspect);
-        else if (view_.drag_button == 0) p.camera3d.orbit(from, to);
-        else p.camera3d.pan(from, to);
+        if (p.view == PaneView::UV) p.camera2d.pan(from, to, aspect), p.moved_uv = true;
+        else if (view_.drag_button == 0) p.camera3d.orbit(from, to);  // a refit keeps the turn
+        else p.camera3d.pan(from, to), p.moved3d = true;
         view_.drag_last = mouse;
     }
     if (!ImGui::IsMouseDown(view_.drag_button)) {
@@ -539,6 +539,13 @@ void App::frame(Actions& actions) {
     const PanelLayout layout = panel_layout(float(win_w), float(win_h));
     layout_panes(layout.panes, view_);
     if (doc_) scene_->sync(*doc_, view_, ranges_);
+    if (const bool colorbar = view_.color != ColorMode::Checker; colorbar != colorbar_shown_) {
+        colorbar_shown_ = colorbar;  // the fit's margins depend on it (Scene::fit)
+        for (PaneState& p : view_.panes) {
+            p.fit_uv_pending |= !p.moved_uv;
+            p.fit_pending |= !p.moved3d;
+        }
+    }
     for (int i = 0; i < view_.pane_count; ++i)
         if (view_.panes[i].fit_pending || view_.panes[i].fit_uv_pending) scene_->fit(view_.panes[i], view_.color != ColorMode::Checker);
 

@@ -71,6 +71,7 @@ class App {
     // Options changed while a job had the pipeline: applied to it when it comes back, so the
     // stages before the change are kept (a rebuild had recomputed all 6).
     bool params_pending_ = false;
+    bool colorbar_shown_ = false;  // with the last frame's colour mode
     ImVector<ImWchar> font_ranges_;
     ViewState view_;
     std::unique_ptr<Document> doc_;

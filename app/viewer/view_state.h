@@ -29,6 +29,9 @@ struct PaneState {
     bool fit_pending = true;     // fit both cameras when the stage is ready (new mesh, key F)
     bool face_pending = true;    // and turn the 3D one to the mesh's broad side (new mesh only)
     bool fit_uv_pending = true;  // fit the UV camera (new results, new stage)
+    // Zoomed or panned by the user since the last fit: such a camera is not refitted when the
+    // colorbar comes or goes (a fit without it had left the colorbar over the layout's bottom).
+    bool moved3d = false, moved_uv = false;
     Rect rect;                // where it was drawn this frame
 };
 
