@@ -176,10 +176,14 @@ void draw_alert(const Rect& panes, ViewState& view) {
     ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
     ImGui::TextWrapped("%s", view.alert.c_str());
     ImGui::PopStyleColor();
-    if (ImGui::Button("OK")) view.alert.clear();
+    if (ImGui::Button("OK")) view.alert.clear(), view.alerts_unseen = 0;
     remember_widget(view, "alert_ok");
     ImGui::SameLine();
-    ImGui::TextDisabled("(also under Messages)");
+    // Three bad exports in a row had left only the last on screen, the others below the fold.
+    if (view.alerts_unseen > 0)
+        ImGui::TextDisabled("(%d earlier %s under Messages)", view.alerts_unseen, view.alerts_unseen == 1 ? "message" : "messages");
+    else
+        ImGui::TextDisabled("(also under Messages)");
     ImGui::End();
     ImGui::PopStyleVar();
     ImGui::PopStyleColor();

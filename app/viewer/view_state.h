@@ -83,6 +83,7 @@ struct ViewState {
 
     std::vector<std::string> messages;  // newest last; errors start with "error: "
     std::string alert;  // the last error or warning, shown over the panes until dismissed
+    int alerts_unseen = 0;  // errors and warnings shown there before it and not dismissed
     // Widget rectangles by name ("run", "step"), printed by the script command `layout`.
     std::vector<std::pair<std::string, Rect>> widgets;
 
