@@ -16,8 +16,11 @@ glm::vec3 on_sphere(const glm::vec2& p) {
 
 }  // namespace
 
-void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill) {
+void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill, float fill_width,
+                   float shift) {
+    if (fill_width <= 0.0f) fill_width = fill;
     target_ = center;
+    shift_ = shift;
     radius_ = std::max(glm::length(extent) * 0.5f, 1e-6f);
     // The box's half sizes along the screen's axes and its depth, as the camera now faces it:
     // a long shape seen from the side fills the pane (a sphere around the box left the femur
@@ -29,7 +32,8 @@ void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspec
         half = glm::max(half, glm::abs(rotation_ * p));
     }
     const float tan_y = std::tan(kFovY * 0.5f), tan_x = tan_y * std::max(aspect, 0.1f);
-    distance_ = std::max({half.x / tan_x, half.y / tan_y, 1e-6f}) / std::clamp(fill, 0.1f, 1.0f) + half.z;
+    distance_ = std::max({half.x / tan_x / std::clamp(fill_width, 0.1f, 1.0f), half.y / tan_y / std::clamp(fill, 0.1f, 1.0f),
+                          1e-6f}) + half.z;
 }
 
 void Camera3D::face_broad_side(const glm::vec3& extent) {
@@ -74,7 +78,8 @@ glm::mat4 Camera3D::view() const {
 
 glm::mat4 Camera3D::projection(float aspect) const {
     const float near_plane = std::max(distance_ - radius_ * 2.0f, distance_ * 0.01f);
-    return glm::perspective(kFovY, aspect, near_plane, distance_ + radius_ * 2.0f);
+    const glm::mat4 lens = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, shift_, 0.0f));
+    return lens * glm::perspective(kFovY, aspect, near_plane, distance_ + radius_ * 2.0f);
 }
 
 Ray Camera3D::ray(const glm::vec2& ndc, float aspect) const {

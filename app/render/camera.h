@@ -14,9 +14,11 @@ struct Ray {
 class Camera3D {
   public:
     // Shows the box (center, extent) whole, as the camera faces it now, in a pane of the given
-    // aspect (width / height), filling at most `fill` of its height and width (the rest is left
-    // to overlays, as Camera2D::fit).
-    void fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill = 0.92f);
+    // aspect (width / height), filling at most `fill` of its height and `fill_width` of its
+    // width (the rest is left to overlays, as Camera2D::fit), its centre at height `shift` (NDC):
+    // a lens shift, so the camera still orbits the box's centre.
+    void fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill = 0.92f, float fill_width = -1.0f,
+             float shift = 0.0f);
     // Arcball (Shoemake): rotates as if dragging a sphere from `from` to `to`.
     void orbit(const glm::vec2& from, const glm::vec2& to);
     void pan(const glm::vec2& from, const glm::vec2& to);
@@ -36,6 +38,7 @@ class Camera3D {
     glm::quat rotation_ = glm::quat(1, 0, 0, 0);
     glm::vec3 target_ = glm::vec3(0);
     float distance_ = 3.0f, radius_ = 1.0f;
+    float shift_ = 0.0f;  // NDC height of the view's centre (fit)
     static constexpr float kFovY = 0.6f;  // radians
 };
 

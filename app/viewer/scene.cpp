@@ -228,22 +228,16 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (original_generation_ < 0) return;  // no mesh yet
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
-    // Keep the mesh and the layout clear of the pane's header (top, 56 px) and of its colorbar
-    // where one is shown (bottom right, 68 px and a gap): centred, they need the larger margin on both
-    // sides (at 100 px in all the colorbar covered the layout's bottom; lion's ears went under
-    // the header in 4 panes).
-    const float margin = 2.0f * (colorbar ? 74.0f : 58.0f);
-    const float fill = pane.rect.h > 0 ? std::clamp((pane.rect.h - margin) / pane.rect.h, 0.45f, 0.92f) : 0.9f;
+    // Mesh and layout go between the header (top, 58 px) and the colorbar or the pane's edge
+    // (bottom), not centred with the larger margin on both sides: at 1024x640 the colorbar had
+    // covered the layouts' bottoms and a third of the 3D bunny.
+    const float top = 58.0f, bottom = colorbar ? 76.0f : 12.0f, h = std::max(pane.rect.h, 1.0f);
+    const float fill = std::clamp(0.96f * (h - top - bottom) / h, 0.3f, 0.92f), shift = (bottom - top) / h;
     if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
-    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill), pane.moved3d = false;
+    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill, 0.92f, shift), pane.moved3d = false;
     pane.fit_pending = pane.face_pending = false;
     if (!stage_ready_[k]) return;  // the UV fit stays pending until the stage has results
-    // The layout goes between the header (top, 58 px) and the colorbar or the pane's edge
-    // (bottom), not centred with the larger margin on both sides: at 1024x640 the colorbar had
-    // covered the layouts' bottoms.
-    const float top = 58.0f, bottom = colorbar ? 76.0f : 12.0f, h = std::max(pane.rect.h, 1.0f);
-    const float fill_uv = std::clamp(0.96f * (h - top - bottom) / h, 0.3f, 0.92f);
-    pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill_uv, 0.92f, (bottom - top) / h);
+    pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill, 0.92f, shift);
     pane.fit_uv_pending = pane.moved_uv = false;
 }
 

@@ -13,7 +13,8 @@ view() { timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' "$BFREE_VIEW" --time
 script() { printf '%s\n' "$@" > "$out.txt"; }
 check() { "$PNG_CHECK" "$@"; }
 # Real input through xdotool: the viewer runs $out.txt in the background; once it has printed
-# its `layout`, the shell commands $1 run ($wid the window, $px $py the middle of pane 1), then
+# its `layout`, the shell commands $1 run ($wid the window, $px $py the middle of pane 1 below
+# its header, where Scene::fit centres the mesh), then
 # the viewer is waited for. $2: arguments before --script (a mesh).
 drive() {
     cat > "$out-drive.sh" <<EOS
@@ -23,7 +24,7 @@ app=\$!
 until grep -q "layout run" "$out.log" 2>/dev/null; do sleep 0.2; done
 wid=\$(xdotool search --sync --name bfree-view | head -1)
 set -- \$(grep "layout pane1" "$out.log" | head -1)
-px=\$((\$3 + \$5 / 2)); py=\$((\$4 + \$6 / 2))
+px=\$((\$3 + \$5 / 2)); py=\$((\$4 + (\$6 + 46) / 2))
 $1
 wait \$app
 EOS
