@@ -90,6 +90,7 @@ bool App::create_window() {
     glfwSetWindowUserPointer(window_, this);
     // Set before ImGui installs its callbacks, which chain to these.
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { app_of(w)->on_scroll(dy); });
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) { app_of(w)->on_key(key, action); });
     glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** p) { app_of(w)->on_drop(n, p); });
     return true;
 }
@@ -468,8 +469,12 @@ void App::handle_mouse(Actions& actions) {
 
 void App::handle_keys(Actions& actions) {
     const ImGuiIO& io = ImGui::GetIO();
+    std::vector<int> taps;
+    taps.swap(key_taps_);  // this frame's, whether or not a text field takes them
     if (io.WantCaptureKeyboard) return;
-    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    auto pressed = [&](int key) {
+        return ImGui::IsKeyPressed(key, false) || std::find(taps.begin(), taps.end(), key) != taps.end();
+    };
     const bool ctrl = io.KeyCtrl;
     PaneState& active = view_.panes[view_.active_pane];
     using T = Action::Type;

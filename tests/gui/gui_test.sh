@@ -243,6 +243,12 @@ set -- \$(grep 'layout run' '$out.log' | tail -1)
 xdotool mousemove --window \$wid \$((\$3 + \$5 / 2)) \$((\$4 + \$6 / 2)); sleep 0.3; xdotool click 1"
     grep -q "picks 1 polylines" "$out.log"
     tail -6 "$out.log" | grep -q "stage circle done" ;;
+xdotool_short_tap)
+    # A tap of Q shorter than a frame switches the colour to QC: the key's press is latched until
+    # the next frame (ImGui 1.86 alone sees only keys held down at a frame).
+    script "wait" "layout" "frames 80" "print"
+    drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 q'
+    grep -q "view: color qc" "$out.log" ;;
 xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
     # shortcuts (A would switch the colour to area), and the mesh opens. Keys are held for a
