@@ -4,9 +4,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/input.h"
 #include "app/cli/table.h"
+#include "app/io/json_text.h"
 #include "app/io/report.h"
 #include "core/error.h"
-#include "app/io/json_text.h"
 
 namespace bfree::cli {
 namespace {

@@ -3,12 +3,13 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/table.h"
+#include "app/io/json_text.h"
 #include "app/io/mesh_loader.h"
 #include "app/io/report.h"
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
+#include "core/mesh/validate.h"
 #include "core/metrics/distortion.h"
-#include "app/io/json_text.h"
 
 namespace bfree::cli {
 
@@ -22,7 +23,7 @@ int cmd_metrics(int argc, char** argv) {
     for (Eigen::Index t = 0; t < file.UV.rows(); ++t)  // a NaN vt had counted as one degenerate face
         if (!file.UV.row(t).allFinite())
             throw IoError(path + ": texture coordinate " + std::to_string(t + 1) + " is NaN or infinite");
-    if (file.mesh.V.cwiseAbs().maxCoeff() > 1e150)  // as param refuses them: their areas overflow
+    if (file.mesh.V.cwiseAbs().maxCoeff() > kMaxCoordinate)  // as param refuses them: their areas overflow
         throw IoError(path + ": vertex coordinates beyond 1e150; rescale the mesh");
     const DistortionSummary s = distortion_summary(file.mesh.V, file.mesh.F, file.UV, file.FUV);
     if (s.degenerate == s.faces)

@@ -11,10 +11,10 @@
 #include "app/cli/outputs.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
+#include "app/io/json_text.h"
 #include "app/io/report.h"
 #include "core/error.h"
 #include "core/timing.h"
-#include "app/io/json_text.h"
 
 namespace bfree::cli {
 namespace {

@@ -10,10 +10,10 @@
 
 #include "app/io/checker_texture.h"
 #include "app/io/file_set.h"
+#include "app/io/json_text.h"
 #include "core/error.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
-#include "app/io/json_text.h"
 
 namespace bfree {
 

@@ -180,8 +180,8 @@ struct Collector {
         if (prim.indices >= 0) {
             // glTF indices are unsigned integers; a float accessor could hold NaN or 0.5.
             const int type = prim.indices < int(model.accessors.size()) ? model.accessors[prim.indices].componentType : -1;
-            if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && prim.indices >= 0 && type != -1)
+            if (type != -1 && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
                 throw IoError(path + ": indices accessor " + std::to_string(prim.indices) + " has component type " +
                               std::to_string(type) + "; glTF indices must be unsigned integers (5121, 5123, 5125)");
             const Eigen::MatrixXd I = read_accessor(model, prim.indices, path, "indices");

@@ -8,8 +8,8 @@
 
 #include "app/io/checker_texture.h"
 #include "app/io/file_set.h"
-#include "core/error.h"
 #include "app/io/json_text.h"
+#include "core/error.h"
 
 namespace bfree {
 

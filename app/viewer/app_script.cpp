@@ -2,9 +2,9 @@
 #include <chrono>
 #include <iostream>
 
+#include "app/io/json_text.h"
 #include "app/io/report.h"
 #include "app/viewer/app.h"
-#include "app/io/json_text.h"
 
 namespace bfree::viewer {
 namespace {

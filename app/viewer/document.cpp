@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "app/io/atomic_file.h"
+#include "app/io/json_text.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/error.h"
 #include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
 #include "app/io/report.h"
-#include "app/io/json_text.h"
 
 namespace bfree::viewer {
 namespace {

@@ -57,7 +57,7 @@ void count_vertex_defects(const Mesh& mesh, const EdgeIncidence& inc, MeshReport
     for (int i = 0; i < mesh.num_vertices(); ++i) {
         if (!referenced[i]) ++r.unreferenced_vertices;
         if (!mesh.V.row(i).allFinite()) ++r.non_finite_vertices;
-        else if (mesh.V.row(i).cwiseAbs().maxCoeff() > 1e150) ++r.huge_vertices;
+        else if (mesh.V.row(i).cwiseAbs().maxCoeff() > kMaxCoordinate) ++r.huge_vertices;
     }
     // A vertex with several fans (joined only through manifold edges) is non-manifold.
     CornerVertices fans = split_along_edges(mesh.F, mesh.num_vertices(), inc,

@@ -12,6 +12,9 @@ struct BoundaryLoopInfo {
     double length = 0.0;  // 3D length
 };
 
+// Coordinates beyond this are refused (param, metrics): face areas, their squares, overflow.
+constexpr double kMaxCoordinate = 1e150;
+
 struct MeshReport {
     int vertices = 0;  // all rows of V
     int faces = 0;
@@ -27,7 +30,7 @@ struct MeshReport {
     int duplicate_faces = 0;          // faces on the same vertex set as an earlier face
     int unreferenced_vertices = 0;
     int non_finite_vertices = 0;
-    int huge_vertices = 0;            // |coordinate| > 1e150: areas would overflow
+    int huge_vertices = 0;            // |coordinate| > kMaxCoordinate: areas would overflow
     int openmesh_rejected_faces = 0;  // faces OpenMesh's add_face refused
     std::vector<int> zero_area_face_ids, duplicate_face_ids, non_manifold_vertex_ids;
 
