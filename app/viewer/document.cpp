@@ -1,8 +1,8 @@
 #include "app/viewer/document.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
-#include <map>
 #include <sstream>
 
 #include "app/io/atomic_file.h"
@@ -28,15 +28,20 @@ std::string job_name(const Document& doc) {
 // The edges of `mesh` whose two faces give an endpoint different texture coordinates (FUV, #F by
 // 3): the seams a map made elsewhere, or an exported bfree map, was cut along.
 EdgeList uv_seam_edges(const Mesh& mesh, const RowMatrix3i& FUV) {
-    std::map<std::pair<int, int>, std::pair<int, int>> first;  // edge (lo, hi) -> its uv (lo, hi) in the first face
-    std::vector<std::array<int, 2>> seams;
+    std::vector<std::array<int, 4>> sides;  // per face edge: its vertices (low, high) and their uv indices
+    sides.reserve(size_t(mesh.num_faces()) * 3);
     for (int f = 0; f < mesh.num_faces(); ++f)
         for (int c = 0; c < 3; ++c) {
             int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3), ua = FUV(f, c), ub = FUV(f, (c + 1) % 3);
             if (a > b) std::swap(a, b), std::swap(ua, ub);
-            const auto [it, inserted] = first.try_emplace({a, b}, ua, ub);
-            if (!inserted && it->second != std::make_pair(ua, ub)) seams.push_back({a, b});
+            sides.push_back({a, b, ua, ub});
         }
+    std::sort(sides.begin(), sides.end());  // an edge's two sides next to each other
+    std::vector<std::array<int, 2>> seams;
+    for (size_t k = 1; k < sides.size(); ++k)
+        if (sides[k][0] == sides[k - 1][0] && sides[k][1] == sides[k - 1][1] &&
+            (sides[k][2] != sides[k - 1][2] || sides[k][3] != sides[k - 1][3]))
+            seams.push_back({sides[k][0], sides[k][1]});
     EdgeList edges(Eigen::Index(seams.size()), 2);
     for (size_t k = 0; k < seams.size(); ++k) edges.row(Eigen::Index(k)) << seams[k][0], seams[k][1];
     return edges;
