@@ -1,6 +1,7 @@
 #include "core/repair/boundary_contact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -41,6 +42,7 @@ double contact(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::
 
 struct Box {
     Eigen::Vector2d lo, hi;
+    bool overlaps(const Box& o) const { return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all(); }
 };
 
 Box swept(std::initializer_list<Eigen::Vector2d> points) {
@@ -49,80 +51,86 @@ Box swept(std::initializer_list<Eigen::Vector2d> points) {
     return b;
 }
 
+// Uniform grid over boxes (the broad phase), cells `cell` wide; a box over kMaxCells cells (a
+// long step) is kept in a list that every query visits instead.
+class BoxGrid {
+  public:
+    BoxGrid(const std::vector<Box>& boxes, double cell) : seen_(boxes.size(), -1) {
+        all_ = boxes.front();
+        for (const Box& b : boxes) all_.lo = all_.lo.cwiseMin(b.lo), all_.hi = all_.hi.cwiseMax(b.hi);
+        for (int d = 0; d < 2; ++d) {
+            n_[d] = std::clamp(int((all_.hi[d] - all_.lo[d]) / cell) + 1, 1, 4096);
+            size_[d] = (all_.hi[d] - all_.lo[d]) / n_[d] + 1e-300;
+        }
+        for (int k = 0; k < int(boxes.size()); ++k)
+            if (!each_cell(boxes[k], [&](std::int64_t c) { entries_.push_back({c, k}); })) large_.push_back(k);
+        std::sort(entries_.begin(), entries_.end());
+    }
+
+    // Calls f(k) once for each box k that may overlap `query` (tag: a new number per query).
+    template <class F>
+    void visit(const Box& query, int tag, F f) {
+        for (int k : large_) f(k);
+        auto cell = [&](std::int64_t c) {
+            auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(c, -1));
+            for (; it != entries_.end() && it->first == c; ++it)
+                if (seen_[size_t(it->second)] != tag) seen_[size_t(it->second)] = tag, f(it->second);
+        };
+        if (!each_cell(query, cell))
+            for (int k = 0; k < int(seen_.size()); ++k) f(k);
+    }
+
+  private:
+    // f(cell) for the cells `b` covers; false (and no call) where they are over kMaxCells.
+    template <class F>
+    bool each_cell(const Box& b, F f) const {
+        constexpr std::int64_t kMaxCells = 256;
+        int lo[2], hi[2];
+        for (int d = 0; d < 2; ++d) {
+            lo[d] = std::clamp(int((b.lo[d] - all_.lo[d]) / size_[d]), 0, n_[d] - 1);
+            hi[d] = std::clamp(int((b.hi[d] - all_.lo[d]) / size_[d]), 0, n_[d] - 1);
+        }
+        if (std::int64_t(hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) > kMaxCells) return false;
+        for (int x = lo[0]; x <= hi[0]; ++x)
+            for (int y = lo[1]; y <= hi[1]; ++y) f(std::int64_t(x) * n_[1] + y);
+        return true;
+    }
+
+    Box all_;
+    int n_[2];
+    double size_[2];
+    std::vector<std::pair<std::int64_t, int>> entries_;  // (cell, box)
+    std::vector<int> large_;
+    std::vector<int> seen_;  // per box, the last query's tag that visited it
+};
+
 }  // namespace
 
 double boundary_contact_step(const std::vector<std::vector<int>>& loops, const RowMatrix2d& X, const RowMatrix2d& D) {
-    struct Edge {
-        int a, b;
-        Box box;
-    };
-    std::vector<Edge> edges;
-    std::vector<int> vertices;
-    double length = 0.0;
-    auto moves = [&](int v) { return D(v, 0) != 0.0 || D(v, 1) != 0.0; };
     auto at = [&](int v) -> Eigen::Vector2d { return X.row(v).transpose(); };
     auto to = [&](int v) -> Eigen::Vector2d { return (X.row(v) + D.row(v)).transpose(); };
+    auto moves = [&](int v) { return D(v, 0) != 0.0 || D(v, 1) != 0.0; };
+    std::vector<std::array<int, 2>> edges;  // loop[k] -> loop[k + 1]; loop[k] is each loop vertex once
+    std::vector<Box> boxes;                 // each edge's, swept along the step
+    double length = 0.0;
     for (const std::vector<int>& loop : loops)
         for (size_t k = 0; k < loop.size(); ++k) {
             const int a = loop[k], b = loop[(k + 1) % loop.size()];
-            edges.push_back({a, b, swept({at(a), at(b), to(a), to(b)})});
-            vertices.push_back(a);
+            edges.push_back({a, b});
+            boxes.push_back(swept({at(a), at(b), to(a), to(b)}));
             length += (at(b) - at(a)).norm();
         }
     if (edges.size() < 3) return 1.0;
-    // Uniform grid over the swept boxes, cells one mean edge long; a box over kMaxCells cells
-    // (a long step) is tested against everything instead.
-    constexpr std::int64_t kMaxCells = 256;
-    Box all = edges[0].box;
-    for (const Edge& e : edges) all.lo = all.lo.cwiseMin(e.box.lo), all.hi = all.hi.cwiseMax(e.box.hi);
-    const double cell = std::max(length / double(edges.size()), 1e-300);
-    const int nx = std::clamp(int((all.hi.x() - all.lo.x()) / cell) + 1, 1, 4096);
-    const int ny = std::clamp(int((all.hi.y() - all.lo.y()) / cell) + 1, 1, 4096);
-    const double cx = (all.hi.x() - all.lo.x()) / nx + 1e-300, cy = (all.hi.y() - all.lo.y()) / ny + 1e-300;
-    auto range = [&](const Box& b, int& x0, int& x1, int& y0, int& y1) {
-        x0 = std::clamp(int((b.lo.x() - all.lo.x()) / cx), 0, nx - 1), x1 = std::clamp(int((b.hi.x() - all.lo.x()) / cx), 0, nx - 1);
-        y0 = std::clamp(int((b.lo.y() - all.lo.y()) / cy), 0, ny - 1), y1 = std::clamp(int((b.hi.y() - all.lo.y()) / cy), 0, ny - 1);
-        return std::int64_t(x1 - x0 + 1) * (y1 - y0 + 1) <= kMaxCells;
-    };
-    std::vector<std::pair<std::int64_t, int>> entries;  // (cell, edge)
-    std::vector<int> large;                             // edges tested against every vertex
-    for (int k = 0; k < int(edges.size()); ++k) {
-        int x0, x1, y0, y1;
-        if (!range(edges[k].box, x0, x1, y0, y1)) {
-            large.push_back(k);
-            continue;
-        }
-        for (int x = x0; x <= x1; ++x)
-            for (int y = y0; y <= y1; ++y) entries.push_back({std::int64_t(x) * ny + y, k});
-    }
-    std::sort(entries.begin(), entries.end());
+    BoxGrid grid(boxes, std::max(length / double(edges.size()), 1e-300));  // cells one mean edge long
     double t = 1.0;
-    auto test = [&](int v, int k) {
-        const Edge& e = edges[k];
-        if (v == e.a || v == e.b || !(moves(v) || moves(e.a) || moves(e.b))) return;
-        const Box& b = e.box;
-        const Eigen::Vector2d p = at(v), q = to(v);
-        if (std::max(p.x(), q.x()) < b.lo.x() || std::min(p.x(), q.x()) > b.hi.x() ||
-            std::max(p.y(), q.y()) < b.lo.y() || std::min(p.y(), q.y()) > b.hi.y())
-            return;
-        t = std::min(t, contact(at(e.a), at(e.b), p, D.row(e.a).transpose(), D.row(e.b).transpose(), D.row(v).transpose()));
-    };
-    std::vector<int> seen(edges.size(), -1);  // the last vertex each edge was tested against
-    for (int v : vertices) {
-        int x0, x1, y0, y1;
-        const Box b = swept({at(v), to(v)});
-        if (!range(b, x0, x1, y0, y1)) {
-            for (int k = 0; k < int(edges.size()); ++k) test(v, k);
-            continue;
-        }
-        for (int k : large) test(v, k);
-        for (int x = x0; x <= x1; ++x)
-            for (int y = y0; y <= y1; ++y) {
-                const std::int64_t c = std::int64_t(x) * ny + y;
-                auto it = std::lower_bound(entries.begin(), entries.end(), std::make_pair(c, -1));
-                for (; it != entries.end() && it->first == c; ++it)
-                    if (seen[it->second] != v) seen[it->second] = v, test(v, it->second);
-            }
+    for (int i = 0; i < int(edges.size()); ++i) {
+        const int v = edges[i][0];
+        const Box path = swept({at(v), to(v)});
+        grid.visit(path, i, [&](int k) {
+            const auto [a, b] = edges[k];
+            if (v == a || v == b || !(moves(v) || moves(a) || moves(b)) || !path.overlaps(boxes[k])) return;
+            t = std::min(t, contact(at(a), at(b), at(v), D.row(a).transpose(), D.row(b).transpose(), D.row(v).transpose()));
+        });
     }
     return t;
 }
