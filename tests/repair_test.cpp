@@ -758,6 +758,29 @@ TEST(BoundaryContact, FirstVertexEdgeContactBoundsTheStep) {
     EXPECT_NEAR(boundary_contact_step(loops, X, D), 0.25, 1e-12);
 }
 
+// On a wiggly 200-gon whose vertices move at random: no crossing before the bound, and the grid's
+// answer is the one its long-step path (every box over its cell limit, tested against all) gives.
+TEST(BoundaryContact, GridAgreesWithTheSearchOverEveryEdge) {
+    const int n = 200;
+    std::vector<std::vector<int>> loops(1);
+    std::vector<std::vector<int>> faces(1, std::vector<int>(n, 0));
+    RowMatrix2d X(n, 2), D = RowMatrix2d::Zero(n, 2);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> noise(-1.0, 1.0);
+    for (int k = 0; k < n; ++k) {
+        const double a = 2.0 * M_PI * k / n, r = 1.0 + 0.05 * std::sin(17.0 * a);
+        X.row(k) << r * std::cos(a), r * std::sin(a);
+        loops[0].push_back(k);
+        if (k % 3 == 0) D.row(k) << 0.2 * noise(random), 0.2 * noise(random);
+    }
+    const double t = boundary_contact_step(loops, X, D);
+    ASSERT_GT(t, 0.0);
+    ASSERT_LT(t, 1.0);  // such steps do make the loop touch itself
+    for (double s = 0.05; s < 1.0; s += 0.05)
+        EXPECT_TRUE(boundary_self_intersections(loops, faces, RowMatrix2d(X + s * t * D)).empty()) << s;
+    EXPECT_NEAR(boundary_contact_step(loops, X, RowMatrix2d(1e3 * D)), t / 1e3, 1e-12);
+}
+
 TEST(Scaffold, ExteriorTriangulationTilesTheSquareMinusTheChart) {
     const int m = 10;
     RowMatrix2d X(m, 2);
