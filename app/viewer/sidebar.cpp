@@ -29,10 +29,14 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     } else {
         ImGui::TextDisabled("no mesh loaded");
     }
-    if (ImGui::Button("Open... (Ctrl+O)")) view.show_open = true;
+    if (ImGui::Button("Open (Ctrl+O)")) view.show_open = true;
     ImGui::SameLine();
     if (ImGui::Button("Screenshot (F12)"))
         actions.push_back(make_action(Action::Type::Screenshot, view.screenshot_pane, view.screenshot_path));
+    ImGui::SameLine();
+    // The Export section is below the fold at 1280x800: this opens it and scrolls to it.
+    if (ImGui::Button("Export...")) view.show_export = true;
+    remember_widget(view, "export_open");
     ImGui::SetNextItemWidth(190);
     ImGui::InputText("##shot", &view.screenshot_path);
     ImGui::SameLine();
@@ -341,6 +345,7 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     if (!why.empty()) ImGui::BeginDisabled();
     if (ImGui::Button("Export (.glb .gltf .obj)"))
         actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
+    remember_widget(view, "export");
     if (!why.empty()) {
         ImGui::EndDisabled();
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -368,7 +373,12 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
     if (ImGui::CollapsingHeader("Cut", ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
-    if (ImGui::CollapsingHeader("Export")) export_section(ctx, view, actions);
+    if (view.show_export) ImGui::SetNextItemOpen(true);
+    if (ImGui::CollapsingHeader("Export")) {
+        if (view.show_export) ImGui::SetScrollHereY(0.0f);
+        view.show_export = false;
+        export_section(ctx, view, actions);
+    }
     if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) log_section(view);
     ImGui::TextDisabled("H or F1: help and shortcuts");
     ImGui::End();

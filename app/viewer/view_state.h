@@ -53,6 +53,7 @@ struct ViewState {
     int plot_request = -1;        // a statistics tab to bring forward once (script `plot`): 0 histogram, 1 area, 2 angle
     bool mark_faults = true;      // outline (UV) and dot (specks) on flipped, degenerate, crossing faces
     std::string hovered_fault;    // the fault under the mouse in a UV pane, as its tooltip says
+    bool show_export = false;     // open the sidebar's Export section and scroll to it (next frame)
     bool lock_range = true;       // one colormap range for every pane
     bool manual_range = false;
     ValueRange manual;            // when manual_range

@@ -249,6 +249,16 @@ xdotool_short_tap)
     script "wait" "layout" "frames 80" "print"
     drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 q'
     grep -q "view: color qc" "$out.log" ;;
+xdotool_export_button)
+    # The sidebar's Export section is below the fold at 1280x800; Export... opens it and brings
+    # its Export button into the window.
+    script "wait" "layout" "frames 40" "layout"
+    drive 'set -- $(grep "layout export_open" "'"$out.log"'" | head -1)
+xdotool mousemove --window $wid $(($3 + $5 / 2)) $(($4 + $6 / 2)); sleep 0.3
+xdotool mousedown 1; sleep 0.3; xdotool mouseup 1'
+    test "$(grep -c "^layout export " "$out.log")" -eq 1
+    set -- $(grep "^layout export " "$out.log")  # layout NAME X Y W H
+    test "$4" -ge 0 && test "$(($4 + $6))" -le 800 ;;
 xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
     # shortcuts (A would switch the colour to area), and the mesh opens. Keys are held for a
