@@ -145,7 +145,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
-        ImGui::TextDisabled("no mesh: Open... (Ctrl+O) or drop a mesh file on the window");
+        ImGui::TextDisabled("no mesh: Open (Ctrl+O) or drop a mesh file on the window");
     }
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
