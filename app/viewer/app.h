@@ -2,6 +2,7 @@
 // The viewer application: window, frame loop, input, actions, headless scripts.
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,13 @@ class App {
     bool script_running() const { return script_pos_ < script_.size(); }
     void script_step(Actions& actions);
     bool run_command(const ScriptCommand& cmd, Actions& actions);
+    std::optional<bool> output_command(const ScriptCommand& cmd);
+    std::optional<bool> wait_command(const ScriptCommand& cmd);
+    std::optional<bool> document_command(const ScriptCommand& cmd, Actions& actions);
+    std::optional<bool> view_command(const ScriptCommand& cmd);
+    Action set_command(const ScriptCommand& cmd) const;
     void print_state() const;
+    void print_layout() const;
 
     ViewerOptions options_;
     GLFWwindow* window_ = nullptr;

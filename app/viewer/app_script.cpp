@@ -1,6 +1,7 @@
 // The headless half of App: script commands (script.h lists them).
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 #include "app/io/json_text.h"
 #include "app/io/report.h"
@@ -99,63 +100,80 @@ void App::script_step(Actions& actions) {
     settle_frames_ = cmd.words[0] == "waitrunning" || next_waits ? 0 : kSettleFrames;
 }
 
-// Returns false while the command waits (it runs again next frame).
+// Returns false while the command waits (it runs again next frame). Each group of commands
+// answers nullopt for a word that is not its own.
 bool App::run_command(const ScriptCommand& c, Actions& actions) {
-    using T = Action::Type;
+    std::optional<bool> done = output_command(c);
+    if (!done) done = wait_command(c);
+    if (!done) done = document_command(c, actions);
+    if (!done) done = view_command(c);
+    if (done) return *done;
+    if (c.words[0] != "set") throw std::invalid_argument("unknown command");
+    actions.push_back(set_command(c));
+    return true;
+}
+
+// Frames, screenshots and printed state.
+std::optional<bool> App::output_command(const ScriptCommand& c) {
     const std::string& w = c.words[0];
-    const bool idle = !runner_.busy();
-    if (w == "wait") return idle;
     if (w == "frames") {
         timed_frames_ = number(c, 1);
-        return true;
-    }
-    if (w == "spin") {
+    } else if (w == "spin") {
         // spin PANE|all N: orbit 2 degrees per frame for N timed frames (frame timings while moving)
         spin_pane_ = c.words.at(1) == "all" ? kSpinAll : pane_index(c, view_.pane_count);
         timed_frames_ = number(c, 2);
-        return true;
-    }
-    if (w == "screenshot") {
-        if (!idle) return false;
+    } else if (w == "screenshot") {
+        if (runner_.busy()) return false;
         if (c.words.size() < 2) throw std::invalid_argument("screenshot FILE [PANE]");
         const int pane = c.words.size() > 2 ? pane_index({c.line, {w, c.words[2]}}, view_.pane_count) : -1;
         screenshots_.push_back({c.words[1], pane});
-        return true;
-    }
-    if (w == "screenshot-now") {
+    } else if (w == "screenshot-now") {
         // Without waiting for the pipeline: shows the progress bar and the UI while it runs.
         screenshots_.push_back({c.words.at(1), -1});
-        return true;
-    }
-    if (w == "print") {
+    } else if (w == "print") {
         print_state();
-        return true;
+    } else if (w == "layout") {
+        print_layout();
+    } else {
+        return std::nullopt;
     }
-    if (w == "layout") {
-        for (int i = 0; i < view_.pane_count; ++i) {
-            const Rect& r = view_.panes[i].rect;
-            std::cout << "layout pane" << i + 1 << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " "
-                      << int(r.h) << "\n";
-        }
-        for (const auto& [name, r] : view_.widgets)
-            std::cout << "layout " << name << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " " << int(r.h)
-                      << "\n";
-        std::cout << std::flush;
-        return true;
+    return true;
+}
+
+void App::print_layout() const {
+    for (int i = 0; i < view_.pane_count; ++i) {
+        const Rect& r = view_.panes[i].rect;
+        std::cout << "layout pane" << i + 1 << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " " << int(r.h)
+                  << "\n";
     }
+    for (const auto& [name, r] : view_.widgets)
+        std::cout << "layout " << name << " " << int(r.x) << " " << int(r.y) << " " << int(r.w) << " " << int(r.h)
+                  << "\n";
+    std::cout << std::flush;
+}
+
+// wait, waitpicks N, waitrunning STAGE, waitdone STAGE: true once their condition holds (the
+// last three also after kWaitLimit).
+std::optional<bool> App::wait_command(const ScriptCommand& c) {
+    const std::string& w = c.words[0];
+    const bool idle = !runner_.busy();
+    if (w == "wait") return idle;
     const bool waited_enough = wait_frames_ > 0 && std::chrono::steady_clock::now() - wait_start_ > kWaitLimit;
     if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || waited_enough;
-    if (w == "waitrunning") {  // until the job is at STAGE (or done with it), for edits during a run
-        const auto s = stage_from_name(c.words.at(1));
-        if (!s) throw std::invalid_argument("unknown stage");
-        return (!idle && runner_.running_stage() == int(*s)) ||
-               (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || waited_enough;
-    }
-    if (w == "waitdone") {
-        const auto s = stage_from_name(c.words.at(1));
-        if (!s) throw std::invalid_argument("unknown stage");
-        return (idle && doc_ && doc_->records[int(*s)].state == StageState::Done) || waited_enough;
-    }
+    if (w != "waitrunning" && w != "waitdone") return std::nullopt;
+    const auto s = stage_from_name(c.words.at(1));
+    if (!s) throw std::invalid_argument("unknown stage");
+    const bool done = idle && doc_ && doc_->records[int(*s)].state == StageState::Done;
+    // waitrunning: until the job is at STAGE (or done with it), for edits during a run
+    const bool running = w == "waitrunning" && !idle && runner_.running_stage() == int(*s);
+    return running || done || waited_enough;
+}
+
+// The cut, the pipeline and files: mostly actions, as the sidebar's buttons make them.
+std::optional<bool> App::document_command(const ScriptCommand& c, Actions& actions) {
+    using T = Action::Type;
+    const std::string& w = c.words[0];
+    const bool idle = !runner_.busy();
     if (w == "pick")
         for (size_t i = 1; i < c.words.size(); ++i) actions.push_back(make_action(T::PickVertex, number(c, i)));
     else if (w == "preview") {
@@ -173,15 +191,11 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         // `auto` (or 0): landmarks chosen from the shape; the sidebar's slider shows what the cut used.
         view_.auto_cut_landmarks = c.words.size() > 1 && c.words[1] == "auto" ? 0 : number(c, 1);
         actions.push_back(make_action(T::AutoCut, view_.auto_cut_landmarks));
-    }
-    else if (w == "run" || w == "step") {
+    } else if (w == "run" || w == "step" || w == "reset") {
         if (!idle) return false;
-        actions.push_back(make_action(w == "run" ? T::Run : T::Step));
+        actions.push_back(make_action(w == "run" ? T::Run : w == "step" ? T::Step : T::Reset));
     } else if (w == "cancel") actions.push_back(make_action(T::Cancel));
-    else if (w == "reset") {
-        if (!idle) return false;
-        actions.push_back(make_action(T::Reset));
-    } else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
+    else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
     else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
     else if (w == "savecut") actions.push_back(make_action(T::SaveCut, -1, c.words.at(1)));
     else if (w == "export") {
@@ -196,7 +210,14 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         for (size_t i = 1; i < c.words.size(); ++i) paths.push_back(c.words[i].c_str());
         on_drop(int(paths.size()), paths.data());
     } else if (w == "fit") actions.push_back(make_action(T::FitAll));
-    else if (w == "panes") {
+    else return std::nullopt;
+    return true;
+}
+
+// Panes, cameras and display options: the view state directly.
+std::optional<bool> App::view_command(const ScriptCommand& c) {
+    const std::string& w = c.words[0];
+    if (w == "panes") {
         const int n = number(c, 1);
         if (n != 1 && n != 2 && n != 4) throw std::invalid_argument("panes 1|2|4");
         set_pane_count(view_, n);
@@ -211,21 +232,11 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
         view_.panes[p].view = c.words.at(2) == "uv" ? PaneView::UV : PaneView::Surface3D;
         view_.panes[p].fit_uv_pending = true;
     } else if (w == "color") {
-        const std::string& m = c.words.at(1);
-        if (m == "checker") view_.color = ColorMode::Checker;
-        else if (m == "qc") view_.color = ColorMode::QC;
-        else if (m == "area") view_.color = ColorMode::Area;
-        else if (m == "angle") view_.color = ColorMode::Angle;
-        else throw std::invalid_argument("color checker|qc|area|angle");
+        view_.color = ColorMode(one_of("color", c.words.at(1), {"checker", "qc", "area", "angle"}));
+    } else if (w == "plot") {
+        view_.plot_request = one_of("plot", c.words.at(1), {"histogram", "area", "angle"});
     } else if (w == "wireframe") view_.wireframe = on_off(c);
     else if (w == "marks") view_.mark_faults = on_off(c);
-    else if (w == "plot") {
-        const std::string& m = c.words.at(1);
-        if (m == "histogram") view_.plot_request = 0;
-        else if (m == "area") view_.plot_request = 1;
-        else if (m == "angle") view_.plot_request = 2;
-        else throw std::invalid_argument("plot histogram|area|angle");
-    }
     else if (w == "flat") view_.flat_shading = on_off(c);
     else if (w == "lock") view_.lock_range = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);
@@ -234,8 +245,7 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     else if (w == "openui") {
         view_.show_open = true;
         if (c.words.size() > 1) view_.open_path = c.words[1];
-    }
-    else if (w == "cells") view_.checker_cells = float(number(c, 1));
+    } else if (w == "cells") view_.checker_cells = float(number(c, 1));
     else if (w == "style") view_.checker_style = c.words.at(1) == "grid" ? 1 : 0;
     else if (w == "orbit") {
         const int p = pane_index(c, view_.pane_count);
@@ -243,36 +253,39 @@ bool App::run_command(const ScriptCommand& c, Actions& actions) {
     } else if (w == "zoom") {
         const int p = pane_index(c, view_.pane_count);
         view_.panes[p].camera3d.zoom(std::stof(c.words.at(2)));
-    } else if (w == "set") {
-        if (!doc_) throw std::invalid_argument("no mesh");
-        PipelineParams p = doc_->params;
-        const std::string& key = c.words.at(1);
-        const std::string& v = c.words.at(2);
-        const std::vector<std::string> off_on{"off", "on"};
-        if (key == "holes") p.holes = Holes(one_of("set " + key, v, {"natural", "fill"}));
-        else if (key == "weights") p.weights = Weights(one_of("set " + key, v, {"cotan", "mean-value"}));
-        else if (key == "tensor") p.tensor = Tensor(one_of("set " + key, v, {"inverse", "literal"}));
-        else if (key == "fixed-qh") p.fixed_qh = one_of("set " + key, v, off_on);
-        else if (key == "spacing") p.spacing = Spacing(one_of("set " + key, v, {"arc-length", "uniform", "sqrt-length"}));
-        else if (key == "refine") p.refine_iterations = integer(v);
-        else if (key == "refine-from")
-            p.refine_from = one_of("set " + key, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
-        else if (key == "repair") p.repair = one_of("set " + key, v, off_on);
-        else if (key == "repair-polish") p.repair_polish = one_of("set " + key, v, off_on);
-        else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of("set " + key, v, {"settled", "input"}));
-        else if (key == "repair-from") {
-            const int k = one_of("set " + key, v, {"auto", "circle", "free-conformal", "free-qh", "fixed-qh", "refined"});
-            p.repair_from = k == 0 ? std::nullopt : std::optional<Stage>(Stage(k - 1));
-        }
-        else
-            throw std::invalid_argument(
-                "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-from|repair-polish|"
-                "repair-whole-chart VALUE");
-        Action a = make_action(T::SetParams);
-        a.params = p;
-        actions.push_back(a);
-    } else throw std::invalid_argument("unknown command");
+    } else return std::nullopt;
     return true;
+}
+
+// set KEY VALUE: the document's pipeline options with one changed, as a SetParams action.
+Action App::set_command(const ScriptCommand& c) const {
+    if (!doc_) throw std::invalid_argument("no mesh");
+    PipelineParams p = doc_->params;
+    const std::string& key = c.words.at(1);
+    const std::string& v = c.words.at(2);
+    const std::string what = "set " + key;
+    const std::vector<std::string> off_on{"off", "on"};
+    if (key == "holes") p.holes = Holes(one_of(what, v, {"natural", "fill"}));
+    else if (key == "weights") p.weights = Weights(one_of(what, v, {"cotan", "mean-value"}));
+    else if (key == "tensor") p.tensor = Tensor(one_of(what, v, {"inverse", "literal"}));
+    else if (key == "fixed-qh") p.fixed_qh = one_of(what, v, off_on);
+    else if (key == "spacing") p.spacing = Spacing(one_of(what, v, {"arc-length", "uniform", "sqrt-length"}));
+    else if (key == "refine") p.refine_iterations = integer(v);
+    else if (key == "refine-from")
+        p.refine_from = one_of(what, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
+    else if (key == "repair") p.repair = one_of(what, v, off_on);
+    else if (key == "repair-polish") p.repair_polish = one_of(what, v, off_on);
+    else if (key == "repair-whole-chart") p.repair_whole_chart = WholeChartGoal(one_of(what, v, {"settled", "input"}));
+    else if (key == "repair-from") {
+        const int k = one_of(what, v, {"auto", "circle", "free-conformal", "free-qh", "fixed-qh", "refined"});
+        p.repair_from = k == 0 ? std::nullopt : std::optional<Stage>(Stage(k - 1));
+    } else
+        throw std::invalid_argument(
+            "set holes|weights|tensor|fixed-qh|spacing|refine|refine-from|repair|repair-from|repair-polish|"
+            "repair-whole-chart VALUE");
+    Action a = make_action(Action::Type::SetParams);
+    a.params = p;
+    return a;
 }
 
 }  // namespace bfree::viewer

@@ -338,22 +338,21 @@ struct PlyBody {
     }
 };
 
-MeshFile parse_ply(std::string_view text) {
+// The header's elements; body gets the format and the data after end_header.
+std::vector<PlyElement> parse_ply_header(std::string_view text, PlyBody& body) {
     LineReader reader{text};
     Tokens tok;
     std::string_view line;
     if (!reader.next(line) || line.substr(0, 3) != "ply") fail("missing 'ply' magic", 1);
-    PlyBody body;
     std::vector<PlyElement> elements;
     bool has_format = false, ended = false;
-    while (reader.next(line)) {
+    while (!ended && reader.next(line)) {
         tok.split(line);
         if (tok.items.empty()) continue;
         const long ln = reader.number;
         const std::string_view key = tok.items[0];
         if (key == "end_header") {
             ended = true;
-            break;
         } else if (key == "format" && tok.items.size() >= 2) {
             has_format = true;
             body.ascii = tok.items[1] == "ascii";
@@ -378,46 +377,57 @@ MeshFile parse_ply(std::string_view text) {
     if (!has_format) fail("PLY header has no format line");
     if (!ended) fail("PLY header has no end_header");
     body.data = text.substr(std::min(reader.pos, text.size()));
+    return elements;
+}
 
+// One element's records: vertices' x, y, z into verts, faces' vertex_indices into faces (nv:
+// the header's vertex count, as the face element may come first); other data is read past.
+void read_ply_element(const PlyElement& el, long nv, PlyBody& body, std::vector<std::array<double, 3>>& verts,
+                      FaceBuilder& faces) {
+    const bool is_vertex = el.name == "vertex", is_face = el.name == "face";
+    int xyz[3] = {-1, -1, -1};
+    for (size_t k = 0; k < el.props.size(); ++k)
+        for (int c = 0; c < 3; ++c)
+            if (el.props[k].name == std::string(1, char('x' + c))) xyz[c] = int(k);
+    if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) fail("vertex element lacks x, y or z");
+    std::vector<long> poly;
+    for (long i = 0; i < el.count; ++i) {
+        std::array<double, 3> p{0, 0, 0};
+        bool got_face = false;
+        for (size_t k = 0; k < el.props.size(); ++k) {
+            const PlyProperty& pr = el.props[k];
+            if (!pr.is_list) {
+                const double v = body.read(pr.type);
+                for (int c = 0; c < 3; ++c)
+                    if (int(k) == xyz[c]) p[c] = v;
+                continue;
+            }
+            const long n = long(body.read(pr.count_type));
+            if (n < 0 || n > 1000000) fail("implausible list length " + std::to_string(n));
+            const bool indices = is_face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+            if (indices) poly.clear();
+            for (long j = 0; j < n; ++j) {
+                const double v = body.read(pr.type);
+                if (indices) poly.push_back(long(v));
+            }
+            got_face = got_face || indices;
+        }
+        if (is_vertex) verts.push_back(p);
+        if (got_face) faces.add(poly, {}, nv, 0);
+    }
+}
+
+MeshFile parse_ply(std::string_view text) {
+    PlyBody body;
+    const std::vector<PlyElement> elements = parse_ply_header(text, body);
     std::vector<std::array<double, 3>> verts;
     FaceBuilder faces;
-    long nv = 0;  // the header's: the face element may come first
+    long nv = 0;
     for (const PlyElement& el : elements)
         if (el.name == "vertex") nv = el.count;
-    std::vector<long> poly;
-    for (const PlyElement& el : elements) {
-        if (el.props.empty()) continue;  // no data at all, whatever its count (1e12 had looped for ever)
-        const bool is_vertex = el.name == "vertex", is_face = el.name == "face";
-        int xyz[3] = {-1, -1, -1};
-        for (size_t k = 0; k < el.props.size(); ++k)
-            for (int c = 0; c < 3; ++c)
-                if (el.props[k].name == std::string(1, char('x' + c))) xyz[c] = int(k);
-        if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) fail("vertex element lacks x, y or z");
-        for (long i = 0; i < el.count; ++i) {
-            std::array<double, 3> p{0, 0, 0};
-            bool got_face = false;
-            for (size_t k = 0; k < el.props.size(); ++k) {
-                const PlyProperty& pr = el.props[k];
-                if (pr.is_list) {
-                    long n = long(body.read(pr.count_type));
-                    if (n < 0 || n > 1000000) fail("implausible list length " + std::to_string(n));
-                    const bool indices = is_face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
-                    if (indices) poly.clear();
-                    for (long j = 0; j < n; ++j) {
-                        double v = body.read(pr.type);
-                        if (indices) poly.push_back(long(v));
-                    }
-                    if (indices) got_face = true;
-                } else {
-                    double v = body.read(pr.type);
-                    for (int c = 0; c < 3; ++c)
-                        if (int(k) == xyz[c]) p[c] = v;
-                }
-            }
-            if (is_vertex) verts.push_back(p);
-            if (got_face) faces.add(poly, {}, nv, 0);
-        }
-    }
+    for (const PlyElement& el : elements)
+        if (!el.props.empty())  // no data at all, whatever its count (1e12 had looped for ever)
+            read_ply_element(el, nv, body, verts, faces);
     MeshFile out;
     finish(out, verts, faces);
     return out;

@@ -171,22 +171,14 @@ bool kept_the_rest(const StageResult& repaired) {
     return within_bar(after, before);
 }
 
-StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
-    const auto t0 = std::chrono::steady_clock::now();
-    StageResult r;
-    r.solve.method = "none";
-    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
-    r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV), &r.metrics);
-    r.UV = UV;
-    if (fault_count(r.diagnostics) == 0) {
-        r.values = {{"faults_before", 0}, {"faults_after", 0}};
-        r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
-        r.seconds = seconds_since(t0);
-        return r;
-    }
-    // Work counter-clockwise: mirror a clockwise map and mirror the result back. Counting
-    // faces tells the map's orientation even where a fold covers more area than the rest.
-    Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, r.diagnostics, {}, {}, 0.0};
+namespace {
+
+// The input and the checks every part shares (setup.h). Work counter-clockwise: mirror a
+// clockwise map and mirror the result back. Counting faces tells the map's orientation even
+// where a fold covers more area than the rest.
+Setup make_setup(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params, const FaceDistortion& fd,
+                 const StageDiagnostics& input) {
+    Setup in{mesh, params, find_boundary(mesh), {}, orientation_by_count(mesh, UV), UV, input, {}, {}, 0.0};
     in.loop_of = loop_of_vertices(in.boundary, mesh.num_vertices());
     in.X0.col(0) *= in.sign;
     in.sliver.assign(mesh.num_faces(), 0);
@@ -197,41 +189,32 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     const DistortionSummary kept = summary_on(fd, in.kept);
     in.kept_area = kept.area_log_abs_mean;
     in.kept_qc = kept.qc_mean;
-    // Every valid face aims for its own shape; when the input has flips, a second attempt lets
-    // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
-    Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                           std::chrono::duration<double>(params.max_seconds)));
-    // Without slivers the second attempt is the first one again.
-    const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size()) &&
-                       std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
-    std::string log;
-    WholeChartBeside beside(in, permission);
-    Attempt best = race_attempts(in, flips, permission, params.scaf_iterations > 0 ? &beside : nullptr, log);
-    // A whole-chart solve started beside the rounds counts even past the deadline: it stopped
-    // there with a valid map (SCAF's steps keep it injective).
-    if (best.faults > 0 && params.scaf_iterations > 0 && (beside.started() || !permission.past_deadline())) {
-        const std::atomic<int> both{2};
-        const WholeChart w = beside.started() ? beside.get() : whole_chart(in, [&] { return permission.keep_going(); }, both);
-        if (permission.cancelled()) throw CancelledError("repaired: cancelled");
-        take_whole_chart(in, w, best, log);
+    return in;
+}
+
+// POLISH (repair.h) of a valid round's map, kept where it keeps the other faces within the bar.
+void polish_best(const Setup& in, Permission& permission, Attempt& best, std::string& log) {
+    const auto started = std::chrono::steady_clock::now();
+    Polished polished = polish(in, *best.round, permission);
+    const bool valid = polished.UV.rows() > 0;
+    // Aiming for 3D at the chart's global scale can distort a small region whose map scale
+    // differs (bull's first region: qc_mean on the other faces +0.1% unpolished, +27%
+    // polished); such a polish is kept only where the unpolished map is no better.
+    const bool kept = valid && (within_bar(in, polished.kept) || !within_bar(in, check(in, best.UV).kept));
+    if (kept) {
+        best.UV = std::move(polished.UV);
+        best.diagnostics = std::move(polished.faults);
     }
-    if (best.faults == 0 && params.polish && best.round) {
-        const auto started = std::chrono::steady_clock::now();
-        Polished polished = polish(in, *best.round, permission);
-        const bool valid = polished.UV.rows() > 0;
-        // Aiming for 3D at the chart's global scale can distort a small region whose map scale
-        // differs (bull's first region: qc_mean on the other faces +0.1% unpolished, +27%
-        // polished); such a polish is kept only where the unpolished map is no better.
-        const bool kept = valid && (within_bar(in, polished.kept) || !within_bar(in, check(in, best.UV).kept));
-        if (kept) {
-            best.UV = std::move(polished.UV);
-            best.diagnostics = std::move(polished.faults);
-        }
-        log += (!valid  ? "polish left a fault, not used, "
-                : !kept ? "polish made the other faces over 10% more distorted, not used, "
-                        : "polished, ") +
-               seconds_text(seconds_since(started)) + "; ";
-    }
+    log += (!valid  ? "polish left a fault, not used, "
+            : !kept ? "polish made the other faces over 10% more distorted, not used, "
+                    : "polished, ") +
+           seconds_text(seconds_since(started)) + "; ";
+}
+
+// r from the best map (or the input, where it is no better), with the values, notes and
+// warnings the CLI and viewer show. was: the input's distortion on the faces that needed no repair.
+void fill_result(const Setup& in, const DistortionSummary& was, Attempt best, std::string log, StageResult& r) {
+    const Mesh& mesh = in.mesh;
     const int before = fault_count(in.input);
     // Rounds that end with faults left and slivers in place of folds are no repair at all.
     const std::string why = best.faults > 0 && best.faults < before ? blown_up(in, check(in, best.UV).kept, true) : "";
@@ -240,8 +223,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
         best.faults = before;
     }
     // How much the faces that needed no repair changed (issue target: within 10%).
-    const DistortionSummary& was = kept;
-    DistortionSummary now = kept;
+    DistortionSummary now = was;
     if (best.faults < before) {
         const FaceDistortion result = face_distortion(mesh.V, mesh.F, best.UV, mesh.F);
         r.UV = best.UV;
@@ -269,6 +251,44 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
           << " -> " << now.qc_mean << ", area_log_abs_mean " << was.area_log_abs_mean << " -> " << now.area_log_abs_mean;
         r.diagnostics.warnings.push_back(w.str());
     }
+}
+
+}  // namespace
+
+StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairParams& params) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StageResult r;
+    r.solve.method = "none";
+    const FaceDistortion fd = face_distortion(mesh.V, mesh.F, UV, mesh.F);
+    r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV), &r.metrics);
+    r.UV = UV;
+    if (fault_count(r.diagnostics) == 0) {
+        r.values = {{"faults_before", 0}, {"faults_after", 0}};
+        r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
+        r.seconds = seconds_since(t0);
+        return r;
+    }
+    const Setup in = make_setup(mesh, UV, params, fd, r.diagnostics);
+    // Every valid face aims for its own shape; when the input has flips, a second attempt lets
+    // UV slivers aim for their 3D shape (measured: bull and pig need it, man does not).
+    Permission permission(params, t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(params.max_seconds)));
+    // Without slivers the second attempt is the first one again.
+    const bool flips = fault_count(in.input) > int(in.input.boundary_crossings.size()) &&
+                       std::find(in.sliver.begin(), in.sliver.end(), 1) != in.sliver.end();
+    std::string log;
+    WholeChartBeside beside(in, permission);
+    Attempt best = race_attempts(in, flips, permission, params.scaf_iterations > 0 ? &beside : nullptr, log);
+    // A whole-chart solve started beside the rounds counts even past the deadline: it stopped
+    // there with a valid map (SCAF's steps keep it injective).
+    if (best.faults > 0 && params.scaf_iterations > 0 && (beside.started() || !permission.past_deadline())) {
+        const std::atomic<int> both{2};
+        const WholeChart w = beside.started() ? beside.get() : whole_chart(in, [&] { return permission.keep_going(); }, both);
+        if (permission.cancelled()) throw CancelledError("repaired: cancelled");
+        take_whole_chart(in, w, best, log);
+    }
+    if (best.faults == 0 && params.polish && best.round) polish_best(in, permission, best, log);
+    fill_result(in, summary_on(fd, in.kept), std::move(best), std::move(log), r);
     r.seconds = seconds_since(t0);
     return r;
 }

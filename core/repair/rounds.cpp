@@ -46,6 +46,16 @@ void Rounds::next_round() {
     }
     ++round_;
     const auto started = std::chrono::steady_clock::now();
+    Problem r;
+    if (!round_problem(r)) {
+        finished_ = true;
+        return;
+    }
+    const UntangleResult u = untangle(r.a.problem, r.a.X, round_params(r));
+    take_outcome(std::move(r), u, started);
+}
+
+bool Rounds::round_problem(Problem& r) {
     const Mesh& mesh = in_.mesh;
     const Boundary& b = in_.boundary;
     const std::vector<char> region = grow_region(mesh.F, mesh.num_vertices(), faults_, b, rings_);
@@ -54,27 +64,38 @@ void Rounds::next_round() {
     // of the outer loop (OUTER CURLS in rounds.h).
     RowMatrix2d start = start_;
     bool scaffold = faults_.outer_crossing && round_ > 1;
-    const bool curled = scaffold && in_.params.straighten_outer_curls && !curls_tried_ && straightened(start);
-    if (curled) scaffold = false;
+    r.curled = scaffold && in_.params.straighten_outer_curls && !curls_tried_ && straightened(start);
+    if (r.curled) scaffold = false;
     // The scaffold moves only near the trouble while rounds improve, all of it after one that did not.
-    Augmented a = augment(mesh, in_.X0, start, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region,
-                          scaffold, rounds_without_gain_ >= 1, in_.params);
+    r.a = augment(mesh, in_.X0, start, b, faults_, vertex_scales(mesh, in_.X0, faults_.bad_face), region, scaffold,
+                  rounds_without_gain_ >= 1, in_.params);
     // A round this large is no longer local: the whole chart is SCAF's (whole_chart()).
     // Moving scaffold vertices count as well, as each costs what a chart vertex does.
-    const int moving = int(std::count(a.problem.free.begin(), a.problem.free.end(), 1));
-    if (a.free_chart > in_.params.local_share * mesh.num_vertices() ||
-        moving > in_.params.moving_share * mesh.num_vertices()) {
-        log_ << "round " << round_ << " would move " << moving << " vertices (" << a.free_chart << " of the chart's "
+    r.moving = int(std::count(r.a.problem.free.begin(), r.a.problem.free.end(), 1));
+    if (r.a.free_chart > in_.params.local_share * mesh.num_vertices() ||
+        r.moving > in_.params.moving_share * mesh.num_vertices()) {
+        log_ << "round " << round_ << " would move " << r.moving << " vertices (" << r.a.free_chart << " of the chart's "
              << mesh.num_vertices() << "): left to the whole chart; ";
-        finished_ = true;
-        return;
+        return false;
     }
     // Until a round improves on the input, the chart's free part starts from an embedding;
     // later rounds go on from the best map so far, which is nearly valid.
-    if (best_.faults == before_ && !embedded_start(a)) {
+    if (best_.faults == before_ && !embedded_start(r.a)) {
         log_ << "round " << round_ << " starts with over a third of its triangles inverted: left to the whole chart; ";
-        finished_ = true;
-        return;
+        return false;
+    }
+    return true;
+}
+
+UntangleParams Rounds::round_params(const Problem& r) const {
+    const Boundary& b = in_.boundary;
+    const int n = in_.mesh.num_vertices();
+    UntangleParams params = untangle_params_;
+    if (r.curled) {  // no scaffold keeps the outer loop simple, so each step must
+        params.admissible = [&b, n](const RowMatrix2d& X) {
+            return boundary_self_intersections(b.loops, b.faces, RowMatrix2d(X.topRows(n))).empty();
+        };
+        params.max_step = [&b](const RowMatrix2d& X, const RowMatrix2d& D) { return boundary_contact_step(b.loops, X, D); };
     }
     // A round still far more tangled than the best map after 5 eps updates will not beat it:
     // lion's first region (107 faults in the input) kept 700-870 of its triangles inverted
@@ -86,49 +107,45 @@ void Rounds::next_round() {
     // slow runs the scaffold rounds kept 100-380 of them for all 25 (1.2-4.8 s each). man's
     // repair 6.4 -> 5.0 s mean (worst 13.0 -> 8.7 s), elk's 0.24 -> 0.16 s (qc on the unflipped
     // faces -0.1% -> +0.4% of its input's), bull, lion and mech-holes-shark the same.
-    UntangleParams params = untangle_params_;  // this round's
-    if (curled) {  // no scaffold keeps the outer loop simple, so each step must
-        params.admissible = [&](const RowMatrix2d& X) {
-            return boundary_self_intersections(b.loops, b.faces, RowMatrix2d(X.topRows(mesh.num_vertices()))).empty();
-        };
-        params.max_step = [&](const RowMatrix2d& X, const RowMatrix2d& D) { return boundary_contact_step(b.loops, X, D); };
-    }
-    params.hopeless_after = a.scaffold_vertices ? 10 : 5;
+    params.hopeless_after = r.a.scaffold_vertices ? 10 : 5;
     params.hopeless_inverted = 2 * best_.faults;
     // A scaffold only keeps the chart from overlapping itself; once the chart has no fault
     // left (and is not blown up), its still folded scaffold triangles no longer matter.
     // Measured over 8 inputs each: elk 0.15 -> 0.13 s, man's runs that end in local rounds
     // 0.58-0.62 -> 0.51-0.56 s; qc on the unflipped faces +0.3% (man, elk).
-    if (a.scaffold_vertices)
-        params.done = [this](const RowMatrix2d& X) {
-            RowMatrix2d chart = X.topRows(in_.mesh.num_vertices());
+    if (r.a.scaffold_vertices)
+        params.done = [this, n](const RowMatrix2d& X) {
+            RowMatrix2d chart = X.topRows(n);
             chart.col(0) *= in_.sign;
             const Check c = check(in_, chart);
             return fault_count(c.faults) == 0 && blown_up(in_, c.kept, false).empty();
         };
-    const UntangleResult u = untangle(a.problem, a.X, params);
-    RowMatrix2d candidate = a.X.topRows(mesh.num_vertices());
+    return params;
+}
+
+void Rounds::take_outcome(Problem r, const UntangleResult& u, std::chrono::steady_clock::time_point started) {
+    const Mesh& mesh = in_.mesh;
+    RowMatrix2d candidate = r.a.X.topRows(mesh.num_vertices());
     candidate.col(0) *= in_.sign;
     Check c = check(in_, candidate);
     StageDiagnostics& d = c.faults;
-    log_ << "round " << round_ << ": " << a.free_chart << " free vertices, " << a.fans << " hole fans, "
-         << (a.scaffold_vertices ? std::to_string(a.scaffold_vertices) + " scaffold vertices (" +
-                                       std::to_string(moving - a.free_chart - a.fans) + " moving)"
-             : curled            ? "no scaffold (the outer loop's curls straightened)"
-                                 : "no scaffold")
+    log_ << "round " << round_ << ": " << r.a.free_chart << " free vertices, " << r.a.fans << " hole fans, "
+         << (r.a.scaffold_vertices ? std::to_string(r.a.scaffold_vertices) + " scaffold vertices (" +
+                                         std::to_string(r.moving - r.a.free_chart - r.a.fans) + " moving)"
+             : r.curled            ? "no scaffold (the outer loop's curls straightened)"
+                                   : "no scaffold")
          << ", " << u.inner_iterations << " Newton steps" << (u.hopeless ? " (given up as hopeless)" : "") << ", "
-         << fault_count(d) << " faults left, "
-         << seconds_text(seconds_since(started)) << "; ";
+         << fault_count(d) << " faults left, " << seconds_text(seconds_since(started)) << "; ";
     // Straightened curls that leave the faces around them over the bar are no repair
     // (fandisk's refined map: qc_mean +58% on the other faces): the round is taken back, and
     // the same round runs with the scaffold (measured: armadillo, whose round after it had
     // doubled its rings and moved the whole scaffold, 0.65 s).
-    if (curled && !within_bar(in_, c.kept)) {
+    if (r.curled && !within_bar(in_, c.kept)) {
         log_ << "(taken back: the other faces over 10% more distorted); ";
         --round_;
         return;
     }
-    add_faults(mesh, d, b, in_.loop_of, faults_);  // the next round also frees what this one broke
+    add_faults(mesh, d, in_.boundary, in_.loop_of, faults_);  // the next round also frees what this one broke
     last_faults_ = fault_count(d);
     const std::string why = blown_up(in_, c.kept, false);
     const bool distorted = !why.empty();
@@ -140,9 +157,8 @@ void Rounds::next_round() {
     // scaffold around a wound strip) need.
     if (rounds_without_gain_ >= 2) untangle_params_.max_eps = std::numeric_limits<double>::infinity();
     if (improved) {
-        start_ = a.X.topRows(mesh.num_vertices());
-        best_ = {fault_count(d), candidate, std::move(d), moving, "",
-                 std::make_shared<Augmented>(std::move(a))};
+        start_ = r.a.X.topRows(mesh.num_vertices());
+        best_ = {fault_count(d), candidate, std::move(d), r.moving, "", std::make_shared<Augmented>(std::move(r.a))};
     }
     // A round that made things worse needed a wider region: grow it faster then (measured
     // on lion, whose first rounds all end with more faults than its input: 17 s -> 4.0 s,

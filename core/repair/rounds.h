@@ -2,6 +2,7 @@
 // The rounds of growing regions (repair.h) and the polish of a valid round. Internal to
 // core/repair.
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -59,6 +60,20 @@ class Rounds {
     void next_round();
 
   private:
+    // A round's problem: the region's untangling (chart, fans, scaffold), how many of its
+    // vertices move, and whether its outer loop's curls were straightened (OUTER CURLS below).
+    struct Problem {
+        Augmented a;
+        int moving = 0;
+        bool curled = false;
+    };
+    // The next round's problem, placed at its start; false when the round is left to the whole
+    // chart (too large, or a hopeless start), with the reason logged.
+    bool round_problem(Problem& r);
+    UntangleParams round_params(const Problem& r) const;
+    // Keeps the round's map when it is the best so far, and sets the next round's region.
+    void take_outcome(Problem r, const UntangleResult& u, std::chrono::steady_clock::time_point started);
+
     // Places a's free chart part by Floater's mean value embedding of the round's references
     // (the good faces' own shapes, the faults' 3D ones; the first attempt) or by Tutte's (the
     // second, and where the mean value solve fails). The scaffold keeps its outward strips
