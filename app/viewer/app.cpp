@@ -176,11 +176,28 @@ void App::load_initial() {
 }
 
 void App::start_document() {
-    if (!doc_->file_map.empty())
+    if (!doc_->file_map.empty()) {
         log("showing the " + doc_->file_map + "; Run (R) computes the stages" +
             (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
-    else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
+        show_file_map_panes();
+    } else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
+}
+
+// The file's one map on the surface and as its layout, side by side: four panes of the same
+// map had said nothing more. The panes come back once a run gives the stages.
+void App::show_file_map_panes() {
+    if (!panes_before_file_map_) panes_before_file_map_ = view_.pane_count;
+    set_pane_count(view_, 2);
+    view_.panes[0].view = PaneView::Surface3D;
+    view_.panes[1].view = PaneView::UV;
+}
+
+void App::restore_panes_after_file_map() {
+    if (!panes_before_file_map_ || !doc_->file_map.empty()) return;
+    set_pane_count(view_, *panes_before_file_map_);
+    view_.panes[1].view = PaneView::Surface3D;
+    panes_before_file_map_.reset();
 }
 
 void App::add_recent(const std::string& path) {
@@ -318,6 +335,7 @@ void App::poll_runner() {
     std::optional<PipelineOutcome> out = runner_.poll();
     if (!out || !doc_ || out->tag != doc_->generation) return;
     const std::string message = adopt_outcome(*doc_, std::move(*out));
+    restore_panes_after_file_map();
     // A run that went through answers an earlier message ("not exported: run first"); a stage's
     // own warnings stay in its notes and the stage list.
     if (message.rfind("error", 0) != 0) view_.alert.clear();

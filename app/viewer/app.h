@@ -49,6 +49,8 @@ class App {
     void apply_cut_action(const Action& action);
     void open_file(const std::string& path);
     void start_document();  // after a load: run the stages, or say what the mesh needs first
+    void show_file_map_panes();
+    void restore_panes_after_file_map();
     void add_recent(const std::string& path);
     void cut_edited();
     void submit(PipelineJob job);
@@ -82,6 +84,7 @@ class App {
     // stages before the change are kept (a rebuild had recomputed all 6).
     bool params_pending_ = false;
     bool colorbar_shown_ = false;  // with the last frame's colour mode
+    std::optional<int> panes_before_file_map_;  // the pane count to restore after a file map
     ImVector<ImWchar> font_ranges_;
     ViewState view_;
     std::unique_ptr<Document> doc_;

@@ -62,7 +62,17 @@ void App::print_state() const {
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << json_text(to_json(doc_->params)) << "\n";  // as the CLI's report has them
     const char* colors[] = {"checker", "qc", "area", "angle"};  // as the script's `color` names them
-    std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << "\n";
+    std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << " (";
+    for (int i = 0; i < view_.pane_count; ++i)
+        std::cout << (i ? " " : "") << (view_.panes[i].view == PaneView::UV ? "uv" : "3d");
+    std::cout << ")\n";
+    if (!doc_->file_map.empty()) {  // in every pane until a run; no stage is computed yet
+        std::cout << "results: none yet, showing the " << doc_->file_map << " (flipped "
+                  << doc_->records[0].metrics.flipped << ")\n";
+        for (int k = 0; k < kNumStages; ++k) std::cout << "stage " << stage_name(Stage(k)) << " not-run\n";
+        std::cout << std::flush;
+        return;
+    }
     const std::string what = outdated(*doc_);
     std::cout << "results: " << (what.empty() ? "current" : "outdated (" + what + " changed)") << " (stages computed by the last run: "
               << doc_->last_run_stages << ")\n";

@@ -100,10 +100,16 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                     ImGuiWindowFlags_NoMove);
     int stage = int(pane.stage);
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::Combo("##stage", &stage, kStageNames, kNumStages)) {
-        pane.stage = Stage(stage);
-        pane.fit_uv_pending = true;
+    const bool file_map = ctx.doc && !ctx.doc->file_map.empty();
+    if (file_map) {  // one map, no stages to choose from until a run
+        ImGui::AlignTextToFramePadding();
+        ImGui::Text("file map");
+    } else {
+        ImGui::SetNextItemWidth(140);
+        if (ImGui::Combo("##stage", &stage, kStageNames, kNumStages)) {
+            pane.stage = Stage(stage);
+            pane.fit_uv_pending = true;
+        }
     }
     ImGui::SameLine();
     int v = int(pane.view);
@@ -114,11 +120,11 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         pane.view = PaneView(v);
         pane.fit_uv_pending = true;
     }
-    if (ctx.doc && (!ctx.doc->file_map.empty() || ctx.doc->records[stage].state == StageState::Done)) {
+    if (ctx.doc && (file_map || ctx.doc->records[stage].state == StageState::Done)) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
         // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
-        const char* format = m.qc_mean < 1e4 ? "%sQC %.3f  |log A| %.3f" : "%sQC %.3g  |log A| %.3f";
-        ImGui::Text(format, ctx.doc->file_map.empty() ? "" : "file map  ", m.qc_mean, m.area_log_abs_mean);
+        const char* format = m.qc_mean < 1e4 ? "QC %.3f  |log A| %.3f" : "QC %.3g  |log A| %.3f";
+        ImGui::Text(format, m.qc_mean, m.area_log_abs_mean);
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
         // A fallback repair is of an earlier stage's map: said here too, as the pane beside may

@@ -212,7 +212,7 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
         const Document& d = *ctx.doc;
-        if (d.result_revision == 0 && d.pipeline_error.empty()) ImGui::TextDisabled("not run yet");
+        if ((d.result_revision == 0 || !d.file_map.empty()) && d.pipeline_error.empty()) ImGui::TextDisabled("not run yet");
         else if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
         else if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
         else

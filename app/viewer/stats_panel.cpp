@@ -87,7 +87,8 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const ColorMode mode = view.color == ColorMode::Checker ? ColorMode::QC : view.color;
     const Stage stage = view.panes[view.active_pane].stage;
     const Document& d = *ctx.doc;
-    ImGui::Text("%s, pane %d (%s)", quantity_label(mode), view.active_pane + 1, kStageNames[int(stage)]);
+    ImGui::Text("%s, pane %d (%s)", quantity_label(mode), view.active_pane + 1,
+                d.file_map.empty() ? kStageNames[int(stage)] : "file map");
     if (d.records[int(stage)].state != StageState::Done) {
         ImGui::TextDisabled("stage not computed");
         return;

@@ -203,6 +203,21 @@ export)
     grep -q "error: export: .*nonexistent" "$out.log"
     test -s "$out.glb" && test -s "$out.obj" && test -s "$out.mtl"
     test "$(head -c 4 "$out.glb")" = glTF ;;
+file_map)
+    # A textured OBJ opens on its own map: surface and layout side by side (two panes, not four
+    # panes of the same map), no stage claimed as computed; a run brings the four panes back.
+    script "export $out.obj fixed-qh"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out-export.log"
+    script "print" "screenshot $out.png" "run" "wait" "print"
+    view "$out.obj" --script "$out.txt" > "$out.log"
+    grep -q "view: color checker panes 2 (3d uv)" "$out.log"
+    grep -q "results: none yet, showing the texture coordinates of file_map.obj" "$out.log"
+    grep -q "stage fixed-qh not-run" "$out.log"
+    grep -q "view: color checker panes 4 (3d 3d 3d 3d)" "$out.log"
+    grep -q "stage fixed-qh done flipped" "$out.log"
+    # both panes drawn: the checker on the surface and on the layout
+    check contrast "$out.png" 340 60 450 500 300
+    check contrast "$out.png" 815 60 450 500 300 ;;
 hover_check)
     # The topology check of the hovered preview: one pick on the closed bunny is not a disk; with
     # the path to a second vertex it would be.
