@@ -12,7 +12,15 @@ target_compile_definitions(bfree_tests PRIVATE
 add_dependencies(bfree_tests bfree)
 gtest_discover_tests(bfree_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Where part of the GUI suite cannot run (a package missing), one test fails and says what
+# is missing, so the suite does not shrink unnoticed. -DBFREE_BUILD_VIEWER=OFF builds without it.
+function(bfree_gui_suite_incomplete what)
+  add_test(NAME gui_suite_complete COMMAND sh -c "echo 'GUI tests left out: ${what}' >&2; exit 1")
+endfunction()
+
 # GUI tests under Xvfb, only where the viewer is built (BFREE_BUILD_VIEWER and its packages).
 if(TARGET bfree-view)
   add_subdirectory(gui)
+elseif(BFREE_BUILD_VIEWER)
+  bfree_gui_suite_incomplete("bfree-view is not built (libglfw3-dev, libglm-dev, libimgui-dev, libstb-dev, libepoxy-dev)")
 endif()

@@ -65,6 +65,38 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
     EXPECT_NE(nan_vt.err.find("nanvt.obj: texture coordinate 2 is NaN or infinite"), std::string::npos) << nan_vt.err;
 }
 
+// The other checks of inputs and output names: each names the file and the problem.
+TEST(Cli, OutputNamesAndMetricsInputsAreChecked) {
+    const std::string d = temp_dir();
+    const std::string hand = data_path("hand.off");
+    struct Case {
+        std::string args;
+        int code;
+        std::string message;
+    };
+    const std::string uv_face = "vt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n";
+    const std::vector<Case> cases = {
+        {"metrics " + hand, 2, "hand.off: no texture coordinates (OBJ: every face needs f v/vt"},
+        {"metrics " + write_text(d + "/nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\n" + uv_face), 2,
+         "nan.obj: NaN or infinite vertex coordinates"},
+        {"metrics " + write_text(d + "/far.obj", "v 0 0 0\nv 1 0 0\nv 1e200 1 0\n" + uv_face), 2,
+         "far.obj: vertex coordinates beyond 1e150; rescale the mesh"},
+        {"param " + hand + " --stages-dir " + write_text(d + "/afile", "x"), 2,
+         "afile: --stages-dir names a file, not a folder"},
+        {"param " + hand + " --report " + d + "/r.txt", 2, "r.txt: unknown --report extension (expected .json)"},
+        {"param " + hand + " -o " + d + "/" + std::string(300, 'a') + ".obj", 2, "file name longer than 255 characters"},
+        {"param " + data_path("3torus.off") + " --auto-cut --landmarks 100000", 1,
+         "--landmarks 100000 is more than " + data_path("3torus.off") + "'s 19 vertices"},
+    };
+    for (const Case& c : cases) {
+        const CliResult r = run_cli(c.args);
+        EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+        EXPECT_EQ(r.out.find("stage "), std::string::npos) << c.args << ": no table before the error";
+    }
+    EXPECT_FALSE(fs::exists(d + "/r.txt"));
+}
+
 // Counts, names and files that once crashed or hung the CLI (a helper's bad-input sweep).
 TEST(Cli, HostileInputFailsCleanly) {
     const std::string d = temp_dir();
@@ -91,11 +123,11 @@ TEST(Cli, HostileInputFailsCleanly) {
     fs::copy_file(data_path("head.off"), odd);
     const CliResult named = run_cli("param '" + odd + "' --final circle --report " + d + "/odd.json");
     EXPECT_EQ(named.code, 0) << named.err;
-    EXPECT_NO_THROW((void)nlohmann::json::parse(read_text(d + "/odd.json")));
+    EXPECT_TRUE(nlohmann::json::accept(read_text(d + "/odd.json")));
     for (const auto& entry : fs::directory_iterator(d))  // and no temporary file left
         EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
     // Empty and repeated arguments are usage errors, devices are no cut files.
-    for (const std::string bad : {"param '' -o " + d + "/x.obj", "param " + data_path("head.off") + " --cut ''",
+    for (const std::string& bad : {"param '' -o " + d + "/x.obj", "param " + data_path("head.off") + " --cut ''",
                                   "param " + data_path("head.off") + " -o " + d + "/a.obj -o " + d + "/b.obj"}) {
         const CliResult r = run_cli(bad);
         EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
@@ -119,7 +151,7 @@ TEST(Cli, DefectiveMeshesExit2) {
     expect_param_fails(write_text(d + "/dup.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nf 2 3 1\n"), "",
                        2, "1 duplicate face (");
     expect_param_fails(write_text(d + "/zero.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\nf 1 3 2\n"),
-                       "", 2, "");
+                       "", 2, "1 zero-area face (first: face 2)");
     expect_param_fails(write_text(d + "/flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 4 3\nf 1 2 2\n"), "",
                        2, "1 zero-area face (");
 }
@@ -386,6 +418,23 @@ TEST(CliCut, ThroughAutoAndFormats) {
     EXPECT_EQ(r.code, 0) << r.err;
     r = run_cli("param " + ball + " --auto-cut --landmarks 3 -o " + d + "/uv.obj");
     EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(run_cli("info " + ball + " --auto-cut --landmarks 3").out.find("tree of shortest paths joining 3 landmarks"),
+              std::string::npos);
+    // A picked path, and a selection of landmarks only (joined in order: the paper's cut), open
+    // the ball into a disk.
+    for (const std::string& cut : {write_text(d + "/one.paths", "path 0 100 200\n"),
+                                   write_text(d + "/land.selection.txt", "0 100 200\n\n\n")}) {
+        r = run_cli("info " + ball + " --cut " + cut);
+        ASSERT_EQ(r.code, 0) << cut << "\n" << r.err;
+        const size_t after = r.out.find("after the cut");
+        ASSERT_NE(after, std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("topology: disk (components 1, Euler characteristic 1", after), std::string::npos) << r.out;
+        EXPECT_EQ(run_cli("param " + ball + " --cut " + cut).code, 0) << cut;
+    }
+    // --cut-holes: pig's 6 holes joined to its outer loop, one loop left.
+    r = run_cli("info " + data_path("pig.off") + " --auto-cut --cut-holes");
+    EXPECT_NE(r.out.find("joined 6 inner loops to the outer one"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("topology: disk (components 1, Euler characteristic 1"), std::string::npos) << r.out;
     r = run_cli("info " + ball + " --auto-cut");
     EXPECT_NE(r.out.find("after the cut"), std::string::npos);
     EXPECT_EQ(run_cli("param " + data_path("elephant.off") + " --auto-cut").code, 0);

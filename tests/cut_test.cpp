@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/cut/cut_mesh.h"
@@ -65,11 +67,26 @@ TEST(Dijkstra, ShortestPathOnAGridIsStraightAndDeterministic) {
     const std::vector<int> p = graph.shortest_path(0, 10);  // along the bottom row
     ASSERT_EQ(p.size(), 11u);
     for (int k = 0; k <= 10; ++k) EXPECT_EQ(p[k], k);
-    EXPECT_EQ(graph.shortest_path(0, 120), graph.shortest_path(0, 120));
     EXPECT_THROW(graph.shortest_path(0, 9999), InvalidInputError);
-    const std::vector<int> through = path_through(graph, {0, 10, 120});
-    EXPECT_EQ(through.front(), 0);
-    EXPECT_EQ(through.back(), 120);
+    // Through 10: along the bottom row, then straight up the right column (10 + 11 k).
+    std::vector<int> expected(p);
+    for (int k = 1; k <= 10; ++k) expected.push_back(10 + 11 * k);
+    EXPECT_EQ(path_through(graph, {0, 10, 120}), expected);
+    // Two shortest paths of the same length to vertex 11 (2, 1) of a unit grid, 9 vertices a row:
+    // 0-1-11 and 0-10-11. The tie goes to the smaller vertex (dijkstra.h).
+    EXPECT_EQ(EdgeGraph(grid(8, 8, 8, 8)).shortest_path(0, 11), (std::vector<int>{0, 1, 11}));
+}
+
+TEST(Dijkstra, PolylineEdgesAreConsecutivePairsOnce) {
+    // Two polylines sharing the edge 2-3 (once each way): each edge once, smaller index first.
+    const EdgeList e = polyline_edges({{5, 2, 3}, {3, 2, 7}, {9}});
+    ASSERT_EQ(e.rows(), 3);
+    std::set<std::pair<int, int>> got;
+    for (int k = 0; k < e.rows(); ++k) {
+        EXPECT_LT(e(k, 0), e(k, 1));
+        got.insert({e(k, 0), e(k, 1)});
+    }
+    EXPECT_EQ(got, (std::set<std::pair<int, int>>{{2, 5}, {2, 3}, {2, 7}}));
 }
 
 TEST(AutoCut, ClosedGenusZeroBecomesADiskWithTheSameArea) {
@@ -214,10 +231,12 @@ TEST(CutCheck, ExplainsWhatACutLeaves) {
     EdgeList slit(2, 2);
     slit << 17, 33, 33, 49;  // radial, inside the disk
     EXPECT_NE(check_cut(d, slit).message.find("interior slit"), std::string::npos);
-    // A handle left: a closed genus-2 surface cut through one handle only.
-    const Mesh two_holes = read_mesh(data("3torus.off")).mesh;
-    const CutCheck partial = check_cut(two_holes, EdgeList(0, 2));
+    // A handle left: a torus with one face taken out has a boundary but is genus 1 still.
+    Mesh holed = torus(16, 8);
+    holed.F.conservativeResize(holed.F.rows() - 1, 3);
+    const CutCheck partial = check_cut(holed, EdgeList(0, 2));
     EXPECT_FALSE(partial.is_disk);
+    EXPECT_NE(partial.message.find("still genus 1: add a cut through the handle"), std::string::npos) << partial.message;
 }
 
 TEST(Cut, PruneRemovesDanglingBranchesOnly) {

@@ -188,5 +188,7 @@ TEST(ExportCli, BadOutputsExitBeforeWritingAnything) {
         expect_param_refused(std::regex_replace(c.args, std::regex("\\bD/"), d + "/"), c.code, c.message);
     // Unknown extensions are refused before the solve: no table printed.
     const CliResult r = run_cli("param " + kHand + " -o " + d + "/x.png");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("x.png: unknown output extension '.png' (expected .glb, .gltf or .obj)"), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
 }

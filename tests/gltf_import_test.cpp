@@ -183,8 +183,8 @@ TEST(GltfImport, SparseDracoAndMissingBuffersAreRefused) {
     fs::remove(temp_dir() + "/nobin.bin");
     expect_refused(path, "nobin.bin");
 
-    expect_refused(write_text(temp_dir() + "/junk.glb", "glTF but not really"), "");
-    expect_refused(write_text(temp_dir() + "/junk.gltf", "{ not json"), "");
+    expect_refused(write_text(temp_dir() + "/junk.glb", "glTF but not really"), "Too short data size for glTF Binary");
+    expect_refused(write_text(temp_dir() + "/junk.gltf", "{ not json"), "parse error at line 1");
     expect_refused(temp_dir() + "/missing.glb", "cannot open file");
     Primitive bad = square();
     bad.idx = {0, 1, 7};

@@ -20,9 +20,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The map fitted into the unit square, worked out here rather than with the exporter's own
+// unit_frame(): moved to the origin and scaled uniformly until its longer side is 1.
+RowMatrix2d unit_square(const RowMatrix2d& UV) {
+    const Eigen::RowVector2d lo = UV.colwise().minCoeff(), hi = UV.colwise().maxCoeff();
+    return (UV.rowwise() - lo) / (hi - lo).maxCoeff();
+}
+
 // Written TEXCOORD_n of map k: the unit-square map with glTF's t = 1 - v.
 RowMatrix2d expected_texcoords(const ExportInput& in, size_t k) {
-    RowMatrix2d unit = to_unit(in.maps[k].UV, unit_frame(in.maps[k].UV));
+    RowMatrix2d unit = unit_square(in.maps[k].UV);
     unit.col(1) = (1.0 - unit.col(1).array()).matrix();
     return unit;
 }
@@ -130,8 +137,9 @@ TEST(GltfExport, ExtrasRecordScaleStagesMetricsAndHeatmap) {
     EXPECT_EQ(bfree["texcoords"]["TEXCOORD_1"], "circle");
     EXPECT_EQ(bfree["texcoords"]["TEXCOORD_3"], "fixed-qh");
     EXPECT_EQ(doc["meshes"][0]["extras"]["texcoords"], bfree["texcoords"]);
-    const UvFrame frame = unit_frame(in.maps[0].UV);
-    EXPECT_DOUBLE_EQ(bfree["maps"][0]["uv_scale"].get<double>(), frame.scale);
+    const RowMatrix2d& uv = in.maps[0].UV;
+    EXPECT_NEAR(bfree["maps"][0]["uv_scale"].get<double>() * (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).maxCoeff(),
+                1.0, 1e-12);
     EXPECT_NEAR(bfree["maps"][0]["metrics"]["qc_mean"].get<double>(), in.maps[0].metrics.qc_mean, 1e-12);
     EXPECT_EQ(bfree["options"]["test"], true);
     EXPECT_EQ(bfree["heatmap"]["quantity"], "qc");
@@ -157,7 +165,7 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
         EXPECT_LE((g.V - in.disk.mesh.V).cwiseAbs().maxCoeff(), 1e-6);
         EXPECT_EQ(g.F, in.disk.mesh.F);
         // bfree's convention again (v up): the unit-square map itself.
-        EXPECT_LE((g.UV - to_unit(in.maps[0].UV, unit_frame(in.maps[0].UV))).cwiseAbs().maxCoeff(), 1e-6);
+        EXPECT_LE((g.UV - unit_square(in.maps[0].UV)).cwiseAbs().maxCoeff(), 1e-6);
         // Welded, it is the mesh as read (hand.off has no two vertices at one position).
         const MeshFile mf = read_gltf_mesh(d + name);
         EXPECT_EQ(mf.mesh.num_vertices(), in.original.num_vertices());

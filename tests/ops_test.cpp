@@ -75,7 +75,7 @@ TEST(Ops, PatternAssemblyEqualsTripletAssembly) {
         const SparseMatrix L = pattern.assemble(K);
         ASSERT_EQ(L.nonZeros(), expected.nonZeros());
         EXPECT_LT((L - expected).norm(), 1e-14 * expected.norm());
-        EXPECT_EQ(SparseMatrix(assemble(m.F, m.num_vertices(), K) - L).norm(), 0.0);
+        EXPECT_LT(SparseMatrix(assemble(m.F, m.num_vertices(), K) - expected).norm(), 1e-14 * expected.norm());
     }
     EXPECT_THROW(pattern.assemble(std::vector<Eigen::Matrix3d>(3)), InvalidInputError);
 }

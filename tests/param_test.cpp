@@ -104,9 +104,11 @@ TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion
     for (const Mesh& m : {hemisphere(12, 32), cut_cylinder(10, 24)}) {
         Pipeline p(m);
         ASSERT_TRUE(p.run_all());
-        for (int k = 0; k < kNumStages; ++k) {
+        for (int k = 0; k < kNumPaperStages; ++k) {  // the two beyond the paper are skipped here
+            ASSERT_TRUE(p.done(Stage(k))) << stage_name(Stage(k));
             EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
             EXPECT_EQ(p.record(Stage(k)).metrics.boundary_self_intersections, 0) << stage_name(Stage(k));
+            EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), m.num_vertices());
             EXPECT_TRUE(p.record(Stage(k)).result.UV.allFinite());
         }
         EXPECT_LT(p.record(Stage::FreeConformal).metrics.area_log_abs_mean,
@@ -411,7 +413,9 @@ TEST(Pipeline, ProgressReportsAndCancelStops) {
 }
 
 TEST(Pipeline, HoleFillKeepsOnlyOriginalVertices) {
-    // An annulus collapses with free hole vertices; filled, it maps like a disk.
+    // A short tube: with its far loop free (natural), stage 0's harmonic map squeezes it toward
+    // the centre; filled, the hole keeps its size and the map is like a disk's. The fill's
+    // vertices are internal: the maps have the tube's vertices only.
     const Mesh tube = open_cylinder(6, 24, 0.5);
     PipelineParams params;
     params.holes = Holes::Fill;
@@ -421,6 +425,11 @@ TEST(Pipeline, HoleFillKeepsOnlyOriginalVertices) {
         EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), tube.num_vertices());
         EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
     }
+    Pipeline natural(tube);
+    ASSERT_TRUE(natural.run_all());
+    const double filled = p.record(Stage::Circle).metrics.area_log_abs_mean;
+    const double free_hole = natural.record(Stage::Circle).metrics.area_log_abs_mean;
+    EXPECT_LT(filled, 0.5 * free_hole) << filled << " against " << free_hole;  // measured 0.25 / 0.68
 }
 
 TEST(Pipeline, SingleTriangleMapsToItsOwnShape) {

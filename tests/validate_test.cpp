@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -85,6 +87,35 @@ TEST(LoopSubdivide, QuadruplesFacesAndKeepsTopology) {
         EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
         EXPECT_TRUE(after.is_manifold());
     }
-    // Boundary vertices follow the boundary curve: a planar disk stays planar.
-    EXPECT_LT(loop_subdivide(disk(3, 10)).V.col(2).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(LoopSubdivide, MovesVerticesByLoopsRules) {
+    // A hexagon fan: its centre (valence 6) raised to z = 1, the ring on the unit circle.
+    Mesh m;
+    m.V.resize(7, 3);
+    m.F.resize(6, 3);
+    m.V.row(0) << 0, 0, 1;
+    for (int k = 0; k < 6; ++k) {
+        m.V.row(1 + k) << std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0;
+        m.F.row(k) << 0, 1 + k, 1 + (k + 1) % 6;
+    }
+    const Mesh s = loop_subdivide(m);
+    ASSERT_EQ(s.num_vertices(), 7 + 12);
+    auto ring = [&](int k) { return Eigen::RowVector3d(m.V.row(1 + (k + 6) % 6)); };
+    const Eigen::RowVector3d centre = m.V.row(0);
+    // Even vertices: interior beta = 1/16 at valence 6 (the ring sums to 0), boundary 3/4, 1/8, 1/8.
+    EXPECT_LT((s.V.row(0) - Eigen::RowVector3d(0, 0, 0.625)).norm(), 1e-12);
+    for (int k = 0; k < 6; ++k)
+        EXPECT_LT((s.V.row(1 + k) - (0.75 * ring(k) + 0.125 * (ring(k - 1) + ring(k + 1)))).norm(), 1e-12);
+    // Odd vertices, in whatever order the edges come: 3/8 of an interior edge's ends and 1/8 of
+    // its opposite corners; a boundary edge's midpoint.
+    auto made = [&](const Eigen::RowVector3d& p) {
+        for (int v = 7; v < s.num_vertices(); ++v)
+            if ((s.V.row(v) - p).norm() < 1e-12) return true;
+        return false;
+    };
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_TRUE(made(0.375 * (centre + ring(k)) + 0.125 * (ring(k - 1) + ring(k + 1)))) << k;
+        EXPECT_TRUE(made(0.5 * (ring(k) + ring(k + 1)))) << k;
+    }
 }

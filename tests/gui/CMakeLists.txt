@@ -18,6 +18,7 @@ gtest_discover_tests(bfree_picker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 
 if(NOT XVFB_RUN)
   message(STATUS "GUI tests skipped: xvfb-run not found (apt-get install xvfb xauth)")
+  bfree_gui_suite_incomplete("xvfb-run not found (apt-get install xvfb xauth)")
   return()
 endif()
 
@@ -25,6 +26,8 @@ set(BFREE_GUI_CASES checker heatmap_qc heatmap_area flips_pig fault_marks closed
     one_pane_uv export reimport file_map hover_check drop_files outdated_cut options_during_run wireframe_dense)
 if(XDOTOOL)
   list(APPEND BFREE_GUI_CASES xdotool_pick_run xdotool_open_typed xdotool_fault_hover xdotool_short_tap xdotool_export_button)
+else()
+  bfree_gui_suite_incomplete("the real-input cases: xdotool not found (apt-get install xdotool)")
 endif()
 foreach(case IN LISTS BFREE_GUI_CASES)
   add_test(NAME gui_${case}
