@@ -32,6 +32,7 @@ struct Action {
     int index = -1;
     std::string text;
     PipelineParams params;
+    bool replace = false;  // SaveCut, Export: the user agreed to replace the files there
 };
 
 using Actions = std::vector<Action>;

@@ -253,7 +253,11 @@ void App::apply_cut_action(const Action& a) {
                 log("loaded cut " + a.text);
                 add_recent(a.text);
                 break;
-            case Action::Type::SaveCut: save_cut(d, a.text); log("saved cut to " + a.text); return;
+            case Action::Type::SaveCut:
+                if (!may_write({a.text}, a)) return;
+                save_cut(d, a.text);
+                log("saved cut to " + a.text);
+                return;
             case Action::Type::PickVertex:
                 if (a.index < 0 || a.index >= d.mesh.num_vertices()) throw std::invalid_argument("no vertex " + std::to_string(a.index));
                 if (!d.cut.pick(a.index, *d.graph)) {
@@ -286,26 +290,90 @@ void App::apply(const Action& a) {
     }
     if (!doc_) return;
     switch (a.type) {
-        case T::Run: submit(continue_job(*doc_, PipelineJob::Mode::RunAll)); break;
-        case T::Step: submit(continue_job(*doc_, PipelineJob::Mode::Step)); break;
+        case T::Run: run_pipeline(PipelineJob::Mode::RunAll); break;
+        case T::Step: run_pipeline(PipelineJob::Mode::Step); break;
         case T::Reset: reset_stages(*doc_); break;
-        case T::Export: export_map(a.text, Stage(a.index)); break;
-        case T::SetParams:
-            doc_->params = a.params;
-            if (runner_.busy()) {  // the running job has the pipeline: stop it, then go on from it
-                params_pending_ = true;
-                runner_.cancel();
-                break;
-            }
-            if (doc_->pipeline) doc_->pipeline->set_params(a.params);
-            if (view_.auto_run) submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
-            break;
+        case T::Export: export_map(a, a.index < 0 ? final_stage(*doc_) : Stage(a.index)); break;
+        case T::SetParams: set_params(a.params); break;
         default: apply_cut_action(a); break;
     }
 }
 
-void App::export_map(const std::string& path, Stage stage) {
-    if (const std::string what = outdated(*doc_); !what.empty()) {
+// Run or Step: goes on from the pipeline on screen, or cuts afresh where the cut changed since
+// (it had gone on with the old cut and said "every stage was up to date").
+void App::run_pipeline(PipelineJob::Mode mode) {
+    if (!doc_->check.is_disk) {
+        log("error: not run: " + doc_->check.message + " (cut tool (C), Auto cut, or Load a cut)");
+        return;
+    }
+    const bool cut_changed = doc_->result_revision > 0 && doc_->results_cut_revision != doc_->cut_revision;
+    if (!cut_changed || !doc_->pipeline) {
+        submit(continue_job(*doc_, mode));
+        return;
+    }
+    PipelineJob job = rebuild_job(*doc_);
+    job.mode = mode;
+    submit(std::move(job));
+}
+
+void App::set_params(const PipelineParams& params) {
+    const PipelineParams before = doc_->params;
+    doc_->params = params;
+    show_new_final_stage(before, params);
+    if (runner_.busy()) {  // the running job has the pipeline: stop it, then go on from it
+        params_pending_ = true;
+        runner_.cancel();
+        return;
+    }
+    if (doc_->pipeline) doc_->pipeline->set_params(params);
+    // A mesh that still needs a cut says so in its panes; an option change waits for the cut.
+    if (view_.auto_run && doc_->check.is_disk)
+        submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
+}
+
+// Turning the refinement or the repair on asks for a map the four paper stages do not show: the
+// last pane shows it (and goes back when it is turned off again).
+void App::show_new_final_stage(const PipelineParams& before, const PipelineParams& after) {
+    auto last_stage = [](const PipelineParams& p) {
+        return p.repair ? Stage::Repaired : p.refine_iterations > 0 ? Stage::Refined : p.fixed_qh ? Stage::FixedQH : Stage::FreeQH;
+    };
+    const Stage was = last_stage(before), now = last_stage(after);
+    PaneState& pane = view_.panes[view_.pane_count - 1];
+    if (was == now || (now < Stage::Refined && pane.stage != was)) return;
+    pane.stage = now;
+    pane.fit_uv_pending = true;
+}
+
+// Writing over the open mesh is refused; over other files, a click asks first (Replace /
+// Cancel), while a script command does as told (Action::replace). True when the write may go
+// ahead now. Measured against a helper's review: Save cut had replaced the open mesh by a cut
+// file, and a second export of b.gltf the first one's b.png, without a word.
+bool App::may_write(const std::vector<std::string>& paths, const Action& action) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::string existing;
+    for (const std::string& p : paths) {
+        if (!fs::exists(p, ec)) continue;
+        if (fs::equivalent(p, doc_->path, ec)) {
+            log("error: not written: " + p + " is the open mesh; choose another name");
+            return false;
+        }
+        existing += (existing.empty() ? "" : ", ") + fs::path(p).filename().string();
+    }
+    if (existing.empty() || action.replace) return true;
+    view_.confirm = action;
+    view_.confirm->replace = true;
+    view_.confirm_question = "Replace " + existing + " in " + fs::absolute(paths[0]).parent_path().string() + "?";
+    return false;
+}
+
+void App::export_map(const Action& action, Stage stage) {
+    const std::string& path = action.text;
+    if (!doc_->file_map.empty()) {
+        log("error: not exported: Run (R) first: the screen shows the file's own map, no stage of bfree's");
+        return;
+    }
+    if (const std::string what = outdated(*doc_, stage); !what.empty()) {
         log("error: not exported: " + what + " changed since the maps on screen were computed; " +
             (doc_->check.is_disk ? "run the pipeline first" : "the cut is no disk now: finish it, then run"));
         return;
@@ -314,6 +382,7 @@ void App::export_map(const std::string& path, Stage stage) {
         nlohmann::json options = to_json(doc_->params);
         options["final"] = stage_name(stage);
         const ExportInput input = export_input(doc_->mesh, doc_->disk, doc_->records, stage, options, doc_->path);
+        if (!may_write(export_file_paths(path), action)) return;
         ExportOptions o;
         o.all_stages_uv = view_.export_all_uv;
         o.heatmap = view_.export_heatmap == 1 ? Heatmap::Qc : view_.export_heatmap == 2 ? Heatmap::Area : Heatmap::None;
@@ -526,8 +595,9 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_N)) actions.push_back(make_action(T::NewPolyline));
     if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));
     if (pressed(GLFW_KEY_S) && !runner_.busy()) actions.push_back(make_action(T::Step));
-    // Esc dismisses a message box first; only without one does it cancel the run.
-    if (pressed(GLFW_KEY_ESCAPE) && !view_.alert.empty()) view_.alert.clear();
+    // Esc dismisses a question or a message box first; only without one does it cancel the run.
+    if (pressed(GLFW_KEY_ESCAPE) && view_.confirm) view_.confirm.reset();
+    else if (pressed(GLFW_KEY_ESCAPE) && !view_.alert.empty()) view_.alert.clear();
     else if (pressed(GLFW_KEY_ESCAPE)) actions.push_back(make_action(T::Cancel));
     if (pressed(GLFW_KEY_F12)) actions.push_back(make_action(T::Screenshot, view_.screenshot_pane, view_.screenshot_path));
 }
@@ -581,6 +651,7 @@ void App::frame(Actions& actions) {
     draw_stats(ctx, layout.stats, view_);
     draw_pane_overlays(ctx, view_, actions);
     draw_alert(layout.panes, view_);
+    draw_confirm(layout.panes, view_, actions);
     draw_open_dialog(view_, actions);
     draw_help(view_);
     handle_mouse(actions);

@@ -54,7 +54,11 @@ class App {
     void add_recent(const std::string& path);
     void cut_edited();
     void submit(PipelineJob job);
-    void export_map(const std::string& path, Stage stage);
+    void export_map(const Action& action, Stage stage);
+    bool may_write(const std::vector<std::string>& paths, const Action& action);
+    void run_pipeline(PipelineJob::Mode mode);
+    void set_params(const PipelineParams& params);
+    void show_new_final_stage(const PipelineParams& before, const PipelineParams& after);
     void poll_runner();
     void refresh_statistics();
     void take_screenshots();

@@ -41,6 +41,13 @@ int one_of(const std::string& what, const std::string& v, const std::vector<std:
     throw std::invalid_argument(what + " " + list + ", got '" + v + "'");
 }
 
+// A script's save or export replaces what is there without asking (it says so itself); the
+// open mesh is never replaced (App::may_write).
+Action replacing(Action a) {
+    a.replace = true;
+    return a;
+}
+
 int pane_index(const ScriptCommand& c, int pane_count) {
     const int p = number(c, 1) - 1;
     if (p < 0 || p >= pane_count) throw std::invalid_argument("no pane " + c.words[1]);
@@ -58,6 +65,7 @@ void App::print_state() const {
               << doc_->cut.polylines().size() << " cut_edges " << doc_->check.cut_edges << " disk "
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
     if (!view_.hovered_fault.empty()) std::cout << "hover: " << view_.hovered_fault << "\n";
+    if (view_.confirm) std::cout << "confirm: " << view_.confirm_question << "\n";
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << json_text(to_json(doc_->params)) << "\n";  // as the CLI's report has them
@@ -65,7 +73,9 @@ void App::print_state() const {
     std::cout << "view: color " << colors[int(view_.color)] << " panes " << view_.pane_count << " (";
     for (int i = 0; i < view_.pane_count; ++i)
         std::cout << (i ? " " : "") << (view_.panes[i].view == PaneView::UV ? "uv" : "3d");
-    std::cout << ")\n";
+    std::cout << ")\npanes:";
+    for (int i = 0; i < view_.pane_count; ++i) std::cout << " " << stage_name(view_.panes[i].stage);
+    std::cout << "\n";
     if (!doc_->file_map.empty()) {  // in every pane until a run; no stage is computed yet
         std::cout << "results: none yet, showing the " << doc_->file_map << " (flipped "
                   << doc_->records[0].metrics.flipped << ")\n";
@@ -74,12 +84,14 @@ void App::print_state() const {
         return;
     }
     const std::string what = outdated(*doc_);
-    std::cout << "results: " << (what.empty() ? "current" : "outdated (" + what + " changed)") << " (stages computed by the last run: "
-              << doc_->last_run_stages << ")\n";
+    std::cout << "results: "
+              << (doc_->stages_reset ? "none (reset)" : what.empty() ? "current" : "outdated (" + what + " changed)")
+              << " (" << last_run_text(*doc_) << ")\n";
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = doc_->records[k];
         std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;
         if (r.state == StageState::Done && r.source) std::cout << " from " << stage_name(*r.source);
+        if (r.state != StageState::Stale && !outdated(*doc_, Stage(k)).empty()) std::cout << " outdated";
         std::cout << "\n";
     }
     std::cout << std::flush;
@@ -207,13 +219,13 @@ std::optional<bool> App::document_command(const ScriptCommand& c, Actions& actio
     } else if (w == "cancel") actions.push_back(make_action(T::Cancel));
     else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
     else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
-    else if (w == "savecut") actions.push_back(make_action(T::SaveCut, -1, c.words.at(1)));
+    else if (w == "savecut") actions.push_back(replacing(make_action(T::SaveCut, -1, c.words.at(1))));
     else if (w == "export") {
         // export FILE [STAGE] [none|qc|area]
-        const auto s = c.words.size() > 2 ? stage_from_name(c.words[2]) : std::optional<Stage>(Stage::FixedQH);
-        if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
+        const auto s = c.words.size() > 2 ? stage_from_name(c.words[2]) : std::nullopt;
+        if (c.words.size() > 2 && !s) throw std::invalid_argument("unknown stage " + c.words[2]);
         if (c.words.size() > 3) view_.export_heatmap = one_of("export colours", c.words[3], {"none", "qc", "area"});
-        actions.push_back(make_action(T::Export, int(*s), c.words.at(1)));
+        actions.push_back(replacing(make_action(T::Export, s ? int(*s) : -1, c.words.at(1))));  // -1: the final stage
     } else if (w == "drop") {
         // The path a file dropped on the window takes (glfwSetDropCallback).
         std::vector<const char*> paths;

@@ -1,18 +1,18 @@
 #include "app/viewer/document.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
 #include <sstream>
 
 #include "app/io/atomic_file.h"
-#include "app/io/json_text.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/error.h"
 #include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
-#include "app/io/report.h"
 
 namespace bfree::viewer {
 namespace {
@@ -165,6 +165,8 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_seconds = out.seconds;
     doc.last_run_stages = out.stages_computed;
+    doc.last_run_cancelled = out.cancelled;
+    doc.stages_reset = false;
     doc.pipeline_error = out.error;
     if (!out.pipeline)
         return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");
@@ -173,7 +175,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.disk = std::move(out.disk);
     doc.results_cut_revision = out.cut_revision;
     if (out.rebuilt) doc.results_edges = out.edges;
-    doc.results_params = json_text(to_json(doc.pipeline->params()));
+    doc.results_params = doc.pipeline->params();
     doc.records = std::move(out.records);
     doc.distortion = std::move(out.distortion);
     ++doc.result_revision;
@@ -187,15 +189,23 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
 namespace {
 
 // The options on screen are not the ones the results were computed with.
-bool options_changed(const Document& doc) { return json_text(to_json(doc.params)) != doc.results_params; }
+bool options_changed(const Document& doc) { return first_stage_changed(doc.params, doc.results_params) < kNumStages; }
 
 }  // namespace
 
-std::string outdated(const Document& doc) {
+std::string outdated(const Document& doc, Stage stage) {
     if (doc.result_revision == 0 || !doc.file_map.empty()) return "";
     const bool cut = doc.results_cut_revision != doc.cut_revision;
-    const bool options = options_changed(doc);
+    const bool options = int(stage) >= first_stage_changed(doc.params, doc.results_params);
     return cut && options ? "the cut and the options" : cut ? "the cut" : options ? "the options" : "";
+}
+
+std::string outdated(const Document& doc) { return outdated(doc, Stage::Repaired); }
+
+int first_outdated(const Document& doc) {
+    for (int k = 0; k < kNumStages; ++k)
+        if (!outdated(doc, Stage(k)).empty()) return k;
+    return kNumStages;
 }
 
 bool cut_matches_results(Document& doc) {
@@ -215,7 +225,27 @@ void reset_stages(Document& doc) {
         doc.distortion[k] = FaceDistortion();
     }
     doc.pipeline_error.clear();
+    doc.stages_reset = true;
     ++doc.result_revision;
+}
+
+Stage final_stage(const Document& doc) {
+    for (int k = kNumStages - 1; k >= 0; --k)
+        if (doc.records[k].state == StageState::Done) return Stage(k);
+    return Stage::FixedQH;
+}
+
+std::string last_run_text(const Document& doc) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "last run %.2f s: ", doc.last_run_seconds);
+    if (!doc.file_map.empty() || (doc.result_revision == 0 && doc.pipeline_error.empty())) return "not run yet";
+    if (doc.stages_reset) return "reset: no stage computed";
+    if (!doc.pipeline_error.empty()) return seconds + std::string("stopped (below)");
+    const std::string count =
+        std::to_string(doc.last_run_stages) + (doc.last_run_stages == 1 ? " stage computed" : " stages computed");
+    if (doc.last_run_cancelled) return seconds + std::string("cancelled, ") + count;
+    if (doc.last_run_stages == 0) return seconds + std::string("every stage was up to date");
+    return seconds + count;
 }
 
 }  // namespace bfree::viewer

@@ -28,7 +28,7 @@ struct Document {
     bool cut_from_seams = false;  // the cut was taken from the file's texture seams (re-import)
     int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
     int results_cut_revision = -1;  // cut_revision of the cut the results on screen were computed on
-    std::string results_params;     // the options they were computed with (as the report writes them)
+    PipelineParams results_params;  // the options they were computed with
     EdgeList results_edges = EdgeList(0, 2);  // and the cut's edges
 
     PipelineParams params;
@@ -41,6 +41,8 @@ struct Document {
     std::string pipeline_error;          // last failure, shown in the pipeline panel
     double last_run_seconds = 0;
     int last_run_stages = 0;  // stages that run computed (0: all were up to date)
+    bool last_run_cancelled = false;
+    bool stages_reset = false;  // Reset since the last run: no stage computed
     // Non-empty while the screen shows the texture coordinates the file came with (an exported
     // glTF/OBJ re-imported, or a map made elsewhere) instead of stages; a run replaces them.
     std::string file_map;
@@ -64,14 +66,24 @@ PipelineJob rebuild_job(const Document& doc);
 PipelineJob continue_job(Document& doc, PipelineJob::Mode mode);
 // Takes a finished job's results onto the screen; returns the message for the log.
 std::string adopt_outcome(Document& doc, PipelineOutcome outcome);
-// What changed since the results on screen were computed, when a run has not caught up yet:
-// "the cut", "the options", "the cut and the options", else empty. Outdated results are shown
-// marked so, and not exported.
+// What changed since `stage`'s result on screen was computed, when a run has not caught up yet:
+// "the cut", "the options", "the cut and the options", else empty. Options count only where
+// they feed that stage (first_stage_changed): turning the repair on leaves the paper's stages
+// current. Outdated results are shown marked so, and not exported.
+std::string outdated(const Document& doc, Stage stage);
+// The same for any stage (the last one, which every option feeds).
 std::string outdated(const Document& doc);
+// The first stage outdated(doc, stage) is non-empty for; kNumStages when none.
+int first_outdated(const Document& doc);
 // After a cut edit that leads back to the cut on screen (Undo after Clear, say): marks the results
 // current again and returns true, so nothing needs to re-run.
 bool cut_matches_results(Document& doc);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
+// The map an export takes by default, as the CLI's -o does: the last stage computed (FixedQH
+// while none is).
+Stage final_stage(const Document& doc);
+// The sidebar's line about the last run: "last run 0.42 s: 4 stages computed", "... cancelled", ...
+std::string last_run_text(const Document& doc);
 
 }  // namespace bfree::viewer

@@ -37,6 +37,7 @@ std::vector<float> face_values(const FaceDistortion& d, ColorMode mode) {
 
 HeatmapRanges compute_ranges(const Document& doc) {
     HeatmapRanges r;
+    for (auto& mode : r.automatic) mode.fill(ValueRange{0.0f, 0.0f});  // empty until the stage is done
     for (int k = 0; k < kNumStages; ++k) {
         if (doc.records[k].state != StageState::Done) continue;
         const DistortionSummary& m = doc.records[k].metrics;
@@ -60,17 +61,18 @@ HeatmapRanges compute_ranges(const Document& doc) {
 ValueRange shown_range(const ViewState& view, const HeatmapRanges& ranges, Stage stage) {
     if (view.manual_range) return view.manual;
     const auto& per_stage = ranges.automatic[int(view.color)];
-    if (!view.lock_range) return per_stage[int(stage)];
-    // Locked: the union over the stages on screen, so equal colours mean equal values.
-    ValueRange r = per_stage[int(view.panes[0].stage)];
-    for (int p = 1; p < view.pane_count; ++p) {
+    if (!view.lock_range) return per_stage[int(stage)].hi > per_stage[int(stage)].lo ? per_stage[int(stage)] : ValueRange{};
+    // Locked: the union over the stages on screen that have a map, so equal colours mean equal
+    // values (a pane without one had pulled QC's lower end from 1 down to 0).
+    ValueRange r{0.0f, 0.0f};
+    for (int p = 0; p < view.pane_count; ++p) {
         const ValueRange& q = per_stage[int(view.panes[p].stage)];
         if (q.hi <= q.lo) continue;
         if (r.hi <= r.lo) r = q;
         r.lo = std::min(r.lo, q.lo);
         r.hi = std::max(r.hi, q.hi);
     }
-    return r;
+    return r.hi > r.lo ? r : ValueRange{};
 }
 
 render::Colormap colormap_of(ColorMode mode) {

@@ -133,7 +133,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         if (Stage(stage) == Stage::Repaired && source && *source != ctx.doc->params.repair_source())
             ImGui::TextColored(kWarningColor, "repaired from %s's map (%s's repair fell short)", stage_name(*source),
                                stage_name(ctx.doc->params.repair_source()));
-        if (const std::string what = outdated(*ctx.doc); !what.empty()) {
+        if (const std::string what = outdated(*ctx.doc, Stage(stage)); !what.empty()) {
             const std::string state = !ctx.doc->check.is_disk ? "it is no disk now"
                                       : ctx.runner.busy()    ? "running"
                                                              : "Run (R) updates it";
@@ -166,6 +166,27 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
 
 void draw_pane_overlays(const PanelContext& ctx, ViewState& view, Actions& actions) {
     for (int i = 0; i < view.pane_count; ++i) pane_overlay(ctx, view, i, actions);
+}
+
+void draw_confirm(const Rect& panes, ViewState& view, Actions& actions) {
+    if (!view.confirm) return;
+    ImGui::SetNextWindowPos(ImVec2(panes.x + 0.5f * panes.w, panes.y + 0.4f * panes.h), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(panes.w - 40.0f, 560.0f), 0));
+    ImGui::PushStyleColor(ImGuiCol_Border, kWarningColor);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 2.0f);
+    ImGui::Begin("##confirm", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
+    ImGui::TextWrapped("%s", view.confirm_question.c_str());
+    if (ImGui::Button("Replace")) {
+        actions.push_back(*view.confirm);
+        view.confirm.reset();
+    }
+    remember_widget(view, "confirm_replace");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) view.confirm.reset();
+    remember_widget(view, "confirm_cancel");
+    ImGui::End();
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor();
 }
 
 void draw_alert(const Rect& panes, ViewState& view) {

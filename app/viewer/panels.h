@@ -33,6 +33,8 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view);
 void draw_pane_overlays(const PanelContext& ctx, ViewState& view, Actions& actions);
 // The last error or warning (ViewState::alert) over the top of the panes, with an OK button.
 void draw_alert(const Rect& panes, ViewState& view);
+// ViewState::confirm's question with Replace and Cancel; Replace emits the waiting action.
+void draw_confirm(const Rect& panes, ViewState& view, Actions& actions);
 void draw_help(ViewState& view);
 void draw_open_dialog(ViewState& view, Actions& actions);
 

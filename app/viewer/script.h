@@ -13,7 +13,8 @@
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off
 //   set spacing arc-length|uniform|sqrt-length | set refine N | set refine-from free-conformal|free-qh
 //   set repair on|off | set repair-from auto|STAGE | set repair-polish on|off | set repair-whole-chart settled|input
-//   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h)
+//   export FILE [STAGE] [none|qc|area]   textured .glb/.gltf/.obj (app/io/export_file.h); STAGE
+//                                      default: the final stage (the last computed, as the CLI's -o)
 //   screenshot FILE [PANE]             (waits for the pipeline first; PANE 1-based)
 //   screenshot-now FILE                the window at once, even while the pipeline runs
 //   waitrunning STAGE                  until the running job is at STAGE; the next command follows at once

@@ -165,10 +165,12 @@ void stage_list(const Document& d) {
         ImGui::TableNextColumn();
         ImGui::TextColored(ImVec4(stage_color(k).r, stage_color(k).g, stage_color(k).b, 1), "%d %s", k, kStageNames[k]);
         ImGui::TableNextColumn();
-        const ImVec4 c = r.state == StageState::Done ? kOkColor
+        const bool stale = r.state == StageState::Done && !outdated(d, Stage(k)).empty();
+        const ImVec4 c = stale                           ? kWarningColor
+                         : r.state == StageState::Done   ? kOkColor
                          : r.state == StageState::Failed ? kErrorColor
                                                          : ImVec4(0.7f, 0.7f, 0.7f, 1);
-        ImGui::TextColored(c, "%s", state_name(r.state));
+        ImGui::TextColored(c, "%s", stale ? "outdated" : state_name(r.state));
         ImGui::TableNextColumn();
         if (r.state == StageState::Done) {
             ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
@@ -211,17 +213,12 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         std::snprintf(label, sizeof label, "running %s", s >= 0 ? kStageNames[s] : "cut");
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
-        const Document& d = *ctx.doc;
-        if ((d.result_revision == 0 || !d.file_map.empty()) && d.pipeline_error.empty()) ImGui::TextDisabled("not run yet");
-        else if (!d.pipeline_error.empty()) ImGui::TextDisabled("last run %.2f s: stopped (below)", d.last_run_seconds);
-        else if (d.last_run_stages == 0) ImGui::TextDisabled("last run %.2f s: every stage was up to date", d.last_run_seconds);
-        else
-            ImGui::TextDisabled("last run %.2f s: %d stage%s computed", d.last_run_seconds, d.last_run_stages,
-                                d.last_run_stages == 1 ? "" : "s");
+        ImGui::TextDisabled("%s", last_run_text(*ctx.doc).c_str());
     }
     if (!ctx.doc) return;
-    if (const std::string what = outdated(*ctx.doc); !what.empty())
-        ImGui::TextColored(kWarningColor, "outdated: %s changed since this run", what.c_str());
+    if (const int k = first_outdated(*ctx.doc); k < kNumStages)
+        ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since this run", kStageNames[k],
+                           outdated(*ctx.doc, Stage(k)).c_str());
     stage_list(*ctx.doc);
     if (!ctx.doc->pipeline_error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
@@ -318,11 +315,12 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
 // Why the map of `stage` cannot be exported now (empty when it can).
 std::string export_blocker(const Document* doc, int stage) {
     if (!doc) return "no mesh loaded";
+    if (!doc->file_map.empty()) return "Run (R) first: this is the file's own map, no stage of bfree's";
     const StageRecord& r = doc->records[stage];
     if (r.state != StageState::Done)
         return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
                (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
-    if (const std::string what = outdated(*doc); !what.empty())
+    if (const std::string what = outdated(*doc, Stage(stage)); !what.empty())
         return what + " changed since this map was computed: " +
                (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
     return "";
@@ -332,7 +330,17 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SetNextItemWidth(-90);
     ImGui::InputText("file", &view.export_path);
     ImGui::SetNextItemWidth(-90);
-    ImGui::Combo("map", &view.export_stage, kStageNames, kNumStages);
+    // First entry: the last stage computed, as the CLI's -o writes (the repaired map once the
+    // repair is on); then each stage by name.
+    const std::string final_label =
+        std::string("final stage (") + (ctx.doc ? kStageNames[int(final_stage(*ctx.doc))] : "fixed-qh") + ")";
+    int choice = view.export_stage + 1;
+    const auto item = [&](int i) { return i == 0 ? final_label.c_str() : kStageNames[i - 1]; };
+    if (ImGui::BeginCombo("map", item(choice))) {
+        for (int i = 0; i <= kNumStages; ++i)
+            if (ImGui::Selectable(item(i), i == choice)) view.export_stage = i - 1;
+        ImGui::EndCombo();
+    }
     ImGui::TextUnformatted("colours");
     ImGui::SameLine(80);
     ImGui::RadioButton("none##x", &view.export_heatmap, 0);
@@ -341,10 +349,11 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SameLine();
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
-    const std::string why = export_blocker(ctx.doc, view.export_stage);
+    const int stage = view.export_stage >= 0 || !ctx.doc ? std::max(view.export_stage, 0) : int(final_stage(*ctx.doc));
+    const std::string why = export_blocker(ctx.doc, stage);
     if (!why.empty()) ImGui::BeginDisabled();
     if (ImGui::Button("Export (.glb .gltf .obj)"))
-        actions.push_back(make_action(Action::Type::Export, view.export_stage, view.export_path));
+        actions.push_back(make_action(Action::Type::Export, stage, view.export_path));
     remember_widget(view, "export");
     if (!why.empty()) {
         ImGui::EndDisabled();

@@ -2,12 +2,14 @@
 // Everything the UI shows and remembers between frames. No UI state lives in `static` locals:
 // widgets edit this struct (pure view settings) or emit Actions (anything with side effects).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "app/render/camera.h"
+#include "app/viewer/actions.h"
 #include "core/pipeline/pipeline.h"
 
 namespace bfree::viewer {
@@ -78,12 +80,15 @@ struct ViewState {
     std::string screenshot_path = "bfree-view.png";
     int screenshot_pane = -1;  // -1: whole window
     std::string export_path = "bfree-export.glb";
-    int export_stage = 3;        // Stage index
+    int export_stage = -1;       // Stage index; -1: the final stage (final_stage)
     int export_heatmap = 0;      // 0 none, 1 QC, 2 area (baked as vertex colours)
     bool export_all_uv = false;  // glTF: one UV set per stage
 
     std::vector<std::string> messages;  // newest last; errors start with "error: "
     std::string alert;  // the last error or warning, shown over the panes until dismissed
+    // A save or export that would replace files, waiting for the user's Replace or Cancel.
+    std::optional<Action> confirm;
+    std::string confirm_question;
     int alerts_unseen = 0;  // errors and warnings shown there before it and not dismissed
     // Widget rectangles by name ("run", "step"), printed by the script command `layout`.
     std::vector<std::pair<std::string, Rect>> widgets;

@@ -299,18 +299,21 @@ void Pipeline::set_mesh(Mesh disk) {
     impl_->mark_stale_from(0);
 }
 
+int first_stage_changed(const PipelineParams& p, const PipelineParams& old) {
+    if (p.holes != old.holes || p.weights != old.weights || p.spacing != old.spacing) return 0;
+    if (p.tensor != old.tensor) return 2;
+    if (p.fixed_qh != old.fixed_qh) return 3;
+    if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
+        p.refine_tolerance != old.refine_tolerance)
+        return 4;
+    if (p.repair != old.repair || p.repair_from != old.repair_from || p.repair_polish != old.repair_polish ||
+        p.repair_whole_chart != old.repair_whole_chart)
+        return 5;
+    return kNumStages;
+}
+
 void Pipeline::set_params(const PipelineParams& p) {
-    const PipelineParams& old = impl_->params;
-    int first = kNumStages;
-    if (p.holes != old.holes || p.weights != old.weights || p.spacing != old.spacing) first = 0;
-    else if (p.tensor != old.tensor) first = 2;
-    else if (p.fixed_qh != old.fixed_qh) first = 3;
-    else if (p.refine_iterations != old.refine_iterations || p.refine_from != old.refine_from ||
-             p.refine_tolerance != old.refine_tolerance)
-        first = 4;
-    else if (p.repair != old.repair || p.repair_from != old.repair_from || p.repair_polish != old.repair_polish ||
-             p.repair_whole_chart != old.repair_whole_chart)
-        first = 5;
+    const int first = first_stage_changed(p, impl_->params);
     impl_->params = p;
     impl_->mark_stale_from(first);
 }

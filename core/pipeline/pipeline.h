@@ -45,6 +45,10 @@ struct PipelineParams {
     Stage repair_source() const;
 };
 
+// The first stage whose result depends on an option that differs between a and b, as an index
+// (kNumStages: none does). Pipeline::set_params recomputes from there.
+int first_stage_changed(const PipelineParams& a, const PipelineParams& b);
+
 enum class StageState { Stale, Done, Failed, Skipped };
 const char* state_name(StageState state);
 

@@ -157,7 +157,7 @@ options_during_run)
     test "$(grep -c "pipeline finished" "$out.log")" -eq 2  # the cut's run and the last: the first repair was stopped
     grep -q "stage repaired done" "$out.log"
     grep -q '"whole_chart":"input"' "$out.log"
-    grep -q "results: current (stages computed by the last run: 1)" "$out.log" ;;
+    grep -q "results: current (last run .* s: 1 stage computed)" "$out.log" ;;
 outdated_cut)
     # Results of an earlier cut stay on screen, marked outdated (orange, about 570 pixels in the
     # pane headers), and are not exported; the 3D camera the user turned stays as it was.
@@ -218,6 +218,35 @@ file_map)
     # both panes drawn: the checker on the surface and on the layout
     check contrast "$out.png" 340 60 450 500 300
     check contrast "$out.png" 815 60 450 500 300 ;;
+write_guards)
+    # Save cut and Export never write over the open mesh; Export takes the final stage (the
+    # repaired map once the repair is on), and the last pane shows it.
+    # hand.off as an OBJ without texture coordinates (an exportable extension)
+    awk 'NF == 0 || $1 ~ /^#/ {next} {n++} n == 2 {nv = $1; next}
+         n > 2 && n <= 2 + nv {print "v", $1, $2, $3; next} n > 2 + nv {print "f", $2 + 1, $3 + 1, $4 + 1}' \
+        "$src/tests/data/hand.off" > "$out-mesh.obj"
+    cp "$out-mesh.obj" "$out-mesh.orig"
+    script "wait" "savecut $out-mesh.obj" "export $out-mesh.obj" "set repair on" "wait" "export $out.glb" "print"
+    view "$out-mesh.obj" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
+    cmp "$out-mesh.obj" "$out-mesh.orig"
+    test "$(grep -c "is the open mesh; choose another name" "$out.log")" -eq 2
+    grep -q "exported repaired: write_guards.glb" "$out.log"
+    grep -q "panes: circle free-conformal free-qh repaired" "$out.log"
+    test -s "$out.glb" ;;
+stage_currency)
+    # An option of a later stage leaves the earlier ones current (only the repair is outdated);
+    # an option change on a mesh that needs a cut waits for it without an error; Run with the
+    # cut cleared says why it does not run; Reset and Cancel say what they did.
+    script "wait" "rerun off" "set repair on" "print" "clear" "run" "frames 3" "print" "undo" "reset" "print"
+    view "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
+    grep -q "stage fixed-qh done flipped 1$" "$out.log"
+    grep -q "stage repaired skipped flipped 0 outdated" "$out.log"
+    grep -q "error: not run: " "$out.log"
+    grep -q "results: none (reset) (reset: no stage computed)" "$out.log"
+    script "set weights mean-value" "frames 3" "print"
+    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-uncut.log"
+    if grep -q "error" "$out-uncut.log"; then exit 1; fi
+    grep -q '"weights":"mean-value"' "$out-uncut.log" ;;
 hover_check)
     # The topology check of the hovered preview: one pick on the closed bunny is not a disk; with
     # the path to a second vertex it would be.
@@ -274,6 +303,21 @@ xdotool mousedown 1; sleep 0.3; xdotool mouseup 1'
     test "$(grep -c "^layout export " "$out.log")" -eq 1
     set -- $(grep "^layout export " "$out.log")  # layout NAME X Y W H
     test "$4" -ge 0 && test "$(($4 + $6))" -le 800 ;;
+xdotool_replace_confirm)
+    # A click on Export where the file exists asks first (Replace / Cancel); nothing is written
+    # until Replace. (Script commands replace without asking: they say so themselves.)
+    rm -f bfree-export.glb
+    script "wait" "export bfree-export.glb" "layout" "frames 150" "layout" "frames 150" "print" "screenshot $out.png"
+    drive 'set -- $(grep "layout export_open" "'"$out.log"'" | head -1)
+xdotool mousemove --window $wid $(($3 + $5 / 2)) $(($4 + $6 / 2)); sleep 0.3
+xdotool mousedown 1; sleep 0.3; xdotool mouseup 1
+until grep -q "^layout export " "'"$out.log"'"; do sleep 0.2; done
+set -- $(grep "^layout export " "'"$out.log"'" | head -1)
+xdotool mousemove --window $wid $(($3 + $5 / 2)) $(($4 + $6 / 2)); sleep 0.3
+xdotool mousedown 1; sleep 0.3; xdotool mouseup 1' "$src/tests/data/hand.off --cut $src/tests/data/hand.cut"
+    grep -q "confirm: Replace bfree-export.glb in " "$out.log"
+    test "$(grep -c "exported fixed-qh" "$out.log")" -eq 1  # the script's export only
+    check color "$out.png" 330 0 950 604 255 191 77 40 300 ;;  # the question's orange border
 xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
     # shortcuts (A would switch the colour to area), and the mesh opens. Keys are held for a
