@@ -2,6 +2,7 @@
 // Typed exceptions of bfree's core. Messages name the function (or file) and the fact.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace bfree {
 
@@ -39,5 +40,10 @@ class CancelledError : public Error {
   public:
     using Error::Error;
 };
+
+// A piece of a file's text for a message, in quotes: binary bytes would print as junk in a
+// terminal or the viewer's alert, so a token that is mostly not printable is called "binary
+// data", the odd byte of one that is becomes '?', and a long one is cut at 40 characters.
+std::string quoted_excerpt(std::string_view text);
 
 }  // namespace bfree

@@ -88,7 +88,12 @@ TEST(MeshIo, BadFilesNameFileLineAndProblem) {
     EXPECT_NE(error_of("x.obj", "v 0 0 0\nv 1 0\n").find("line 2"), std::string::npos);
     EXPECT_NE(error_of("x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").find("references vertex"), std::string::npos);
     EXPECT_NE(error_of("x.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n").find("file ends after 2 of 3 vertices"), std::string::npos);
-    EXPECT_NE(error_of("x.off", "\x7f" "ELF garbage\n").find("missing OFF header"), std::string::npos);
+    EXPECT_NE(error_of("x.off", "\x7f" "ELF garbage\n").find("missing OFF header (got '?ELF')"), std::string::npos);
+    // Binary junk is not quoted byte for byte into the message (a terminal or the viewer's alert).
+    EXPECT_NE(error_of("x.off", std::string("\x89\x01\x02\x03\xff\xfe\x10\x11 x\n")).find("missing OFF header (got binary data)"),
+              std::string::npos);
+    EXPECT_NE(error_of("x.off", "OFF\n3 1 0\n0 0 " + std::string(60, '7') + "x\n").find("got '" + std::string(40, '7') + "...'"),
+              std::string::npos);
     EXPECT_NE(error_of("x.obj", "v 0 0 0\n").find("no faces"), std::string::npos);
     EXPECT_NE(error_of("x.stl", "garbage").find("neither ascii STL"), std::string::npos);
     EXPECT_THROW(read_mesh("/nonexistent/dir/mesh.obj"), IoError);

@@ -246,7 +246,11 @@ tinygltf::Model load_model(const std::string& path) {
     std::string err, warn;
     const bool ok = lower_extension_of(path) == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                                                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-    if (!ok) throw IoError(path + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
+    if (!ok) {
+        // tinygltf's words alone ("Invalid magic.") do not say what the file was taken for.
+        const std::string kind = lower_extension_of(path) == ".glb" ? "not a valid GLB file" : "not a valid glTF file";
+        throw IoError(path + ": " + kind + (err.empty() ? "" : ": " + one_line(err)));
+    }
     return model;
 }
 

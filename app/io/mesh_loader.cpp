@@ -14,4 +14,6 @@ MeshFile load_mesh_file(const std::string& path) {
     return read_mesh(path);
 }
 
+bool is_loadable_mesh(const std::string& path) { return is_gltf_extension(path) || is_mesh_extension(path); }
+
 }  // namespace bfree

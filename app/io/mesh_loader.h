@@ -11,4 +11,7 @@ namespace bfree {
 // Throws IoError naming the file (unknown extensions list every format bfree reads).
 MeshFile load_mesh_file(const std::string& path);
 
+// Whether load_mesh_file reads `path`, by its extension: .obj .off .ply .stl .gltf .glb.
+bool is_loadable_mesh(const std::string& path);
+
 }  // namespace bfree

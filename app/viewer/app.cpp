@@ -11,10 +11,12 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "app/io/export_file.h"
+#include "app/io/mesh_loader.h"
 #include "app/io/report.h"
 #include "app/render/screenshot.h"
 #include "app/viewer/panels.h"
 #include "app/viewer/recent_files.h"
+#include "core/cut/cut_io.h"
 #include "core/mesh/mesh_io.h"
 
 namespace bfree::viewer {
@@ -87,10 +89,12 @@ bool App::create_window() {
     // tooltip then showed in every screenshot; the window's corner hovers nothing. (Scripts that
     // drive the mouse with xdotool move it themselves.)
     if (options_.headless()) glfwSetCursorPos(window_, 0.0, 0.0);
+    // Below about 960 by 600 four panes have no room between their headers and colorbars.
+    if (!options_.headless()) glfwSetWindowSizeLimits(window_, 960, 600, GLFW_DONT_CARE, GLFW_DONT_CARE);
     glfwSetWindowUserPointer(window_, this);
     // Set before ImGui installs its callbacks, which chain to these.
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { app_of(w)->on_scroll(dy); });
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) { app_of(w)->on_key(key, action); });
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) { app_of(w)->on_key(key, action, mods); });
     glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** p) { app_of(w)->on_drop(n, p); });
     return true;
 }
@@ -209,9 +213,14 @@ void App::add_recent(const std::string& path) {
 }
 
 void App::open_file(const std::string& path) {
-    if (doc_ && !is_mesh_extension(path)) {
-        // Not a mesh: a cut for the mesh on screen.
-        apply_cut_action(make_action(Action::Type::LoadCut, -1, path));
+    if (!is_loadable_mesh(path)) {
+        // Not a mesh: a cut for the mesh on screen. (A dropped PNG had been read as a cut file.)
+        const std::string kept = doc_ ? " (the current mesh stays loaded)" : "";
+        if (!is_cut_file_name(path))
+            log("error: " + path + ": neither a mesh nor a cut file by its name (meshes: .obj .off .ply .stl .glb .gltf; "
+                "cuts: .cut .txt .paths .selection.txt)" + kept);
+        else if (!doc_) log("error: " + path + ": a cut file; open a mesh first");
+        else apply_cut_action(make_action(Action::Type::LoadCut, -1, path));
         return;
     }
     try {
@@ -556,19 +565,28 @@ void App::handle_mouse(Actions& actions) {
 
 void App::handle_keys(Actions& actions) {
     const ImGuiIO& io = ImGui::GetIO();
-    std::vector<int> taps;
+    std::vector<KeyTap> taps;
     taps.swap(key_taps_);  // this frame's, whether or not a text field takes them
-    if (io.WantCaptureKeyboard) return;
-    auto pressed = [&](int key) {
-        return ImGui::IsKeyPressed(key, false) || std::find(taps.begin(), taps.end(), key) != taps.end();
+    auto tapped = [&](int key, bool with_ctrl) {
+        return std::any_of(taps.begin(), taps.end(), [&](const KeyTap& t) { return t.key == key && t.ctrl == with_ctrl; });
     };
-    const bool ctrl = io.KeyCtrl;
+    // Esc leaves the Open dialog even from its path field, whose ImGui handling had lost quick taps.
+    if (view_.show_open && tapped(GLFW_KEY_ESCAPE, false)) {
+        view_.show_open = false;
+        return;
+    }
+    if (io.WantCaptureKeyboard) return;
+    // With Ctrl as it was when the key went down (the callback's mods): Ctrl read at the frame
+    // had lost a quick Ctrl+Z, and the keys of a path typed after a lost Ctrl+O became shortcuts.
+    const bool ctrl_down = io.KeyCtrl;
+    auto pressed = [&](int key) { return (ImGui::IsKeyPressed(key, false) && !ctrl_down) || tapped(key, false); };
+    auto ctrl_pressed = [&](int key) { return (ImGui::IsKeyPressed(key, false) && ctrl_down) || tapped(key, true); };
     PaneState& active = view_.panes[view_.active_pane];
     using T = Action::Type;
-    if (ctrl && pressed(GLFW_KEY_Z)) actions.push_back(make_action(T::Undo));
-    else if (ctrl && pressed(GLFW_KEY_Y)) actions.push_back(make_action(T::Redo));
-    else if (ctrl && pressed(GLFW_KEY_O)) view_.show_open = true;
-    if (ctrl) return;
+    if (ctrl_pressed(GLFW_KEY_Z)) actions.push_back(make_action(T::Undo));
+    else if (ctrl_pressed(GLFW_KEY_Y)) actions.push_back(make_action(T::Redo));
+    else if (ctrl_pressed(GLFW_KEY_O)) view_.show_open = true;
+    if (ctrl_down || view_.show_open) return;
     if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) view_.show_help = !view_.show_help;
     if (pressed(GLFW_KEY_F)) actions.push_back(make_action(T::FitAll));
     if (pressed(GLFW_KEY_1)) set_pane_count(view_, 1);

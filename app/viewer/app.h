@@ -31,8 +31,8 @@ class App {
 
     // GLFW callbacks (through the window user pointer; no globals).
     void on_scroll(double dy) { scroll_ += float(dy); }
-    void on_key(int key, int action) {
-        if (action == GLFW_PRESS) key_taps_.push_back(key);
+    void on_key(int key, int action, int mods) {
+        if (action == GLFW_PRESS) key_taps_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
     }
     void on_drop(int count, const char** paths);
 
@@ -101,7 +101,11 @@ class App {
     float scroll_ = 0;
     // Keys pressed since the last frame: ImGui 1.86 sees a key only while it is down at a frame,
     // and at 170 ms a frame (4 panes, llvmpipe) a 0.1 s tap of M was lost 1 time in 10.
-    std::vector<int> key_taps_;
+    struct KeyTap {
+        int key;
+        bool ctrl;  // held when the key went down
+    };
+    std::vector<KeyTap> key_taps_;
     std::vector<std::string> dropped_;
     std::vector<std::pair<std::string, int>> screenshots_;  // path, pane (-1 window); this frame
 

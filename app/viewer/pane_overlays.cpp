@@ -18,7 +18,14 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
-    dl->AddRectFilled(ImVec2(p.x - 8, p.y - ImGui::GetFontSize() - 8), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
+    const char* label = quantity_label(view.color);
+    const char* flip = "flipped";
+    const ImVec2 fs = ImGui::CalcTextSize(flip);
+    // The quantity's name goes a line higher where it would run into the flip legend (a small
+    // pane's "angle error (deg)").
+    const bool stacked = ImGui::CalcTextSize(label).x + fs.x + 24 > w;
+    const float label_y = p.y - ImGui::GetFontSize() - 3 - (stacked ? fs.y + 2 : 0.0f);
+    dl->AddRectFilled(ImVec2(p.x - 8, label_y - 5), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
                       IM_COL32(20, 20, 24, 200), 4.0f);
     const render::Colormap map = colormap_of(view.color);
     constexpr int kSteps = 64;
@@ -27,7 +34,7 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
         dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
     }
     const ImU32 text = IM_COL32(235, 235, 235, 255);
-    dl->AddText(ImVec2(p.x, p.y - ImGui::GetFontSize() - 3), text, quantity_label(view.color));
+    dl->AddText(ImVec2(p.x, label_y), text, label);
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", r.lo);
     dl->AddText(ImVec2(p.x, p.y + h + 2), text, buf);
@@ -37,8 +44,6 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
         dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
     }
     // Legend of the flip colour, right-aligned above the bar.
-    const char* flip = "flipped";
-    const ImVec2 fs = ImGui::CalcTextSize(flip);
     const float fx = p.x + w - fs.x;
     dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y + 1), ImVec2(fx - 4, p.y - 7), to_u32(render::kFlipColor));
     dl->AddText(ImVec2(fx, p.y - fs.y - 3), text, flip);

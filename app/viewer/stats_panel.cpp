@@ -106,9 +106,13 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     std::snprintf(hi, sizeof hi, "%.3g", r.hi);
     const float left = ImGui::GetCursorPosX();
     ImGui::TextUnformatted(lo);
+    // The note between the ends where it fits (at 700 pixels wide it ran into both).
     const char* note = "end bins include outliers";
-    ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
-    ImGui::TextDisabled("%s", note);
+    const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
+    if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
+        ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
+        ImGui::TextDisabled("%s", note);
+    }
     ImGui::SameLine(left + width - ImGui::CalcTextSize(hi).x);
     ImGui::TextUnformatted(hi);
 }

@@ -22,7 +22,7 @@ std::vector<long> parse_ints(const std::string& name, const std::string& line, i
         long v;
         auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
         if (ec != std::errc() || ptr != tok.data() + tok.size())
-            throw IoError(name + ": line " + std::to_string(line_no) + ": expected an integer, got '" + tok + "'");
+            throw IoError(name + ": line " + std::to_string(line_no) + ": expected an integer, got " + quoted_excerpt(tok));
         out.push_back(v);
     }
     return out;
@@ -46,6 +46,12 @@ CutFormat cut_format(const std::string& path) {
     if (ends_with(path, ".selection.txt")) return CutFormat::Selection;
     if (ends_with(path, ".paths")) return CutFormat::Paths;
     return CutFormat::EdgeList;
+}
+
+bool is_cut_file_name(const std::string& path) {
+    for (const char* ext : {".cut", ".txt", ".paths", ".edges"})
+        if (ends_with(path, ext)) return true;
+    return false;
 }
 
 namespace {

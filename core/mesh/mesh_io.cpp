@@ -65,13 +65,13 @@ bool parse_long(std::string_view s, long& out) {
 
 double need_double(std::string_view s, long line, const char* what) {
     double v;
-    if (!parse_double(s, v)) fail(std::string("expected a number for ") + what + ", got '" + std::string(s) + "'", line);
+    if (!parse_double(s, v)) fail(std::string("expected a number for ") + what + ", got " + quoted_excerpt(s), line);
     return v;
 }
 
 long need_long(std::string_view s, long line, const char* what) {
     long v;
-    if (!parse_long(s, v)) fail(std::string("expected an integer for ") + what + ", got '" + std::string(s) + "'", line);
+    if (!parse_long(s, v)) fail(std::string("expected an integer for ") + what + ", got " + quoted_excerpt(s), line);
     return v;
 }
 
@@ -220,7 +220,7 @@ MeshFile parse_off(std::string_view text) {
     if (!next_tokens()) fail("empty file");
     std::string header(tok.items[0]);
     if (header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
-        fail("missing OFF header (got '" + header + "')", reader.number);
+        fail("missing OFF header (got " + quoted_excerpt(header) + ")", reader.number);
     const bool homogeneous = header.find('4') != std::string::npos;
     if (tok.items.size() > 1 && tok.items[1] == "BINARY") fail("binary OFF is not supported", reader.number);
     std::vector<std::string_view> counts(tok.items.begin() + 1, tok.items.end());

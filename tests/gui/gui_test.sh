@@ -186,12 +186,14 @@ outdated_cut)
     test "$(mesh_pixels 335)" -lt "$(($(mesh_pixels 811) / 3))" ;;
 drop_files)
     # Files dropped on the window: a mesh replaces the mesh, a cut file applies to it.
-    script "drop $src/tests/data/pig.off" "wait" "print" "drop $src/assets/bunny.off" "wait" \
+    # A PNG is neither (it had been read as a cut file, its bytes quoted in the error).
+    script "drop $src/tests/data/pig.off" "wait" "print" "drop $src/assets/screenshot.png" "drop $src/assets/bunny.off" "wait" \
            "drop $src/assets/bunny.cut" "wait" "print" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
     grep -q "state: mesh .*pig.off picks 0 polylines 0 cut_edges 0 disk 1" "$out.log"
+    grep -q "screenshot.png: neither a mesh nor a cut file by its name (meshes: .obj .off .ply .stl .glb .gltf" "$out.log"
     grep -q "state: mesh .*bunny.off .* cut_edges 337 disk 1" "$out.log"
-    tail -5 "$out.log" | grep -q "stage fixed-qh done"
+    tail -8 "$out.log" | grep -q "stage fixed-qh done"
     check contrast "$out.png" 430 60 280 200 300 ;;
 export)
     # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
@@ -292,7 +294,13 @@ xdotool_short_tap)
     # the next frame (ImGui 1.86 alone sees only keys held down at a frame).
     script "wait" "layout" "frames 80" "print"
     drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 q'
-    grep -q "view: color qc" "$out.log" ;;
+    grep -q "view: color qc" "$out.log"
+    # Ctrl+Z the same way: Ctrl is taken from the key's own press (read at the frame, it had
+    # been lost 3 times in 6), so the cut's last edit is undone: two picks, then one.
+    script "wait" "newpath" "pick 20" "pick 500" "layout" "frames 80" "print"
+    drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 ctrl+z' \
+          "$src/tests/data/hand.off --cut $src/tests/data/hand.cut"
+    grep -q "state: mesh .*hand.off picks 1 polylines 8" "$out.log" ;;
 xdotool_export_button)
     # The sidebar's Export section is below the fold at 1280x800; Export... opens it and brings
     # its Export button into the window.
