@@ -70,7 +70,9 @@ void metrics_table(const Document& d, bool scroll) {
             continue;
         }
         const DistortionSummary& m = r.metrics;
-        ImGui::TableNextColumn(); ImGui::Text("%.3f", r.result.seconds);
+        ImGui::TableNextColumn();
+        if (d.file_map.empty()) ImGui::Text("%.3f", r.result.seconds);
+        else ImGui::TextDisabled("-");  // read, not computed
         fault_cell(m.flipped);
         fault_cell(m.degenerate);
         fault_cell(m.boundary_self_intersections);
