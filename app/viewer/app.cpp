@@ -348,7 +348,8 @@ void App::show_new_final_stage(const PipelineParams& before, const PipelineParam
     };
     const Stage was = last_stage(before), now = last_stage(after);
     PaneState& pane = view_.panes[view_.pane_count - 1];
-    if (was == now || (now < Stage::Refined && pane.stage != was)) return;
+    const bool beyond_paper = was >= Stage::Refined || now >= Stage::Refined;  // stage 3 off: panes stay
+    if (was == now || !beyond_paper || (now < Stage::Refined && pane.stage != was)) return;
     pane.stage = now;
     pane.fit_uv_pending = true;
 }

@@ -349,7 +349,7 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SameLine();
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
-    const int stage = view.export_stage >= 0 || !ctx.doc ? std::max(view.export_stage, 0) : int(final_stage(*ctx.doc));
+    const int stage = view.export_stage >= 0 ? view.export_stage : ctx.doc ? int(final_stage(*ctx.doc)) : int(Stage::FixedQH);
     const std::string why = export_blocker(ctx.doc, stage);
     if (!why.empty()) ImGui::BeginDisabled();
     if (ImGui::Button("Export (.glb .gltf .obj)"))

@@ -228,12 +228,15 @@ write_guards)
          n > 2 && n <= 2 + nv {print "v", $1, $2, $3; next} n > 2 + nv {print "f", $2 + 1, $3 + 1, $4 + 1}' \
         "$src/tests/data/hand.off" > "$out-mesh.obj"
     cp "$out-mesh.obj" "$out-mesh.orig"
-    script "wait" "savecut $out-mesh.obj" "export $out-mesh.obj" "set repair on" "wait" "export $out.glb" "print"
+    script "wait" "savecut $out-mesh.obj" "export $out-mesh.obj" "set repair on" "wait" "export $out.glb" "print" \
+           "set repair off" "set fixed-qh off" "wait" "print"
     view "$out-mesh.obj" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
     cmp "$out-mesh.obj" "$out-mesh.orig"
     test "$(grep -c "is the open mesh; choose another name" "$out.log")" -eq 2
     grep -q "exported repaired: write_guards.glb" "$out.log"
     grep -q "panes: circle free-conformal free-qh repaired" "$out.log"
+    # the repair off: the last pane goes back; stage 3 off leaves the panes as they are
+    tail -8 "$out.log" | grep -q "panes: circle free-conformal free-qh fixed-qh"
     test -s "$out.glb" ;;
 stage_currency)
     # An option of a later stage leaves the earlier ones current (only the repair is outdated);
