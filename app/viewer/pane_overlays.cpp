@@ -153,6 +153,8 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     } else if (ctx.doc && !ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut");
         if (i == view.active_pane) cut_buttons(view, actions);
+    } else if (ctx.doc && !outdated(*ctx.doc, Stage(stage)).empty()) {  // asked for since the last run
+        ImGui::TextDisabled("not computed yet: %s", ctx.runner.busy() ? "running" : "Run (R) computes it");
     } else if (ctx.doc) {
         ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {

@@ -165,12 +165,13 @@ void stage_list(const Document& d) {
         ImGui::TableNextColumn();
         ImGui::TextColored(ImVec4(stage_color(k).r, stage_color(k).g, stage_color(k).b, 1), "%d %s", k, kStageNames[k]);
         ImGui::TableNextColumn();
-        const bool stale = r.state == StageState::Done && !outdated(d, Stage(k)).empty();
+        // Done or skipped by the last run, but its options or the cut changed since.
+        const bool stale = (r.state == StageState::Done || r.state == StageState::Skipped) && !outdated(d, Stage(k)).empty();
         const ImVec4 c = stale                           ? kWarningColor
                          : r.state == StageState::Done   ? kOkColor
                          : r.state == StageState::Failed ? kErrorColor
                                                          : ImVec4(0.7f, 0.7f, 0.7f, 1);
-        ImGui::TextColored(c, "%s", stale ? "outdated" : state_name(r.state));
+        ImGui::TextColored(c, "%s", !stale ? state_name(r.state) : r.state == StageState::Done ? "outdated" : "to run");
         ImGui::TableNextColumn();
         if (r.state == StageState::Done) {
             ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
@@ -216,9 +217,12 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         ImGui::TextDisabled("%s", last_run_text(*ctx.doc).c_str());
     }
     if (!ctx.doc) return;
-    if (const int k = first_outdated(*ctx.doc); k < kNumStages)
-        ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since this run", kStageNames[k],
+    if (const int k = first_outdated(*ctx.doc); k < kNumStages) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+        ImGui::TextWrapped("outdated from %s on: %s changed since this run", kStageNames[k],
                            outdated(*ctx.doc, Stage(k)).c_str());
+        ImGui::PopStyleColor();
+    }
     stage_list(*ctx.doc);
     if (!ctx.doc->pipeline_error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);

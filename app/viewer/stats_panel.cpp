@@ -178,8 +178,9 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc, table_w < kTableWidth);
-    if (const std::string what = outdated(*ctx.doc); !what.empty())
-        ImGui::TextColored(kWarningColor, "outdated: %s changed since these maps were computed", what.c_str());
+    if (const int k = first_outdated(*ctx.doc); k < kNumStages)
+        ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since these maps were computed", kStageNames[k],
+                           outdated(*ctx.doc, Stage(k)).c_str());
     else ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
     ImGui::EndChild();
     ImGui::SameLine();
