@@ -53,14 +53,8 @@ PipelineParams params_from(const Args& args) {
 }
 
 // The stage -o writes by default: the last one that runs.
-Stage default_final(const PipelineParams& p) {
-    if (p.repair) return Stage::Repaired;
-    if (p.refine_iterations > 0) return Stage::Refined;
-    return p.fixed_qh ? Stage::FixedQH : Stage::FreeQH;
-}
-
 Stage final_from(const Args& args, const PipelineParams& p) {
-    const std::string name = args.get("--final", stage_name(default_final(p)));
+    const std::string name = args.get("--final", stage_name(p.last_stage()));
     const auto stage = stage_from_name(name);
     if (!stage) throw UsageError("--final must be circle|free-conformal|free-qh|fixed-qh|refined|repaired, got '" + name + "'");
     if (*stage == Stage::FixedQH && !p.fixed_qh) throw UsageError("--final fixed-qh contradicts --no-fixed-qh");

@@ -343,10 +343,7 @@ void App::set_params(const PipelineParams& params) {
 // Turning the refinement or the repair on asks for a map the four paper stages do not show: the
 // last pane shows it (and goes back when it is turned off again).
 void App::show_new_final_stage(const PipelineParams& before, const PipelineParams& after) {
-    auto last_stage = [](const PipelineParams& p) {
-        return p.repair ? Stage::Repaired : p.refine_iterations > 0 ? Stage::Refined : p.fixed_qh ? Stage::FixedQH : Stage::FreeQH;
-    };
-    const Stage was = last_stage(before), now = last_stage(after);
+    const Stage was = before.last_stage(), now = after.last_stage();
     PaneState& pane = view_.panes[view_.pane_count - 1];
     const bool beyond_paper = was >= Stage::Refined || now >= Stage::Refined;  // stage 3 off: panes stay
     if (was == now || !beyond_paper || (now < Stage::Refined && pane.stage != was)) return;

@@ -46,6 +46,12 @@ const char* state_name(StageState state) {
     return "?";
 }
 
+Stage PipelineParams::last_stage() const {
+    if (repair) return Stage::Repaired;
+    if (refine_iterations > 0) return Stage::Refined;
+    return fixed_qh ? Stage::FixedQH : Stage::FreeQH;
+}
+
 Stage PipelineParams::repair_source() const {
     if (repair_from) return *repair_from;
     if (refine_iterations > 0) return Stage::Refined;

@@ -43,6 +43,8 @@ struct PipelineParams {
 
     // The stage whose map the repair takes.
     Stage repair_source() const;
+    // The last stage these options run: the CLI's default --final, the viewer's default export.
+    Stage last_stage() const;
 };
 
 // The first stage whose result depends on an option that differs between a and b, as an index
