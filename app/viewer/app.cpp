@@ -301,7 +301,10 @@ void App::apply(const Action& a) {
     switch (a.type) {
         case T::Run: run_pipeline(PipelineJob::Mode::RunAll); break;
         case T::Step: run_pipeline(PipelineJob::Mode::Step); break;
-        case T::Reset: reset_stages(*doc_); break;
+        case T::Reset:
+            if (!doc_->file_map.empty() || !doc_->pipeline) log("reset: no stage computed yet, nothing to reset");
+            else reset_stages(*doc_), log("reset: every stage stale; Run (R) or Step (S) computes them again");
+            break;
         case T::Export: export_map(a, a.index < 0 ? final_stage(*doc_) : Stage(a.index)); break;
         case T::SetParams: set_params(a.params); break;
         default: apply_cut_action(a); break;
@@ -341,13 +344,16 @@ void App::set_params(const PipelineParams& params) {
 }
 
 // Turning the refinement or the repair on asks for a map the four paper stages do not show: the
-// last pane shows it (and goes back when it is turned off again).
+// last pane shows it, and shows what it showed before when they are turned off again (unless
+// the user chose another stage for it meanwhile).
 void App::show_new_final_stage(const PipelineParams& before, const PipelineParams& after) {
     const Stage was = before.last_stage(), now = after.last_stage();
     PaneState& pane = view_.panes[view_.pane_count - 1];
     const bool beyond_paper = was >= Stage::Refined || now >= Stage::Refined;  // stage 3 off: panes stay
     if (was == now || !beyond_paper || (now < Stage::Refined && pane.stage != was)) return;
-    pane.stage = now;
+    if (!pane_before_follow_ || pane.stage < Stage::Refined) pane_before_follow_ = pane.stage;
+    pane.stage = now >= Stage::Refined ? now : *pane_before_follow_;
+    if (now < Stage::Refined) pane_before_follow_.reset();
     pane.fit_uv_pending = true;
 }
 
@@ -430,9 +436,11 @@ void App::poll_runner() {
 }
 
 void App::refresh_statistics() {
-    if (!doc_ || doc_->result_revision == statistics_revision_) return;
+    // Per document too: a newly opened one counts its revisions from 0 again.
+    if (!doc_ || (doc_->generation == statistics_generation_ && doc_->result_revision == statistics_revision_)) return;
     ranges_ = compute_ranges(*doc_);
     curves_ = face_sequence_curves(*doc_, 400);
+    statistics_generation_ = doc_->generation;
     statistics_revision_ = doc_->result_revision;
 }
 
@@ -581,7 +589,9 @@ void App::handle_keys(Actions& actions) {
     auto ctrl_pressed = [&](int key) { return (ImGui::IsKeyPressed(key, false) && ctrl_down) || tapped(key, true); };
     PaneState& active = view_.panes[view_.active_pane];
     using T = Action::Type;
-    if (ctrl_pressed(GLFW_KEY_Z)) actions.push_back(make_action(T::Undo));
+    // Ctrl+Shift+Z redoes too, as in most editors.
+    const bool shift = io.KeyShift || std::any_of(taps.begin(), taps.end(), [](const KeyTap& t) { return t.shift; });
+    if (ctrl_pressed(GLFW_KEY_Z)) actions.push_back(make_action(shift ? T::Redo : T::Undo));
     else if (ctrl_pressed(GLFW_KEY_Y)) actions.push_back(make_action(T::Redo));
     else if (ctrl_pressed(GLFW_KEY_O)) view_.show_open = true;
     if (ctrl_down || view_.show_open) return;

@@ -32,7 +32,7 @@ class App {
     // GLFW callbacks (through the window user pointer; no globals).
     void on_scroll(double dy) { scroll_ += float(dy); }
     void on_key(int key, int action, int mods) {
-        if (action == GLFW_PRESS) key_taps_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
+        if (action == GLFW_PRESS) key_taps_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
     }
     void on_drop(int count, const char** paths);
 
@@ -89,6 +89,7 @@ class App {
     bool params_pending_ = false;
     bool colorbar_shown_ = false;  // with the last frame's colour mode
     std::optional<int> panes_before_file_map_;  // the pane count to restore after a file map
+    std::optional<Stage> pane_before_follow_;    // the last pane's stage before it followed the repair
     ImVector<ImWchar> font_ranges_;
     ViewState view_;
     std::unique_ptr<Document> doc_;
@@ -97,13 +98,13 @@ class App {
     std::unique_ptr<Scene> scene_;  // GL objects: created once the context exists
     HeatmapRanges ranges_;
     FaceSequenceCurves curves_;
-    int statistics_revision_ = -1;
+    int statistics_revision_ = -1, statistics_generation_ = -1;
     float scroll_ = 0;
     // Keys pressed since the last frame: ImGui 1.86 sees a key only while it is down at a frame,
     // and at 170 ms a frame (4 panes, llvmpipe) a 0.1 s tap of M was lost 1 time in 10.
     struct KeyTap {
         int key;
-        bool ctrl;  // held when the key went down
+        bool ctrl, shift;  // held when the key went down
     };
     std::vector<KeyTap> key_taps_;
     std::vector<std::string> dropped_;

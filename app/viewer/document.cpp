@@ -195,12 +195,17 @@ bool options_changed(const Document& doc) { return first_stage_changed(doc.param
 
 std::string outdated(const Document& doc, Stage stage) {
     if (doc.result_revision == 0 || !doc.file_map.empty()) return "";
+    // Skipped, and the options still switch it off: nothing to catch up on.
+    if (doc.records[int(stage)].state == StageState::Skipped && !doc.params.runs(stage)) return "";
     const bool cut = doc.results_cut_revision != doc.cut_revision;
     const bool options = int(stage) >= first_stage_changed(doc.params, doc.results_params);
     return cut && options ? "the cut and the options" : cut ? "the cut" : options ? "the options" : "";
 }
 
-std::string outdated(const Document& doc) { return outdated(doc, Stage::Repaired); }
+std::string outdated(const Document& doc) {
+    const int k = first_outdated(doc);
+    return k < kNumStages ? outdated(doc, Stage(k)) : "";
+}
 
 int first_outdated(const Document& doc) {
     for (int k = 0; k < kNumStages; ++k)
@@ -229,11 +234,7 @@ void reset_stages(Document& doc) {
     ++doc.result_revision;
 }
 
-Stage final_stage(const Document& doc) {
-    for (int k = kNumStages - 1; k >= 0; --k)
-        if (doc.records[k].state == StageState::Done) return Stage(k);
-    return Stage::FixedQH;
-}
+Stage final_stage(const Document& doc) { return doc.params.last_stage(); }
 
 std::string last_run_text(const Document& doc) {
     char seconds[32];

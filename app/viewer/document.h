@@ -71,7 +71,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome outcome);
 // they feed that stage (first_stage_changed): turning the repair on leaves the paper's stages
 // current. Outdated results are shown marked so, and not exported.
 std::string outdated(const Document& doc, Stage stage);
-// The same for any stage (the last one, which every option feeds).
+// The same for the first stage it is non-empty for (empty when every stage is current).
 std::string outdated(const Document& doc);
 // The first stage outdated(doc, stage) is non-empty for; kNumStages when none.
 int first_outdated(const Document& doc);
@@ -80,8 +80,8 @@ int first_outdated(const Document& doc);
 bool cut_matches_results(Document& doc);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
-// The map an export takes by default, as the CLI's -o does: the last stage computed (FixedQH
-// while none is).
+// The map an export takes by default, as the CLI's -o does: the last stage the options on
+// screen run (the repaired map once the repair is on; exported once it is computed).
 Stage final_stage(const Document& doc);
 // The sidebar's line about the last run: "last run 0.42 s: 4 stages computed", "... cancelled", ...
 std::string last_run_text(const Document& doc);

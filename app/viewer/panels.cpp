@@ -42,7 +42,7 @@ void draw_help(ViewState& view) {
         {"K Q A G", "colour: checker, QC, area, angle"}, {"W / L", "wireframe / flat shading"},
         {"M", "mark faults (outlines, dots) on/off"},
         {"C", "cut tool on/off"}, {"click (cut tool)", "pick a vertex, path follows the mouse"},
-        {"N", "start a new polyline"}, {"Ctrl+Z / Ctrl+Y", "undo / redo cut"}, {"R / S", "run / step pipeline"},
+        {"N", "start a new polyline"}, {"Ctrl+Z / Ctrl+Y (Ctrl+Shift+Z)", "undo / redo cut"}, {"R / S", "run / step pipeline"},
         {"Esc", "dismiss the message, else cancel the run"}, {"Ctrl+O", "open a mesh or cut file"}, {"F12", "screenshot"},
         {"H or F1", "this help"}, {"drop a file", "open a mesh, or load a cut onto the mesh"}};
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {

@@ -65,13 +65,19 @@ void Scene::init() {
 }
 
 void Scene::sync(const Document& doc, const ViewState& view, const HeatmapRanges& ranges) {
-    if (doc.generation != original_generation_) upload_original(doc);
-    if (doc.result_revision != result_revision_) {
+    // A new document counts its revisions from 0 again: its own could equal the last one's, which
+    // had left pig's stages and hole outlines drawn on lion after `open`.
+    const bool new_document = doc.generation != original_generation_;
+    if (new_document) {
+        upload_original(doc);
+        color_key_.fill(ColorKey{});
+    }
+    if (new_document || doc.result_revision != result_revision_) {
         upload_stages(doc);
         upload_uv_lines(doc);
         upload_fault_marks(doc);
     }
-    if (doc.cut_revision != cut_revision_) {
+    if (new_document || doc.cut_revision != cut_revision_) {
         upload_cut_overlay(doc);
         upload_uv_lines(doc);
     }

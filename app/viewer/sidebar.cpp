@@ -320,13 +320,13 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
 std::string export_blocker(const Document* doc, int stage) {
     if (!doc) return "no mesh loaded";
     if (!doc->file_map.empty()) return "Run (R) first: this is the file's own map, no stage of bfree's";
+    if (const std::string what = outdated(*doc, Stage(stage)); !what.empty())
+        return what + " changed since this map was computed: " +
+               (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
     const StageRecord& r = doc->records[stage];
     if (r.state != StageState::Done)
         return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
                (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
-    if (const std::string what = outdated(*doc, Stage(stage)); !what.empty())
-        return what + " changed since this map was computed: " +
-               (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
     return "";
 }
 

@@ -46,6 +46,11 @@ const char* state_name(StageState state) {
     return "?";
 }
 
+bool PipelineParams::runs(Stage s) const {
+    return !((s == Stage::FixedQH && !fixed_qh) || (s == Stage::Refined && refine_iterations <= 0) ||
+             (s == Stage::Repaired && !repair));
+}
+
 Stage PipelineParams::last_stage() const {
     if (repair) return Stage::Repaired;
     if (refine_iterations > 0) return Stage::Refined;
@@ -126,10 +131,7 @@ struct Pipeline::Impl {
         return r;
     }
 
-    bool switched_off(Stage s) const {
-        return (s == Stage::FixedQH && !params.fixed_qh) || (s == Stage::Refined && params.refine_iterations <= 0) ||
-               (s == Stage::Repaired && !params.repair);
-    }
+    bool switched_off(Stage s) const { return !params.runs(s); }
 
     void check_source(Stage s, Stage source) const {
         if (int(source) >= int(s)) throw InvalidInputError(std::string(stage_name(s)) + ": its source stage '" +

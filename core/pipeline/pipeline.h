@@ -45,6 +45,9 @@ struct PipelineParams {
     Stage repair_source() const;
     // The last stage these options run: the CLI's default --final, the viewer's default export.
     Stage last_stage() const;
+    // Whether these options run `stage`: fixed-qh, refined and repaired can be switched off
+    // (their records are then Skipped).
+    bool runs(Stage stage) const;
 };
 
 // The first stage whose result depends on an option that differs between a and b, as an index

@@ -195,6 +195,14 @@ drop_files)
     grep -q "state: mesh .*bunny.off .* cut_edges 337 disk 1" "$out.log"
     tail -8 "$out.log" | grep -q "stage fixed-qh done"
     check contrast "$out.png" 430 60 280 200 300 ;;
+open_replaces_drawing)
+    # A second mesh opened by the Open dialog's path (the `open` action): nothing of the first
+    # is drawn on it. pig's yellow hole outlines had stayed beside the closed femur, which has
+    # no boundary at all, as the new document's revision counters matched the old ones.
+    script "wait" "open $src/tests/data/femur.off" "frames 5" "print" "screenshot $out.png"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
+    grep -q "state: mesh .*femur.off picks 0 polylines 0 cut_edges 0 disk 0" "$out.log"
+    if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi ;;
 export)
     # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
     script "export $out.glb fixed-qh qc" "export $out.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
@@ -242,12 +250,20 @@ stage_currency)
     # An option of a later stage leaves the earlier ones current (only the repair is outdated);
     # an option change on a mesh that needs a cut waits for it without an error; Run with the
     # cut cleared says why it does not run; Reset and Cancel say what they did.
-    script "wait" "rerun off" "set repair on" "print" "clear" "run" "frames 3" "print" "undo" "reset" "print"
+    script "wait" "rerun off" "set repair on" "export $out.glb" "print" "clear" "run" "frames 3" "print" "undo" "reset" "print"
     view "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
     grep -q "stage fixed-qh done flipped 1$" "$out.log"
+    grep -q "stage refined skipped flipped 0$" "$out.log"  # still switched off: nothing to catch up on
     grep -q "stage repaired skipped flipped 0 outdated" "$out.log"
+    # the final stage is the repair now, not run yet: no export of the fixed-qh map in its place
+    grep -q "error: not exported: the options changed since the maps on screen were computed" "$out.log"
+    test ! -e "$out.glb"
     grep -q "error: not run: " "$out.log"
     grep -q "results: none (reset) (reset: no stage computed)" "$out.log"
+    # the last pane follows the repair, and gives back the stage it showed when it is off again
+    script "wait" "panes 1" "stage 1 circle" "set repair on" "wait" "print" "set repair off" "wait" "print"
+    view "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out-follow.log"
+    test "$(grep "^panes:" "$out-follow.log" | tr '\n' ' ')" = "panes: repaired panes: circle "
     script "set weights mean-value" "frames 3" "print"
     view "$src/tests/data/hand.off" --script "$out.txt" > "$out-uncut.log"
     if grep -q "error" "$out-uncut.log"; then exit 1; fi
