@@ -316,10 +316,12 @@ xdotool_short_tap)
     grep -q "view: color qc" "$out.log"
     # Ctrl+Z the same way: Ctrl is taken from the key's own press (read at the frame, it had
     # been lost 3 times in 6), so the cut's last edit is undone: two picks, then one.
-    script "wait" "newpath" "pick 20" "pick 500" "layout" "frames 80" "print"
-    drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 ctrl+z' \
-          "$src/tests/data/hand.off --cut $src/tests/data/hand.cut"
-    grep -q "state: mesh .*hand.off picks 1 polylines 8" "$out.log" ;;
+    # Then Ctrl+Shift+Z redoes it.
+    script "wait" "newpath" "pick 20" "pick 500" "layout" "frames 80" "print" "frames 80" "print"
+    drive 'xdotool mousemove --window $wid $px $py; sleep 0.3; xdotool key --delay 1 ctrl+z
+until grep -q "^state:" "'"$out.log"'"; do sleep 0.2; done
+xdotool key --delay 1 ctrl+shift+z' "$src/tests/data/hand.off --cut $src/tests/data/hand.cut"
+    test "$(grep -o "picks [0-9]* polylines 8" "$out.log" | tr '\n' ' ')" = "picks 1 polylines 8 picks 2 polylines 8 " ;;
 xdotool_export_button)
     # The sidebar's Export section is below the fold at 1280x800; Export... opens it and brings
     # its Export button into the window.
