@@ -127,6 +127,7 @@ void App::on_drop(int count, const char** paths) {
 
 void App::log(const std::string& message) {
     view_.messages.push_back(message);
+    ++view_.messages_logged;
     // The Messages list can be below the fold: errors and warnings also show over the panes.
     if (message.rfind("error", 0) == 0 || message.rfind("warning", 0) == 0) {
         view_.alerts_unseen = view_.alert.empty() ? 0 : view_.alerts_unseen + 1;

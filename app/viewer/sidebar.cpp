@@ -367,15 +367,22 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     }
 }
 
-void log_section(const ViewState& view) {
-    const int n = int(view.messages.size());
-    for (int i = std::max(0, n - 3); i < n; ++i) {
-        const std::string& m = view.messages[i];
+// Every message of the session (the last 200) in a box of about six lines that scrolls: only
+// the last three had been shown. A new message scrolls into view; otherwise the box stays where
+// the user scrolled it.
+void log_section(ViewState& view) {
+    ImGui::BeginChild("##messages", ImVec2(0, 6.5f * ImGui::GetTextLineHeightWithSpacing()), true);
+    for (const std::string& m : view.messages) {
         const bool error = m.rfind("error", 0) == 0, warning = m.rfind("warning", 0) == 0;
         if (error || warning) ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorColor : kWarningColor);
         ImGui::TextWrapped("%s", m.c_str());
         if (error || warning) ImGui::PopStyleColor();
     }
+    if (view.messages_logged != view.messages_shown) {
+        ImGui::SetScrollHereY(1.0f);
+        view.messages_shown = view.messages_logged;
+    }
+    ImGui::EndChild();
 }
 
 }  // namespace

@@ -85,6 +85,8 @@ struct ViewState {
     bool export_all_uv = false;  // glTF: one UV set per stage
 
     std::vector<std::string> messages;  // newest last; errors start with "error: "
+    int messages_logged = 0;  // all the session's messages, also those dropped from the list
+    int messages_shown = 0;   // of them, those the Messages box has scrolled to
     std::string alert;  // the last error or warning, shown over the panes until dismissed
     // A save or export that would replace files, waiting for the user's Replace or Cancel.
     std::optional<Action> confirm;
