@@ -383,13 +383,8 @@ bool App::may_write(const std::vector<std::string>& paths, const Action& action)
 
 void App::export_map(const Action& action, Stage stage) {
     const std::string& path = action.text;
-    if (!doc_->file_map.empty()) {
-        log("error: not exported: Run (R) first: the screen shows the file's own map, no stage of bfree's");
-        return;
-    }
-    if (const std::string what = outdated(*doc_, stage); !what.empty()) {
-        log("error: not exported: " + what + " changed since the maps on screen were computed; " +
-            (doc_->check.is_disk ? "run the pipeline first" : "the cut is no disk now: finish it, then run"));
+    if (const std::string why = export_refusal(*doc_, stage); !why.empty()) {
+        log("error: not exported: " + why);
         return;
     }
     try {

@@ -213,6 +213,18 @@ int first_outdated(const Document& doc) {
     return kNumStages;
 }
 
+std::string export_refusal(const Document& doc, Stage stage) {
+    if (!doc.file_map.empty()) return "Run (R) first: the screen shows the file's own map, no stage of bfree's";
+    if (const std::string what = outdated(doc, stage); !what.empty())
+        return what + " changed since the maps on screen were computed: " +
+               (doc.check.is_disk ? "Run (R) first" : "the cut is no disk now: finish it, then Run (R)");
+    const StageRecord& r = doc.records[int(stage)];
+    if (r.state != StageState::Done)
+        return std::string(stage_name(stage)) + " is " + state_name(r.state) +
+               (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
+    return "";
+}
+
 bool cut_matches_results(Document& doc) {
     if (doc.result_revision == 0 || !doc.file_map.empty() || !doc.pipeline) return false;
     const EdgeList edges = doc.cut.edges();

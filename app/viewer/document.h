@@ -78,6 +78,9 @@ int first_outdated(const Document& doc);
 // After a cut edit that leads back to the cut on screen (Undo after Clear, say): marks the results
 // current again and returns true, so nothing needs to re-run.
 bool cut_matches_results(Document& doc);
+// Why `stage`'s map cannot be exported now, as the sidebar shows it and the log says it ("not
+// exported: ..."); empty when it can: the file's own map, an outdated result or a stage not done.
+std::string export_refusal(const Document& doc, Stage stage);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
 // The map an export takes by default, as the CLI's -o does: the last stage the options on

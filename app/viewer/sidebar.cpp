@@ -316,20 +316,6 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     }
 }
 
-// Why the map of `stage` cannot be exported now (empty when it can).
-std::string export_blocker(const Document* doc, int stage) {
-    if (!doc) return "no mesh loaded";
-    if (!doc->file_map.empty()) return "Run (R) first: this is the file's own map, no stage of bfree's";
-    if (const std::string what = outdated(*doc, Stage(stage)); !what.empty())
-        return what + " changed since this map was computed: " +
-               (doc->check.is_disk ? "Run (R) first" : "the cut is no disk now");
-    const StageRecord& r = doc->records[stage];
-    if (r.state != StageState::Done)
-        return std::string(kStageNames[stage]) + " is " + state_name(r.state) +
-               (r.state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
-    return "";
-}
-
 void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::SetNextItemWidth(-90);
     ImGui::InputText("file", &view.export_path);
@@ -354,7 +340,7 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
     const int stage = view.export_stage >= 0 ? view.export_stage : ctx.doc ? int(final_stage(*ctx.doc)) : int(Stage::FixedQH);
-    const std::string why = export_blocker(ctx.doc, stage);
+    const std::string why = ctx.doc ? export_refusal(*ctx.doc, Stage(stage)) : "no mesh loaded";
     if (!why.empty()) ImGui::BeginDisabled();
     if (ImGui::Button("Export (.glb .gltf .obj)"))
         actions.push_back(make_action(Action::Type::Export, stage, view.export_path));
