@@ -964,7 +964,8 @@ TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
     ASSERT_FALSE(rec.result.diagnostics.warnings.empty());
     const std::string& w = rec.result.diagnostics.warnings.front();
     EXPECT_NE(w.find("from free-conformal's map instead: fixed-qh's repair left "), std::string::npos) << w;
-    EXPECT_NE(w.find("free-qh's made its other faces more distorted"), std::string::npos) << w;
+    EXPECT_NE(w.find("free-qh's made its other faces more distorted (QC mean "), std::string::npos) << w;  // its numbers
+    EXPECT_NE(w.find("free-conformal's, taken: QC mean "), std::string::npos) << w;
     std::map<std::string, double> v(rec.result.values.begin(), rec.result.values.end());
     EXPECT_LE(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
     EXPECT_LE(v.at("unflipped_qc_mean_after"), 1.1 * v.at("unflipped_qc_mean_before"));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -160,24 +161,36 @@ void App::submit(PipelineJob job) {
 }
 
 void App::load_initial() {
-    std::string mesh = options_.mesh, cut = options_.cut;
-    if (mesh.empty()) {
-        mesh = std::string(BFREE_ASSET_DIR) + "/bunny.off";
-        if (cut.empty()) cut = std::string(BFREE_ASSET_DIR) + "/bunny.cut";
-    }
+    const std::string mesh = options_.mesh.empty() ? std::string(BFREE_ASSET_DIR) + "/bunny.off" : options_.mesh;
     if (!options_.headless()) view_.recent = load_recent_files();
     try {
         doc_ = load_document(mesh, "");
         doc_->generation = next_generation_++;
         add_recent(mesh);
-        if (!cut.empty()) {
-            load_cut(*doc_, cut);
-            add_recent(cut);
-        }
+        if (!options_.cut.empty()) {
+            load_cut(*doc_, options_.cut);
+            add_recent(options_.cut);
+        } else load_sibling_cut();
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
     }
     if (doc_) start_document();
+}
+
+// MESH.cut beside the mesh comes with it (the default bunny's cut, or one saved there: Save
+// offers that name), so that a mesh opens the same way however it is named. A file's own UV
+// seams win; a cut that does not fit is an error, and the mesh stays loaded without it.
+void App::load_sibling_cut() {
+    namespace fs = std::filesystem;
+    view_.cut_path = fs::path(doc_->path).replace_extension(".cut").string();
+    if (!doc_->file_map.empty() || !fs::exists(view_.cut_path)) return;
+    try {
+        load_cut(*doc_, view_.cut_path);
+        log("cut from " + fs::path(view_.cut_path).filename().string() + " beside the mesh (" +
+            std::to_string(doc_->check.cut_edges) + " edges)");
+    } catch (const std::exception& e) {
+        log(std::string("error: ") + e.what() + " (the cut file beside the mesh; the mesh is loaded without it)");
+    }
 }
 
 void App::start_document() {
@@ -186,6 +199,7 @@ void App::start_document() {
             (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
         show_file_map_panes();
     } else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
+    else if (doc_->check.pieces > 1) log("error: " + doc_->check.message);  // no cut helps
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
 }
 
@@ -231,6 +245,7 @@ void App::open_file(const std::string& path) {
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = p.face_pending = true;
         view_.alert.clear();
+        load_sibling_cut();
         log("opened " + path + " (" + doc_->check.message + ")");
         add_recent(path);
         start_document();
@@ -316,7 +331,8 @@ void App::apply(const Action& a) {
 // (it had gone on with the old cut and said "every stage was up to date").
 void App::run_pipeline(PipelineJob::Mode mode) {
     if (!doc_->check.is_disk) {
-        log("error: not run: " + doc_->check.message + " (cut tool (C), Auto cut, or Load a cut)");
+        log("error: not run: " + doc_->check.message +
+            (doc_->check.pieces > 1 ? "" : " (cut tool (C), Auto cut, or Load a cut)"));
         return;
     }
     const bool cut_changed = doc_->result_revision > 0 && doc_->results_cut_revision != doc_->cut_revision;
@@ -394,6 +410,8 @@ void App::export_map(const Action& action, Stage stage) {
         if (!may_write(export_file_paths(path), action)) return;
         ExportOptions o;
         o.all_stages_uv = view_.export_all_uv;
+        // The texture's squares as the panes show them: both frame the layout's larger side.
+        o.checkers = std::clamp(int(std::lround(view_.checker_cells)), 1, o.texture_size);
         o.heatmap = view_.export_heatmap == 1 ? Heatmap::Qc : view_.export_heatmap == 2 ? Heatmap::Area : Heatmap::None;
         export_file(input, o, path);
         std::string files;

@@ -40,6 +40,7 @@ class App {
     bool create_window();
     void init_imgui();
     void load_initial();
+    void load_sibling_cut();
     void frame(Actions& actions);
     void handle_mouse(Actions& actions);
     void handle_keys(Actions& actions);

@@ -273,8 +273,12 @@ std::optional<bool> App::view_command(const ScriptCommand& c) {
         const int p = pane_index(c, view_.pane_count);
         view_.panes[p].camera3d.rotate(std::stof(c.words.at(2)), std::stof(c.words.at(3)));
     } else if (w == "zoom") {
-        const int p = pane_index(c, view_.pane_count);
-        view_.panes[p].camera3d.zoom(std::stof(c.words.at(2)));
+        PaneState& pane = view_.panes[pane_index(c, view_.pane_count)];
+        const float factor = std::stof(c.words.at(2));
+        if (pane.view == PaneView::UV) {  // about the pane's middle, as the wheel does about the mouse
+            pane.camera2d.zoom(factor, glm::vec2(0), pane.rect.w / std::max(pane.rect.h, 1.0f));
+            pane.moved_uv = true;
+        } else pane.camera3d.zoom(factor);
     } else return std::nullopt;
     return true;
 }

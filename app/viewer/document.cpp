@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "app/io/atomic_file.h"
@@ -100,16 +102,40 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
     return doc;
 }
 
+namespace {
+
+// " (its header says it is a cut of hand.off)" where a bfree cut file names another mesh: an
+// index out of range or "not an edge" alone does not say the file belongs elsewhere.
+std::string made_for_note(const std::string& cut_path, const std::string& mesh_path) {
+    std::ifstream in(cut_path);
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("# bfree", 0) != 0) return "";
+    const size_t at = line.find(" cut of ");
+    if (at == std::string::npos) return "";
+    std::string named = line.substr(at + 8);
+    named = named.substr(0, std::min(named.find(' '), named.find(',')));
+    const std::string name = std::filesystem::path(named).filename().string();
+    if (name.empty() || name == std::filesystem::path(mesh_path).filename().string()) return "";
+    return " (its header says it is a cut of " + name + ")";
+}
+
+}  // namespace
+
 void load_cut(Document& doc, const std::string& path) {
-    const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
-    if (file.edges.rows() > 0) {
-        check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
-        doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
-    } else if (file.landmarks.size() >= 2) {
-        // A selection with landmarks only: the paper's cut joins them in order.
-        doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);
-    } else {
-        throw IoError(path + ": cut file names no edges");
+    try {
+        const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
+        if (file.edges.rows() > 0) {
+            check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
+            doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
+        } else if (file.landmarks.size() >= 2) {
+            // A selection with landmarks only: the paper's cut joins them in order.
+            doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);
+        } else {
+            throw IoError(path + ": cut file names no edges");
+        }
+    } catch (const IoError& e) {
+        // Read as a cut by its name (a dropped notes.txt too): the message says so.
+        throw IoError(std::string("cut not loaded: ") + e.what() + made_for_note(path, doc.path));
     }
     cut_changed(doc);
 }
@@ -182,7 +208,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     std::ostringstream msg;
     if (!out.error.empty()) msg << "error: " << out.error;
     else if (out.cancelled) msg << "pipeline cancelled";
-    else msg << "pipeline finished in " << out.seconds << " s";
+    else msg << "pipeline finished in " << std::fixed << std::setprecision(2) << out.seconds << " s";  // as the sidebar
     return msg.str();
 }
 

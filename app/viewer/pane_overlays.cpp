@@ -25,7 +25,7 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     // pane's "angle error (deg)").
     const bool stacked = ImGui::CalcTextSize(label).x + fs.x + 24 > w;
     const float label_y = p.y - ImGui::GetFontSize() - 3 - (stacked ? fs.y + 2 : 0.0f);
-    dl->AddRectFilled(ImVec2(p.x - 8, label_y - 5), ImVec2(p.x + w + 8, p.y + h + ImGui::GetFontSize() + 6),
+    dl->AddRectFilled(ImVec2(p.x - 14, label_y - 5), ImVec2(p.x + w + 14, p.y + h + ImGui::GetFontSize() + 6),
                       IM_COL32(20, 20, 24, 200), 4.0f);
     const render::Colormap map = colormap_of(view.color);
     constexpr int kSteps = 64;
@@ -33,6 +33,13 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
         const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
         dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
     }
+    // Pointed ends where values beyond the range take the end colour (matplotlib's "extend"):
+    // the top of every quantity, and the bottom of log area; QC's 1 and angle error's 0 are true minima.
+    dl->AddTriangleFilled(ImVec2(p.x + w, p.y), ImVec2(p.x + w + 9, p.y + 0.5f * h), ImVec2(p.x + w, p.y + h),
+                          to_u32(render::colormap(map, 1.0f)));
+    if (view.color == ColorMode::Area)
+        dl->AddTriangleFilled(ImVec2(p.x, p.y), ImVec2(p.x, p.y + h), ImVec2(p.x - 9, p.y + 0.5f * h),
+                              to_u32(render::colormap(map, 0.0f)));
     const ImU32 text = IM_COL32(235, 235, 235, 255);
     dl->AddText(ImVec2(p.x, label_y), text, label);
     char buf[32];
@@ -95,6 +102,18 @@ void cut_buttons(ViewState& view, Actions& actions) {
     ImGui::Checkbox("cut tool (C): click vertices##pane", &view.cut_tool);
 }
 
+// What the cut would be with the hovered path added, in the pane under the mouse: the sidebar's
+// line is below the fold at 1280x800, and the mouse is on the mesh while the user aims.
+void preview_line(const ViewState& view, const Rect& pane) {
+    const ImVec2 m = ImGui::GetMousePos();
+    if (view.preview_path.empty() || !view.preview_checked || m.x < pane.x || m.x >= pane.x + pane.w || m.y < pane.y ||
+        m.y >= pane.y + pane.h)
+        return;
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.w - 40);
+    ImGui::TextColored(view.preview_is_disk ? kOkColor : kErrorColor, "with the hovered path: %s", view.preview_message.c_str());
+    ImGui::PopTextWrapPos();
+}
+
 void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& actions) {
     PaneState& pane = view.panes[i];
     char name[24];
@@ -148,8 +167,10 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         }
         if (!ctx.doc->check.is_disk && i == view.active_pane) cut_buttons(view, actions);
     } else if (ctx.doc && ctx.doc->check.pieces > 1) {  // no cut can join them
-        ImGui::TextDisabled("no map: the mesh has %d separate pieces; bfree maps one connected piece", ctx.doc->check.pieces);
-        ImGui::TextDisabled("(split the file into its pieces and open one)");
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
+        ImGui::TextDisabled("no map: the mesh has %d separate pieces; bfree maps one connected piece at a time "
+                            "(split the file into its pieces and open one)", ctx.doc->check.pieces);
+        ImGui::PopTextWrapPos();
     } else if (ctx.doc && !ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut");
         if (i == view.active_pane) cut_buttons(view, actions);
@@ -160,6 +181,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     } else {
         ImGui::TextDisabled("no mesh: Open (Ctrl+O) or drop a mesh file on the window");
     }
+    if (view.cut_tool) preview_line(view, pane.rect);
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
         colorbar(view, shown_range(view, ctx.ranges, pane.stage), pane.rect);

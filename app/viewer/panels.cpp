@@ -63,7 +63,9 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
     ImGui::Begin("Open", &view.show_open, ImGuiWindowFlags_NoSavedSettings);
+    ImGui::PushTextWrapPos(0.0f);  // the window's width: at 520 pixels the line ran past it
     ImGui::TextDisabled("mesh (.obj .off .ply .stl .glb .gltf) or cut file (.cut .paths .selection.txt); Esc closes");
+    ImGui::PopTextWrapPos();
     ImGui::SetNextItemWidth(-70);
     // Typing goes to the path at once (Ctrl+O then a path): else the keys act as shortcuts.
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();

@@ -347,14 +347,21 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     line_.set("use_override", viridis ? 1 : 0);
     line_.set("override_color", glm::vec3(1.0f));
     (uv ? uv_boundary_[int(pane.stage)] : boundary_)->draw(GL_LINES);
-    line_.set("use_override", 0);
+    // Seams keep their chain colours over the checker (each seam's two UV sides match its 3D
+    // chain); over a heatmap they would read as values (a yellow seam as QC's top), so there
+    // they are all white (viridis) or near black (the area map, white in its middle).
+    line_.set("use_override", view.color == ColorMode::Checker ? 0 : 1);
+    line_.set("override_color", viridis ? glm::vec3(1.0f) : glm::vec3(0.08f));
     if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
+    line_.set("use_override", 0);
     // Fault outlines over the boundary and seam lines (faults sit on collapsed holes' loops) but
     // half as wide, so that those keep their colours beside them.
     if (ready && uv && view.mark_faults) draw_fault_outlines(pane, pixel_scale);
     if (!uv && view.show_seams) {
         glLineWidth(4.0f * pixel_scale);
+        line_.set("use_override", view.color == ColorMode::Checker ? 0 : 1);
         seams_->draw(GL_LINES);
+        line_.set("use_override", 0);
         preview_->draw(GL_LINES);
         line_.set("round_points", 1);
         line_.set("point_size", 11.0f * pixel_scale);

@@ -136,7 +136,16 @@ void notes_tooltip(const std::vector<std::string>& notes) {
     if (notes.empty() || !ImGui::IsItemHovered()) return;
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
-    for (const std::string& note : notes) ImGui::TextUnformatted(note.c_str());
+    // A note's "; "-separated parts (the repair's attempts and rounds) one per line, indented.
+    for (const std::string& note : notes) {
+        size_t from = 0;
+        for (size_t at; (at = note.find("; ", from)) != std::string::npos; from = at + 2) {
+            ImGui::TextUnformatted(note.c_str() + from, note.c_str() + at);
+            if (from == 0) ImGui::Indent();
+        }
+        ImGui::TextUnformatted(note.c_str() + from);
+        if (from > 0) ImGui::Unindent();
+    }
     ImGui::PopTextWrapPos();
     ImGui::EndTooltip();
 }
@@ -339,6 +348,7 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SameLine();
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
+    ImGui::TextDisabled("texture: %d squares a side, the panes' cells (View)", int(std::lround(view.checker_cells)));
     const int stage = view.export_stage >= 0 ? view.export_stage : ctx.doc ? int(final_stage(*ctx.doc)) : int(Stage::FixedQH);
     const std::string why = ctx.doc ? export_refusal(*ctx.doc, Stage(stage)) : "no mesh loaded";
     if (!why.empty()) ImGui::BeginDisabled();

@@ -64,6 +64,9 @@ void metrics_table(const Document& d, bool scroll) {
         ImGui::TableNextColumn();
         const glm::vec3 c = stage_color(k);
         ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", d.file_map.empty() ? kStageNames[k] : "file map");
+        if (r.state == StageState::Done && ImGui::IsItemHovered())  // the report's other numbers
+            ImGui::SetTooltip("qc max %.4g, |log A| p95 %.4f over %d faces", r.metrics.qc_max, r.metrics.area_log_abs_p95,
+                              r.metrics.faces);
         if (r.state != StageState::Done) {
             ImGui::TableNextColumn();
             ImGui::TextDisabled("%s", state_name(r.state));
@@ -92,7 +95,8 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     ImGui::Text("%s, pane %d (%s)", quantity_label(mode), view.active_pane + 1,
                 d.file_map.empty() ? kStageNames[int(stage)] : "file map");
     if (d.records[int(stage)].state != StageState::Done) {
-        ImGui::TextDisabled("stage not computed");
+        const StageState state = d.records[int(stage)].state;
+        ImGui::TextDisabled("stage %s%s", state_name(state), state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
         return;
     }
     ViewState as_shown = view;
@@ -148,9 +152,13 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
             dl->AddLine(at(i - 1), at(i), to_u32(stage_color(k)), 1.2f);
         }
     }
+    // The "1" line's label moves right where it would cover the bottom or top one (0.8 .. 2: 17
+    // pixels above the bottom).
+    const float font = ImGui::GetFontSize(), label_y = y1 - 0.5f * font;
+    const bool crowded = label_y + font > p.y + size.y - font || label_y < p.y + font;
     plot_label(dl, p, hi);
-    plot_label(dl, ImVec2(p.x, y1 - ImGui::GetFontSize() * 0.5f), 1.0f);
-    plot_label(dl, ImVec2(p.x, p.y + size.y - ImGui::GetFontSize()), lo);
+    plot_label(dl, ImVec2(p.x + (crowded ? 3.0f * font : 0.0f), label_y), 1.0f);
+    plot_label(dl, ImVec2(p.x, p.y + size.y - font), lo);
     dl->PopClipRect();
     ImGui::Dummy(size);
     // The legend: the stage list's numbers in their curves' colours (stages without results draw no curve).

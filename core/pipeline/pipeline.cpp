@@ -202,15 +202,14 @@ struct Pipeline::Impl {
         const bool valid = fault_count(first.diagnostics) == 0;
         if (params.repair_from || (valid && !squeezed(first))) return first;
         std::string tried = std::string(stage_name(asked)) + "'s repair " +
-                            (valid ? "left faces squeezed" : "left " + faults_text(first));
+                            (valid ? "left faces squeezed" : "left " + faults_text(first)) + " (" +
+                            summary_text(first.metrics) + ", over all faces)";
         std::optional<StageResult> taken = repair_earlier_stage(asked, t0, valid ? &first : nullptr, tried);
         if (taken) {
             std::ostringstream w;
             w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
-              << (stage_value(*taken, "faults_before") == 0 ? " (valid as it was)" : "") << ": " << tried
-              << " (over all faces, qc_mean / area_log_abs_mean / symmetric Dirichlet: " << stage_name(asked) << "'s repair "
-              << summary_text(first.metrics) << "; " << stage_name(repaired_from) << "'s repair, taken, "
-              << summary_text(taken->metrics) << ")";
+              << (stage_value(*taken, "faults_before") == 0 ? " (valid as it was)" : "") << ": " << tried << "; "
+              << stage_name(repaired_from) << "'s, taken: " << summary_text(taken->metrics);
             taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(), w.str());
         } else
             first.diagnostics.notes.push_back("repair: the earlier stages' maps were tried and not taken: " + tried);
@@ -242,7 +241,8 @@ struct Pipeline::Impl {
             tried += std::string("; ") + stage_name(Stage(k)) + "'s " +
                      (!is_valid ? "left " + faults_text(r)
                       : kept    ? "was not 10% less distorted over all faces"
-                                : "made its other faces more distorted");
+                                : "made its other faces more distorted") +
+                     " (" + summary_text(r.metrics) + ")";
             if (is_valid && !valid && !valid_first) {
                 repaired_from = Stage(k);
                 valid = std::move(r);
@@ -262,7 +262,9 @@ struct Pipeline::Impl {
 
     static std::string summary_text(const DistortionSummary& m) {
         std::ostringstream o;
-        o << std::setprecision(4) << m.qc_mean << " / " << m.area_log_abs_mean << " / " << m.sym_dirichlet;
+        // The viewer's table names (METRICS.md): qc_mean, area_log_abs_mean, sym_dirichlet.
+        o << std::setprecision(4) << "QC mean " << m.qc_mean << ", |log A| mean " << m.area_log_abs_mean
+          << ", symmetric Dirichlet " << m.sym_dirichlet;
         return o.str();
     }
 

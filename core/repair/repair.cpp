@@ -239,8 +239,9 @@ void fill_result(const Setup& in, const DistortionSummary& was, Attempt best, st
                 {"unflipped_qc_mean_after", now.qc_mean},
                 {"unflipped_area_log_abs_mean_before", was.area_log_abs_mean},
                 {"unflipped_area_log_abs_mean_after", now.area_log_abs_mean}};
+    while (!log.empty() && (log.back() == ' ' || log.back() == ';')) log.pop_back();  // each part ends in "; "
     r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
-                                  std::to_string(after) + "; " + log);
+                                  std::to_string(after) + (log.empty() ? "" : "; " + log));
     if (after > 0) r.diagnostics.warnings.push_back("repair incomplete: " + std::to_string(after) + " faults remain");
     // A valid map is returned even when the rest paid for it (blown_up() only catches blow-ups),
     // but the user is told (measured: elk's SCAF map at qc_mean +27%, before moving_share kept

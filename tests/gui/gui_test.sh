@@ -205,14 +205,17 @@ open_replaces_drawing)
     if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi ;;
 export)
     # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
-    script "export $out.glb fixed-qh qc" "export $out.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
+    # The texture has the panes' checker cells (`cells 8`: 8 squares along a side).
+    script "export $out.glb fixed-qh qc" "cells 8" "export $out-obj.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
            "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
     grep -q "exported fixed-qh: export.glb" "$out.log"
-    grep -q "exported free-qh: export.obj, export.mtl" "$out.log"
+    grep -q "exported free-qh: export-obj.obj, export-obj.mtl" "$out.log"
     grep -q "error: export: .*nonexistent" "$out.log"
-    test -s "$out.glb" && test -s "$out.obj" && test -s "$out.mtl"
-    test "$(head -c 4 "$out.glb")" = glTF ;;
+    test -s "$out.glb" && test -s "$out-obj.obj" && test -s "$out-obj.mtl"
+    test "$(head -c 4 "$out.glb")" = glTF
+    check color "$out-obj.png" 0 0 128 1 240 240 240 2 128  # 1024 pixels: a square is 128 wide
+    check color "$out-obj.png" 128 0 128 1 128 128 128 2 128 ;;
 file_map)
     # A textured OBJ opens on its own map: surface and layout side by side (two panes, not four
     # panes of the same map), no stage claimed as computed; a run brings the four panes back.
@@ -265,9 +268,21 @@ stage_currency)
     view "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out-follow.log"
     test "$(grep "^panes:" "$out-follow.log" | tr '\n' ' ')" = "panes: repaired panes: circle "
     script "set weights mean-value" "frames 3" "print"
-    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-uncut.log"
+    cp "$src/tests/data/hand.off" "$out-uncut.off"  # no hand.cut beside it
+    view "$out-uncut.off" --script "$out.txt" > "$out-uncut.log"
     if grep -q "error" "$out-uncut.log"; then exit 1; fi
-    grep -q '"weights":"mean-value"' "$out-uncut.log" ;;
+    grep -q '"weights":"mean-value"' "$out-uncut.log"
+    grep -q "state: mesh .* cut_edges 0 disk 0" "$out-uncut.log"
+    # hand.cut beside hand.off comes with it; a cut beside a mesh that does not fit it is an
+    # error, and the mesh stays loaded without it.
+    script "print"
+    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-sibling.log"
+    grep -q "cut from hand.cut beside the mesh" "$out-sibling.log"
+    grep -q "state: mesh .*hand.off .* disk 1" "$out-sibling.log"
+    cp "$src/tests/data/pig.off" "$out-pig.off" && printf '1 2\n3 999999\n' > "$out-pig.cut"
+    view "$out-pig.off" --script "$out.txt" > "$out-badsibling.log"
+    grep -q "error: .*stage_currency-pig.cut.* (the cut file beside the mesh; the mesh is loaded without it)" "$out-badsibling.log"
+    grep -q "state: mesh .*stage_currency-pig.off picks 0 polylines 0 cut_edges 0 disk 1" "$out-badsibling.log" ;;
 hover_check)
     # The topology check of the hovered preview: one pick on the closed bunny is not a disk; with
     # the path to a second vertex it would be.
