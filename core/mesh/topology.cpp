@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
+#include <tuple>
+#include <utility>
 
 namespace bfree {
 namespace {
@@ -23,8 +25,9 @@ struct UnionFind {
     }
 };
 
-// Half-edges c = 3 f + k (from F(f,k) to F(f,k+1)) bucketed by their start vertex: a counting
-// sort, so lookups cost the vertex degree instead of a global sort.
+// Half-edges c = 3 f + k (from F(f,k) to F(f,k+1)) bucketed by their start vertex (a counting
+// sort), each bucket sorted by target, so a lookup is a binary search: a scan had cost the
+// degree, and a 400K-triangle fan (one vertex of degree 400K) took minutes.
 struct Outgoing {
     std::vector<int> start, corner, target;  // target[k]: where corner[k]'s half-edge goes
     const RowMatrix3i* F;
@@ -39,13 +42,21 @@ struct Outgoing {
                 corner[slot] = 3 * f + k;
                 target[slot] = faces(f, (k + 1) % 3);
             }
+        std::vector<std::pair<int, int>> run;
+        for (int v = 0; v < n; ++v) {
+            if (start[v + 1] - start[v] < 2) continue;
+            run.clear();
+            for (int k = start[v]; k < start[v + 1]; ++k) run.emplace_back(target[k], corner[k]);
+            std::sort(run.begin(), run.end());  // by target, then corner: the first match as before
+            for (int k = start[v]; k < start[v + 1]; ++k) std::tie(target[k], corner[k]) = run[k - start[v]];
+        }
     }
     int to(int c) const { return (*F)(c / 3, (c % 3 + 1) % 3); }
-    // The corner of `from` whose half-edge goes to `target`, or -1. Scans a contiguous run.
+    // The first corner of `from` (in face order) whose half-edge goes to `target`, or -1.
     int find(int from, int to_vertex) const {
-        for (int k = start[from]; k < start[from + 1]; ++k)
-            if (target[k] == to_vertex) return corner[k];
-        return -1;
+        const auto first = target.begin() + start[from], last = target.begin() + start[from + 1];
+        const auto it = std::lower_bound(first, last, to_vertex);
+        return it != last && *it == to_vertex ? corner[it - target.begin()] : -1;
     }
 };
 
@@ -113,9 +124,19 @@ std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_verti
     std::vector<char> is_boundary(corners, 0), used(corners, 0);
 #pragma omp parallel for schedule(static) if (F.rows() >= kParallelMinFaces)
     for (int c = 0; c < corners; ++c) is_boundary[c] = out.find(out.to(c), F(c / 3, c % 3)) < 0;
-    std::vector<int> boundary;
+    // Each vertex's boundary half-edges in corner order, with a cursor past the used ones: the
+    // walk had scanned all of a vertex's half-edges at each step (a "book" of 100K faces on one
+    // edge: 17 s).
+    std::vector<int> boundary, from_start(num_vertices + 1, 0);
     for (int c = 0; c < corners; ++c)
-        if (is_boundary[c]) boundary.push_back(c);
+        if (is_boundary[c]) {
+            boundary.push_back(c);
+            ++from_start[F(c / 3, c % 3) + 1];
+        }
+    for (int v = 0; v < num_vertices; ++v) from_start[v + 1] += from_start[v];
+    std::vector<int> by_vertex(boundary.size()), cursor(from_start.begin(), from_start.end() - 1);
+    for (int c : boundary) by_vertex[cursor[F(c / 3, c % 3)]++] = c;
+    std::copy(from_start.begin(), from_start.end() - 1, cursor.begin());
     std::vector<std::vector<int>> loops;
     for (int first : boundary) {
         if (used[first]) continue;
@@ -125,12 +146,8 @@ std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_verti
             loop.push_back(F(c / 3, c % 3));
             owners.push_back(c / 3);
             const int v = out.to(c);
-            c = -1;
-            for (int k = out.start[v]; k < out.start[v + 1]; ++k)
-                if (is_boundary[out.corner[k]] && !used[out.corner[k]]) {
-                    c = out.corner[k];
-                    break;
-                }
+            while (cursor[v] < from_start[v + 1] && used[by_vertex[cursor[v]]]) ++cursor[v];
+            c = cursor[v] < from_start[v + 1] ? by_vertex[cursor[v]] : -1;
         }
         loops.push_back(std::move(loop));
         if (faces) faces->push_back(std::move(owners));

@@ -21,6 +21,7 @@
 #include "core/cut/dijkstra.h"
 #include "core/mesh/loop_subdivide.h"
 #include "core/mesh/mesh_io.h"
+#include "core/mesh/topology.h"
 #include "core/ops/stiffness.h"
 #include "core/pipeline/pipeline.h"
 #include "core/repair/repair.h"
@@ -66,6 +67,21 @@ void BM_ShortestPath1M(benchmark::State& state) {
     state.counters["path_vertices"] = benchmark::Counter(double(steps), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ShortestPath1M)->Unit(benchmark::kMillisecond)->Iterations(50);
+
+// One vertex of degree 400K (a fan disk): the boundary walk and the half-edge lookups had
+// scanned the vertex's whole run, quadratic in its degree (`bfree info` on it: over 60 s).
+// Target: linear, well under a second.
+void BM_BoundaryLoopsHighValence(benchmark::State& state) {
+    const int n = 400000;
+    RowMatrix3i F(n, 3);
+    for (int i = 0; i < n; ++i) F.row(i) << 0, i + 1, i + 2;
+    for (auto _ : state) {
+        const auto loops = boundary_loops(F, n + 2);
+        if (loops.size() != 1 || loops[0].size() != size_t(n + 2)) state.SkipWithError("wrong loops");
+        benchmark::DoNotOptimize(loops.data());
+    }
+}
+BENCHMARK(BM_BoundaryLoopsHighValence)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_Pipeline(benchmark::State& state) {
     const Mesh& m = camel_disk(static_cast<int>(state.range(0)));
