@@ -290,6 +290,24 @@ TEST(Cli, OutputsNeverOverwriteTheInput) {
     EXPECT_EQ(read_text(d + "/cut.json"), cut);
 }
 
+// A .gltf reads its buffer from beside it: "-o out.gltf" writes out.bin, and had replaced the
+// input's buffer of that name (the input then unreadable).
+TEST(Cli, OutputsNeverOverwriteAGltfInputsBuffer) {
+    const std::string d = temp_dir();
+    ASSERT_EQ(run_cli("param " + data_path("nefertiti.off") + " -o " + d + "/src.gltf").code, 0);  // a disk
+    fs::rename(d + "/src.bin", d + "/out.bin");
+    std::string gltf = read_text(d + "/src.gltf");
+    const size_t at = gltf.find("\"src.bin\"");
+    ASSERT_NE(at, std::string::npos);
+    write_text(d + "/in.gltf", gltf.replace(at, 9, "\"out.bin\""));
+    const std::string bin = read_text(d + "/out.bin");
+    const CliResult r = run_cli("param " + d + "/in.gltf -o " + d + "/out.gltf");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("would overwrite " + d + "/out.bin, which the input " + d + "/in.gltf reads"), std::string::npos) << r.err;
+    EXPECT_EQ(read_text(d + "/out.bin"), bin);
+    EXPECT_EQ(run_cli("param " + d + "/in.gltf -o " + d + "/other.gltf").code, 0);
+}
+
 TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,

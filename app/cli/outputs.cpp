@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/io/export_file.h"
+#include "app/io/gltf_import.h"
 #include "app/io/face_csv.h"
 #include "app/io/file_set.h"
 #include "app/io/layout_png.h"
@@ -90,15 +91,27 @@ void require_writable(const std::vector<Output>& outputs, const std::string& sta
 
 }  // namespace
 
-void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
+namespace {
+
+// The same file, through links too, or the same path where one does not exist yet.
+bool same_file(const std::string& a, const std::string& b) {
     namespace fs = std::filesystem;
-    for (const std::string& input : inputs) {
-        std::error_code ec;
-        const bool same = fs::exists(output, ec) && fs::exists(input, ec)
-                              ? fs::equivalent(output, input, ec)
-                              : fs::absolute(output).lexically_normal() == fs::absolute(input).lexically_normal();
-        if (same) throw IoError(output + ": " + option + " would overwrite the input " + input + "; choose another name");
-    }
+    std::error_code ec;
+    return fs::exists(a, ec) && fs::exists(b, ec) ? fs::equivalent(a, b, ec)
+                                                  : fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+}
+
+}  // namespace
+
+void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
+    for (const std::string& input : inputs)
+        if (same_file(output, input))
+            throw IoError(output + ": " + option + " would overwrite the input " + input + "; choose another name");
+    for (const std::string& input : inputs)  // a .gltf's buffers and images ("-o out.gltf" writes out.bin)
+        for (const std::string& f : gltf_external_files(input))
+            if (same_file(output, f))
+                throw IoError(output + ": " + option + " would overwrite " + f + ", which the input " + input +
+                              " reads; choose another name");
 }
 
 ExportOptions export_options_from(const Args& args) {

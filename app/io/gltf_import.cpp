@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "app/io/file_set.h"
 #include "core/error.h"
@@ -320,6 +323,44 @@ MeshFile read_gltf_mesh(const std::string& path) {
         out.notes.push_back("welded " + std::to_string(g.V.rows()) + " glTF vertices at identical positions into " +
                             std::to_string(out.mesh.V.rows()));
     return out;
+}
+
+namespace {
+
+// "%20" -> " ", as tinygltf reads a URI (its own decoder is internal to it).
+std::string percent_decoded(const std::string& uri) {
+    std::string out;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+            out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else out += uri[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::string> gltf_external_files(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext != ".gltf") return {};
+    std::ifstream in(path);
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return {};
+    std::vector<std::string> files;
+    for (const char* list : {"buffers", "images"}) {
+        const auto it = j.find(list);
+        if (it == j.end() || !it->is_array()) continue;
+        for (const nlohmann::json& item : *it) {
+            if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+            const std::string uri = item["uri"];
+            if (uri.rfind("data:", 0) == 0) continue;
+            files.push_back((std::filesystem::path(path).parent_path() / percent_decoded(uri)).string());
+        }
+    }
+    return files;
 }
 
 }  // namespace bfree

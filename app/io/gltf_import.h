@@ -24,6 +24,11 @@ struct GltfMesh {
 // required extensions, indices out of range, no triangles at all (lines or points only).
 GltfMesh read_gltf(const std::string& path);
 
+// The files a .gltf names beside itself (buffers' and images' URIs, data: URIs left out), as
+// paths next to it; empty for a .glb or a file that is no readable JSON. An export must not
+// overwrite them: `-o out.gltf` writes out.bin.
+std::vector<std::string> gltf_external_files(const std::string& path);
+
 // read_gltf as a MeshFile: glTF vertices at identical positions are welded back into one (glTF
 // duplicates them along seams), TEXCOORD_0 becomes UV with FUV the glTF indices.
 MeshFile read_gltf_mesh(const std::string& path);

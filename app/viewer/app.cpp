@@ -12,6 +12,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "app/io/export_file.h"
+#include "app/io/gltf_import.h"
 #include "app/io/mesh_loader.h"
 #include "app/io/report.h"
 #include "app/render/screenshot.h"
@@ -388,6 +389,11 @@ bool App::may_write(const std::vector<std::string>& paths, const Action& action)
             log("error: not written: " + p + " is the open mesh; choose another name");
             return false;
         }
+        for (const std::string& read : gltf_external_files(doc_->path))  // its .bin, its images
+            if (fs::exists(read, ec) && fs::equivalent(p, read, ec)) {
+                log("error: not written: " + p + " is a file of the open mesh " + doc_->path + "; choose another name");
+                return false;
+            }
         existing += (existing.empty() ? "" : ", ") + fs::path(p).filename().string();
     }
     if (existing.empty() || action.replace) return true;
