@@ -46,6 +46,28 @@ TEST(Metrics, ShearHasItsSingularValueRatio) {
     EXPECT_GT(s.angle_err_mean_deg, 1.0);
 }
 
+// Every summary value is scale-free, also where the coordinates' products of four leave the
+// double range (a mesh at 1e80 had qc_mean null and angle error 22 degrees instead of its own).
+TEST(Metrics, FarOutScalesGiveTheSameSummary) {
+    Mesh m = grid(6, 5);
+    for (int v = 0; v < m.num_vertices(); ++v) m.V(v, 2) = 0.3 * std::sin(m.V(v, 0) * 2.0) * m.V(v, 1);  // curved
+    Eigen::Matrix2d A;
+    A << 1.0, 0.4, -0.2, 0.8;
+    const RowMatrix2d UV = planar_uv(m, A);
+    const DistortionSummary unit = distortion_summary(m.V, m.F, UV, m.F);
+    ASSERT_GT(unit.angle_err_mean_deg, 1.0);
+    for (const auto& [sv, su] : std::vector<std::pair<double, double>>{{1e80, 1e80}, {1e-140, 1e-140}, {1e80, 1.0}, {1.0, 1e-150}}) {
+        const RowMatrix3d V = m.V * sv;
+        const DistortionSummary s = distortion_summary(V, m.F, UV * su, m.F);
+        EXPECT_EQ(s.degenerate, 0) << sv << " " << su;
+        EXPECT_NEAR(s.qc_mean, unit.qc_mean, 1e-9 * unit.qc_mean) << sv << " " << su;
+        EXPECT_NEAR(s.qc_max, unit.qc_max, 1e-9 * unit.qc_max);
+        EXPECT_NEAR(s.area_log_abs_mean, unit.area_log_abs_mean, 1e-9);
+        EXPECT_NEAR(s.angle_err_mean_deg, unit.angle_err_mean_deg, 1e-7);
+        EXPECT_NEAR(s.sym_dirichlet, unit.sym_dirichlet, 1e-9 * unit.sym_dirichlet);
+    }
+}
+
 TEST(Metrics, ReflectedFaceIsFlippedAndMirroredMapIsNot) {
     // Per-face UV indexing, so one face can be reflected on its own.
     const Mesh m = grid(3, 3);

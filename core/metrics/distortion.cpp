@@ -34,10 +34,29 @@ void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
     s2 = std::abs(cq - aq);
 }
 
+// 1 / the largest finite extent of X's columns where it is far from 1 (beyond 1e+-40), else 1:
+// products of four coordinates (areas squared, angles' dot and cross products) over- or
+// underflowed at 1e+-80 (a mesh at 1e80: qc null, angle error 22 deg instead of 2.7).
+template <class Matrix>
+double rescale_factor(const Matrix& X) {
+    double extent = 0.0;
+    for (int c = 0; c < X.cols(); ++c) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int r = 0; r < X.rows(); ++r)
+            if (std::isfinite(X(r, c))) lo = std::min(lo, X(r, c)), hi = std::max(hi, X(r, c));
+        if (hi > lo) extent = std::max(extent, hi - lo);
+    }
+    return extent > 0.0 && std::isfinite(extent) && (extent > 1e40 || extent < 1e-40) ? 1.0 / extent : 1.0;
+}
+
 }  // namespace
 
 FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
                                const RowMatrix3i& FUV, Measure measure) {
+    // Every value is scale-free but s1, s2 and the areas, which only ever weigh or are
+    // normalized; far-out scales are computed at unit size.
+    if (const double sv = rescale_factor(V), su = rescale_factor(UV); sv != 1.0 || su != 1.0)
+        return face_distortion(V * sv, F, UV * su, FUV, measure);
     const int nf = static_cast<int>(F.rows());
     const bool angles = measure == Measure::All;
     FaceDistortion d;
