@@ -64,6 +64,28 @@ TEST(MeshIo, PlyAsciiAndBinaryAgree) {
     EXPECT_NE(error_of("c.ply", bin.substr(0, bin.size() - 5)).find("ends inside"), std::string::npos);
 }
 
+// ASCII PLY integers must be integers of their type: "3.7" had become index 3, a NaN index
+// "vertex -9223372036854775808".
+TEST(MeshIo, PlyIntegersAreIntegers) {
+    const std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar ";
+    const std::string verts = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+    EXPECT_EQ(error_of("a.ply", head + "int vertex_indices\n" + verts + "3 0 1.5 2\n"), "a.ply: PLY integer property has '1.5'");
+    EXPECT_EQ(error_of("a.ply", head + "int vertex_indices\n" + verts + "3.9 0 1 2\n"), "a.ply: PLY integer property has '3.9'");
+    EXPECT_EQ(error_of("a.ply", head + "uchar vertex_indices\n" + verts + "3 0 1 256\n"), "a.ply: PLY integer property has '256'");
+    EXPECT_EQ(error_of("a.ply", head + "float vertex_indices\n" + verts + "3 0 nan 2\n"), "a.ply: face index nan is not a vertex number");
+    EXPECT_EQ(error_of("a.ply", head + "float vertex_indices\n" + verts + "3 0 1 2\n"), "");  // whole floats are fine
+}
+
+// A polygon that comes back to a corner fans into triangles folded over each other.
+TEST(MeshIo, PolygonRepeatingACornerIsRefused) {
+    const std::string off = "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 0 1 2 3 1\n";
+    EXPECT_EQ(error_of("p.off", off), "p.off: polygon of 5 corners repeats vertex 1 (line 7)");
+    EXPECT_EQ(error_of("p.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 2\n"),
+              "p.obj: polygon of 5 corners repeats vertex 2 (line 5)");
+}
+
 TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     const std::string ascii =
         "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"

@@ -109,7 +109,17 @@ struct FaceBuilder {
             if (v < 0 || v >= nv)
                 fail("face references vertex " + std::to_string(v + index_base) + " but the file defines " +
                          std::to_string(nv) + " vertices before it", line);
-        if (poly.size() > 3) ++polygons;
+        if (poly.size() > 3) {
+            // Its fan would overlap itself (5 0 1 2 3 1: triangles folded over each other,
+            // every one of them well shaped): refused, as no triangle check could see it.
+            std::vector<long> sorted = poly;
+            std::sort(sorted.begin(), sorted.end());
+            if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+                fail("polygon of " + std::to_string(poly.size()) + " corners repeats vertex " +
+                         std::to_string(*twice + index_base),
+                     line);
+            ++polygons;
+        }
         for (size_t k = 1; k + 1 < poly.size(); ++k) {
             tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
             if (!uv.empty()) uv_tris.push_back({int(uv[0]), int(uv[k]), int(uv[k + 1])});
@@ -303,6 +313,19 @@ struct PlyElement {
     std::vector<PlyProperty> props;
 };
 
+// The values an integer type holds; lo > hi for the float types.
+std::pair<double, double> ply_integer_range(PlyType t) {
+    switch (t) {
+        case PlyType::Int8: return {-128.0, 127.0};
+        case PlyType::UInt8: return {0.0, 255.0};
+        case PlyType::Int16: return {-32768.0, 32767.0};
+        case PlyType::UInt16: return {0.0, 65535.0};
+        case PlyType::Int32: return {-2147483648.0, 2147483647.0};
+        case PlyType::UInt32: return {0.0, 4294967295.0};
+        default: return {1.0, 0.0};
+    }
+}
+
 // Reads scalar values from the body: ascii tokens or binary with either byte order.
 struct PlyBody {
     std::string_view data;
@@ -314,7 +337,12 @@ struct PlyBody {
             size_t end = pos;
             while (end < data.size() && !is_space(data[end])) ++end;
             if (end == pos) fail("file ends inside the data");
-            double v = need_double(data.substr(pos, end - pos), 0, "PLY value");
+            const std::string_view token = data.substr(pos, end - pos);
+            double v = need_double(token, 0, "PLY value");
+            // An integer property takes integers in its type's range: "3.7" as an index had
+            // become 3, a NaN or 1e300 one "vertex -9223372036854775808".
+            if (const auto [lo, hi] = ply_integer_range(t); lo <= hi && !(v == std::floor(v) && v >= lo && v <= hi))
+                fail("PLY integer property has '" + std::string(token) + "'");
             pos = end;
             return v;
         }
@@ -408,6 +436,8 @@ void read_ply_element(const PlyElement& el, long nv, PlyBody& body, std::vector<
             if (indices) poly.clear();
             for (long j = 0; j < n; ++j) {
                 const double v = body.read(pr.type);
+                if (indices && !(v == std::floor(v) && std::abs(v) < 2147483648.0))  // float-typed indices
+                    fail("face index " + std::to_string(v) + " is not a vertex number");
                 if (indices) poly.push_back(long(v));
             }
             got_face = got_face || indices;
