@@ -308,6 +308,18 @@ TEST(Cli, OutputsNeverOverwriteAGltfInputsBuffer) {
     EXPECT_EQ(run_cli("param " + d + "/in.gltf -o " + d + "/other.gltf").code, 0);
 }
 
+// A table or JSON that could not be written is a failed run, not exit 0.
+TEST(Cli, FailedWriteToStandardOutputIsAnError) {
+    const std::string d = temp_dir();
+    for (const std::string& command : {"info " + data_path("nefertiti.off") + " --json", "info " + data_path("nefertiti.off"),
+                                       "param " + data_path("nefertiti.off")}) {
+        const int status = std::system((std::string(BFREE_CLI) + " " + command + " >/dev/full 2>" + d + "/err").c_str());
+        ASSERT_TRUE(WIFEXITED(status)) << command;
+        EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+        EXPECT_NE(read_text(d + "/err").find("bfree: error: cannot write to standard output"), std::string::npos) << command;
+    }
+}
+
 TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,

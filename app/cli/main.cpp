@@ -57,11 +57,15 @@ int main(int argc, char** argv) {
         }
     const std::string command = argv[1];
     try {
-        if (command == "info") return cmd_info(argc, argv);
-        if (command == "param") return cmd_param(argc, argv);
-        if (command == "metrics") return cmd_metrics(argc, argv);
-        if (command == "cut") return cmd_cut(argc, argv);
-        throw UsageError("unknown command '" + command + "'");
+        const int code = command == "info"      ? cmd_info(argc, argv)
+                         : command == "param"   ? cmd_param(argc, argv)
+                         : command == "metrics" ? cmd_metrics(argc, argv)
+                         : command == "cut"     ? cmd_cut(argc, argv)
+                                                : throw UsageError("unknown command '" + command + "'");
+        // A table or JSON that did not reach its reader (a full disk, a closed pipe) is a
+        // failed run: `info --json > /dev/full` had exited 0.
+        if (!std::cout.flush()) throw IoError("cannot write to standard output (disk full or pipe closed)");
+        return code;
     } catch (const UsageError& e) {
         std::cerr << "bfree: " << e.what() << "\n" << kUsage;
         return kExitUsage;
