@@ -320,6 +320,16 @@ TEST(Cli, FailedWriteToStandardOutputIsAnError) {
     }
 }
 
+// A name near the 255-byte limit is written (its temporary had been name + ".tmp-PID", over
+// the limit, and the run failed after the solve).
+TEST(Cli, LongOutputNamesAreWritten) {
+    const std::string d = temp_dir(), name = d + "/" + std::string(245, 'a');
+    const CliResult r = run_cli("param " + data_path("nefertiti.off") + " -o " + name + ".obj");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(name + ".obj") && fs::exists(name + ".mtl") && fs::exists(name + ".png"));
+    for (const auto& entry : fs::directory_iterator(d)) EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+}
+
 TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,

@@ -11,8 +11,15 @@
 
 namespace bfree {
 
+std::string temp_path_for(const std::string& path) {
+    const std::filesystem::path p(path);
+    char name[64];
+    std::snprintf(name, sizeof name, ".bfree.tmp-%ld-%016zx", long(::getpid()), std::hash<std::string>{}(p.filename().string()));
+    return (p.parent_path() / name).string();
+}
+
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+    const std::string tmp = temp_path_for(path);
     {
         std::ofstream out(tmp, std::ios::binary);
         if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));

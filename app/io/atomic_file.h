@@ -7,6 +7,10 @@
 
 namespace bfree {
 
+// The temporary beside `path`: short, so that a target name near the 255-byte limit still has
+// one (name + ".tmp-PID" had failed after the solve with "cannot write").
+std::string temp_path_for(const std::string& path);
+
 // Throws IoError naming `path` when it cannot be written.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 

@@ -7,13 +7,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/io/atomic_file.h"
 #include "core/error.h"
 
 namespace bfree {
 
 namespace {
 
-std::string temp_name(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+std::string temp_name(const std::string& path) { return temp_path_for(path); }
 
 void remove_temps(const std::vector<FilePart>& parts) {
     for (const FilePart& p : parts) std::remove(temp_name(p.path).c_str());
