@@ -492,6 +492,12 @@ TEST(CliCut, BadCutsGetClearErrors) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("no path from vertex 0 to vertex 20 (different components)"), std::string::npos) << r.err;
     EXPECT_EQ(run_cli("cut " + ball + " --through 0 -o " + d + "/z.cut").code, 1);
+    // A disk needs no cut: no file that param would refuse ("cut file names no edges").
+    r = run_cli("cut " + data_path("nefertiti.off") + " --auto -o " + d + "/none.cut");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("nefertiti.off: disk already: it needs no cut (param maps it without --cut); nothing written"),
+              std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d + "/none.cut"));
     EXPECT_EQ(run_cli("param " + ball + " --auto-cut --cut foo.cut").code, 1);
     expect_param_fails(write_obj(d + "/torus.obj", torus(16, 8)), "--cut " + write_text(d + "/m.cut", "0 1\n1 2\n2 3\n3 4\n4 5\n5 6\n6 7\n7 0\n"), 3,
                        "annulus");

@@ -92,10 +92,14 @@ int cmd_cut(int argc, char** argv) {
                                         : args.has("--auto") ? "try --auto with other --landmarks" : "try --auto") +
                             ")");
     }
+    // A disk needs no cut: an edge list without edges is one that param refuses ("cut file names
+    // no edges"), so none is written.
+    if (edges.rows() == 0)
+        throw InvalidInputError(in.path + ": " + check.message + " already: it needs no cut (param maps it without --cut); nothing written");
     // An annulus or an interior slit is written, but param refuses the annulus unless its hole
     // is filled: a warning on stderr, as param's are, not a note.
     if (check.message != check.after.topology())
-        std::cerr << "warning: " << check.message
+        std::cerr << "bfree: warning: " << in.path << ": " << check.message
                   << (check.after.boundary_loops.size() == 2 ? "; param takes it only with --holes fill" : "") << "\n";
     const std::string comment = "bfree cut of " + in.path + ", " + how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
