@@ -209,6 +209,41 @@ TEST(GltfImport, HostileAccessorsAreRefused) {
     expect_refused(write_gltf("floatindex", doc, bin), "glTF indices must be unsigned integers");
 }
 
+// What a reader must not take as something else: an extension it does not know but the file
+// requires, a scene that does not exist, a transform of the wrong length, a triangle list cut
+// short. Each had loaded as if it were not there.
+TEST(GltfImport, WhatTheFileRequiresOrMisstatesIsRefused) {
+    std::string bin;
+    json doc = make_doc({square()}, bin);
+    doc["extensionsUsed"] = {"EXT_foo", "KHR_materials_unlit"};
+    doc["extensionsRequired"] = {"EXT_foo"};
+    expect_refused(write_gltf("required", doc, bin), "requires the extension EXT_foo, which bfree cannot read");
+    doc["extensionsRequired"] = {"KHR_materials_unlit"};  // looks only
+    EXPECT_EQ(read_gltf(write_gltf("unlit", doc, bin)).F.rows(), 2);
+    bin.clear();
+    doc = make_doc({square()}, bin);
+    doc["scene"] = 9;
+    expect_refused(write_gltf("scene9", doc, bin), "scene 9 does not exist (1 scenes)");
+    bin.clear();
+    doc = make_doc({square()}, bin);
+    doc["nodes"][0]["matrix"] = {2, 0, 0};
+    expect_refused(write_gltf("matrix3", doc, bin), "node 0 has a matrix, translation, rotation or scale of the wrong length");
+    Primitive cut_short = square();
+    cut_short.idx = {0, 1, 2, 0, 2};
+    expect_refused(write_gltf("idx5", {cut_short}), "a triangle list of 5 indices (not a multiple of 3: truncated?)");
+}
+
+// NaN compares with nothing, so the weld had merged 299 vertices into 1 and counted 1 bad one.
+TEST(GltfImport, NanPositionsAreCountedNotWelded) {
+    Primitive p = square();
+    p.pos[3] = p.pos[6] = std::nanf("");
+    const MeshFile m = read_gltf_mesh(write_gltf("nanpos", {p}));
+    EXPECT_EQ(m.mesh.num_vertices(), 4);
+    int finite = 0;
+    for (int v = 0; v < m.mesh.num_vertices(); ++v) finite += m.mesh.V.row(v).allFinite();
+    EXPECT_EQ(finite, 2);
+}
+
 TEST(GltfImport, UnknownExtensionsListGltf) {
     const CliResult r = run_cli("info " + write_text(temp_dir() + "/mesh.fbx", "x"));
     EXPECT_EQ(r.code, 2);

@@ -45,11 +45,17 @@ void refuse_extensions(const tinygltf::Model& model, const std::string& path) {
         throw IoError(path +
                       ": Draco-compressed meshes (KHR_draco_mesh_compression) are not supported; "
                       "decompress the file first");
-    for (const std::string& ext : model.extensionsRequired)
+    for (const std::string& ext : model.extensionsRequired) {
         if (ext == "EXT_meshopt_compression")
             throw IoError(path +
                           ": compressed buffers (EXT_meshopt_compression) are not supported; "
                           "decompress the file first");
+        // Required means a reader that does not know it must not load the file (glTF 2.0
+        // spec, 3.12); these only change looks, or accessor types bfree reads anyway.
+        const bool harmless = ext.rfind("KHR_materials_", 0) == 0 || ext.rfind("KHR_texture_", 0) == 0 ||
+                              ext == "KHR_mesh_quantization" || ext == "KHR_lights_punctual";
+        if (!harmless) throw IoError(path + ": requires the extension " + ext + ", which bfree cannot read");
+    }
 }
 
 double component(const unsigned char* p, int type, bool normalized) {
@@ -120,7 +126,11 @@ Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std
     return out;
 }
 
-Matrix4 local_matrix(const tinygltf::Node& node) {
+Matrix4 local_matrix(const tinygltf::Node& node, int index, const std::string& path) {
+    // A transform of the wrong length is no transform: refused, not taken as the identity.
+    if ((!node.matrix.empty() && node.matrix.size() != 16) || (!node.translation.empty() && node.translation.size() != 3) ||
+        (!node.rotation.empty() && node.rotation.size() != 4) || (!node.scale.empty() && node.scale.size() != 3))
+        throw IoError(path + ": node " + std::to_string(index) + " has a matrix, translation, rotation or scale of the wrong length");
     Matrix4 M = Matrix4::Identity();
     if (node.matrix.size() == 16) {
         for (int k = 0; k < 16; ++k) M(k % 4, k / 4) = node.matrix[k];  // column-major
@@ -197,6 +207,9 @@ struct Collector {
         } else {
             for (Eigen::Index i = 0; i < P.rows(); ++i) idx.push_back(int(i));
         }
+        if ((prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode == -1) && idx.size() % 3 != 0)
+            throw IoError(path + ": a triangle list of " + std::to_string(idx.size()) +
+                          " indices (not a multiple of 3: truncated?)");
         const int base = int(V.size());
         for (Eigen::Index i = 0; i < P.rows(); ++i) {
             const Eigen::Vector4d p = M * Eigen::Vector4d(P(i, 0), P(i, 1), P(i, 2), 1.0);
@@ -227,7 +240,7 @@ struct Collector {
         if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > 64)
             throw IoError(path + ": node " + std::to_string(node_index) + " does not exist (or the hierarchy loops)");
         const tinygltf::Node& node = model.nodes[node_index];
-        const Matrix4 M = parent * local_matrix(node);
+        const Matrix4 M = parent * local_matrix(node, node_index, path);
         if (node.mesh >= 0) add_mesh(node.mesh, M);
         for (int child : node.children) visit(child, M, depth + 1);
     }
@@ -269,8 +282,10 @@ GltfMesh read_gltf(const std::string& path) {
     refuse_extensions(model, path);
     Collector c{model, path, {}, {}, {}};
     if (!model.scenes.empty()) {
-        const int scene =
-            model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
+        if (model.defaultScene >= int(model.scenes.size()))
+            throw IoError(path + ": scene " + std::to_string(model.defaultScene) + " does not exist (" +
+                          std::to_string(model.scenes.size()) + " scenes)");
+        const int scene = std::max(model.defaultScene, 0);
         for (int node : model.scenes[scene].nodes) c.visit(node, Matrix4::Identity(), 0);
     } else {
         for (int m = 0; m < int(model.meshes.size()); ++m) c.add_mesh(m, Matrix4::Identity());
@@ -307,6 +322,11 @@ MeshFile read_gltf_mesh(const std::string& path) {
     std::vector<int> welded(size_t(g.V.rows()));
     std::vector<Eigen::RowVector3d> unique;
     for (Eigen::Index i = 0; i < g.V.rows(); ++i) {
+        if (!g.V.row(i).allFinite()) {  // NaN compares with nothing: each stays its own vertex, counted as bad
+            welded[size_t(i)] = int(unique.size());
+            unique.push_back(g.V.row(i));
+            continue;
+        }
         const auto [it, fresh] = index.try_emplace({g.V(i, 0), g.V(i, 1), g.V(i, 2)}, int(unique.size()));
         if (fresh) unique.push_back(g.V.row(i));
         welded[size_t(i)] = it->second;
