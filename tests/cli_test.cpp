@@ -328,6 +328,12 @@ TEST(Cli, LongOutputNamesAreWritten) {
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::exists(name + ".obj") && fs::exists(name + ".mtl") && fs::exists(name + ".png"));
     for (const auto& entry : fs::directory_iterator(d)) EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+    // OBJ's mtllib splits names at spaces: such an .obj could not name its .mtl; a .glb can.
+    const CliResult spaced = run_cli("param " + data_path("nefertiti.off") + " -o '" + d + "/a b.obj'");
+    EXPECT_EQ(spaced.code, 2);
+    EXPECT_NE(spaced.err.find("an .obj whose name has spaces cannot name its .mtl"), std::string::npos) << spaced.err;
+    EXPECT_FALSE(fs::exists(d + "/a b.obj"));
+    EXPECT_EQ(run_cli("param " + data_path("nefertiti.off") + " -o '" + d + "/a b.glb'").code, 0);
 }
 
 TEST(Cli, SingleTriangleIsRefused) {

@@ -1,5 +1,7 @@
 #include "app/io/export_file.h"
 
+#include <filesystem>
+
 #include "app/io/file_set.h"
 #include "app/io/gltf_export.h"
 #include "app/io/obj_mtl_export.h"
@@ -11,7 +13,15 @@ ExportFormat export_format_of(const std::string& path) {
     const std::string ext = lower_extension_of(path);
     if (ext == ".glb") return ExportFormat::Glb;
     if (ext == ".gltf") return ExportFormat::Gltf;
-    if (ext == ".obj") return ExportFormat::Obj;
+    if (ext == ".obj") {
+        // `mtllib a b.mtl` names two files, "a" and "b.mtl" (OBJ separates names by spaces), so
+        // the material and its checker would not load elsewhere.
+        const std::string name = std::filesystem::path(path).filename().string();
+        if (name.find_first_of(" \t") != std::string::npos)
+            throw IoError(path + ": an .obj whose name has spaces cannot name its .mtl (OBJ's mtllib splits at "
+                                 "spaces); choose a name without spaces, or .glb");
+        return ExportFormat::Obj;
+    }
     throw IoError(path + ": unknown output extension '" + ext + "' (expected .glb, .gltf or .obj)");
 }
 
