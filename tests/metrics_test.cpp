@@ -66,6 +66,16 @@ TEST(Metrics, FarOutScalesGiveTheSameSummary) {
         EXPECT_NEAR(s.angle_err_mean_deg, unit.angle_err_mean_deg, 1e-7);
         EXPECT_NEAR(s.sym_dirichlet, unit.sym_dirichlet, 1e-9 * unit.sym_dirichlet);
     }
+    // One far vertex that no face uses changes nothing (the extent alone had scaled the rest to
+    // nothing: every face "degenerate").
+    RowMatrix3d V(m.num_vertices() + 1, 3);
+    V << m.V, Eigen::RowVector3d(1e100, 0, 0);
+    RowMatrix2d UV2(UV.rows() + 1, 2);
+    UV2 << UV, Eigen::RowVector2d(0, 1e200);
+    const DistortionSummary far = distortion_summary(V, m.F, UV2, m.F);
+    EXPECT_EQ(far.degenerate, 0);
+    EXPECT_EQ(far.qc_mean, unit.qc_mean);
+    EXPECT_EQ(far.angle_err_mean_deg, unit.angle_err_mean_deg);
 }
 
 TEST(Metrics, ReflectedFaceIsFlippedAndMirroredMapIsNot) {

@@ -34,19 +34,28 @@ void singular_values(const Eigen::Matrix2d& J, double& s1, double& s2) {
     s2 = std::abs(cq - aq);
 }
 
-// 1 / the largest finite extent of X's columns where it is far from 1 (beyond 1e+-40), else 1:
-// products of four coordinates (areas squared, angles' dot and cross products) over- or
-// underflowed at 1e+-80 (a mesh at 1e80: qc null, angle error 22 deg instead of 2.7).
+// A power of two that brings X's typical edge (the median of each face's first edge) near 1
+// where it is far from 1 (beyond 1e+-40), else 1. Products of four coordinates (areas
+// squared, angles' dot and cross products) had over- or underflowed at 1e+-80 (a mesh at 1e80:
+// qc null, angle error 22 deg instead of 2.7). The median, not the extent: one far vertex no
+// face uses must not shrink the rest to nothing; a power of two keeps every bit.
 template <class Matrix>
-double rescale_factor(const Matrix& X) {
-    double extent = 0.0;
-    for (int c = 0; c < X.cols(); ++c) {
-        double lo = INFINITY, hi = -INFINITY;
-        for (int r = 0; r < X.rows(); ++r)
+double rescale_factor(const Matrix& X, const RowMatrix3i& F) {
+    double lo = INFINITY, hi = -INFINITY;  // the cheap test first: ordinary meshes stop here
+    for (int r = 0; r < X.rows(); ++r)
+        for (int c = 0; c < X.cols(); ++c)
             if (std::isfinite(X(r, c))) lo = std::min(lo, X(r, c)), hi = std::max(hi, X(r, c));
-        if (hi > lo) extent = std::max(extent, hi - lo);
+    if (!(hi > lo) || (hi - lo <= 1e40 && hi - lo >= 1e-40)) return 1.0;
+    std::vector<double> edges;
+    edges.reserve(F.rows());
+    for (int f = 0; f < F.rows(); ++f) {
+        const double e = (X.row(F(f, 1)) - X.row(F(f, 0))).norm();
+        if (e > 0.0 && std::isfinite(e)) edges.push_back(e);
     }
-    return extent > 0.0 && std::isfinite(extent) && (extent > 1e40 || extent < 1e-40) ? 1.0 / extent : 1.0;
+    if (edges.empty()) return 1.0;
+    std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+    const double typical = edges[edges.size() / 2];
+    return typical > 1e40 || typical < 1e-40 ? std::ldexp(1.0, -std::ilogb(typical)) : 1.0;
 }
 
 }  // namespace
@@ -55,7 +64,7 @@ FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const
                                const RowMatrix3i& FUV, Measure measure) {
     // Every value is scale-free but s1, s2 and the areas, which only ever weigh or are
     // normalized; far-out scales are computed at unit size.
-    if (const double sv = rescale_factor(V), su = rescale_factor(UV); sv != 1.0 || su != 1.0)
+    if (const double sv = rescale_factor(V, F), su = rescale_factor(UV, FUV); sv != 1.0 || su != 1.0)
         return face_distortion(V * sv, F, UV * su, FUV, measure);
     const int nf = static_cast<int>(F.rows());
     const bool angles = measure == Measure::All;

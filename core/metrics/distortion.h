@@ -28,8 +28,8 @@ struct FaceDistortion {
 };
 
 // V #V by 3, F #F by 3, UV #U by 2, FUV #F by 3 (indices into UV; F itself when UV is per vertex).
-// V or UV whose extent is beyond 1e+-40 is first scaled to unit size (so their areas and s1, s2
-// are then in those units; everything else is scale-free).
+// V or UV whose typical edge is beyond 1e+-40 is first scaled by a power of two to about unit
+// size (so their areas and s1, s2 are then in those units; everything else is scale-free).
 FaceDistortion face_distortion(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
                                const RowMatrix3i& FUV, Measure measure = Measure::All);
 
