@@ -328,12 +328,18 @@ TEST(Cli, LongOutputNamesAreWritten) {
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::exists(name + ".obj") && fs::exists(name + ".mtl") && fs::exists(name + ".png"));
     for (const auto& entry : fs::directory_iterator(d)) EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
-    // OBJ's mtllib splits names at spaces: such an .obj could not name its .mtl; a .glb can.
-    const CliResult spaced = run_cli("param " + data_path("nefertiti.off") + " -o '" + d + "/a b.obj'");
-    EXPECT_EQ(spaced.code, 2);
-    EXPECT_NE(spaced.err.find("an .obj whose name has spaces cannot name its .mtl"), std::string::npos) << spaced.err;
-    EXPECT_FALSE(fs::exists(d + "/a b.obj"));
-    EXPECT_EQ(run_cli("param " + data_path("nefertiti.off") + " -o '" + d + "/a b.glb'").code, 0);
+}
+
+// OBJ's mtllib splits names at spaces ("mtllib a b.mtl" names two files): the .mtl and .png of
+// "a b.obj" are a_b.mtl and a_b.png, and the OBJ names them so.
+TEST(Cli, ObjWithSpacesNamesItsMaterialWithout) {
+    const std::string d = temp_dir();
+    const CliResult r = run_cli("param " + data_path("nefertiti.off") + " -o '" + d + "/a b.obj'");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(read_text(d + "/a b.obj").find("\nmtllib a_b.mtl\n"), std::string::npos);
+    EXPECT_NE(read_text(d + "/a_b.mtl").find(" a_b.png\n"), std::string::npos);
+    EXPECT_TRUE(fs::exists(d + "/a_b.png"));
+    EXPECT_FALSE(fs::exists(d + "/a b.mtl"));
 }
 
 TEST(Cli, SingleTriangleIsRefused) {
@@ -498,10 +504,15 @@ TEST(CliCut, BadCutsGetClearErrors) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("no path from vertex 0 to vertex 20 (different components)"), std::string::npos) << r.err;
     EXPECT_EQ(run_cli("cut " + ball + " --through 0 -o " + d + "/z.cut").code, 1);
+    // A slit inside a disk is written, with a warning that names the file.
+    const std::string grid_path = write_obj(d + "/grid.obj", grid(10, 10));  // 11 x 11 vertices
+    r = run_cli("cut " + grid_path + " --through 36,38,60 -o " + d + "/slit.cut");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("bfree: warning: " + grid_path + ": cut does not touch the boundary"), std::string::npos) << r.err;
     // A disk needs no cut: no file that param would refuse ("cut file names no edges").
     r = run_cli("cut " + data_path("nefertiti.off") + " --auto -o " + d + "/none.cut");
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("nefertiti.off: disk already: it needs no cut (param maps it without --cut); nothing written"),
+    EXPECT_NE(r.err.find("nefertiti.off: a disk already: it needs no cut (param maps it without --cut); nothing written"),
               std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d + "/none.cut"));
     EXPECT_EQ(run_cli("param " + ball + " --auto-cut --cut foo.cut").code, 1);

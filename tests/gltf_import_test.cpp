@@ -218,8 +218,13 @@ TEST(GltfImport, WhatTheFileRequiresOrMisstatesIsRefused) {
     doc["extensionsUsed"] = {"EXT_foo", "KHR_materials_unlit"};
     doc["extensionsRequired"] = {"EXT_foo"};
     expect_refused(write_gltf("required", doc, bin), "requires the extension EXT_foo, which bfree cannot read");
-    doc["extensionsRequired"] = {"KHR_materials_unlit"};  // looks only
-    EXPECT_EQ(read_gltf(write_gltf("unlit", doc, bin)).F.rows(), 2);
+    for (const char* looks : {"KHR_materials_unlit", "EXT_texture_webp", "KHR_texture_basisu"}) {  // images, materials
+        doc["extensionsRequired"] = {looks};
+        EXPECT_EQ(read_gltf(write_gltf("looks", doc, bin)).F.rows(), 2) << looks;
+    }
+    doc["extensionsUsed"] = doc["extensionsRequired"] = {"KHR_texture_transform"};
+    const GltfMesh transformed = read_gltf(write_gltf("transform", doc, bin));
+    EXPECT_EQ(transformed.notes.back(), "KHR_texture_transform ignored: TEXCOORD_0 is measured as stored");
     bin.clear();
     doc = make_doc({square()}, bin);
     doc["scene"] = 9;

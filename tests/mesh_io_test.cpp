@@ -84,6 +84,12 @@ TEST(MeshIo, PolygonRepeatingACornerIsRefused) {
     EXPECT_EQ(error_of("p.off", off), "p.off: polygon of 5 corners repeats vertex 1 (line 7)");
     EXPECT_EQ(error_of("p.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 2\n"),
               "p.obj: polygon of 5 corners repeats vertex 2 (line 5)");
+    // The same corner twice in a row is a triangle stored as a quad: read as the triangle.
+    const MeshFile quad = read_mesh_from_string("q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3 3/3\n");
+    ASSERT_EQ(quad.mesh.num_faces(), 1);
+    EXPECT_EQ(quad.mesh.F.row(0), Eigen::RowVector3i(0, 1, 2));
+    EXPECT_EQ(quad.FUV.row(0), Eigen::RowVector3i(0, 1, 2));
+    EXPECT_EQ(read_mesh_from_string("w.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n").mesh.num_faces(), 1);
 }
 
 TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {

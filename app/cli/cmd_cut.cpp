@@ -52,7 +52,7 @@ int cmd_cut(int argc, char** argv) {
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
     if (is_mesh_extension(args.get("-o")))
         throw IoError(args.get("-o") + ": -o names a mesh file; a cut is written as an edge list, *.selection.txt or *.paths");
-    require_not_input(args.get("-o"), "-o", args.positional);
+    require_not_input({{args.get("-o"), "-o"}}, args.positional);
     const Input in = load_input(args.positional[0]);
     require_clean(in.report, in.path);
     std::vector<std::vector<int>> paths, picks;
@@ -95,7 +95,9 @@ int cmd_cut(int argc, char** argv) {
     // A disk needs no cut: an edge list without edges is one that param refuses ("cut file names
     // no edges"), so none is written.
     if (edges.rows() == 0)
-        throw InvalidInputError(in.path + ": " + check.message + " already: it needs no cut (param maps it without --cut); nothing written");
+        throw InvalidInputError(in.path + (check.message == "disk" ? ": a disk already: it needs no cut (param maps it without --cut)"
+                                                                    : ": the cut has no edges (" + check.message + ")") +
+                                "; nothing written");
     // An annulus or an interior slit is written, but param refuses the annulus unless its hole
     // is filled: a warning on stderr, as param's are, not a note.
     if (check.message != check.after.topology())

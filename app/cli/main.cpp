@@ -62,9 +62,9 @@ int main(int argc, char** argv) {
                          : command == "metrics" ? cmd_metrics(argc, argv)
                          : command == "cut"     ? cmd_cut(argc, argv)
                                                 : throw UsageError("unknown command '" + command + "'");
-        // A table or JSON that did not reach its reader (a full disk, a closed pipe) is a
-        // failed run: `info --json > /dev/full` had exited 0.
-        if (!std::cout.flush()) throw IoError("cannot write to standard output (disk full or pipe closed)");
+        // A table or JSON that did not reach its file (a full disk) is a failed run:
+        // `info --json > /dev/full` had exited 0.
+        if (!std::cout.flush()) throw IoError("cannot write to standard output (disk full?)");
         return code;
     } catch (const UsageError& e) {
         std::cerr << "bfree: " << e.what() << "\n" << kUsage;

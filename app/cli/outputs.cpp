@@ -89,10 +89,6 @@ void require_writable(const std::vector<Output>& outputs, const std::string& sta
     }
 }
 
-}  // namespace
-
-namespace {
-
 // The same file, through links too, or the same path where one does not exist yet.
 bool same_file(const std::string& a, const std::string& b) {
     namespace fs = std::filesystem;
@@ -103,15 +99,17 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
-    for (const std::string& input : inputs)
-        if (same_file(output, input))
-            throw IoError(output + ": " + option + " would overwrite the input " + input + "; choose another name");
-    for (const std::string& input : inputs)  // a .gltf's buffers and images ("-o out.gltf" writes out.bin)
-        for (const std::string& f : gltf_external_files(input))
-            if (same_file(output, f))
-                throw IoError(output + ": " + option + " would overwrite " + f + ", which the input " + input +
-                              " reads; choose another name");
+void require_not_input(const std::vector<std::pair<std::string, std::string>>& outputs, const std::vector<std::string>& inputs) {
+    for (const std::string& input : inputs) {
+        for (const auto& [output, option] : outputs)
+            if (same_file(output, input))
+                throw IoError(output + ": " + option + " would overwrite the input " + input + "; choose another name");
+        for (const std::string& f : gltf_external_files(input))  // read once: "-o out.gltf" writes out.bin
+            for (const auto& [output, option] : outputs)
+                if (same_file(output, f))
+                    throw IoError(output + ": " + option + " would overwrite " + f + ", which the input " + input +
+                                  " reads; choose another name");
+    }
 }
 
 ExportOptions export_options_from(const Args& args) {
@@ -153,7 +151,9 @@ void check_export_args(const Args& args) {
     require_distinct_outputs(outputs);
     std::vector<std::string> inputs = args.positional;
     if (args.has("--cut")) inputs.push_back(args.get("--cut"));
-    for (const Output& o : outputs) require_not_input(o.path, o.option, inputs);
+    std::vector<std::pair<std::string, std::string>> written;
+    for (const Output& o : outputs) written.emplace_back(o.path, o.option);
+    require_not_input(written, inputs);
     require_writable(outputs, args.get("--stages-dir"));
 }
 

@@ -4,6 +4,7 @@
 // Kept apart from cmd_param so that command only parses, runs and reports.
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/cli/args.h"
@@ -26,9 +27,10 @@ ExportOptions export_options_from(const Args& args);
 // --report in .json, no two outputs share a name, and every output's folder is writable.
 void check_export_args(const Args& args);
 
-// IoError when `output` (written for `option`) is one of the run's input files: the run would
-// replace what it reads (`bfree cut elk.off --auto -o elk.off` had turned the mesh into an edge list).
-void require_not_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs);
+// IoError when an output (path, the option that writes it) is one of the run's input files, or a
+// file a .gltf input reads (its .bin, its images): the run would replace what it reads
+// (`bfree cut elk.off --auto -o elk.off` had turned the mesh into an edge list).
+void require_not_input(const std::vector<std::pair<std::string, std::string>>& outputs, const std::vector<std::string>& inputs);
 
 // DIR/<stage>.obj, the --stages-dir file of a stage.
 std::string stage_file(const std::string& dir, Stage stage);

@@ -11,8 +11,7 @@ namespace bfree {
 enum class ExportFormat { Glb, Gltf, Obj };
 
 // By extension (case-insensitive). Throws IoError "PATH: unknown output extension '.x'
-// (expected .glb, .gltf or .obj)", or for an .obj whose file name has spaces (its mtllib line
-// could not name the .mtl).
+// (expected .glb, .gltf or .obj)".
 ExportFormat export_format_of(const std::string& path);
 
 // Every file export_file(…, path) writes: path itself first, then .bin/.png (glTF) or .mtl/.png

@@ -14,16 +14,14 @@ namespace bfree {
 
 namespace {
 
-std::string temp_name(const std::string& path) { return temp_path_for(path); }
-
 void remove_temps(const std::vector<FilePart>& parts) {
-    for (const FilePart& p : parts) std::remove(temp_name(p.path).c_str());
+    for (const FilePart& p : parts) std::remove(temp_path_for(p.path).c_str());
 }
 
 void write_temp(const FilePart& part) {
     std::error_code ec;
     if (std::filesystem::is_directory(part.path, ec)) throw IoError(part.path + ": is a directory");
-    std::ofstream out(temp_name(part.path), std::ios::binary);
+    std::ofstream out(temp_path_for(part.path), std::ios::binary);
     if (!out) throw IoError(part.path + ": cannot write (directory missing or not writable)");
     out.write(part.bytes.data(), std::streamsize(part.bytes.size()));
     out.flush();
@@ -41,7 +39,7 @@ void write_files_atomic(const std::vector<FilePart>& parts) {
     }
     for (const FilePart& p : parts) {
         std::error_code ec;
-        std::filesystem::rename(temp_name(p.path), p.path, ec);
+        std::filesystem::rename(temp_path_for(p.path), p.path, ec);
         if (ec) {
             remove_temps(parts);
             throw IoError(p.path + ": cannot rename into place: " + ec.message());

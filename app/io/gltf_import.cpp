@@ -51,9 +51,14 @@ void refuse_extensions(const tinygltf::Model& model, const std::string& path) {
                           ": compressed buffers (EXT_meshopt_compression) are not supported; "
                           "decompress the file first");
         // Required means a reader that does not know it must not load the file (glTF 2.0
-        // spec, 3.12); these only change looks, or accessor types bfree reads anyway.
-        const bool harmless = ext.rfind("KHR_materials_", 0) == 0 || ext.rfind("KHR_texture_", 0) == 0 ||
-                              ext == "KHR_mesh_quantization" || ext == "KHR_lights_punctual";
+        // spec, 3.12). These change materials, images or lights (bfree reads no image), or
+        // accessor types bfree reads anyway; KHR_texture_transform maps the texture, not
+        // TEXCOORD_0, which is measured as stored (read_gltf notes it).
+        static const char* const kHarmless[] = {"KHR_mesh_quantization", "KHR_lights_punctual", "KHR_texture_transform",
+                                                "KHR_texture_basisu",    "EXT_texture_webp",    "EXT_texture_avif",
+                                                "MSFT_texture_dds"};
+        const bool harmless = ext.rfind("KHR_materials_", 0) == 0 ||
+                              std::find(std::begin(kHarmless), std::end(kHarmless), ext) != std::end(kHarmless);
         if (!harmless) throw IoError(path + ": requires the extension " + ext + ", which bfree cannot read");
     }
 }
@@ -308,6 +313,9 @@ GltfMesh read_gltf(const std::string& path) {
         out.notes.push_back(std::to_string(c.without_uv) + " of " + std::to_string(c.primitives) +
                             " primitives have no TEXCOORD_0; texture coordinates dropped");
     }
+    const auto& used = model.extensionsUsed;
+    if (out.UV.rows() > 0 && std::find(used.begin(), used.end(), "KHR_texture_transform") != used.end())
+        out.notes.push_back("KHR_texture_transform ignored: TEXCOORD_0 is measured as stored");
     out.primitives = c.primitives;
     if (c.primitives > 1)
         out.notes.push_back("merged " + std::to_string(c.primitives) + " triangle primitives into one mesh");
@@ -363,9 +371,7 @@ std::string percent_decoded(const std::string& uri) {
 }  // namespace
 
 std::vector<std::string> gltf_external_files(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext != ".gltf") return {};
+    if (lower_extension_of(path) != ".gltf") return {};
     std::ifstream in(path);
     nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return {};

@@ -1,5 +1,9 @@
 #include "app/io/obj_mtl_export.h"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
 #include <charconv>
 #include <cstring>
 #include <future>
@@ -156,9 +160,15 @@ ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::str
     return {std::move(obj), mtl_text(in, png_name), png.get()};
 }
 
+std::string obj_side_file(const std::string& obj_path, const std::string& ext) {
+    std::string name = std::filesystem::path(replace_extension(obj_path, ext)).filename().string();
+    std::replace_if(name.begin(), name.end(), [](unsigned char c) { return std::isspace(c); }, '_');
+    return (std::filesystem::path(obj_path).parent_path() / name).string();
+}
+
 void export_obj(const ExportInput& in, const ExportOptions& o, const std::string& path) {
     if (lower_extension_of(path) != ".obj") throw IoError(path + ": unknown OBJ extension (expected .obj)");
-    const std::string mtl = replace_extension(path, ".mtl"), png = replace_extension(path, ".png");
+    const std::string mtl = obj_side_file(path, ".mtl"), png = obj_side_file(path, ".png");
     ObjFiles files = obj_files(in, o, file_name_of(mtl), file_name_of(png));
     // Moved into the vector: an initializer list would copy the (large) OBJ text.
     std::vector<FilePart> parts(3);

@@ -15,6 +15,10 @@ namespace bfree {
 // naming the file that cannot be written, InvalidInputError for bad options.
 void export_obj(const ExportInput& input, const ExportOptions& options, const std::string& path);
 
+// The .mtl or .png beside OUT.obj, spaces in its name as '_' ("a b.obj" -> "a_b.mtl"): OBJ's
+// mtllib line splits names at spaces, so "mtllib a b.mtl" would name two files.
+std::string obj_side_file(const std::string& obj_path, const std::string& ext);
+
 // The three files' contents; mtl_name and png_name are the names the OBJ and MTL refer to.
 struct ObjFiles {
     std::string obj, mtl, png;

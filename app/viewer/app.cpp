@@ -171,7 +171,8 @@ void App::load_initial() {
         if (!options_.cut.empty()) {
             load_cut(*doc_, options_.cut);
             add_recent(options_.cut);
-        } else load_sibling_cut();
+            view_.cut_path = options_.cut;
+        } else if (!options_.no_cut) load_sibling_cut();
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
     }
@@ -184,7 +185,8 @@ void App::load_initial() {
 void App::load_sibling_cut() {
     namespace fs = std::filesystem;
     view_.cut_path = fs::path(doc_->path).replace_extension(".cut").string();
-    if (!doc_->file_map.empty() || !fs::exists(view_.cut_path)) return;
+    std::error_code ec;
+    if (!doc_->file_map.empty() || !fs::exists(view_.cut_path, ec)) return;
     try {
         load_cut(*doc_, view_.cut_path);
         log("cut from " + fs::path(view_.cut_path).filename().string() + " beside the mesh (" +
@@ -383,13 +385,14 @@ bool App::may_write(const std::vector<std::string>& paths, const Action& action)
     namespace fs = std::filesystem;
     std::error_code ec;
     std::string existing;
+    const std::vector<std::string> mesh_reads = gltf_external_files(doc_->path);
     for (const std::string& p : paths) {
         if (!fs::exists(p, ec)) continue;
         if (fs::equivalent(p, doc_->path, ec)) {
             log("error: not written: " + p + " is the open mesh; choose another name");
             return false;
         }
-        for (const std::string& read : gltf_external_files(doc_->path))  // its .bin, its images
+        for (const std::string& read : mesh_reads)  // its .bin, its images
             if (fs::exists(read, ec) && fs::equivalent(p, read, ec)) {
                 log("error: not written: " + p + " is a file of the open mesh " + doc_->path + "; choose another name");
                 return false;

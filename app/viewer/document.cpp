@@ -1,6 +1,7 @@
 #include "app/viewer/document.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include <algorithm>
 #include <array>
@@ -112,9 +113,17 @@ std::string made_for_note(const std::string& cut_path, const std::string& mesh_p
     if (!std::getline(in, line) || line.rfind("# bfree", 0) != 0) return "";
     const size_t at = line.find(" cut of ");
     if (at == std::string::npos) return "";
-    std::string named = line.substr(at + 8);
-    named = named.substr(0, std::min(named.find(' '), named.find(',')));
-    const std::string name = std::filesystem::path(named).filename().string();
+    // The path ends at the mesh extension ("of /x/My Models/hand.off, landmarks 1 2"; bfree-view
+    // writes the path alone).
+    std::string named = line.substr(at + 8), lower = named;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    size_t end = std::string::npos;
+    for (const char* ext : {".off", ".obj", ".ply", ".stl", ".gltf", ".glb"})
+        for (size_t k = lower.find(ext); k != std::string::npos; k = lower.find(ext, k + 1))
+            if (const size_t after = k + std::strlen(ext); after == lower.size() || std::strchr(" ,)", lower[after]))
+                end = std::min(end, after);
+    if (end == std::string::npos) return "";
+    const std::string name = std::filesystem::path(named.substr(0, end)).filename().string();
     if (name.empty() || name == std::filesystem::path(mesh_path).filename().string()) return "";
     return " (its header says it is a cut of " + name + ")";
 }

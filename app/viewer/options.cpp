@@ -27,7 +27,7 @@ void parse_size(const std::string& v, ViewerOptions& o) {
 }  // namespace
 
 const char* viewer_usage() {
-    return "usage: bfree-view [MESH] [--cut FILE] [--script FILE] [--screenshot OUT.png] [--frames N]\n"
+    return "usage: bfree-view [MESH] [--cut FILE | --no-cut] [--script FILE] [--screenshot OUT.png] [--frames N]\n"
            "                  [--size WxH] [--panes 1|2|4] [--stage S] [--color checker|qc|area|angle]\n"
            "                  [--timing] [--print-layout] [--timeout SECONDS]\n";
 }
@@ -49,6 +49,7 @@ ViewerOptions parse_viewer_options(int argc, char** argv) {
         else if (a == "--stage") o.stage = value();
         else if (a == "--color") o.color = value();
         else if (a == "--timeout") o.timeout_s = to_int(a, value());
+        else if (a == "--no-cut") o.no_cut = true;
         else if (a == "--timing") o.timing = true;
         else if (a == "--print-layout") o.print_layout = true;
         else if (a == "-h" || a == "--help") throw std::invalid_argument("");
@@ -56,6 +57,7 @@ ViewerOptions parse_viewer_options(int argc, char** argv) {
         else if (o.mesh.empty()) o.mesh = a;
         else throw std::invalid_argument("more than one MESH: " + a);
     }
+    if (o.no_cut && !o.cut.empty()) throw std::invalid_argument("--cut and --no-cut exclude each other");
     if (o.panes != 1 && o.panes != 2 && o.panes != 4) throw std::invalid_argument("--panes must be 1, 2 or 4");
     if (o.color != "checker" && o.color != "qc" && o.color != "area" && o.color != "angle")
         throw std::invalid_argument("--color must be checker|qc|area|angle, got '" + o.color + "'");

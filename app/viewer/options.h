@@ -8,6 +8,7 @@ namespace bfree::viewer {
 struct ViewerOptions {
     std::string mesh;        // empty: the bundled default mesh with its cut
     std::string cut;
+    bool no_cut = false;     // --no-cut: not even MESH.cut beside the mesh
     std::string script;      // line-based command file (script.h)
     std::string screenshot;  // headless: render, save this PNG, exit
     int frames = 0;          // headless: frames to render (0: interactive unless screenshot/script)

@@ -97,13 +97,29 @@ std::string_view strip_comment(std::string_view line) {
     return hash == std::string_view::npos ? line : line.substr(0, hash);
 }
 
+// A corner equal to the one before it (around the loop) is the same corner twice, a triangle
+// stored as a quad ("f 1 2 3 3"): dropped, with its texture corner. Only other repeats fold.
+void drop_repeated_neighbours(std::vector<long>& poly, std::vector<long>& uv) {
+    if (poly.size() <= 3) return;
+    std::vector<long> p, t;
+    for (size_t k = 0; k < poly.size(); ++k)
+        if (poly[k] != poly[(k + poly.size() - 1) % poly.size()]) {
+            p.push_back(poly[k]);
+            if (!uv.empty()) t.push_back(uv[k]);
+        }
+    if (p.empty()) return;  // every corner the same: left to the corner count's error
+    poly = std::move(p);
+    if (!uv.empty()) uv = std::move(t);
+}
+
 // Collects polygons and fan-triangulates them.
 struct FaceBuilder {
     std::vector<std::array<int, 3>> tris;
     std::vector<std::array<int, 3>> uv_tris;
     int polygons = 0;
     int index_base = 0;  // how the file numbers vertices, for messages (OBJ counts from 1)
-    void add(const std::vector<long>& poly, const std::vector<long>& uv, long nv, long line) {
+    void add(std::vector<long> poly, std::vector<long> uv, long nv, long line) {
+        drop_repeated_neighbours(poly, uv);
         if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", line);
         for (long v : poly)
             if (v < 0 || v >= nv)
