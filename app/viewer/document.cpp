@@ -136,6 +136,14 @@ void load_cut(Document& doc, const std::string& path) {
         if (file.edges.rows() > 0) {
             check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
             doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
+        } else if (!file.picks.empty()) {  // .paths: each line's picks joined by shortest paths, still editable
+            std::vector<std::vector<int>> polylines;
+            std::vector<int> picks;
+            for (const std::vector<int>& line : file.picks) {
+                polylines.push_back(path_through(*doc.graph, line));
+                picks.insert(picks.end(), line.begin(), line.end());
+            }
+            doc.cut.set(std::move(polylines), std::move(picks));
         } else if (file.landmarks.size() >= 2) {
             // A selection with landmarks only: the paper's cut joins them in order.
             doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);
@@ -150,7 +158,13 @@ void load_cut(Document& doc, const std::string& path) {
 }
 
 void save_cut(const Document& doc, const std::string& path) {
-    const std::string text = format_edge_list(doc.cut.edges(), "bfree-view cut of " + doc.path);
+    // In the format the name asks for, as `bfree cut -o` writes (an edge list named .paths had
+    // been unreadable). A .paths file gets each polyline's whole vertex chain: consecutive
+    // vertices are neighbours, whose shortest path is their edge, so it reads back the same cut.
+    const std::string comment = "bfree-view cut of " + doc.path;
+    const std::string text = cut_format(path) == CutFormat::Selection ? format_selection(doc.cut.edges())
+                             : cut_format(path) == CutFormat::Paths   ? format_paths(doc.cut.polylines(), comment)
+                                                                      : format_edge_list(doc.cut.edges(), comment);
     write_file_atomic(path, [&](std::ostream& out) { out << text; });
 }
 

@@ -36,5 +36,5 @@ foreach(case IN LISTS BFREE_GUI_CASES)
     TIMEOUT 150
     # One X server and llvmpipe at a time: parallel GUI runs only slow each other down.
     RESOURCE_LOCK bfree_gui
-    ENVIRONMENT "BFREE_VIEW=$<TARGET_FILE:bfree-view>;PNG_CHECK=$<TARGET_FILE:png_check>;BFREE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GUI_OUT=${CMAKE_CURRENT_BINARY_DIR}/out;ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "BFREE_VIEW=$<TARGET_FILE:bfree-view>;BFREE_CLI=$<TARGET_FILE:bfree>;PNG_CHECK=$<TARGET_FILE:png_check>;BFREE_SOURCE_DIR=${PROJECT_SOURCE_DIR};GUI_OUT=${CMAKE_CURRENT_BINARY_DIR}/out;ASAN_OPTIONS=detect_leaks=0")
 endforeach()

@@ -130,7 +130,16 @@ cut_script)
     grep -q "stage free-qh done" "$out.log"
     grep -q "^79 24878$" "$src/assets/bunny.cut"  # the file format we write
     test "$(grep -cv '^#' "$out.cut")" -gt 100
-    check contrast "$out.png" 800 60 460 500 300 ;;
+    check contrast "$out.png" 800 60 460 500 300
+    # Saved in the format its name asks for, and read back as the same cut (an edge list named
+    # .paths had been unreadable); the CLI reads them too.
+    script "savecut $out.paths" "savecut $out.selection.txt" "clear" "loadcut $out.paths" "print" \
+           "clear" "loadcut $out.selection.txt" "print"
+    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-formats.log"
+    grep -q "^path 21 20 32 " "$out.paths"
+    test "$(sed -n 3p "$out.selection.txt" | wc -w)" -eq 150  # line 3: 75 edges' vertex pairs
+    test "$(grep -c "state: mesh .*hand.off picks [0-9]* polylines 7 cut_edges 75 disk 1" "$out-formats.log")" -eq 2
+    "$BFREE_CLI" param "$src/tests/data/hand.off" --cut "$out.paths" > /dev/null ;;
 bad_input)
     # A missing mesh: the error is in the window, nothing crashes, the exit code stays 0.
     view /nonexistent/mesh.off --screenshot "$out-missing.png" > "$out-missing.log"
