@@ -230,7 +230,8 @@ void App::add_recent(const std::string& path) {
     if (!error.empty()) log("error: " + error);
 }
 
-void App::open_file(const std::string& path) {
+void App::open_file(const Action& action) {
+    const std::string& path = action.text;
     if (!is_loadable_mesh(path)) {
         // Not a mesh: a cut for the mesh on screen. (A dropped PNG had been read as a cut file.)
         const std::string kept = doc_ ? " (the current mesh stays loaded)" : "";
@@ -241,6 +242,15 @@ void App::open_file(const std::string& path) {
         else apply_cut_action(make_action(Action::Type::LoadCut, -1, path));
         return;
     }
+    if (doc_ && unsaved_cut(*doc_) && !action.replace) {  // minutes of cutting, gone without a word
+        view_.confirm = action;
+        view_.confirm->replace = true;
+        view_.confirm_yes = "Discard";
+        view_.confirm_question = "The cut drawn on " + std::filesystem::path(doc_->path).filename().string() +
+                                 " is not saved (Save keeps it). Discard it and open " +
+                                 std::filesystem::path(path).filename().string() + "?";
+        return;
+    }
     try {
         auto doc = load_document(path, "");
         doc->generation = next_generation_++;
@@ -248,6 +258,7 @@ void App::open_file(const std::string& path) {
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = p.face_pending = true;
         view_.alert.clear();
+        view_.confirm.reset();  // a question about the mesh before is moot
         load_sibling_cut();
         log("opened " + path + " (" + doc_->check.message + ")");
         add_recent(path);
@@ -284,7 +295,8 @@ void App::apply_cut_action(const Action& a) {
             case Action::Type::SaveCut:
                 if (!may_write({a.text}, a)) return;
                 save_cut(d, a.text);
-                log("saved cut to " + a.text);
+                d.saved_cut_revision = d.cut_revision;
+                log("saved cut to " + std::filesystem::absolute(a.text).string());
                 return;
             case Action::Type::PickVertex:
                 if (a.index < 0 || a.index >= d.mesh.num_vertices()) throw std::invalid_argument("no vertex " + std::to_string(a.index));
@@ -310,7 +322,7 @@ void App::apply_cut_action(const Action& a) {
 void App::apply(const Action& a) {
     using T = Action::Type;
     switch (a.type) {
-        case T::OpenMesh: open_file(a.text); return;
+        case T::OpenMesh: open_file(a); return;
         case T::Screenshot: screenshots_.push_back({unused_path(a.text), a.index}); return;
         case T::FitAll: for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = true; return;
         case T::Cancel: runner_.cancel(); return;
@@ -402,6 +414,7 @@ bool App::may_write(const std::vector<std::string>& paths, const Action& action)
     if (existing.empty() || action.replace) return true;
     view_.confirm = action;
     view_.confirm->replace = true;
+    view_.confirm_yes = "Replace";
     view_.confirm_question = "Replace " + existing + " in " + fs::absolute(paths[0]).parent_path().string() + "?";
     return false;
 }
@@ -610,7 +623,6 @@ void App::handle_keys(Actions& actions) {
     const bool ctrl_down = io.KeyCtrl;
     auto pressed = [&](int key) { return (ImGui::IsKeyPressed(key, false) && !ctrl_down) || tapped(key, false); };
     auto ctrl_pressed = [&](int key) { return (ImGui::IsKeyPressed(key, false) && ctrl_down) || tapped(key, true); };
-    PaneState& active = view_.panes[view_.active_pane];
     using T = Action::Type;
     // Ctrl+Shift+Z redoes too, as in most editors.
     const bool shift = io.KeyShift || std::any_of(taps.begin(), taps.end(), [](const KeyTap& t) { return t.shift; });
@@ -624,11 +636,14 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_2)) set_pane_count(view_, 2);
     if (pressed(GLFW_KEY_4)) set_pane_count(view_, 4);
     if (pressed(GLFW_KEY_TAB)) view_.active_pane = (view_.active_pane + 1) % view_.pane_count;
-    if (pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET)) {
-        const int step = pressed(GLFW_KEY_RIGHT_BRACKET) ? 1 : kNumStages - 1;
-        active.stage = Stage((int(active.stage) + step) % kNumStages);
-        active.fit_uv_pending = true;
-    }
+    // A pane's keys act on the pane under the mouse, which becomes the active one (its frame
+    // shows it): acting on the last-clicked pane had read as the wrong pane reacting.
+    const bool pane_key = pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET) || pressed(GLFW_KEY_V);
+    if (const int hovered = pane_at(glm::vec2(io.MousePos.x, io.MousePos.y)); pane_key && hovered >= 0 && !io.WantCaptureMouse)
+        view_.active_pane = hovered;
+    PaneState& active = view_.panes[view_.active_pane];
+    if (pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET))
+        step_pane_stage(active, pressed(GLFW_KEY_RIGHT_BRACKET) ? 1 : -1);
     if (pressed(GLFW_KEY_V)) {
         active.view = active.view == PaneView::UV ? PaneView::Surface3D : PaneView::UV;
         active.fit_uv_pending = true;
@@ -645,10 +660,24 @@ void App::handle_keys(Actions& actions) {
     if (pressed(GLFW_KEY_R) && !runner_.busy()) actions.push_back(make_action(T::Run));
     if (pressed(GLFW_KEY_S) && !runner_.busy()) actions.push_back(make_action(T::Step));
     // Esc dismisses a question or a message box first; only without one does it cancel the run.
-    if (pressed(GLFW_KEY_ESCAPE) && view_.confirm) view_.confirm.reset();
+    if (pressed(GLFW_KEY_ESCAPE) && view_.show_help) view_.show_help = false;
+    else if (pressed(GLFW_KEY_ESCAPE) && view_.confirm) view_.confirm.reset();
     else if (pressed(GLFW_KEY_ESCAPE) && !view_.alert.empty()) view_.alert.clear();
     else if (pressed(GLFW_KEY_ESCAPE)) actions.push_back(make_action(T::Cancel));
     if (pressed(GLFW_KEY_F12)) actions.push_back(make_action(T::Screenshot, view_.screenshot_pane, view_.screenshot_path));
+}
+
+// The next (+1) or previous (-1) stage that has a map or is asked for: the refined and
+// repaired stages when switched off are passed over (a grey "stage skipped" pane).
+void App::step_pane_stage(PaneState& pane, int direction) {
+    for (int n = 1; n < kNumStages; ++n) {
+        const Stage s = Stage(((int(pane.stage) + direction * n) % kNumStages + kNumStages) % kNumStages);
+        if (!doc_ || doc_->records[int(s)].state == StageState::Done || doc_->params.runs(s)) {
+            pane.stage = s;
+            pane.fit_uv_pending = true;
+            return;
+        }
+    }
 }
 
 void App::take_screenshots() {
@@ -771,7 +800,7 @@ int App::run() {
         if (options_.headless() || runner_.busy() || view_.drag_pane >= 0) glfwPollEvents();
         else glfwWaitEventsTimeout(0.1);
         poll_runner();
-        for (const std::string& path : dropped_) open_file(path);
+        for (const std::string& path : dropped_) open_file(make_action(Action::Type::OpenMesh, -1, path));
         dropped_.clear();
         refresh_statistics();
         Actions actions;

@@ -48,7 +48,7 @@ class App {
     void check_preview();  // topology with the hovered path, once the mouse rests
     void apply(const Action& action);
     void apply_cut_action(const Action& action);
-    void open_file(const std::string& path);
+    void open_file(const Action& action);
     void start_document();  // after a load: run the stages, or say what the mesh needs first
     void show_file_map_panes();
     void restore_panes_after_file_map();
@@ -66,6 +66,7 @@ class App {
     void pace(double seconds, double render_seconds);
     void log(const std::string& message);
     int pane_at(const glm::vec2& p) const;
+    void step_pane_stage(PaneState& pane, int direction);
     glm::vec2 to_ndc(const PaneState& pane, const glm::vec2& p) const;
     std::string fault_under(const PaneState& pane, const glm::vec2& mouse) const;
     std::optional<int> vertex_under(const PaneState& pane, const glm::vec2& mouse) const;

@@ -217,7 +217,7 @@ std::optional<bool> App::document_command(const ScriptCommand& c, Actions& actio
         if (!idle) return false;
         actions.push_back(make_action(w == "run" ? T::Run : w == "step" ? T::Step : T::Reset));
     } else if (w == "cancel") actions.push_back(make_action(T::Cancel));
-    else if (w == "open") actions.push_back(make_action(T::OpenMesh, -1, c.words.at(1)));
+    else if (w == "open") actions.push_back(replacing(make_action(T::OpenMesh, -1, c.words.at(1))));
     else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
     else if (w == "savecut") actions.push_back(replacing(make_action(T::SaveCut, -1, c.words.at(1))));
     else if (w == "export") {

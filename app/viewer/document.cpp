@@ -100,6 +100,7 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
     else cut_changed(*doc);
     if (cut_path.empty()) cut_along_file_seams(*doc, file);
     show_file_map(*doc, file);
+    doc->saved_cut_revision = doc->cut_revision;
     return doc;
 }
 
@@ -155,6 +156,7 @@ void load_cut(Document& doc, const std::string& path) {
         throw IoError(std::string("cut not loaded: ") + e.what() + made_for_note(path, doc.path));
     }
     cut_changed(doc);
+    doc.saved_cut_revision = doc.cut_revision;
 }
 
 void save_cut(const Document& doc, const std::string& path) {
@@ -260,6 +262,14 @@ int first_outdated(const Document& doc) {
     for (int k = 0; k < kNumStages; ++k)
         if (!outdated(doc, Stage(k)).empty()) return k;
     return kNumStages;
+}
+
+bool unsaved_cut(const Document& doc) { return doc.cut_revision != doc.saved_cut_revision && doc.cut.edges().rows() > 0; }
+
+const char* stage_state_text(const Document& doc, Stage stage) {
+    const StageState state = doc.records[int(stage)].state;
+    const bool stale = (state == StageState::Done || state == StageState::Skipped) && !outdated(doc, stage).empty();
+    return !stale ? state_name(state) : state == StageState::Done ? "outdated" : "to run";
 }
 
 std::string export_refusal(const Document& doc, Stage stage) {

@@ -27,6 +27,7 @@ struct Document {
     SeamChains seams;
     bool cut_from_seams = false;  // the cut was taken from the file's texture seams (re-import)
     int cut_revision = 0;  // bumps on every cut edit (overlays re-upload)
+    int saved_cut_revision = 0;  // cut_revision when the cut was last loaded or saved
     int results_cut_revision = -1;  // cut_revision of the cut the results on screen were computed on
     PipelineParams results_params;  // the options they were computed with
     EdgeList results_edges = EdgeList(0, 2);  // and the cut's edges
@@ -78,9 +79,14 @@ int first_outdated(const Document& doc);
 // After a cut edit that leads back to the cut on screen (Undo after Clear, say): marks the results
 // current again and returns true, so nothing needs to re-run.
 bool cut_matches_results(Document& doc);
+// A stage's state as the stage list and the table say it: "outdated" (done, but what it
+// depends on changed), "to run" (skipped last run, asked for now), else its state's name.
+const char* stage_state_text(const Document& doc, Stage stage);
 // Why `stage`'s map cannot be exported now, as the sidebar shows it and the log says it ("not
 // exported: ..."); empty when it can: the file's own map, an outdated result or a stage not done.
 std::string export_refusal(const Document& doc, Stage stage);
+// A cut drawn or edited since it was loaded or saved: opening another mesh asks first.
+bool unsaved_cut(const Document& doc);
 // All stages stale (Reset).
 void reset_stages(Document& doc);
 // The map an export takes by default, as the CLI's -o does: the last stage the options on

@@ -205,7 +205,7 @@ void draw_confirm(const Rect& panes, ViewState& view, Actions& actions) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 2.0f);
     ImGui::Begin("##confirm", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
     ImGui::TextWrapped("%s", view.confirm_question.c_str());
-    if (ImGui::Button("Replace")) {
+    if (ImGui::Button(view.confirm_yes.c_str())) {
         actions.push_back(*view.confirm);
         view.confirm.reset();
     }

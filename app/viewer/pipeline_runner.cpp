@@ -36,7 +36,7 @@ void PipelineRunner::start(PipelineJob job) {
     finished_ = false;
     cancel_ = false;
     progress_ = 0;
-    stage_ = -1;
+    stage_ = kCutting;
     worker_ = std::thread([this, j = std::move(job)]() mutable {
         outcome_ = run(std::move(j));
         finished_ = true;
@@ -82,8 +82,9 @@ PipelineOutcome PipelineRunner::run(PipelineJob job) {
         for (int k = 0; k < kNumStages; ++k) was_done[k] = p.done(Stage(k));
         if (job.mode == PipelineJob::Mode::Step) p.step();
         else p.run_all();
-        for (int k = 0; k < kNumStages; ++k) out.stages_computed += p.done(Stage(k)) && !was_done[k];
         p.set_progress(nullptr);
+        stage_ = kMeasuring;  // run_to's last report names the last stage, done or skipped
+        for (int k = 0; k < kNumStages; ++k) out.stages_computed += p.done(Stage(k)) && !was_done[k];
         out.cancelled = p.cancelled();
         out.error = failure_of(p);
         for (int k = 0; k < kNumStages; ++k) {

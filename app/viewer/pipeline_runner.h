@@ -62,6 +62,9 @@ class PipelineRunner {
     bool busy() const { return worker_.joinable(); }
     bool result_ready() const { return finished_; }  // the next poll() hands it over
     double progress() const { return progress_; }
+    // The stage being computed; kCutting before the first, kMeasuring after the last (the maps'
+    // distortion for the screen).
+    static constexpr int kCutting = -1, kMeasuring = -2;
     int running_stage() const { return stage_; }
 
   private:

@@ -180,7 +180,7 @@ void stage_list(const Document& d) {
                          : r.state == StageState::Done   ? kOkColor
                          : r.state == StageState::Failed ? kErrorColor
                                                          : ImVec4(0.7f, 0.7f, 0.7f, 1);
-        ImGui::TextColored(c, "%s", !stale ? state_name(r.state) : r.state == StageState::Done ? "outdated" : "to run");
+        ImGui::TextColored(c, "%s", stage_state_text(d, Stage(k)));
         ImGui::TableNextColumn();
         if (r.state == StageState::Done) {
             ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
@@ -220,7 +220,8 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
     if (busy) {
         char label[64];
         const int s = ctx.runner.running_stage();
-        std::snprintf(label, sizeof label, "running %s", s >= 0 ? kStageNames[s] : "cut");
+        std::snprintf(label, sizeof label, "%s%s", s >= 0 ? "running " : "",
+                      s >= 0 ? kStageNames[s] : s == PipelineRunner::kMeasuring ? "measuring the maps" : "cutting the mesh");
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
     } else if (ctx.doc) {
         ImGui::TextDisabled("%s", last_run_text(*ctx.doc).c_str());

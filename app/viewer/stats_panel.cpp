@@ -69,7 +69,7 @@ void metrics_table(const Document& d, bool scroll) {
                               r.metrics.faces);
         if (r.state != StageState::Done) {
             ImGui::TableNextColumn();
-            ImGui::TextDisabled("%s", state_name(r.state));
+            ImGui::TextDisabled("%s", stage_state_text(d, Stage(k)));  // as the stage list says it
             continue;
         }
         const DistortionSummary& m = r.metrics;
@@ -96,7 +96,9 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
                 d.file_map.empty() ? kStageNames[int(stage)] : "file map");
     if (d.records[int(stage)].state != StageState::Done) {
         const StageState state = d.records[int(stage)].state;
-        ImGui::TextDisabled("stage %s%s", state_name(state), state == StageState::Skipped ? " (not asked for: Pipeline options)" : "");
+        const std::string text = stage_state_text(d, stage);
+        ImGui::TextDisabled("stage %s%s", text.c_str(),
+                            text == "skipped" ? " (not asked for: Pipeline options)" : state == StageState::Stale ? " (Run computes it)" : "");
         return;
     }
     ViewState as_shown = view;

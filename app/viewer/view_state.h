@@ -91,6 +91,7 @@ struct ViewState {
     // A save or export that would replace files, waiting for the user's Replace or Cancel.
     std::optional<Action> confirm;
     std::string confirm_question;
+    std::string confirm_yes = "Replace";  // its button ("Discard" for a cut not saved)
     int alerts_unseen = 0;  // errors and warnings shown there before it and not dismissed
     // Widget rectangles by name ("run", "step"), printed by the script command `layout`.
     std::vector<std::pair<std::string, Rect>> widgets;

@@ -211,7 +211,15 @@ open_replaces_drawing)
     script "wait" "open $src/tests/data/femur.off" "frames 5" "print" "screenshot $out.png"
     view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
     grep -q "state: mesh .*femur.off picks 0 polylines 0 cut_edges 0 disk 0" "$out.log"
-    if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi ;;
+    if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi
+    # A cut drawn and not saved is not thrown away without a question (a drop asks as the Open
+    # dialog does; a script's `open` replaces as told).
+    script "pick 100 200" "drop $src/tests/data/femur.off" "frames 3" "print" "open $src/tests/data/femur.off" "frames 3" "print"
+    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-unsaved.log"
+    grep -q "confirm: The cut drawn on hand.off is not saved (Save keeps it). Discard it and open femur.off?" "$out-unsaved.log"
+    test "$(grep -c "^state: mesh .*hand.off picks 2" "$out-unsaved.log")" -eq 1
+    test "$(grep -c "^confirm:" "$out-unsaved.log")" -eq 1
+    grep -q "state: mesh .*femur.off" "$out-unsaved.log" ;;
 export)
     # Export from the viewer through app/io: GLB with QC colours, OBJ+MTL+PNG, and a bad path.
     # The texture has the panes' checker cells (`cells 8`: 8 squares along a side).
