@@ -17,7 +17,7 @@ glm::vec3 on_sphere(const glm::vec2& p) {
 }  // namespace
 
 void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill, float fill_width,
-                   float shift) {
+                   float shift, const std::vector<glm::vec3>& points) {
     if (fill_width <= 0.0f) fill_width = fill;
     target_ = center;
     shift_ = shift;
@@ -26,7 +26,8 @@ void Camera3D::fit(const glm::vec3& center, const glm::vec3& extent, float aspec
     // a long shape seen from the side fills the pane (a sphere around the box left the femur
     // at a third of it, and a tighter sphere cut a long shape off).
     glm::vec3 half(0);
-    for (int corner = 0; corner < 8; ++corner) {
+    for (const glm::vec3& p : points) half = glm::max(half, glm::abs(rotation_ * (p - center)));
+    for (int corner = 0; corner < 8 && points.empty(); ++corner) {
         const glm::vec3 p((corner & 1 ? 0.5f : -0.5f) * extent.x, (corner & 2 ? 0.5f : -0.5f) * extent.y,
                           (corner & 4 ? 0.5f : -0.5f) * extent.z);
         half = glm::max(half, glm::abs(rotation_ * p));

@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // Cameras for the panes: an arcball orbit camera for the 3D surface, an orthographic pan/zoom
 // camera for the UV layout. Mouse input arrives in normalized pane coordinates ([-1,1], y up).
 #include <glm/glm.hpp>
@@ -17,8 +18,10 @@ class Camera3D {
     // aspect (width / height), filling at most `fill` of its height and `fill_width` of its
     // width (the rest is left to overlays, as Camera2D::fit), its centre at height `shift` (NDC):
     // a lens shift, so the camera still orbits the box's centre.
+    // `points` (a sample of the shape, optional): measured instead of the box's corners, which
+    // after an orbit stick out beyond the shape (the hand, turned a little, had shrunk to 2/3).
     void fit(const glm::vec3& center, const glm::vec3& extent, float aspect, float fill = 0.92f, float fill_width = -1.0f,
-             float shift = 0.0f);
+             float shift = 0.0f, const std::vector<glm::vec3>& points = {});
     // Arcball (Shoemake): rotates as if dragging a sphere from `from` to `to`.
     void orbit(const glm::vec2& from, const glm::vec2& to);
     void pan(const glm::vec2& from, const glm::vec2& to);

@@ -116,6 +116,17 @@ void Scene::upload_original(const Document& doc) {
     }
     center_ = (lo + hi) * 0.5f;
     extent_ = hi - lo;
+    // A sample of the vertices with the box's six extremes, so that no view cuts the shape off.
+    fit_points_.clear();
+    const int every = std::max(1, mesh.num_vertices() / 4096);  // a fit costs microseconds, not the mesh
+    for (int v = 0; v < mesh.num_vertices(); v += every) fit_points_.push_back(vertices[v].position);
+    for (int axis = 0; axis < 3; ++axis)
+        for (const float bound : {lo[axis], hi[axis]})
+            for (const render::MeshVertex& mv : vertices)
+                if (mv.position[axis] == bound) {
+                    fit_points_.push_back(mv.position);
+                    break;
+                }
     edge_3d_ = mean_edge_length(mesh.F, [&](int v) { return vertices[v].position; });
     radius_ = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
     std::vector<unsigned> triangles(size_t(mesh.num_faces()) * 3);
@@ -240,7 +251,7 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const float top = 58.0f, bottom = colorbar ? 76.0f : 12.0f, h = std::max(pane.rect.h, 1.0f);
     const float fill = std::clamp(0.96f * (h - top - bottom) / h, 0.3f, 0.92f), shift = (bottom - top) / h;
     if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
-    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill, 0.92f, shift), pane.moved3d = false;
+    if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill, 0.92f, shift, fit_points_), pane.moved3d = false;
     pane.fit_pending = pane.face_pending = false;
     if (!stage_ready_[k]) return;  // the UV fit stays pending until the stage has results
     pane.camera2d.fit(uv_lo_[k], uv_hi_[k], aspect, fill, 0.92f, shift);

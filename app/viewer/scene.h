@@ -63,6 +63,7 @@ class Scene {
     std::unique_ptr<render::GpuMesh> original_;
     int original_generation_ = -1;
     glm::vec3 center_ = glm::vec3(0), extent_ = glm::vec3(1);
+    std::vector<glm::vec3> fit_points_;  // up to 4096 of the mesh's vertices, for the 3D fit
     std::vector<glm::vec3> normals_;  // of the loaded mesh, per vertex: smooth across seams
     float radius_ = 1;
     int result_revision_ = -1, cut_revision_ = -1;
