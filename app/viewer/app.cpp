@@ -243,12 +243,9 @@ void App::open_file(const Action& action) {
         return;
     }
     if (doc_ && unsaved_cut(*doc_) && !action.replace) {  // minutes of cutting, gone without a word
-        view_.confirm = action;
-        view_.confirm->replace = true;
-        view_.confirm_yes = "Discard";
-        view_.confirm_question = "The cut drawn on " + std::filesystem::path(doc_->path).filename().string() +
-                                 " is not saved (Save keeps it). Discard it and open " +
-                                 std::filesystem::path(path).filename().string() + "?";
+        ask(action, "Discard",
+            "The cut drawn on " + std::filesystem::path(doc_->path).filename().string() +
+                " is not saved (Save keeps it). Discard it and open " + std::filesystem::path(path).filename().string() + "?");
         return;
     }
     try {
@@ -412,11 +409,16 @@ bool App::may_write(const std::vector<std::string>& paths, const Action& action)
         existing += (existing.empty() ? "" : ", ") + fs::path(p).filename().string();
     }
     if (existing.empty() || action.replace) return true;
+    ask(action, "Replace", "Replace " + existing + " in " + fs::absolute(paths[0]).parent_path().string() + "?");
+    return false;
+}
+
+// The question over the panes; its `yes` button applies `action` again, agreed to.
+void App::ask(const Action& action, const std::string& yes, const std::string& question) {
     view_.confirm = action;
     view_.confirm->replace = true;
-    view_.confirm_yes = "Replace";
-    view_.confirm_question = "Replace " + existing + " in " + fs::absolute(paths[0]).parent_path().string() + "?";
-    return false;
+    view_.confirm_yes = yes;
+    view_.confirm_question = question;
 }
 
 void App::export_map(const Action& action, Stage stage) {

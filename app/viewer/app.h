@@ -67,6 +67,7 @@ class App {
     void log(const std::string& message);
     int pane_at(const glm::vec2& p) const;
     void step_pane_stage(PaneState& pane, int direction);
+    void ask(const Action& action, const std::string& yes, const std::string& question);
     glm::vec2 to_ndc(const PaneState& pane, const glm::vec2& p) const;
     std::string fault_under(const PaneState& pane, const glm::vec2& mouse) const;
     std::optional<int> vertex_under(const PaneState& pane, const glm::vec2& mouse) const;
