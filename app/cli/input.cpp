@@ -10,26 +10,13 @@ namespace {
 
 EdgeList edges_from_file(const std::string& cut_path, const Mesh& mesh) {
     const CutFile cut = read_cut_file(cut_path, mesh.num_vertices());
-    if (!cut.picks.empty()) {
-        try {
-            const EdgeGraph graph(mesh);
-            std::vector<std::vector<int>> paths;
-            for (const auto& p : cut.picks) paths.push_back(path_through(graph, p));
-            return polyline_edges(paths);
-        } catch (const InvalidInputError& e) {
-            throw IoError(cut_path + ": " + e.what());
-        }
-    }
     if (cut.edges.rows() > 0) {
         check_cut_edges(cut_path, cut.edges, edge_incidence(mesh.F).E);
         return cut.edges;
     }
-    if (cut.landmarks.size() < 2) throw IoError(cut_path + ": cut file names no edges");
-    try {  // a selection with landmarks only: join them in order (the paper's cut)
-        return polyline_edges({path_through(EdgeGraph(mesh), cut.landmarks)});
-    } catch (const InvalidInputError& e) {
-        throw IoError(cut_path + ": " + e.what());
-    }
+    const std::vector<std::vector<int>> paths = joined_picks(cut_path, cut, EdgeGraph(mesh));
+    if (paths.empty()) throw IoError(cut_path + ": cut file names no edges");
+    return polyline_edges(paths);
 }
 
 }  // namespace

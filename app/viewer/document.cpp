@@ -137,17 +137,11 @@ void load_cut(Document& doc, const std::string& path) {
         if (file.edges.rows() > 0) {
             check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
             doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
-        } else if (!file.picks.empty()) {  // .paths: each line's picks joined by shortest paths, still editable
-            std::vector<std::vector<int>> polylines;
-            std::vector<int> picks;
-            for (const std::vector<int>& line : file.picks) {
-                polylines.push_back(path_through(*doc.graph, line));
-                picks.insert(picks.end(), line.begin(), line.end());
-            }
+        } else if (std::vector<std::vector<int>> polylines = joined_picks(path, file, *doc.graph); !polylines.empty()) {
+            // .paths picks or selection landmarks: kept as picks, so the cut stays editable
+            std::vector<int> picks = file.picks.empty() ? file.landmarks : std::vector<int>{};
+            for (const std::vector<int>& line : file.picks) picks.insert(picks.end(), line.begin(), line.end());
             doc.cut.set(std::move(polylines), std::move(picks));
-        } else if (file.landmarks.size() >= 2) {
-            // A selection with landmarks only: the paper's cut joins them in order.
-            doc.cut.set({path_through(*doc.graph, file.landmarks)}, file.landmarks);
         } else {
             throw IoError(path + ": cut file names no edges");
         }

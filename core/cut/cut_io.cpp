@@ -153,6 +153,18 @@ std::string format_selection(const EdgeList& edges) {
     return out.str();
 }
 
+std::vector<std::vector<int>> joined_picks(const std::string& path, const CutFile& file, const EdgeGraph& graph) {
+    std::vector<std::vector<int>> lines = file.picks;
+    if (lines.empty() && file.edges.rows() == 0 && file.landmarks.size() >= 2) lines = {file.landmarks};  // the paper's cut
+    std::vector<std::vector<int>> paths;
+    try {
+        for (const std::vector<int>& line : lines) paths.push_back(path_through(graph, line));
+    } catch (const InvalidInputError& e) {
+        throw IoError(path + ": " + e.what());
+    }
+    return paths;
+}
+
 std::string format_paths(const std::vector<std::vector<int>>& picks, const std::string& comment) {
     std::ostringstream out;
     std::istringstream lines(comment);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cut/dijkstra.h"
 #include "core/mesh/topology.h"
 
 namespace bfree {
@@ -21,6 +22,11 @@ struct CutFile {
 // the problem.
 CutFile read_cut_file(const std::string& path, int num_vertices);
 CutFile parse_cut_file(const std::string& name, const std::string& content, int num_vertices);
+
+// The polylines of a .paths file (each line's picks) or of a selection's landmarks (one line),
+// joined by shortest paths on `graph`; empty for an edge list. Throws IoError naming `path`
+// where picks cannot be joined (different components).
+std::vector<std::vector<int>> joined_picks(const std::string& path, const CutFile& file, const EdgeGraph& graph);
 
 // Checks that every pair is an edge of F; throws IoError naming the file and the first pair that is not.
 void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges);
