@@ -563,6 +563,35 @@ void App::check_preview() {
     view_.preview_message = check.message;
 }
 
+// ImGui 1.86 reads each key as up or down once a frame, so a key pressed and released between
+// two frames never reached a text field: a quick Backspace, Return or Ctrl+A in the Open
+// dialog's path at 170 ms a frame (4 panes, llvmpipe). Such a tap of a key that text fields act
+// on is shown down for one frame, with the modifiers it went down with, in the order typed: one
+// a frame, since a text field acts on one key a frame, and up for a frame before the same key
+// again. Typed characters need none of this (ImGui queues them), shortcuts neither (key_taps_).
+void App::hold_quick_taps() {
+    ImGuiIO& io = ImGui::GetIO();
+    auto physically_down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
+    auto edits_text = [&](const KeyTap& t) {
+        const int* map = io.KeyMap;
+        const bool letter = t.key >= GLFW_KEY_A && t.key <= GLFW_KEY_Z;  // Ctrl+A, C, V, X, Y, Z
+        return t.key != GLFW_KEY_SPACE && (!letter || t.ctrl) && std::find(map, map + ImGuiKey_COUNT, t.key) != map + ImGuiKey_COUNT;
+    };
+    int released = -1;
+    if (held_tap_ && !physically_down(held_tap_->key)) io.KeysDown[held_tap_->key] = false, released = held_tap_->key;
+    held_tap_.reset();
+    for (const KeyTap& t : key_taps_)
+        if (edits_text(t) && !physically_down(t.key)) queued_taps_.push_back(t);
+    if (!queued_taps_.empty() && queued_taps_.front().key != released) {
+        held_tap_ = queued_taps_.front();
+        queued_taps_.erase(queued_taps_.begin());
+        io.KeysDown[held_tap_->key] = true;
+    }
+    auto down = [&](int left, int right) { return physically_down(left) || physically_down(right); };
+    io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) || (held_tap_ && held_tap_->ctrl);
+    io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT) || (held_tap_ && held_tap_->shift);
+}
+
 void App::handle_mouse(Actions& actions) {
     const ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
@@ -801,6 +830,7 @@ int App::run() {
         const auto t0 = std::chrono::steady_clock::now();
         if (options_.headless() || runner_.busy() || view_.drag_pane >= 0) glfwPollEvents();
         else glfwWaitEventsTimeout(0.1);
+        hold_quick_taps();
         poll_runner();
         for (const std::string& path : dropped_) open_file(make_action(Action::Type::OpenMesh, -1, path));
         dropped_.clear();

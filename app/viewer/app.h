@@ -42,6 +42,7 @@ class App {
     void load_initial();
     void load_sibling_cut();
     void frame(Actions& actions);
+    void hold_quick_taps();
     void handle_mouse(Actions& actions);
     void handle_keys(Actions& actions);
     void update_hover(const PaneState& pane, const glm::vec2& mouse);
@@ -110,6 +111,10 @@ class App {
         bool ctrl, shift;  // held when the key went down
     };
     std::vector<KeyTap> key_taps_;
+    // Taps of text-editing keys that came and went between two frames, shown to ImGui as held
+    // down for a frame each (hold_quick_taps): the one this frame, and those after it.
+    std::optional<KeyTap> held_tap_;
+    std::vector<KeyTap> queued_taps_;
     std::vector<std::string> dropped_;
     std::vector<std::pair<std::string, int>> screenshots_;  // path, pane (-1 window); this frame
 

@@ -381,14 +381,15 @@ xdotool mousedown 1; sleep 0.3; xdotool mouseup 1' "$src/tests/data/hand.off --c
     check color "$out.png" 330 0 950 604 255 191 77 40 300 ;;  # the question's orange border
 xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
-    # shortcuts (A would switch the colour to area), and the mesh opens. Keys are held for a
-    # second: ImGui 1.86 reads key state once a frame, and under load (a frame 0.2-0.3 s) a tap
-    # of 0.2 s fell between two.
+    # shortcuts (A would switch the colour to area), and the mesh opens. The keys are taps of
+    # 1 ms, shorter than a frame, which ImGui 1.86 alone loses (it reads key state once a
+    # frame): two Backspaces mend the typed path, and a Ctrl+A selects a wrong one to replace it.
     script "wait" "reset" "layout" "waitdone circle" "print"
     drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3
-xdotool keydown ctrl; xdotool keydown o; sleep 1; xdotool keyup o; xdotool keyup ctrl; sleep 1
-xdotool type --delay 30 '$src/tests/data/pig.off'; sleep 0.3
-xdotool keydown Return; sleep 1; xdotool keyup Return"
+xdotool key --delay 1 ctrl+o; sleep 1
+xdotool type --delay 30 'wrong'; sleep 0.5; xdotool key --delay 1 ctrl+a; sleep 0.5
+xdotool type --delay 30 '$src/tests/data/pig.offxy'; xdotool key --delay 1 BackSpace BackSpace; sleep 0.3
+xdotool key --delay 1 Return"
     grep -q "opened .*pig.off" "$out.log"
     tail -12 "$out.log" | grep -q "color checker" ;;
 *)
