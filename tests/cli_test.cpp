@@ -151,7 +151,7 @@ TEST(Cli, DefectiveMeshesExit2) {
     expect_param_fails(write_text(d + "/dup.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nf 2 3 1\n"), "",
                        2, "1 duplicate face (");
     expect_param_fails(write_text(d + "/zero.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\nf 1 3 2\n"),
-                       "", 2, "1 zero-area face (first: face 2)");
+                       "", 2, "1 zero-area face (first: line 7)");
     expect_param_fails(write_text(d + "/flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 2 4 3\nf 1 2 2\n"), "",
                        2, "1 zero-area face (");
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 #include "core/mesh/shapes.h"
 #include "core/mesh/validate.h"
 #include "tests/test_util.h"
@@ -61,6 +62,38 @@ TEST(Validate, DefectsAreCountedAndRefused) {
     flat.V.row(3) << 0.0, 0.0, 0.0;
     r = inspect(flat);
     EXPECT_GE(r.zero_area_faces, 1);
+}
+
+namespace {
+std::string refusal_of(const MeshFile& file) {
+    try {
+        require_clean(inspect(file.mesh), "m", file.origin);
+    } catch (const InvalidInputError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+// A defect is named where the file has it: its line, or its face before fan triangulation
+// (the triangles' numbers had been given, one per quad half).
+TEST(Validate, DefectsAreNamedAsInTheFile) {
+    const std::string quads = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n# two quads, the second twice\n"
+                              "f 1 2 3 4\nf 2 5 6 3\nf 2 5 6 3\n";
+    EXPECT_EQ(refusal_of(read_mesh_from_string("q.obj", quads)), "m: 1 duplicate face (first: line 10)");
+    const MeshFile off = read_mesh_from_string("z.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
+                                                        "4 0 1 2 3\n3 1 4 2\n3 0 1 4\n");
+    EXPECT_EQ(refusal_of(off), "m: 1 zero-area face (first: line 10)");
+    MeshFile binary = read_mesh_from_string("q.obj", quads);
+    binary.origin.face_line.clear();  // as from a binary PLY
+    EXPECT_EQ(refusal_of(binary),
+              "m: 1 duplicate face (first: face 2 of the file (counting from 0; triangle 4 after fan triangulation))");
+    const MeshFile bowtie = read_mesh_from_string("b.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+    EXPECT_EQ(refusal_of(bowtie), "m: 1 non-manifold vertex (first: line 1)");
+    Mesh plain = grid(1, 1);  // no file: the triangle's number
+    plain.F.conservativeResize(3, 3);
+    plain.F.row(2) = plain.F.row(1);
+    EXPECT_EQ(refusal_of({plain}), "m: 1 duplicate face (first: face 2 (counting from 0))");
 }
 
 TEST(Validate, TopologyErrorsSayWhatToDo) {

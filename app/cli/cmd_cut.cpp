@@ -54,7 +54,7 @@ int cmd_cut(int argc, char** argv) {
         throw IoError(args.get("-o") + ": -o names a mesh file; a cut is written as an edge list, *.selection.txt or *.paths");
     require_not_input({{args.get("-o"), "-o"}}, args.positional);
     const Input in = load_input(args.positional[0]);
-    require_clean(in.report, in.path);
+    require_clean(in.report, in.path, in.file.origin);
     std::vector<std::vector<int>> paths, picks;
     std::string how;
     try {

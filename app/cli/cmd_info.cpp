@@ -15,7 +15,7 @@ namespace {
 // any mesh, so it says so instead of failing.
 std::string refusal(const Input& in) {
     try {
-        require_clean(in.report, in.path);
+        require_clean(in.report, in.path, in.file.origin);
     } catch (const Error& e) {
         return e.what();
     }

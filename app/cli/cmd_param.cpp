@@ -125,7 +125,7 @@ int cmd_param(int argc, char** argv) {
     check_export_args(args);
 
     const Input in = load_input(args.positional[0], cut_request(args));
-    require_clean(in.report, in.path);
+    require_clean(in.report, in.path, in.file.origin);
     const std::string what = in.has_cut ? in.path + " cut by " + in.cut_source : in.path;
     if (in.has_cut && in.disk_report.boundary_loops.empty() && in.disk_report.is_manifold())
         throw TopologyError(what + ": the cut leaves the mesh closed (a path opens only the vertices between "

@@ -43,7 +43,7 @@ Input load_input(const std::string& path, const CutRequest& request) {
         in.cut_source = request.file;
         in.cut_edges = edges_from_file(request.file, in.file.mesh);
     } else if (request.automatic) {
-        require_clean(in.report, path);
+        require_clean(in.report, path, in.file.origin);
         require_landmarks_fit(request.auto_options.landmarks, in.file.mesh, path);
         try {
             const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);

@@ -93,7 +93,7 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
     MeshFile file = load_mesh_file(mesh_path);  // OBJ/OFF/PLY/STL and glTF/GLB
     doc->mesh = file.mesh;
     doc->report = inspect(doc->mesh);
-    require_clean(doc->report, mesh_path);
+    require_clean(doc->report, mesh_path, file.origin);
     doc->graph = std::make_unique<EdgeGraph>(doc->mesh);
     doc->picker = std::make_unique<Picker>(doc->mesh);
     if (!cut_path.empty()) load_cut(*doc, cut_path);

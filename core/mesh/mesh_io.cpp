@@ -116,6 +116,8 @@ void drop_repeated_neighbours(std::vector<long>& poly, std::vector<long>& uv) {
 struct FaceBuilder {
     std::vector<std::array<int, 3>> tris;
     std::vector<std::array<int, 3>> uv_tris;
+    std::vector<int> tri_face;    // the file's face of each triangle
+    std::vector<long> tri_line;   // and its line (0: none)
     int polygons = 0;
     int index_base = 0;  // how the file numbers vertices, for messages (OBJ counts from 1)
     void add(std::vector<long> poly, std::vector<long> uv, long nv, long line) {
@@ -136,14 +138,18 @@ struct FaceBuilder {
                      line);
             ++polygons;
         }
+        const int face = tri_face.empty() ? 0 : tri_face.back() + 1;
         for (size_t k = 1; k + 1 < poly.size(); ++k) {
             tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
+            tri_face.push_back(face);
+            tri_line.push_back(line);
             if (!uv.empty()) uv_tris.push_back({int(uv[0]), int(uv[k]), int(uv[k + 1])});
         }
     }
 };
 
-void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, const FaceBuilder& faces) {
+void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, FaceBuilder& faces,
+            std::vector<long> vertex_lines = {}) {
     out.mesh.V.resize(verts.size(), 3);
     for (size_t i = 0; i < verts.size(); ++i)
         out.mesh.V.row(i) << verts[i][0], verts[i][1], verts[i][2];
@@ -151,6 +157,7 @@ void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, cons
     for (size_t f = 0; f < faces.tris.size(); ++f)
         out.mesh.F.row(f) << faces.tris[f][0], faces.tris[f][1], faces.tris[f][2];
     out.polygons_triangulated = faces.polygons;
+    out.origin = {std::move(faces.tri_face), std::move(faces.tri_line), std::move(vertex_lines)};
     if (faces.polygons > 0)
         out.notes.push_back(std::to_string(faces.polygons) + " polygons fan-triangulated");
     if (out.mesh.F.rows() == 0) fail("no faces");
@@ -170,6 +177,7 @@ MeshFile parse_obj(std::string_view text) {
     MeshFile out;
     std::vector<std::array<double, 3>> verts;
     std::vector<std::array<double, 2>> uvs;
+    std::vector<long> vertex_lines;
     FaceBuilder faces;
     faces.index_base = 1;
     bool all_faces_have_uv = true;
@@ -187,6 +195,7 @@ MeshFile parse_obj(std::string_view text) {
             if (tok.items.size() < 4) fail("vertex needs 3 coordinates", ln);
             verts.push_back({need_double(tok.items[1], ln, "x"), need_double(tok.items[2], ln, "y"),
                              need_double(tok.items[3], ln, "z")});
+            vertex_lines.push_back(ln);
         } else if (key == "vt") {
             if (tok.items.size() < 3) fail("texture coordinate needs 2 values", ln);
             uvs.push_back({need_double(tok.items[1], ln, "u"), need_double(tok.items[2], ln, "v")});
@@ -219,7 +228,7 @@ MeshFile parse_obj(std::string_view text) {
     }
     if (ignored_elements > 0)
         out.notes.push_back(std::to_string(ignored_elements) + " line/point elements ignored");
-    finish(out, verts, faces);
+    finish(out, verts, faces, std::move(vertex_lines));
     if (all_faces_have_uv && !uvs.empty()) {
         out.UV.resize(uvs.size(), 2);
         for (size_t i = 0; i < uvs.size(); ++i) out.UV.row(i) << uvs[i][0], uvs[i][1];
@@ -259,6 +268,7 @@ MeshFile parse_off(std::string_view text) {
     const long nf = need_long(counts[1], reader.number, "face count");
     if (nv < 0 || nf < 0) fail("negative counts", reader.number);
     std::vector<std::array<double, 3>> verts;
+    std::vector<long> vertex_lines;
     verts.reserve(size_t(std::min<long>(nv, long(text.size() / 6))));  // a vertex line has 6 bytes at least
     for (long i = 0; i < nv; ++i) {
         if (!next_tokens()) fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices", reader.number);
@@ -271,6 +281,7 @@ MeshFile parse_off(std::string_view text) {
             for (double& c : p) c /= w;
         }
         verts.push_back(p);
+        vertex_lines.push_back(ln);
     }
     FaceBuilder faces;
     std::vector<long> poly;
@@ -286,7 +297,7 @@ MeshFile parse_off(std::string_view text) {
     if (next_tokens())
         out.notes.push_back("data after the " + std::to_string(nf) + (nf == 1 ? " face" : " faces") + " the header declares (from line " +
                             std::to_string(reader.number) + ") ignored");
-    finish(out, verts, faces);
+    finish(out, verts, faces, std::move(vertex_lines));
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/file_origin.h"
 #include "core/mesh/mesh.h"
 
 namespace bfree {
@@ -14,6 +15,7 @@ struct MeshFile {
     Mesh mesh;
     int polygons_triangulated = 0;  // faces with more than three corners, split into a fan
     std::vector<std::string> notes; // non-fatal findings (ignored elements, ...)
+    FileOrigin origin;              // each triangle's face and line in the file, for messages
     // OBJ only: texture coordinates when every face has them.
     RowMatrix2d UV;   // #UV by 2
     RowMatrix3i FUV;  // #F by 3 indices into UV (empty when the file has no complete `vt` set)

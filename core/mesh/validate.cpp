@@ -124,9 +124,14 @@ std::string count_of(int n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// The same for faces, counted as in the file: a quad's two triangles are one face.
+std::string faces_of(const std::vector<int>& triangles, const FileOrigin& origin, const char* one, const char* many) {
+    return count_of(origin.file_faces(triangles), one, many);
+}
+
 }  // namespace
 
-void require_clean(const MeshReport& r, const std::string& name) {
+void require_clean(const MeshReport& r, const std::string& name, const FileOrigin& origin) {
     const std::string prefix = name + ": ";
     if (r.faces == 0) throw InvalidInputError(prefix + "mesh has no faces");
     if (r.non_finite_vertices > 0)
@@ -136,11 +141,11 @@ void require_clean(const MeshReport& r, const std::string& name) {
         throw InvalidInputError(prefix + count_of(r.huge_vertices, "vertex has", "vertices have") +
                                 " coordinates beyond 1e150, where areas overflow; rescale the mesh");
     if (r.duplicate_faces > 0)
-        throw InvalidInputError(prefix + count_of(r.duplicate_faces, "duplicate face", "duplicate faces") +
-                                " (first: face " + std::to_string(r.duplicate_face_ids.front()) + ")");
+        throw InvalidInputError(prefix + faces_of(r.duplicate_face_ids, origin, "duplicate face", "duplicate faces") +
+                                " (first: " + origin.face(r.duplicate_face_ids.front()) + ")");
     if (r.zero_area_faces > 0)
-        throw InvalidInputError(prefix + count_of(r.zero_area_faces, "zero-area face", "zero-area faces") +
-                                " (first: face " + std::to_string(r.zero_area_face_ids.front()) + ")");
+        throw InvalidInputError(prefix + faces_of(r.zero_area_face_ids, origin, "zero-area face", "zero-area faces") +
+                                " (first: " + origin.face(r.zero_area_face_ids.front()) + ")");
     if (r.non_manifold_edges > 0)
         throw InvalidInputError(prefix + count_of(r.non_manifold_edges, "non-manifold edge", "non-manifold edges") +
                                 " (more than two faces on one edge)");
@@ -150,7 +155,7 @@ void require_clean(const MeshReport& r, const std::string& name) {
     if (r.non_manifold_vertices > 0)
         throw InvalidInputError(prefix +
                                 count_of(r.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
-                                " (first: vertex " + std::to_string(r.non_manifold_vertex_ids.front()) + ")");
+                                " (first: " + origin.vertex(r.non_manifold_vertex_ids.front()) + ")");
     if (r.faces == 1)
         throw InvalidInputError(prefix + "mesh is a single triangle: there is nothing to parameterize");
 }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/file_origin.h"
 #include "core/mesh/mesh.h"
 
 namespace bfree {
@@ -49,8 +50,9 @@ MeshReport inspect(const Mesh& mesh);
 
 // Throws InvalidInputError for defects no cut can mend: no faces, non-finite coordinates,
 // non-manifold or inconsistently wound edges, non-manifold vertices, duplicate or zero-area
-// faces. `name` (a file name) starts the message.
-void require_clean(const MeshReport& report, const std::string& name);
+// faces. `name` (a file name) starts the message; `origin` (MeshFile::origin) turns the first
+// defect's face or vertex into its line in the file, or its face before fan triangulation.
+void require_clean(const MeshReport& report, const std::string& name, const FileOrigin& origin = {});
 
 // Throws TopologyError unless the surface is one disk (holes allowed): closed, genus > 0 and
 // several pieces are refused, each with what to do. An annulus (exactly two loops) is refused
