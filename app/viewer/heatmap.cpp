@@ -18,7 +18,7 @@ const char* color_mode_label(ColorMode mode) {
 const char* quantity_label(ColorMode mode) {
     switch (mode) {
         case ColorMode::QC: return "QC = s1/s2";
-        case ColorMode::Area: return "log area ratio";
+        case ColorMode::Area: return "log area ratio UV/3D";
         case ColorMode::Angle: return "angle error (deg)";
         default: return "";
     }

@@ -27,7 +27,7 @@ ValueRange shown_range(const ViewState& view, const HeatmapRanges& ranges, Stage
 render::Colormap colormap_of(ColorMode mode);
 // Position of v in the colorbar, in [0,1].
 float colorbar_position(float v, const ValueRange& range);
-// What the colorbar says: "QC = s1/s2", "log area ratio", "angle error (deg)".
+// What the colorbar says: "QC = s1/s2", "log area ratio UV/3D", "angle error (deg)".
 const char* quantity_label(ColorMode mode);
 // RGBA per face for the GPU (alpha 1: forced colour, also drawn in checker mode).
 std::vector<glm::vec4> face_rgba(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range);

@@ -14,7 +14,31 @@
 namespace bfree::viewer {
 namespace {
 
-void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
+// Where the panes share a range set by another stage, this stage's own top (its p95) is marked
+// on the bar: on pig, circle's 2.87 against fixed-qh's 33.1 had read as "QC near 1 everywhere".
+void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange& own, ImVec2 p, float w, float h) {
+    if (!view.lock_range || view.manual_range || !(own.hi > own.lo)) return;
+    const float t = colorbar_position(own.hi, r);
+    if (t > 0.9f) return;
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    const float x = p.x + w * t;
+    dl->AddLine(ImVec2(x, p.y - 2), ImVec2(x, p.y + h + 2), white, 2.0f);
+    if (view.color == ColorMode::Area) {
+        const float x_lo = p.x + w * colorbar_position(own.lo, r);
+        dl->AddLine(ImVec2(x_lo, p.y - 2), ImVec2(x_lo, p.y + h + 2), white, 2.0f);
+    }
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "p95 here %.3g", own.hi);
+    const float tw = ImGui::CalcTextSize(buf).x, digits = ImGui::CalcTextSize("0.000").x;
+    // Clear of the ends' numbers (and of log area's 0 in the middle).
+    const float left = p.x + (view.color == ColorMode::Area ? 0.5f * w + 0.5f * digits : digits) + 6;
+    const float right = p.x + w - digits - 6 - tw;
+    if (right < left) return;
+    dl->AddText(ImVec2(std::clamp(x - 0.5f * tw, left, right), p.y + h + 2), white, buf);
+}
+
+void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own, const Rect& pane) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
@@ -50,6 +74,7 @@ void colorbar(const ViewState& view, const ValueRange& r, const Rect& pane) {
     if (view.color == ColorMode::Area) {
         dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
     }
+    own_range_tick(view, r, own, p, w, h);
     // Legend of the flip colour, right-aligned above the bar.
     const float fx = p.x + w - fs.x;
     dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y + 1), ImVec2(fx - 4, p.y - 7), to_u32(render::kFlipColor));
@@ -147,8 +172,11 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     if (ctx.doc && (file_map || ctx.doc->records[stage].state == StageState::Done)) {
         const DistortionSummary& m = ctx.doc->records[stage].metrics;
         // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
-        const char* format = m.qc_mean < 1e4 ? "QC %.3f  |log A| %.3f" : "QC %.3g  |log A| %.3f";
+        const char* format = m.qc_mean < 1e4 ? "mean QC %.3f  |log A| %.3f" : "mean QC %.3g  |log A| %.3f";
         ImGui::Text(format, m.qc_mean, m.area_log_abs_mean);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("area-weighted means over the faces (METRICS.md): QC = s1/s2 (1: conformal),\n"
+                              "|log A| of the normalized UV / 3D area ratio (0: area kept); p95 in the table");
         const float used = ImGui::GetItemRectMax().x - pane.rect.x;
         fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
         // A fallback repair is of an earlier stage's map: said here too, as the pane beside may
@@ -184,7 +212,8 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     if (view.cut_tool) preview_line(view, pane.rect);
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
-        colorbar(view, shown_range(view, ctx.ranges, pane.stage), pane.rect);
+        colorbar(view, shown_range(view, ctx.ranges, pane.stage), ctx.ranges.automatic[int(view.color)][int(pane.stage)],
+                 pane.rect);
     if (i == view.active_pane && view.pane_count > 1)
         ImGui::GetBackgroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
                                                 ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),
