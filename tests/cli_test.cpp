@@ -288,6 +288,13 @@ TEST(Cli, OutputsNeverOverwriteTheInput) {
     EXPECT_EQ(read_text(d + "/hand.obj"), obj);
     EXPECT_EQ(read_text(d + "/hand.off"), off);
     EXPECT_EQ(read_text(d + "/cut.json"), cut);
+    // A cut is never written under a mesh's name, glTF's included (an edge list in a .glb).
+    for (const char* name : {"/c.glb", "/c.GLTF", "/c.stl"}) {
+        const CliResult r = run_cli("cut " + d + "/hand.off --auto -o " + d + name);
+        EXPECT_EQ(r.code, 2) << name;
+        EXPECT_NE(r.err.find("-o names a mesh file"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(d + name));
+    }
 }
 
 // A .gltf reads its buffer from beside it: "-o out.gltf" writes out.bin, and had replaced the

@@ -248,6 +248,16 @@ TEST(Cut, PruneRemovesDanglingBranchesOnly) {
     EXPECT_EQ(prune_dangling(t, loops).rows(), loops.rows());
 }
 
+// Cut names are recognised in any case, as mesh extensions are.
+TEST(CutIo, FileNamesInAnyCase) {
+    EXPECT_TRUE(is_cut_file_name("a.CUT"));
+    EXPECT_TRUE(is_cut_file_name("a.Edges"));
+    EXPECT_EQ(cut_format("A.SELECTION.TXT"), CutFormat::Selection);
+    EXPECT_EQ(cut_format("a.PATHS"), CutFormat::Paths);
+    EXPECT_FALSE(is_cut_file_name("a.obj"));
+    EXPECT_FALSE(is_cut_file_name("cut"));
+}
+
 TEST(CutIo, PathsAndSelectionRoundTrip) {
     const std::vector<std::vector<int>> picks{{3, 9, 4}, {1, 2}};
     EXPECT_EQ(parse_cut_file("x.paths", format_paths(picks, "picked"), 10).picks, picks);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
@@ -108,6 +109,13 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     const MeshFile b = read_mesh_from_string("b.stl", bin);
     EXPECT_EQ(b.mesh.num_vertices(), 4);
     EXPECT_EQ(b.mesh.num_faces(), 2);
+    // A writer's -0 is the same corner as 0: welded, else the two triangles had come apart.
+    std::string signed_zero = ascii;
+    const size_t second = signed_zero.find("vertex 0 0 0", signed_zero.find("endfacet"));
+    signed_zero.replace(second, 12, "vertex -0 0 -0");
+    const MeshFile z = read_mesh_from_string("z.stl", signed_zero);
+    EXPECT_EQ(z.mesh.num_vertices(), 4);
+    EXPECT_EQ(std::signbit(z.mesh.V(0, 0)), false);
 }
 
 TEST(MeshIo, BadFilesNameFileLineAndProblem) {

@@ -351,6 +351,53 @@ TEST(Solver, PaddedSystemGivesThePlainSolveAndSharesItsAnalysis) {
     EXPECT_THROW(solve_with_fixed_padded(L, fixed, X, {interior}, cache, "padded", padded), InvalidInputError);
 }
 
+// A vertex fixed twice is refused: the reduced system had been sized for one row fewer than it
+// has, and written past its end.
+TEST(Solver, VertexFixedTwiceIsRefused) {
+    const Mesh m = hemisphere(4, 12);
+    const SparseMatrix L = cotan_laplacian(m);
+    std::vector<int> fixed = find_boundary(m).all_vertices();
+    fixed.push_back(fixed.front());
+    const RowMatrix2d X = RowMatrix2d::Random(fixed.size(), 2);
+    SolveInfo info;
+    EXPECT_THROW(solve_with_fixed(L, fixed, X, RowMatrix2d(), true, nullptr, "twice", info), InvalidInputError);
+    SolverCache cache;
+    EXPECT_THROW(solve_with_fixed_padded(L, fixed, X, {fixed[1]}, cache, "twice", info), InvalidInputError);
+}
+
+// The leading block's factor is kept for its own leading rows only: the same matrix with other
+// leading rows gets its own ordering (reusing the first had dropped the wrong rows).
+TEST(Solver, LeadingBlockSolveKeepsEachLeadingSet) {
+    const Mesh m = hemisphere(6, 20);
+    const SparseMatrix L = cotan_laplacian(m);
+    SparseMatrix I(L.rows(), L.cols());
+    I.setIdentity();
+    const SparseMatrix A = L + 1e-3 * I;
+    const int n = int(A.rows());
+    // A_LL^{-1} B from the dense block, to compare with.
+    auto dense_block_solve = [&](const std::vector<char>& leading, const RowMatrix2d& B) {
+        std::vector<int> rows;
+        for (int i = 0; i < n; ++i)
+            if (leading[i]) rows.push_back(i);
+        const Eigen::MatrixXd D(A);
+        Eigen::MatrixXd block(rows.size(), rows.size());
+        for (size_t a = 0; a < rows.size(); ++a)
+            for (size_t b = 0; b < rows.size(); ++b) block(a, b) = D(rows[a], rows[b]);
+        return RowMatrix2d(block.lu().solve(Eigen::MatrixXd(B)));
+    };
+    std::vector<char> first(n, 0), second(n, 0);
+    for (int i = 0; i < n / 3; ++i) first[i] = 1;
+    for (int i = n / 2; i < n; ++i) second[i] = 1;
+    const RowMatrix2d B1 = RowMatrix2d::Random(n / 3, 2), B2 = RowMatrix2d::Random(n - n / 2, 2);
+    SolverCache cache;
+    SolveInfo info;
+    EXPECT_LT(relative_difference(cache.leading_block_solve(A, first, B1, "first", info), dense_block_solve(first, B1)), 1e-9);
+    EXPECT_LT(relative_difference(cache.leading_block_solve(A, second, B2, "second", info), dense_block_solve(second, B2)), 1e-9);
+    EXPECT_FALSE(info.reused_analysis);
+    cache.leading_block_solve(A, second, B2, "again", info);
+    EXPECT_TRUE(info.reused_analysis);
+}
+
 // A matrix prefactored on another thread that turns out not positive definite is reported by
 // the solve that needs it, with the stage's name.
 TEST(Solver, PrefactorFailureIsReportedByTheSolve) {

@@ -7,6 +7,7 @@
 #include "app/cli/outputs.h"
 #include "app/cli/table.h"
 #include "app/io/atomic_file.h"
+#include "app/io/mesh_loader.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_check.h"
 #include "core/cut/dijkstra.h"
@@ -50,7 +51,7 @@ int cmd_cut(int argc, char** argv) {
     if (args.has("--through") && (args.has("--landmarks") || args.has("--cut-holes")))
         throw UsageError("--landmarks and --cut-holes go with --auto");
     if (!args.has("-o")) throw UsageError("cut needs -o CUTFILE");
-    if (is_mesh_extension(args.get("-o")))
+    if (is_loadable_mesh(args.get("-o")))
         throw IoError(args.get("-o") + ": -o names a mesh file; a cut is written as an edge list, *.selection.txt or *.paths");
     require_not_input({{args.get("-o"), "-o"}}, args.positional);
     const Input in = load_input(args.positional[0]);

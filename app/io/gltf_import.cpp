@@ -10,12 +10,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 
 #include <nlohmann/json.hpp>
 
 #include "app/io/file_set.h"
 #include "core/error.h"
+#include "core/mesh/weld.h"
 
 namespace bfree {
 
@@ -326,21 +326,12 @@ GltfMesh read_gltf(const std::string& path) {
 MeshFile read_gltf_mesh(const std::string& path) {
     GltfMesh g = read_gltf(path);
     MeshFile out;
-    std::map<std::array<double, 3>, int> index;
+    PositionWelder weld;
     std::vector<int> welded(size_t(g.V.rows()));
-    std::vector<Eigen::RowVector3d> unique;
-    for (Eigen::Index i = 0; i < g.V.rows(); ++i) {
-        if (!g.V.row(i).allFinite()) {  // NaN compares with nothing: each stays its own vertex, counted as bad
-            welded[size_t(i)] = int(unique.size());
-            unique.push_back(g.V.row(i));
-            continue;
-        }
-        const auto [it, fresh] = index.try_emplace({g.V(i, 0), g.V(i, 1), g.V(i, 2)}, int(unique.size()));
-        if (fresh) unique.push_back(g.V.row(i));
-        welded[size_t(i)] = it->second;
-    }
+    for (Eigen::Index i = 0; i < g.V.rows(); ++i) welded[size_t(i)] = weld.add({g.V(i, 0), g.V(i, 1), g.V(i, 2)});
+    const auto& unique = weld.positions();
     out.mesh.V.resize(Eigen::Index(unique.size()), 3);
-    for (size_t i = 0; i < unique.size(); ++i) out.mesh.V.row(Eigen::Index(i)) = unique[i];
+    for (size_t i = 0; i < unique.size(); ++i) out.mesh.V.row(Eigen::Index(i)) << unique[i][0], unique[i][1], unique[i][2];
     out.mesh.F = g.F.unaryExpr([&](int v) { return welded[size_t(v)]; });
     if (g.UV.rows() > 0) {
         out.UV = g.UV;

@@ -53,7 +53,14 @@ ShaderProgram::~ShaderProgram() {
 void ShaderProgram::load(const std::string& name) {
     const std::string base = std::string(BFREE_SHADER_DIR) + "/" + name;
     const GLuint vs = compile(GL_VERTEX_SHADER, base + ".vert");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, base + ".frag");
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, base + ".frag");
+    } catch (...) {
+        glDeleteShader(vs);  // the window stays up with its error; nothing of it is kept
+        throw;
+    }
+    if (id_) glDeleteProgram(id_);  // loaded again
     id_ = glCreateProgram();
     glAttachShader(id_, vs);
     glAttachShader(id_, fs);

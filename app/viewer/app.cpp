@@ -236,8 +236,8 @@ void App::open_file(const Action& action) {
         // Not a mesh: a cut for the mesh on screen. (A dropped PNG had been read as a cut file.)
         const std::string kept = doc_ ? " (the current mesh stays loaded)" : "";
         if (!is_cut_file_name(path))
-            log("error: " + path + ": neither a mesh nor a cut file by its name (meshes: .obj .off .ply .stl .glb .gltf; "
-                "cuts: .cut .txt .paths .selection.txt)" + kept);
+            log("error: " + path + ": neither a mesh nor a cut file by its name (meshes: .obj .off .ply .stl .glb .gltf; cuts: " +
+                kCutExtensions + ")" + kept);
         else if (!doc_) log("error: " + path + ": a cut file; open a mesh first");
         else apply_cut_action(make_action(Action::Type::LoadCut, -1, path));
         return;

@@ -5,16 +5,6 @@
 
 namespace bfree::viewer {
 
-const char* color_mode_label(ColorMode mode) {
-    switch (mode) {
-        case ColorMode::Checker: return "checkerboard";
-        case ColorMode::QC: return "conformal distortion (QC)";
-        case ColorMode::Area: return "area distortion (log)";
-        case ColorMode::Angle: return "angle error";
-    }
-    return "";
-}
-
 const char* quantity_label(ColorMode mode) {
     switch (mode) {
         case ColorMode::QC: return "QC = s1/s2";

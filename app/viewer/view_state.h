@@ -16,7 +16,6 @@ namespace bfree::viewer {
 
 enum class PaneView { Surface3D = 0, UV = 1 };
 enum class ColorMode { Checker = 0, QC = 1, Area = 2, Angle = 3 };
-const char* color_mode_label(ColorMode mode);  // "checkerboard", "conformal distortion (QC)", ...
 
 struct Rect {
     float x = 0, y = 0, w = 0, h = 0;  // window pixels, origin top-left

@@ -11,7 +11,7 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
     c.after = inspect(cut_along_edges(mesh, edges).mesh);
     const MeshReport& r = c.after;
     c.is_disk = r.is_disk();
-    c.pieces = face_components(mesh.F, mesh.num_vertices()).count;
+    c.pieces = count_face_components(mesh.F, mesh.num_vertices());
     const size_t loops_before = boundary_loops(mesh.F, mesh.num_vertices()).size();
     if (c.is_disk && loops_before > 0 && r.boundary_loops.size() > loops_before && edges.rows() > 0) {
         c.message = "cut does not touch the boundary and leaves an interior slit (" + r.topology() + ")";

@@ -1,5 +1,7 @@
 #include "core/cut/cut_io.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -10,8 +12,11 @@
 namespace bfree {
 namespace {
 
+// Case-insensitive, as mesh extensions are (a CUT.TXT from Windows).
 bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.begin(), suffix.end(), s.end() - suffix.size(),
+                      [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
 }
 
 std::vector<long> parse_ints(const std::string& name, const std::string& line, int line_no) {
@@ -49,7 +54,7 @@ CutFormat cut_format(const std::string& path) {
 }
 
 bool is_cut_file_name(const std::string& path) {
-    for (const char* ext : {".cut", ".txt", ".paths", ".edges"})
+    for (const char* ext : {".cut", ".edges", ".txt", ".paths"})
         if (ends_with(path, ext)) return true;
     return false;
 }

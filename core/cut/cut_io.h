@@ -44,7 +44,8 @@ std::string format_paths(const std::vector<std::vector<int>>& picks, const std::
 enum class CutFormat { EdgeList, Selection, Paths };
 CutFormat cut_format(const std::string& path);
 
-// Whether `path` is named like a cut file: .cut, .txt (.selection.txt too), .paths or .edges.
+// Whether `path` is named like a cut file (kCutExtensions; case-insensitive).
 bool is_cut_file_name(const std::string& path);
+constexpr const char* kCutExtensions = ".cut .edges .txt .paths .selection.txt";
 
 }  // namespace bfree

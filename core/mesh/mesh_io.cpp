@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
 
 #include "core/error.h"
+#include "core/mesh/weld.h"
 
 namespace bfree {
 namespace {
@@ -491,21 +491,11 @@ MeshFile parse_ply(std::string_view text) {
 }
 
 // ---------------------------------------------------------------- STL
-struct Welder {
-    std::vector<std::array<double, 3>> verts;
-    std::unordered_map<std::string, int> index;
-    int add(const std::array<double, 3>& p) {
-        std::string key(reinterpret_cast<const char*>(p.data()), sizeof(double) * 3);
-        auto [it, inserted] = index.try_emplace(key, int(verts.size()));
-        if (inserted) verts.push_back(p);
-        return it->second;
-    }
-};
 
 MeshFile parse_stl_binary(std::string_view text) {
     std::uint32_t n;
     std::memcpy(&n, text.data() + 80, 4);
-    Welder weld;
+    PositionWelder weld;
     FaceBuilder faces;
     std::vector<long> tri(3);
     for (std::uint32_t f = 0; f < n; ++f) {
@@ -515,10 +505,10 @@ MeshFile parse_stl_binary(std::string_view text) {
             std::memcpy(xyz, rec + 12 * c, 12);
             tri[c] = weld.add({xyz[0], xyz[1], xyz[2]});
         }
-        faces.add(tri, {}, long(weld.verts.size()), 0);
+        faces.add(tri, {}, long(weld.positions().size()), 0);
     }
     MeshFile out;
-    finish(out, weld.verts, faces);
+    finish(out, weld.positions(), faces);
     return out;
 }
 
@@ -526,7 +516,7 @@ MeshFile parse_stl_ascii(std::string_view text) {
     LineReader reader{text};
     Tokens tok;
     std::string_view line;
-    Welder weld;
+    PositionWelder weld;
     FaceBuilder faces;
     std::vector<long> poly;
     bool in_loop = false;
@@ -544,12 +534,12 @@ MeshFile parse_stl_ascii(std::string_view text) {
         } else if (tok.items[0] == "endloop") {
             if (!in_loop) fail("endloop without outer loop", ln);
             in_loop = false;
-            faces.add(poly, {}, long(weld.verts.size()), ln);
+            faces.add(poly, {}, long(weld.positions().size()), ln);
         }
     }
     if (in_loop) fail("file ends inside a facet", reader.number);
     MeshFile out;
-    finish(out, weld.verts, faces);
+    finish(out, weld.positions(), faces);
     return out;
 }
 

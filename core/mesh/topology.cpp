@@ -162,21 +162,20 @@ double loop_length(const RowMatrix3d& V, const std::vector<int>& loop) {
     return length;
 }
 
-Components face_components(const RowMatrix3i& F, int num_vertices) {
+int count_face_components(const RowMatrix3i& F, int num_vertices) {
     UnionFind uf(num_vertices);
     for (int f = 0; f < F.rows(); ++f) {
         uf.unite(F(f, 0), F(f, 1));
         uf.unite(F(f, 0), F(f, 2));
     }
-    Components c;
-    c.face_label.resize(F.rows());
-    std::vector<int> label(num_vertices, -1);
+    std::vector<char> root(num_vertices, 0);
+    int count = 0;
     for (int f = 0; f < F.rows(); ++f) {
-        int root = uf.find(F(f, 0));
-        if (label[root] < 0) label[root] = c.count++;
-        c.face_label[f] = label[root];
+        const int r = uf.find(F(f, 0));
+        count += !root[r];
+        root[r] = 1;
     }
-    return c;
+    return count;
 }
 
 CornerVertices split_along_edges(const RowMatrix3i& F, int num_vertices,

@@ -30,12 +30,8 @@ std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_verti
 // 3D length of a closed vertex loop.
 double loop_length(const RowMatrix3d& V, const std::vector<int>& loop);
 
-// Component label per face (faces sharing a vertex are connected), labels 0..count-1.
-struct Components {
-    std::vector<int> face_label;  // #F
-    int count = 0;
-};
-Components face_components(const RowMatrix3i& F, int num_vertices);
+// How many pieces the faces form (faces sharing a vertex are connected).
+int count_face_components(const RowMatrix3i& F, int num_vertices);
 
 // Splits every vertex into its fans: the corners around a vertex stay one vertex while their
 // faces are joined through manifold, consistently wound edges that are not cut.

@@ -86,7 +86,7 @@ MeshReport inspect(const Mesh& mesh) {
         if (inc.face_count[e] > 2) ++r.non_manifold_edges;
         else if (inc.same_winding[e] > 0) ++r.inconsistent_edges;
     }
-    r.components = face_components(mesh.F, r.vertices).count;
+    r.components = count_face_components(mesh.F, r.vertices);
     for (const auto& loop : boundary_loops(mesh.F, r.vertices))
         r.boundary_loops.push_back({static_cast<int>(loop.size()), loop_length(mesh.V, loop)});
     std::sort(r.boundary_loops.begin(), r.boundary_loops.end(),

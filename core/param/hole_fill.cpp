@@ -5,7 +5,6 @@ namespace bfree {
 FilledMesh fill_holes(const Mesh& mesh, const Boundary& boundary) {
     FilledMesh out;
     out.original_vertices = mesh.num_vertices();
-    out.original_faces = mesh.num_faces();
     int extra_v = 0, extra_f = 0;
     for (int k = 0; k < int(boundary.loops.size()); ++k)
         if (k != boundary.outer) {

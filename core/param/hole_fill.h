@@ -10,7 +10,6 @@ namespace bfree {
 struct FilledMesh {
     Mesh mesh;                // original vertices and faces first
     int original_vertices = 0;
-    int original_faces = 0;
 };
 
 FilledMesh fill_holes(const Mesh& mesh, const Boundary& boundary);

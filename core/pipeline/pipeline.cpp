@@ -108,7 +108,6 @@ struct Pipeline::Impl {
 
     // Stages 0-2 see the filled mesh; stage 3 and those beyond the paper the real one.
     bool on_work_mesh(Stage s) const { return filled && int(s) < int(Stage::FixedQH); }
-    const Mesh& work_mesh(Stage s) const { return on_work_mesh(s) ? filled->mesh : mesh; }
     RowMatrix2d original_uv(Stage s) const { return work_uv[int(s)].topRows(mesh.num_vertices()); }
 
     const DiskGeometry& disk(Stage s) { return on_work_mesh(s) ? built(filled_geometry, filled->mesh) : original_disk(); }

@@ -63,7 +63,8 @@ struct StageRecord {
     StageResult result;       // when Done: UV on the pipeline's mesh, solve info, diagnostics
     DistortionSummary metrics;  // when Done
     // When Done, for Repaired: the stage whose map it repaired. That is repair_source(), or an
-    // earlier stage when the default source's repair left faults (Pipeline::step).
+    // earlier stage when the default source's repair left faults or squeezed faces
+    // (Impl::repair_stage).
     std::optional<Stage> source;
 };
 

@@ -136,7 +136,7 @@ struct SolverCache::Impl {
     struct Entry {
         Pattern pattern;            // of A as given
         Permutation perm;           // size 0: CHOLMOD orders; else P A P^T is factored in natural order
-        bool leading_first = false; // perm from leading_first_ordering (leading_block_solve)
+        std::vector<char> leading;  // the rows perm puts first (leading_block_solve); else empty
         std::vector<double> values; // A's values at the last numeric factorization
         std::unique_ptr<Cholmod> solver;       // one core, CHOLMOD (null when split)
         std::unique_ptr<SplitCholesky> split;  // both cores (null when not)
@@ -171,10 +171,9 @@ struct SolverCache::Impl {
     }
 
     // `copied_analysis`: the entry will adopt another's analysis instead of making its own.
-    Entry& add(const SparseMatrix& A, Permutation perm, bool copied_analysis = false) {
-        const bool leading_first = perm.size() > 0;
+    Entry& add(const SparseMatrix& A, Permutation perm, bool copied_analysis = false, std::vector<char> leading = {}) {
         entries.push_back(std::make_unique<Entry>(
-            Entry{Pattern(A), std::move(perm), leading_first, {},
+            Entry{Pattern(A), std::move(perm), std::move(leading), {},
                   std::make_unique<Cholmod>(), nullptr, {}, {}, {}}));
         Entry& e = *entries.back();
         if (!copied_analysis) ++analyses;
@@ -373,12 +372,13 @@ RowMatrix2d SolverCache::factor_and_solve(const SparseMatrix& A, const RowMatrix
 RowMatrix2d SolverCache::leading_block_solve(const SparseMatrix& A, const std::vector<char>& leading,
                                              const RowMatrix2d& B, const std::string& stage, SolveInfo& info) {
     Impl::Entry* e = impl_->find(A);
-    info.reused_analysis = e != nullptr && e->leading_first;
+    // Its ordering puts these rows first: another leading set would drop the wrong rows.
+    info.reused_analysis = e != nullptr && e->leading == leading;
     if (!info.reused_analysis) {
         const auto t0 = Clock::now();
         Permutation order = leading_first_ordering(A, leading);
         const double ordering = seconds_since(t0);
-        e = &impl_->add(A, std::move(order));
+        e = &impl_->add(A, std::move(order), false, leading);
         Impl::analyze(*e, A, info);
         info.analyze_seconds += ordering;  // the constrained ordering is part of the analysis
     }
@@ -412,6 +412,8 @@ std::vector<int> free_index(int n, const std::vector<int>& fixed, const std::str
     std::vector<int> index(n, 0);
     for (int v : fixed) {
         if (v < 0 || v >= n) throw InvalidInputError(stage + ": fixed vertex " + std::to_string(v) + " out of range");
+        // Twice would leave fewer free rows than the reduced system is sized for.
+        if (index[v] == -1) throw InvalidInputError(stage + ": fixed vertex " + std::to_string(v) + " given twice");
         index[v] = -1;
     }
     int count = 0;
