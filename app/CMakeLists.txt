@@ -8,6 +8,7 @@ add_library(bfree_io STATIC
   io/atomic_file.cpp
   io/report.cpp
   io/checker_texture.cpp
+  io/colormap.cpp
   io/export_file.cpp
   io/export_input.cpp
   io/face_csv.cpp
@@ -61,7 +62,7 @@ if(BFREE_BUILD_VIEWER)
       render/line_batch.cpp
       render/screenshot.cpp
       render/shader.cpp)
-    target_link_libraries(bfree_render PUBLIC glfw glm::glm PkgConfig::EPOXY PkgConfig::STB)
+    target_link_libraries(bfree_render PUBLIC bfree_io glfw glm::glm PkgConfig::EPOXY PkgConfig::STB)
     target_compile_definitions(bfree_render PUBLIC GLFW_INCLUDE_NONE
       BFREE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
     target_include_directories(bfree_render PUBLIC ${PROJECT_SOURCE_DIR})

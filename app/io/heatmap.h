@@ -1,10 +1,12 @@
 #pragma once
 // Distortion heatmaps as ../shared/METRICS.md prescribes them: conformal distortion on a
-// sequential (viridis-like) map over [1, qc_p95], area distortion on a diverging blue-white-red
+// sequential (viridis) map over [1, qc_p95], area distortion on a diverging blue-white-red
 // map symmetric around 0 (log scale), flipped triangles in one distinct colour everywhere.
+// Colours and ranges are the viewer's (colormap.h), so an export looks like its pane.
 #include <optional>
 #include <string>
 
+#include "app/io/colormap.h"
 #include "core/mesh/mesh.h"
 #include "core/metrics/distortion.h"
 
@@ -16,8 +18,8 @@ enum class Heatmap { None, Qc, Area };
 const char* heatmap_name(Heatmap heatmap);
 std::optional<Heatmap> heatmap_from_name(const std::string& name);
 
-inline const Eigen::Vector3d kFlippedColor(1.0, 0.0, 1.0);     // magenta, not in either colormap
-inline const Eigen::Vector3d kDegenerateColor(0.1, 0.1, 0.1);  // near black
+inline const Eigen::Vector3d kFlippedColor(kFlipRgb[0], kFlipRgb[1], kFlipRgb[2]);
+inline const Eigen::Vector3d kDegenerateColor(kDegenerateRgb[0], kDegenerateRgb[1], kDegenerateRgb[2]);
 
 struct HeatmapScale {
     Heatmap kind = Heatmap::Qc;

@@ -1,17 +1,18 @@
 #pragma once
-// Colormaps of the heatmaps (METRICS.md): sequential viridis-like for conformal and angle
-// distortion, diverging blue-white-red for log area (centred at 0). Colours are computed on the
-// CPU per face, so the colorbar and the surface use literally the same function.
+// Colormaps of the heatmaps (METRICS.md; the tables are app/io/colormap.h, shared with the
+// exports): sequential viridis for conformal and angle distortion, diverging blue-white-red for
+// log area (centred at 0). Colours are computed on the CPU per face, so the colorbar and the
+// surface use literally the same function.
 #include <glm/glm.hpp>
+
+#include "app/io/colormap.h"
 
 namespace bfree::render {
 
 enum class Colormap { Viridis, Diverging };
 
-// Flipped faces: magenta, in every view and every colour mode (documented in the README).
-constexpr glm::vec3 kFlipColor(1.0f, 0.0f, 1.0f);
-// Degenerate faces (zero UV area or non-finite UV): dark grey.
-constexpr glm::vec3 kDegenerateColor(0.2f, 0.2f, 0.2f);
+constexpr glm::vec3 kFlipColor(kFlipRgb[0], kFlipRgb[1], kFlipRgb[2]);
+constexpr glm::vec3 kDegenerateColor(kDegenerateRgb[0], kDegenerateRgb[1], kDegenerateRgb[2]);
 
 // t in [0,1] (clamped).
 glm::vec3 viridis(float t);

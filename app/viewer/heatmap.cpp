@@ -30,10 +30,12 @@ HeatmapRanges compute_ranges(const Document& doc) {
     for (auto& mode : r.automatic) mode.fill(ValueRange{0.0f, 0.0f});  // empty until the stage is done
     for (int k = 0; k < kNumStages; ++k) {
         if (doc.records[k].state != StageState::Done) continue;
+        // The exports' ranges (app/io/heatmap.h), so a baked map matches its pane.
         const DistortionSummary& m = doc.records[k].metrics;
-        r.automatic[int(ColorMode::QC)][k] = {1.0f, std::max(float(m.qc_p95), 1.01f)};
-        const float a = std::max(float(m.area_log_abs_p95), 0.01f);
-        r.automatic[int(ColorMode::Area)][k] = {-a, a};
+        for (const auto& [mode, kind] : {std::pair{ColorMode::QC, Heatmap::Qc}, std::pair{ColorMode::Area, Heatmap::Area}}) {
+            const HeatmapScale scale = heatmap_scale(kind, m);
+            r.automatic[int(mode)][k] = {float(scale.lo), float(scale.hi)};
+        }
         const FaceDistortion& d = doc.distortion[k];
         const std::vector<float> angle = face_values(d, ColorMode::Angle);
         Eigen::VectorXd values(angle.size());

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/io/heatmap.h"
 #include "app/render/colormap.h"
 #include "app/viewer/document.h"
 #include "app/viewer/view_state.h"
