@@ -28,10 +28,19 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
     return true;
 }
 
+// tinygltf's message on one line, without the base64 of a data URI it quotes (40 KB of it
+// had made a message too long to draw).
 std::string one_line(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
     for (char& c : text)
         if (c == '\n' || c == '\r') c = ';';
+    for (size_t at = text.find("base64,"); at != std::string::npos; at = text.find("base64,", at + 1)) {
+        const size_t from = at + 7;
+        size_t to = from;
+        while (to < text.size() && (std::isalnum(static_cast<unsigned char>(text[to])) || text[to] == '+' || text[to] == '/' || text[to] == '='))
+            ++to;
+        if (to - from > 16) text.replace(from, to - from, "...");
+    }
     return text;
 }
 

@@ -127,7 +127,14 @@ void App::on_drop(int count, const char** paths) {
     for (int i = 0; i < count; ++i) dropped_.push_back(paths[i]);
 }
 
-void App::log(const std::string& message) {
+void App::log(const std::string& text) {
+    // A message of 40 KB (a glTF error quoting its data URI) had overflowed ImGui's 16-bit draw
+    // list and aborted the viewer: the middle of a long one is left out.
+    constexpr size_t kHead = 400, kTail = 150;
+    const std::string message = text.size() <= kHead + kTail + 40
+                                    ? text
+                                    : text.substr(0, kHead) + " [... " + std::to_string(text.size() - kHead - kTail) +
+                                          " characters ...] " + text.substr(text.size() - kTail);
     view_.messages.push_back(message);
     ++view_.messages_logged;
     // The Messages list can be below the fold: errors and warnings also show over the panes.
@@ -202,7 +209,7 @@ void App::start_document() {
             (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
         show_file_map_panes();
     } else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
-    else if (doc_->check.pieces > 1) log("error: " + doc_->check.message);  // no cut helps
+    else if (doc_->check.pieces > 1) log("error: " + doc_->path + ": " + doc_->check.message);  // no cut helps
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
 }
 
@@ -250,6 +257,11 @@ void App::open_file(const Action& action) {
     }
     try {
         auto doc = load_document(path, "");
+        // No cut joins separate pieces: such a file would replace the session by nothing usable.
+        if (doc_ && doc->check.pieces > 1) {
+            log("error: " + path + ": " + doc->check.message + " (the current mesh stays loaded)");
+            return;
+        }
         doc->generation = next_generation_++;
         doc_ = std::move(doc);
         runner_.cancel();
@@ -516,7 +528,7 @@ std::string App::fault_under(const PaneState& pane, const glm::vec2& mouse) cons
         const int f = faults[i].first;
         if (f < 0 || f >= disk.num_faces()) continue;
         glm::vec2 c[3];
-        for (int j = 0; j < 3; ++j) c[j] = glm::vec2(rec.result.UV(disk.F(f, j), 0), rec.result.UV(disk.F(f, j), 1));
+        for (int j = 0; j < 3; ++j) c[j] = scene_->uv_frame(k).uv(rec.result.UV, disk.F(f, j));
         auto side = [&](int j) {
             const glm::vec2 e = c[(j + 1) % 3] - c[j], q = p - c[j];
             return e.x * q.y - e.y * q.x;

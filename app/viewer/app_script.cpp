@@ -1,7 +1,9 @@
 // The headless half of App: script commands (script.h lists them).
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "app/io/json_text.h"
 #include "app/io/report.h"
@@ -13,17 +15,44 @@ namespace {
 constexpr int kSettleFrames = 2;  // ImGui sizes auto-resized windows one frame late
 constexpr std::chrono::seconds kWaitLimit(40);  // waitpicks / waitdone give up after this
 
-// The whole word as an integer: "3x" is an error, not 3.
+// The whole word as an integer: "3x" is an error, not 3 (and never std::stoi's own words).
 int integer(const std::string& word) {
     size_t used = 0;
-    const int v = std::stoi(word, &used);
-    if (used != word.size()) throw std::invalid_argument("not an integer: '" + word + "'");
+    int v = 0;
+    try {
+        v = std::stoi(word, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != word.size() || word.empty()) throw std::invalid_argument("not an integer: '" + word + "'");
     return v;
 }
 
-int number(const ScriptCommand& c, size_t i) {
-    if (i >= c.words.size()) throw std::invalid_argument("missing argument");
-    return integer(c.words[i]);
+// Argument i, or an error that says it is missing (std::vector::at had said "_M_range_check").
+const std::string& argument(const ScriptCommand& c, size_t i) {
+    if (i >= c.words.size()) throw std::invalid_argument("missing argument " + std::to_string(i));
+    return c.words[i];
+}
+
+int number(const ScriptCommand& c, size_t i) { return integer(argument(c, i)); }
+
+// A finite number in [lo, hi] (a zoom of nan had blanked its pane).
+float real(const ScriptCommand& c, size_t i, float lo, float hi) {
+    const std::string& word = argument(c, i);
+    size_t used = 0;
+    float v = 0;
+    try {
+        v = std::stof(word, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != word.size() || !std::isfinite(v)) throw std::invalid_argument("not a finite number: '" + word + "'");
+    if (v < lo || v > hi) {
+        std::ostringstream range;
+        range << word << " is outside [" << lo << ", " << hi << "]";
+        throw std::invalid_argument(range.str());
+    }
+    return v;
 }
 
 bool on_off(const ScriptCommand& c) {
@@ -142,7 +171,7 @@ std::optional<bool> App::output_command(const ScriptCommand& c) {
         timed_frames_ = number(c, 1);
     } else if (w == "spin") {
         // spin PANE|all N: orbit 2 degrees per frame for N timed frames (frame timings while moving)
-        spin_pane_ = c.words.at(1) == "all" ? kSpinAll : pane_index(c, view_.pane_count);
+        spin_pane_ = argument(c, 1) == "all" ? kSpinAll : pane_index(c, view_.pane_count);
         timed_frames_ = number(c, 2);
     } else if (w == "screenshot") {
         if (runner_.busy()) return false;
@@ -151,7 +180,7 @@ std::optional<bool> App::output_command(const ScriptCommand& c) {
         screenshots_.push_back({c.words[1], pane});
     } else if (w == "screenshot-now") {
         // Without waiting for the pipeline: shows the progress bar and the UI while it runs.
-        screenshots_.push_back({c.words.at(1), -1});
+        screenshots_.push_back({argument(c, 1), -1});
     } else if (w == "print") {
         print_state();
     } else if (w == "layout") {
@@ -183,7 +212,7 @@ std::optional<bool> App::wait_command(const ScriptCommand& c) {
     const bool waited_enough = wait_frames_ > 0 && std::chrono::steady_clock::now() - wait_start_ > kWaitLimit;
     if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || waited_enough;
     if (w != "waitrunning" && w != "waitdone") return std::nullopt;
-    const auto s = stage_from_name(c.words.at(1));
+    const auto s = stage_from_name(argument(c, 1));
     if (!s) throw std::invalid_argument("unknown stage");
     const bool done = idle && doc_ && doc_->records[int(*s)].state == StageState::Done;
     // waitrunning: until the job is at STAGE (or done with it), for edits during a run
@@ -217,15 +246,15 @@ std::optional<bool> App::document_command(const ScriptCommand& c, Actions& actio
         if (!idle) return false;
         actions.push_back(make_action(w == "run" ? T::Run : w == "step" ? T::Step : T::Reset));
     } else if (w == "cancel") actions.push_back(make_action(T::Cancel));
-    else if (w == "open") actions.push_back(replacing(make_action(T::OpenMesh, -1, c.words.at(1))));
-    else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, c.words.at(1)));
-    else if (w == "savecut") actions.push_back(replacing(make_action(T::SaveCut, -1, c.words.at(1))));
+    else if (w == "open") actions.push_back(replacing(make_action(T::OpenMesh, -1, argument(c, 1))));
+    else if (w == "loadcut") actions.push_back(make_action(T::LoadCut, -1, argument(c, 1)));
+    else if (w == "savecut") actions.push_back(replacing(make_action(T::SaveCut, -1, argument(c, 1))));
     else if (w == "export") {
         // export FILE [STAGE] [none|qc|area]
         const auto s = c.words.size() > 2 ? stage_from_name(c.words[2]) : std::nullopt;
         if (c.words.size() > 2 && !s) throw std::invalid_argument("unknown stage " + c.words[2]);
         if (c.words.size() > 3) view_.export_heatmap = one_of("export colours", c.words[3], {"none", "qc", "area"});
-        actions.push_back(replacing(make_action(T::Export, s ? int(*s) : -1, c.words.at(1))));  // -1: the final stage
+        actions.push_back(replacing(make_action(T::Export, s ? int(*s) : -1, argument(c, 1))));  // -1: the final stage
     } else if (w == "drop") {
         // The path a file dropped on the window takes (glfwSetDropCallback).
         std::vector<const char*> paths;
@@ -245,18 +274,18 @@ std::optional<bool> App::view_command(const ScriptCommand& c) {
         set_pane_count(view_, n);
     } else if (w == "stage") {
         const int p = pane_index(c, view_.pane_count);
-        const auto s = stage_from_name(c.words.at(2));
+        const auto s = stage_from_name(argument(c, 2));
         if (!s) throw std::invalid_argument("unknown stage " + c.words[2]);
         view_.panes[p].stage = *s;
         view_.panes[p].fit_uv_pending = true;
     } else if (w == "view") {
         const int p = pane_index(c, view_.pane_count);
-        view_.panes[p].view = c.words.at(2) == "uv" ? PaneView::UV : PaneView::Surface3D;
+        view_.panes[p].view = one_of("view", argument(c, 2), {"3d", "uv"}) ? PaneView::UV : PaneView::Surface3D;
         view_.panes[p].fit_uv_pending = true;
     } else if (w == "color") {
-        view_.color = ColorMode(one_of("color", c.words.at(1), {"checker", "qc", "area", "angle"}));
+        view_.color = ColorMode(one_of("color", argument(c, 1), {"checker", "qc", "area", "angle"}));
     } else if (w == "plot") {
-        view_.plot_request = one_of("plot", c.words.at(1), {"histogram", "area", "angle"});
+        view_.plot_request = one_of("plot", argument(c, 1), {"histogram", "area", "angle"});
     } else if (w == "wireframe") view_.wireframe = on_off(c);
     else if (w == "marks") view_.mark_faults = on_off(c);
     else if (w == "flat") view_.flat_shading = on_off(c);
@@ -267,14 +296,14 @@ std::optional<bool> App::view_command(const ScriptCommand& c) {
     else if (w == "openui") {
         view_.show_open = true;
         if (c.words.size() > 1) view_.open_path = c.words[1];
-    } else if (w == "cells") view_.checker_cells = float(number(c, 1));
-    else if (w == "style") view_.checker_style = c.words.at(1) == "grid" ? 1 : 0;
+    } else if (w == "cells") view_.checker_cells = real(c, 1, 4.0f, 120.0f);  // the slider's range
+    else if (w == "style") view_.checker_style = one_of("style", argument(c, 1), {"checker", "grid"});
     else if (w == "orbit") {
         const int p = pane_index(c, view_.pane_count);
-        view_.panes[p].camera3d.rotate(std::stof(c.words.at(2)), std::stof(c.words.at(3)));
+        view_.panes[p].camera3d.rotate(real(c, 2, -3600.0f, 3600.0f), real(c, 3, -3600.0f, 3600.0f));
     } else if (w == "zoom") {
         PaneState& pane = view_.panes[pane_index(c, view_.pane_count)];
-        const float factor = std::stof(c.words.at(2));
+        const float factor = real(c, 2, 1e-3f, 1e3f);
         if (pane.view == PaneView::UV) {  // about the pane's middle, as the wheel does about the mouse
             pane.camera2d.zoom(factor, glm::vec2(0), pane.rect.w / std::max(pane.rect.h, 1.0f));
             pane.moved_uv = true;
@@ -287,8 +316,8 @@ std::optional<bool> App::view_command(const ScriptCommand& c) {
 Action App::set_command(const ScriptCommand& c) const {
     if (!doc_) throw std::invalid_argument("no mesh");
     PipelineParams p = doc_->params;
-    const std::string& key = c.words.at(1);
-    const std::string& v = c.words.at(2);
+    const std::string& key = argument(c, 1);
+    const std::string& v = argument(c, 2);
     const std::string what = "set " + key;
     const std::vector<std::string> off_on{"off", "on"};
     if (key == "holes") p.holes = Holes(one_of(what, v, {"natural", "fill"}));
@@ -296,7 +325,10 @@ Action App::set_command(const ScriptCommand& c) const {
     else if (key == "tensor") p.tensor = Tensor(one_of(what, v, {"inverse", "literal"}));
     else if (key == "fixed-qh") p.fixed_qh = one_of(what, v, off_on);
     else if (key == "spacing") p.spacing = Spacing(one_of(what, v, {"arc-length", "uniform", "sqrt-length"}));
-    else if (key == "refine") p.refine_iterations = integer(v);
+    else if (key == "refine") {
+        p.refine_iterations = integer(v);
+        if (p.refine_iterations < 0 || p.refine_iterations > 1000) throw std::invalid_argument(what + " 0..1000, got " + v);
+    }
     else if (key == "refine-from")
         p.refine_from = one_of(what, v, {"free-conformal", "free-qh"}) ? Stage::FreeQH : Stage::FreeConformal;
     else if (key == "repair") p.repair = one_of(what, v, off_on);

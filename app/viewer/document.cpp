@@ -85,17 +85,28 @@ void show_file_map(Document& doc, const MeshFile& file) {
     ++doc.result_revision;
 }
 
+// The viewer reads plain files only: a named pipe had frozen its window until something wrote
+// to it (the CLI reads pipes, as Unix tools do).
+void require_plain_file(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status))
+        throw IoError(path + ": not a regular file (a pipe, socket or device); bfree-view opens files");
+}
+
 }  // namespace
 
 std::unique_ptr<Document> load_document(const std::string& mesh_path, const std::string& cut_path) {
     auto doc = std::make_unique<Document>();
     doc->path = mesh_path;
+    require_plain_file(mesh_path);
     MeshFile file = load_mesh_file(mesh_path);  // OBJ/OFF/PLY/STL and glTF/GLB
     doc->mesh = file.mesh;
+    doc->frame = display_frame(doc->mesh.V);
     doc->report = inspect(doc->mesh);
     require_clean(doc->report, mesh_path, file.origin);
     doc->graph = std::make_unique<EdgeGraph>(doc->mesh);
-    doc->picker = std::make_unique<Picker>(doc->mesh);
+    doc->picker = std::make_unique<Picker>(doc->mesh, doc->frame);
     if (!cut_path.empty()) load_cut(*doc, cut_path);
     else cut_changed(*doc);
     if (cut_path.empty()) cut_along_file_seams(*doc, file);
@@ -133,6 +144,7 @@ std::string made_for_note(const std::string& cut_path, const std::string& mesh_p
 
 void load_cut(Document& doc, const std::string& path) {
     try {
+        require_plain_file(path);
         const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
         if (file.edges.rows() > 0) {
             check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
@@ -141,6 +153,9 @@ void load_cut(Document& doc, const std::string& path) {
             // .paths picks or selection landmarks: kept as picks, so the cut stays editable
             std::vector<int> picks = file.picks.empty() ? file.landmarks : std::vector<int>{};
             for (const std::vector<int>& line : file.picks) picks.insert(picks.end(), line.begin(), line.end());
+            // Picks that join into no edge ("path 5 5") would replace the cut on screen by none.
+            if (std::none_of(polylines.begin(), polylines.end(), [](const auto& l) { return l.size() >= 2; }))
+                throw IoError(path + ": cut file's picks join into no edge (each path needs two different vertices)");
             doc.cut.set(std::move(polylines), std::move(picks));
         } else {
             throw IoError(path + ": cut file names no edges");

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "app/viewer/display_frame.h"
 #include "app/viewer/cut_editor.h"
 #include "app/viewer/picker.h"
 #include "app/viewer/pipeline_runner.h"
@@ -18,6 +19,7 @@ struct Document {
     int generation = 0;  // tags pipeline jobs, so a late result of a closed mesh is dropped
     std::string path;
     Mesh mesh;  // as read; cuts and picks refer to its vertices
+    DisplayFrame frame;  // how it is drawn (display_frame.h)
     MeshReport report;
     std::unique_ptr<EdgeGraph> graph;
     std::unique_ptr<Picker> picker;

@@ -18,9 +18,9 @@ bool hit_box(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& o, const
 
 }  // namespace
 
-Picker::Picker(const Mesh& mesh) {
+Picker::Picker(const Mesh& mesh, const DisplayFrame& frame) {
     V_.resize(mesh.num_vertices());
-    for (int v = 0; v < mesh.num_vertices(); ++v) V_[v] = glm::vec3(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2));
+    for (int v = 0; v < mesh.num_vertices(); ++v) V_[v] = frame.point(mesh.V, v);
     F_.resize(mesh.num_faces());
     centroid_.resize(mesh.num_faces());
     order_.resize(mesh.num_faces());

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/viewer/display_frame.h"
 #include "core/mesh/mesh.h"
 
 namespace bfree::viewer {
@@ -18,7 +19,8 @@ struct PickHit {
 
 class Picker {
   public:
-    explicit Picker(const Mesh& mesh);
+    // In `frame`'s coordinates, as the mesh is drawn.
+    explicit Picker(const Mesh& mesh, const DisplayFrame& frame = {});
     // Nearest hit along the ray (direction need not be unit), if any.
     std::optional<PickHit> pick(const glm::vec3& origin, const glm::vec3& direction) const;
 

@@ -11,13 +11,12 @@ constexpr glm::vec3 kBoundaryColor(1.0f, 0.92f, 0.25f);
 constexpr glm::vec3 kPickColor(1.0f, 0.2f, 0.1f);
 constexpr glm::vec3 kPreviewColor(0.35f, 1.0f, 0.2f);  // stands out on both checker colours
 
-glm::vec3 row3(const RowMatrix3d& V, int i) { return glm::vec3(V(i, 0), V(i, 1), V(i, 2)); }
-
 // Area-weighted vertex normals of the original mesh, so shading is smooth across seams.
-std::vector<glm::vec3> vertex_normals(const Mesh& mesh) {
+std::vector<glm::vec3> vertex_normals(const Mesh& mesh, const DisplayFrame& frame) {
     std::vector<glm::vec3> n(mesh.num_vertices(), glm::vec3(0));
     for (int f = 0; f < mesh.num_faces(); ++f) {
-        const glm::vec3 a = row3(mesh.V, mesh.F(f, 0)), b = row3(mesh.V, mesh.F(f, 1)), c = row3(mesh.V, mesh.F(f, 2));
+        const glm::vec3 a = frame.point(mesh.V, mesh.F(f, 0)), b = frame.point(mesh.V, mesh.F(f, 1)),
+                        c = frame.point(mesh.V, mesh.F(f, 2));
         const glm::vec3 fn = glm::cross(b - a, c - a);
         for (int k = 0; k < 3; ++k) n[mesh.F(f, k)] += fn;
     }
@@ -105,12 +104,12 @@ float mean_edge_length(const RowMatrix3i& F, At at) {
 // The loaded mesh and its bounding box (the 3D cameras' fit).
 void Scene::upload_original(const Document& doc) {
     const Mesh& mesh = doc.mesh;
-    normals_ = vertex_normals(mesh);
+    normals_ = vertex_normals(mesh, doc.frame);
     const std::vector<glm::vec3>& normals = normals_;
     glm::vec3 lo(1e30f), hi(-1e30f);
     std::vector<render::MeshVertex> vertices(mesh.num_vertices());
     for (int v = 0; v < mesh.num_vertices(); ++v) {
-        vertices[v] = {row3(mesh.V, v), normals[v], glm::vec2(0)};
+        vertices[v] = {doc.frame.point(mesh.V, v), normals[v], glm::vec2(0)};
         lo = glm::min(lo, vertices[v].position);
         hi = glm::max(hi, vertices[v].position);
     }
@@ -149,11 +148,12 @@ void Scene::upload_stages(const Document& doc) {
         color_key_[k] = ColorKey{};
         if (!stage_ready_[k]) continue;
         const RowMatrix2d& UV = rec.result.UV;
+        uv_frame_[k] = display_frame(UV);
         std::vector<render::MeshVertex> vertices(disk.num_vertices());
         glm::vec2 uv_lo(1e30f), uv_hi(-1e30f);
         for (int v = 0; v < disk.num_vertices(); ++v) {
-            const glm::vec2 uv(UV(v, 0), UV(v, 1));
-            vertices[v] = {row3(disk.V, v), normals[doc.disk.to_original[v]], uv};
+            const glm::vec2 uv = uv_frame_[k].uv(UV, v);
+            vertices[v] = {doc.frame.point(disk.V, v), normals[doc.disk.to_original[v]], uv};
             uv_lo = glm::min(uv_lo, uv);
             uv_hi = glm::max(uv_hi, uv);
         }
@@ -168,12 +168,12 @@ void Scene::upload_cut_overlay(const Document& doc) {
     std::vector<render::ColoredVertex> seams, boundary, picks;
     const EdgeList& E = doc.seams.edges();
     for (int e = 0; e < E.rows(); ++e)
-        add_segment(seams, row3(doc.mesh.V, E(e, 0)), row3(doc.mesh.V, E(e, 1)),
+        add_segment(seams, doc.frame.point(doc.mesh.V, E(e, 0)), doc.frame.point(doc.mesh.V, E(e, 1)),
                     render::seam_color(doc.seams.edge_chain(e)));
     for (const auto& loop : boundary_loops(doc.mesh.F, doc.mesh.num_vertices()))
         for (size_t i = 0; i < loop.size(); ++i)
-            add_segment(boundary, row3(doc.mesh.V, loop[i]), row3(doc.mesh.V, loop[(i + 1) % loop.size()]), kBoundaryColor);
-    for (int v : doc.cut.picks()) picks.push_back({row3(doc.mesh.V, v), kPickColor});
+            add_segment(boundary, doc.frame.point(doc.mesh.V, loop[i]), doc.frame.point(doc.mesh.V, loop[(i + 1) % loop.size()]), kBoundaryColor);
+    for (int v : doc.cut.picks()) picks.push_back({doc.frame.point(doc.mesh.V, v), kPickColor});
     seams_->upload(seams);
     boundary_->upload(boundary);
     picks_->upload(picks);
@@ -192,7 +192,7 @@ void Scene::upload_uv_lines(const Document& doc) {
                 const int chain = doc.disk.to_original.empty()
                                       ? -1
                                       : doc.seams.chain_of(doc.disk.to_original[a], doc.disk.to_original[b]);
-                const glm::vec3 pa(UV(a, 0), UV(a, 1), 0), pb(UV(b, 0), UV(b, 1), 0);
+                const glm::vec3 pa(uv_frame_[k].uv(UV, a), 0), pb(uv_frame_[k].uv(UV, b), 0);
                 if (chain >= 0) add_segment(seams, pa, pb, render::seam_color(chain));
                 else add_segment(boundary, pa, pb, kBoundaryColor);
             }
@@ -217,8 +217,8 @@ void Scene::upload_fault_marks(const Document& doc) {
                 glm::vec3 uv[3], p[3];
                 for (int c = 0; c < 3; ++c) {
                     const int v = disk.F(f, c);
-                    uv[c] = glm::vec3(UV(v, 0), UV(v, 1), 0);
-                    p[c] = row3(disk.V, v);
+                    uv[c] = glm::vec3(uv_frame_[k].uv(UV, v), 0);
+                    p[c] = doc.frame.point(disk.V, v);
                 }
                 for (int c = 0; c < 3; ++c) add_segment(outlines, uv[c], uv[(c + 1) % 3], render::kFlipColor);
                 auto longest = [](const glm::vec3* q) {
@@ -237,7 +237,7 @@ void Scene::upload_fault_marks(const Document& doc) {
 void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
     std::vector<render::ColoredVertex> lines;
     for (size_t i = 1; i < path.size(); ++i)
-        add_segment(lines, row3(doc.mesh.V, path[i - 1]), row3(doc.mesh.V, path[i]), kPreviewColor);
+        add_segment(lines, doc.frame.point(doc.mesh.V, path[i - 1]), doc.frame.point(doc.mesh.V, path[i]), kPreviewColor);
     preview_->upload(lines);
 }
 

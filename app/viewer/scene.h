@@ -26,6 +26,8 @@ class Scene {
     // header and, when `colorbar`, of its colorbar.
     void fit(PaneState& pane, bool colorbar) const;
     bool has_stage(Stage s) const { return stage_ready_[int(s)]; }
+    // How stage k's UV map is drawn (display_frame.h): UV pane coordinates are in it.
+    const DisplayFrame& uv_frame(int k) const { return uv_frame_[k]; }
     bool has_mesh() const { return original_generation_ >= 0; }  // drawn in 3D, stages or not
 
   private:
@@ -46,6 +48,7 @@ class Scene {
     std::array<std::unique_ptr<render::GpuMesh>, kNumStages> stage_mesh_;
     std::array<bool, kNumStages> stage_ready_{};
     std::array<glm::vec2, kNumStages> uv_lo_{}, uv_hi_{};
+    std::array<DisplayFrame, kNumStages> uv_frame_{};
     std::array<float, kNumStages> uv_edge_{};  // mean UV edge length per stage (the wireframe's fade)
     float edge_3d_ = 0;                        // mean 3D edge length of the loaded mesh
     std::array<std::unique_ptr<render::LineBatch>, kNumStages> uv_lines_;     // seams, in their chains' colours

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -39,9 +40,14 @@ void check_index(const std::string& name, long v, int num_vertices, int line_no)
                       " out of range (mesh has " + std::to_string(num_vertices) + " vertices)");
 }
 
+// An edge given twice (either way round) is one edge: its repeats had become paths of their own.
 EdgeList to_edges(const std::vector<std::pair<int, int>>& pairs) {
-    EdgeList E(pairs.size(), 2);
-    for (size_t k = 0; k < pairs.size(); ++k) E.row(k) << pairs[k].first, pairs[k].second;
+    std::set<std::pair<int, int>> seen;
+    std::vector<std::pair<int, int>> unique;
+    for (const auto& [a, b] : pairs)
+        if (seen.insert(std::minmax(a, b)).second) unique.emplace_back(a, b);
+    EdgeList E(unique.size(), 2);
+    for (size_t k = 0; k < unique.size(); ++k) E.row(k) << unique[k].first, unique[k].second;
     return E;
 }
 

@@ -581,7 +581,11 @@ MeshFile read_mesh(const std::string& path) {
         throw IoError(path + ": unknown mesh extension '" + lower_extension(path) +
                       "' (expected .obj, .off, .ply or .stl)");
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) throw IoError(path + ": is a directory, not a mesh file");
+    // A device never ends (a link to /dev/zero had read as "file is empty"); pipes do.
+    if (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status))
+        throw IoError(path + ": is a device, not a mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open file (missing or unreadable)");
     // One read into a buffer of the file's size (a stringstream copied 68 MB twice).

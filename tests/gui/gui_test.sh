@@ -44,6 +44,17 @@ wireframe_dense)
     view --script "$out.txt" > "$out.log"
     check contrast "$out.png" 430 60 280 200 300
     check contrast "$out.png" 906 363 280 200 300 ;;
+extreme_scale)
+    # pig scaled by 1e-12 and by 1e140 draws as pig does (the viewer draws in a frame of the
+    # mesh's own size): in GL floats the first had been a dot and the second nothing.
+    for s in 1e-12 1e140; do
+        awk -v s=$s 'NR > 2 && NR <= 470 { printf "%.17g %.17g %.17g\n", $1 * s, $2 * s, $3 * s; next } { print }' \
+            "$src/tests/data/pig.off" > "$out-$s.off"
+        script "wait" "view 2 uv" "screenshot $out-$s.png"
+        view "$out-$s.off" --no-cut --script "$out.txt" > "$out.log"
+        check contrast "$out-$s.png" 906 363 280 200 300     # pane 4: fixed-qh's checkered surface
+        check contrast "$out-$s.png" 850 60 380 200 300      # pane 2: free-conformal's UV layout
+    done ;;
 heatmap_qc)
     script "view 1 uv" "color qc"  "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
