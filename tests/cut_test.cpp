@@ -112,6 +112,10 @@ TEST(CutIo, EdgeListsAndSelectionsParse) {
     EXPECT_THROW(parse_cut_file("c.cut", "0 7\n", 5), IoError);
     EXPECT_THROW(parse_cut_file("c.cut", "3 3\n", 5), IoError);
     EXPECT_EQ(parse_cut_file("d.cut", format_edge_list(e.edges, "two\nlines"), 5).edges, e.edges);
+    // An edge repeated, either way round, is one edge (its repeats had become paths of their own).
+    const CutFile twice = parse_cut_file("t.cut", "0 1\n1 2\n0 1\n2 1\n", 5);
+    ASSERT_EQ(twice.edges.rows(), 2);
+    EXPECT_EQ(twice.edges.row(1), Eigen::RowVector2i(1, 2));
 }
 
 namespace {

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+
+#include <unistd.h>
 
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
@@ -116,6 +119,21 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     const MeshFile z = read_mesh_from_string("z.stl", signed_zero);
     EXPECT_EQ(z.mesh.num_vertices(), 4);
     EXPECT_EQ(std::signbit(z.mesh.V(0, 0)), false);
+}
+
+// A device never ends: refused by what it is (a link named .off to /dev/zero had read as
+// "file is empty").
+TEST(MeshIo, DevicesAreRefused) {
+    const std::string link = std::string(::testing::TempDir()) + "/bfree_zero_link.off";
+    std::remove(link.c_str());
+    ASSERT_EQ(symlink("/dev/zero", link.c_str()), 0);
+    try {
+        read_mesh(link);
+        ADD_FAILURE() << "read";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), link + ": is a device, not a mesh file");
+    }
+    std::remove(link.c_str());
 }
 
 TEST(MeshIo, BadFilesNameFileLineAndProblem) {

@@ -159,10 +159,17 @@ bad_input)
     # A broken mesh and a bad cut on top of a loaded mesh: the mesh and its cut stay.
     printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' > "$out-broken.off"
     printf '1 2\n3 999999\n' > "$out-bad.cut"
-    script "wait" "open $out-broken.off" "loadcut $out-bad.cut" "loadcut /nonexistent.cut" "print" \
-           "screenshot $out.png"
+    # A named pipe (it had frozen the window, waiting for a writer) and a glTF whose error
+    # quotes 40 KB of base64 (the message had overflowed ImGui's draw list and aborted).
+    rm -f "$out-pipe.off" && mkfifo "$out-pipe.off"
+    printf '{"asset":{"version":"2.0"},"buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,%s"}]}' \
+        "$(head -c 30000 /dev/zero | base64 -w0)" > "$out-long.gltf"
+    script "wait" "open $out-broken.off" "loadcut $out-bad.cut" "loadcut /nonexistent.cut" "open $out-pipe.off" \
+           "open $out-long.gltf" "print" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
-    test "$(grep -c 'error:' "$out.log")" -ge 3
+    test "$(grep -c 'error:' "$out.log")" -ge 5
+    grep -q "pipe.off: not a regular file" "$out.log"
+    test "$(grep "long.gltf" "$out.log" | wc -c)" -lt 2000
     grep -q "state: mesh .*bunny.off .* disk 1" "$out.log"
     check contrast "$out.png" 430 60 280 200 300
     # The last error shows over the panes (the Messages list can be below the fold): its red
