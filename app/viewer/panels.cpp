@@ -34,6 +34,7 @@ void layout_panes(const Rect& a, ViewState& view) {
 void draw_help(ViewState& view) {
     if (!view.show_help) return;
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(1.0f);  // the stage rows behind had shown through its text
     ImGui::Begin("Shortcuts", &view.show_help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
     const char* rows[][2] = {
         {"left drag", "orbit (3D) / pan (UV)"}, {"right or middle drag", "pan"}, {"wheel", "zoom"},

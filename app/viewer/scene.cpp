@@ -234,10 +234,25 @@ void Scene::upload_fault_marks(const Document& doc) {
     }
 }
 
+// Dashed, so that the path under the mouse reads as not yet part of the cut (solid, it had
+// looked like a committed path in one of the seams' colours).
 void Scene::set_preview(const Document& doc, const std::vector<int>& path) {
     std::vector<render::ColoredVertex> lines;
-    for (size_t i = 1; i < path.size(); ++i)
-        add_segment(lines, doc.frame.point(doc.mesh.V, path[i - 1]), doc.frame.point(doc.mesh.V, path[i]), kPreviewColor);
+    constexpr double kDash = 0.012;  // of the model's size (the display frame's unit)
+    double along = 0.0;               // distance walked along the path
+    for (size_t i = 1; i < path.size(); ++i) {
+        const glm::vec3 a = doc.frame.point(doc.mesh.V, path[i - 1]), b = doc.frame.point(doc.mesh.V, path[i]);
+        const double length = glm::length(b - a);
+        for (double s = 0.0; s < length;) {
+            const long dash = long(along / kDash);
+            // To the end of this dash or gap, at least a thousandth of one further (no stall).
+            const double next = std::min(length, s + std::max(double(dash + 1) * kDash - along, 1e-3 * kDash));
+            if (dash % 2 == 0)
+                add_segment(lines, glm::mix(a, b, float(s / length)), glm::mix(a, b, float(next / length)), kPreviewColor);
+            along += next - s;
+            s = next;
+        }
+    }
     preview_->upload(lines);
 }
 

@@ -222,12 +222,16 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         const int s = ctx.runner.running_stage();
         std::snprintf(label, sizeof label, "%s%s", s >= 0 ? "running " : "",
                       s >= 0 ? kStageNames[s] : s == PipelineRunner::kMeasuring ? "measuring the maps" : "cutting the mesh");
+        // Dark text: ImGui's white was unreadable where the yellow bar runs under it.
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(20, 20, 20, 255));
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
+        ImGui::PopStyleColor();
     } else if (ctx.doc) {
         ImGui::TextDisabled("%s", last_run_text(*ctx.doc).c_str());
     }
     if (!ctx.doc) return;
-    if (const int k = first_outdated(*ctx.doc); k < kNumStages) {
+    // While a run goes on it is what brings them up to date: no warning then.
+    if (const int k = first_outdated(*ctx.doc); k < kNumStages && !busy) {
         ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
         ImGui::TextWrapped("outdated from %s on: %s changed since this run", kStageNames[k],
                            outdated(*ctx.doc, Stage(k)).c_str());

@@ -106,7 +106,11 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
     constexpr int kBins = 48;
     float bins[kBins] = {};
-    for (float v : face_values(d.distortion[int(stage)], mode)) bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
+    int outliers = 0;  // beyond the range, counted in an end bin
+    for (float v : face_values(d.distortion[int(stage)], mode)) {
+        bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
+        outliers += !(v >= r.lo && v <= r.hi);
+    }
     ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, FLT_MAX, ImVec2(width, 86));
     // The range as an axis under the bars (as an overlay the tallest bars hid it).
     char lo[32], hi[32];
@@ -115,7 +119,8 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const float left = ImGui::GetCursorPosX();
     ImGui::TextUnformatted(lo);
     // The note between the ends where it fits (at 700 pixels wide it ran into both).
-    const char* note = "end bins include outliers";
+    char note[64];
+    std::snprintf(note, sizeof note, outliers == 1 ? "end bins include 1 outlier" : "end bins include %d outliers", outliers);
     const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
     if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
         ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
@@ -188,7 +193,10 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
     const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
     metrics_table(*ctx.doc, table_w < kTableWidth);
-    if (const int k = first_outdated(*ctx.doc); k < kNumStages)
+    const int k = first_outdated(*ctx.doc);
+    if (k < kNumStages && ctx.runner.busy())
+        ImGui::TextDisabled("from %s on: the run going on updates these maps", kStageNames[k]);
+    else if (k < kNumStages)
         ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since these maps were computed", kStageNames[k],
                            outdated(*ctx.doc, Stage(k)).c_str());
     else ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
