@@ -228,6 +228,8 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_cancelled = out.cancelled;
     doc.stages_reset = false;
     doc.pipeline_error = out.error;
+    doc.refused_cut_revision = doc.cut_revision;
+    doc.refused_params = doc.params;
     if (!out.pipeline)
         return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");
     doc.pipeline = std::move(out.pipeline);
@@ -265,6 +267,11 @@ std::string outdated(const Document& doc, Stage stage) {
 std::string outdated(const Document& doc) {
     const int k = first_outdated(doc);
     return k < kNumStages ? outdated(doc, Stage(k)) : "";
+}
+
+bool refused_as_is(const Document& doc) {
+    return !doc.pipeline_error.empty() && doc.refused_cut_revision == doc.cut_revision &&
+           first_stage_changed(doc.params, doc.refused_params) == kNumStages;
 }
 
 int first_outdated(const Document& doc) {

@@ -42,6 +42,8 @@ struct Document {
     std::unique_ptr<Pipeline> pipeline;  // null while a job holds it
     int result_revision = 0;             // bumps when disk or records change
     std::string pipeline_error;          // last failure, shown in the pipeline panel
+    int refused_cut_revision = -1;       // the cut and options of that failure (refused_as_is)
+    PipelineParams refused_params;
     double last_run_seconds = 0;
     int last_run_stages = 0;  // stages that run computed (0: all were up to date)
     bool last_run_cancelled = false;
@@ -78,6 +80,8 @@ std::string outdated(const Document& doc, Stage stage);
 std::string outdated(const Document& doc);
 // The first stage outdated(doc, stage) is non-empty for; kNumStages when none.
 int first_outdated(const Document& doc);
+// Whether the last run failed on the cut and options as they are now: Run would fail again.
+bool refused_as_is(const Document& doc);
 // After a cut edit that leads back to the cut on screen (Undo after Clear, say): marks the results
 // current again and returns true, so nothing needs to re-run.
 bool cut_matches_results(Document& doc);

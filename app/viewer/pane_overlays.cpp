@@ -186,9 +186,11 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
             ImGui::TextColored(kWarningColor, "repaired from %s's map (%s's repair fell short)", stage_name(*source),
                                stage_name(ctx.doc->params.repair_source()));
         if (const std::string what = outdated(*ctx.doc, Stage(stage)); !what.empty()) {
-            const std::string state = !ctx.doc->check.is_disk ? "it is no disk now"
-                                      : ctx.runner.busy()    ? "running"
-                                                             : "Run (R) updates it";
+            // A run that refused the mesh as it is (an annulus cut) would refuse it again.
+            const std::string state = !ctx.doc->check.is_disk         ? "it is no disk now"
+                                      : ctx.runner.busy()            ? "running"
+                                      : refused_as_is(*ctx.doc)      ? "not run: see the error in the sidebar"
+                                                                     : "Run (R) updates it";
             ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
             ImGui::TextColored(kWarningColor, "outdated: %s changed (%s)", what.c_str(), state.c_str());
             ImGui::PopTextWrapPos();

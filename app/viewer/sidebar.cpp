@@ -208,10 +208,12 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
     params_controls(ctx, actions);
     ImGui::Checkbox("re-run after edits", &view.auto_run);
     const bool busy = ctx.runner.busy();
-    button_action("Run (R)", actions, Action::Type::Run, !busy && ctx.doc);
+    // Separate pieces: no run can map them (the panes say so).
+    const bool runnable = !busy && ctx.doc && ctx.doc->check.pieces <= 1;
+    button_action("Run (R)", actions, Action::Type::Run, runnable);
     remember_widget(view, "run");
     ImGui::SameLine();
-    button_action("Step (S)", actions, Action::Type::Step, !busy && ctx.doc);
+    button_action("Step (S)", actions, Action::Type::Step, runnable);
     remember_widget(view, "step");
     ImGui::SameLine();
     button_action("Reset", actions, Action::Type::Reset, !busy && ctx.doc);

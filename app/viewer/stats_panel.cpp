@@ -97,8 +97,12 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     if (d.records[int(stage)].state != StageState::Done) {
         const StageState state = d.records[int(stage)].state;
         const std::string text = stage_state_text(d, stage);
-        ImGui::TextDisabled("stage %s%s", text.c_str(),
-                            text == "skipped" ? " (not asked for: Pipeline options)" : state == StageState::Stale ? " (Run computes it)" : "");
+        const char* why = text == "skipped"                 ? " (not asked for: Pipeline options)"
+                          : d.check.pieces > 1               ? " (no map: the mesh is in separate pieces)"
+                          : !d.check.is_disk                 ? " (no map until the mesh is cut into a disk)"
+                          : state == StageState::Stale       ? " (Run computes it)"
+                                                             : "";
+        ImGui::TextDisabled("stage %s%s", text.c_str(), why);
         return;
     }
     ViewState as_shown = view;

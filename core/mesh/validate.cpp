@@ -177,8 +177,8 @@ void require_disk(const MeshReport& r, const std::string& name, bool allow_annul
         throw TopologyError(prefix + "mesh is an annulus (2 boundary loops, 3D lengths " +
                             std::to_string(r.boundary_loops[0].length) + " and " +
                             std::to_string(r.boundary_loops[1].length) +
-                            "); its map collapses unless the hole is cut to the outer loop "
-                            "(--auto-cut, or --cut FILE) or filled (--holes fill)");
+                            "); its map collapses unless the hole is cut to the outer loop or filled "
+                            "(CLI: --auto-cut, --cut FILE or --holes fill; viewer: Auto cut, the cut tool or holes: fill)");
 }
 
 }  // namespace bfree
