@@ -437,6 +437,22 @@ TEST(Pipeline, StalenessFollowsParameters) {
     EXPECT_EQ(p.record(Stage::Circle).state, StageState::Stale);
 }
 
+// A refinement that folds more than its start says so (head: free-conformal's 20 flips, 116
+// after 5 ARAP steps); one that does not, says nothing.
+TEST(Pipeline, RefinementThatAddsFlipsWarns) {
+    PipelineParams params;
+    params.refine_iterations = 5;
+    Pipeline head(read_mesh(test::data_path("head.off")).mesh, params);
+    ASSERT_TRUE(head.run_all());
+    const StageDiagnostics& d = head.record(Stage::Refined).result.diagnostics;
+    ASSERT_GT(d.flipped_faces.size(), head.record(Stage::FreeConformal).result.diagnostics.flipped_faces.size());
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("flipped faces where its start, free-conformal, has "), std::string::npos) << d.warnings[0];
+    Pipeline dome(hemisphere(6, 16), params);
+    ASSERT_TRUE(dome.run_all());
+    EXPECT_TRUE(dome.record(Stage::Refined).result.diagnostics.warnings.empty());
+}
+
 TEST(Pipeline, FailureIsRecordedNotThrown) {
     Pipeline p(icosphere(1));  // closed: no boundary for stage 0
     EXPECT_FALSE(p.run_all());

@@ -175,11 +175,24 @@ struct Pipeline::Impl {
                     throw InvalidInputError("refined: starts from free-conformal or free-qh, not " +
                                             std::string(stage_name(params.refine_from)));
                 check_source(s, params.refine_from);
-                return refine_arap(disk(s), original_uv(params.refine_from),
-                                   RefineParams{params.refine_iterations, params.refine_tolerance}, cache.get());
+                return with_flip_warning(refine_arap(disk(s), original_uv(params.refine_from),
+                                                     RefineParams{params.refine_iterations, params.refine_tolerance},
+                                                     cache.get()),
+                                         params.refine_from);
             case Stage::Repaired: return repair_stage();
         }
         throw InvalidInputError("Pipeline: unknown stage");
+    }
+
+    // ARAP's local steps can fold what its start had not (head: free-conformal's 20 flips, 116
+    // after 5 steps): said, since a stage "beyond the paper" is expected to be better.
+    StageResult with_flip_warning(StageResult r, Stage from) const {
+        const size_t before = records[int(from)].result.diagnostics.flipped_faces.size();
+        const size_t after = r.diagnostics.flipped_faces.size();
+        if (after > before)
+            r.diagnostics.warnings.push_back(std::to_string(after) + " flipped faces where its start, " + stage_name(from) +
+                                             ", has " + std::to_string(before) + " (the repair stage removes them)");
+        return r;
     }
 
     // The repair of the source stage's map. When that source is the default one (not asked for)
