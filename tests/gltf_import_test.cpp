@@ -206,7 +206,30 @@ TEST(GltfImport, HostileAccessorsAreRefused) {
     doc = make_doc({square()}, bin);
     const float nan_indices[6] = {0, 1, 2, 0, 2, std::nanf("")};
     doc["meshes"][0]["primitives"][0]["indices"] = add_accessor(doc, bin, nan_indices, sizeof nan_indices, 5126, 6, "SCALAR");
-    expect_refused(write_gltf("floatindex", doc, bin), "glTF indices must be unsigned integers");
+    expect_refused(write_gltf("floatindex", doc, bin), "glTF requires indices to be SCALAR unsigned integers");
+}
+
+// Layouts the spec does not allow, each of which had read as something else: POSITION of bytes
+// (as duplicate faces), VEC3 indices (as a buffer overrun), elements overlapping by their stride
+// (as a mesh of shifted bytes), a scale of 0 (as duplicate faces), another glTF version.
+TEST(GltfImport, LayoutsTheSpecForbidsAreRefused) {
+    std::string bin;
+    json doc = make_doc({square()}, bin);
+    doc["accessors"][0]["componentType"] = 5121;
+    expect_refused(write_gltf("ubyte", doc, bin), "glTF requires POSITION to be VEC3 of floats (5126)");
+    doc = make_doc({square()}, bin = "");
+    const int indices = doc["meshes"][0]["primitives"][0]["indices"];
+    doc["accessors"][indices]["type"] = "VEC3";
+    expect_refused(write_gltf("vec3idx", doc, bin), "glTF requires indices to be SCALAR unsigned integers");
+    doc = make_doc({square()}, bin = "");
+    doc["bufferViews"][int(doc["accessors"][0]["bufferView"])]["byteStride"] = 4;
+    expect_refused(write_gltf("stride4", doc, bin), "byteStride 4, less than its 12-byte elements");
+    doc = make_doc({square()}, bin = "");
+    doc["nodes"][0]["scale"] = {0, 0, 0};
+    expect_refused(write_gltf("scale0", doc, bin), "node transform is singular (a scale of 0?)");
+    doc = make_doc({square()}, bin = "");
+    doc["asset"]["version"] = "3.0";
+    expect_refused(write_gltf("v3", doc, bin), "asset.version is '3.0'; bfree reads glTF 2.0");
 }
 
 // What a reader must not take as something else: an extension it does not know but the file

@@ -123,6 +123,11 @@ Eigen::MatrixXd read_accessor(const tinygltf::Model& model, int index, const std
     const int size = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
     const int stride = acc.ByteStride(view);
     if (comps <= 0 || size <= 0 || stride <= 0) throw IoError(path + ": " + name + " has an invalid type");
+    // Elements closer than their size would overlap (a stride of 4 for VEC3 floats had read a mesh
+    // out of shifted bytes).
+    if (size_t(stride) < size_t(comps) * size_t(size))
+        throw IoError(path + ": " + name + "'s buffer view has byteStride " + std::to_string(stride) + ", less than its " +
+                      std::to_string(comps * size) + "-byte elements");
     // The view inside its buffer and the accessor inside its view, checked by differences so that
     // nothing wraps around (a byteOffset near 2^64 had read before the buffer).
     const size_t element = size_t(comps) * size_t(size);
@@ -201,16 +206,15 @@ struct Collector {
         }
         const auto pos = prim.attributes.find("POSITION");
         if (pos == prim.attributes.end()) throw IoError(path + ": a triangle primitive has no POSITION");
+        require_layout(pos->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "POSITION", "VEC3 of floats (5126)");
         const Eigen::MatrixXd P = read_accessor(model, pos->second, path, "POSITION");
-        if (P.cols() != 3) throw IoError(path + ": POSITION is not VEC3");
         std::vector<int> idx;
         if (prim.indices >= 0) {
             // glTF indices are unsigned integers; a float accessor could hold NaN or 0.5.
-            const int type = prim.indices < int(model.accessors.size()) ? model.accessors[prim.indices].componentType : -1;
-            if (type != -1 && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-                throw IoError(path + ": indices accessor " + std::to_string(prim.indices) + " has component type " +
-                              std::to_string(type) + "; glTF indices must be unsigned integers (5121, 5123, 5125)");
+            require_layout(prim.indices, TINYGLTF_TYPE_SCALAR,
+                           {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                           "indices", "SCALAR unsigned integers (5121, 5123, 5125)");
             const Eigen::MatrixXd I = read_accessor(model, prim.indices, path, "indices");
             for (Eigen::Index i = 0; i < I.rows(); ++i) {
                 if (!(I(i, 0) >= 0 && I(i, 0) < double(P.rows())))
@@ -224,6 +228,9 @@ struct Collector {
         if ((prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode == -1) && idx.size() % 3 != 0)
             throw IoError(path + ": a triangle list of " + std::to_string(idx.size()) +
                           " indices (not a multiple of 3: truncated?)");
+        // A scale of 0 flattens the mesh (it had read as "duplicate faces").
+        if (const double det = M.topLeftCorner<3, 3>().determinant(); !(std::abs(det) > 0) || !std::isfinite(det))
+            throw IoError(path + ": a mesh's node transform is singular (a scale of 0?): it flattens the mesh");
         const int base = int(V.size());
         for (Eigen::Index i = 0; i < P.rows(); ++i) {
             const Eigen::Vector4d p = M * Eigen::Vector4d(P(i, 0), P(i, 1), P(i, 2), 1.0);
@@ -236,6 +243,17 @@ struct Collector {
             F.push_back({base + t[0], base + t[1], base + t[2]});
         }
         ++primitives;
+    }
+
+    // What the spec allows an attribute: a POSITION of bytes had read as a mesh of duplicate
+    // faces, and VEC3 indices as a buffer overrun. (A missing accessor is read_accessor's error.)
+    void require_layout(int index, int type, std::initializer_list<int> components, const char* what, const char* allowed) const {
+        if (index < 0 || index >= int(model.accessors.size())) return;
+        const tinygltf::Accessor& acc = model.accessors[index];
+        if (acc.type != type || std::find(components.begin(), components.end(), acc.componentType) == components.end())
+            throw IoError(path + ": " + what + " accessor " + std::to_string(index) + " is type " +
+                          std::to_string(acc.type) + ", component type " + std::to_string(acc.componentType) +
+                          "; glTF requires " + what + " to be " + allowed);
     }
 
     void add_texcoords(const tinygltf::Primitive& prim, Eigen::Index count) {
@@ -293,6 +311,8 @@ bool is_gltf_extension(const std::string& path) {
 
 GltfMesh read_gltf(const std::string& path) {
     const tinygltf::Model model = load_model(path);
+    if (model.asset.version.rfind("2.", 0) != 0)
+        throw IoError(path + ": asset.version is '" + model.asset.version + "'; bfree reads glTF 2.0");
     refuse_extensions(model, path);
     Collector c{model, path, {}, {}, {}};
     if (!model.scenes.empty()) {
