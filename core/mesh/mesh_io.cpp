@@ -519,11 +519,12 @@ MeshFile parse_stl_ascii(std::string_view text) {
     PositionWelder weld;
     FaceBuilder faces;
     std::vector<long> poly;
-    bool in_loop = false;
+    bool in_loop = false, ended = false;
     while (reader.next(line)) {
         tok.split(line);
         if (tok.items.empty()) continue;
         const long ln = reader.number;
+        ended = tok.items[0] == "endsolid";
         if (tok.items[0] == "outer") {
             in_loop = true;
             poly.clear();
@@ -538,6 +539,8 @@ MeshFile parse_stl_ascii(std::string_view text) {
         }
     }
     if (in_loop) fail("file ends inside a facet", reader.number);
+    // Cut after a whole facet, it had loaded as part of the mesh without a word.
+    if (!ended) fail("file ends without 'endsolid' (truncated?)", reader.number);
     MeshFile out;
     finish(out, weld.positions(), faces);
     return out;
