@@ -49,6 +49,14 @@ TEST(Cli, BadFilesExit2AndNameTheFile) {
     expect_param_fails(write_text(d + "/mesh.xyz", "v 0 0 0"), "", 2, "unknown mesh extension");
     fs::create_directories(d + "/dir.obj");
     expect_param_fails(d + "/dir.obj", "", 2, "is a directory");
+    // Outputs that are directories are named as such before anything is written.
+    const CliResult to_dir = run_cli("param " + data_path("hand.off") + " --cut " + data_path("hand.cut") + " -o " + d + "/");
+    EXPECT_EQ(to_dir.code, 2);
+    EXPECT_NE(to_dir.err.find(d + "/: is a directory; give a file name"), std::string::npos) << to_dir.err;
+    fs::create_directories(d + "/c.cut");
+    const CliResult cut_to_dir = run_cli("cut " + data_path("hand.off") + " --auto -o " + d + "/c.cut");
+    EXPECT_EQ(cut_to_dir.code, 2);
+    EXPECT_NE(cut_to_dir.err.find("c.cut: is a directory, not a file to write"), std::string::npos) << cut_to_dir.err;
     expect_param_fails(write_text(d + "/trunc.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), "", 2, "file ends after 2 of 4 vertices");
     expect_param_fails(write_text(d + "/garbage.obj", "\x89PNG\r\n\x1a\n\x01\x02 binary junk"), "", 2, "no faces");
     expect_param_fails(write_text(d + "/garbage.off", "OFF\n3 1 0\n0 0 zero\n"), "", 2, "line 3");

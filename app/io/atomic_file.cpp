@@ -19,6 +19,9 @@ std::string temp_path_for(const std::string& path) {
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+    // Said before anything is written ("cannot rename into place: Is a directory" had come after).
+    std::error_code dir_ec;
+    if (std::filesystem::is_directory(path, dir_ec)) throw IoError(path + ": is a directory, not a file to write");
     const std::string tmp = temp_path_for(path);
     {
         std::ofstream out(tmp, std::ios::binary);

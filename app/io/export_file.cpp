@@ -1,5 +1,7 @@
 #include "app/io/export_file.h"
 
+#include <filesystem>
+
 #include "app/io/file_set.h"
 #include "app/io/gltf_export.h"
 #include "app/io/obj_mtl_export.h"
@@ -8,6 +10,9 @@
 namespace bfree {
 
 ExportFormat export_format_of(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw IoError(path + ": is a directory; give a file name (.glb, .gltf or .obj)");
     const std::string ext = lower_extension_of(path);
     if (ext == ".glb") return ExportFormat::Glb;
     if (ext == ".gltf") return ExportFormat::Gltf;
