@@ -374,7 +374,7 @@ TEST(Repair, RealMeshesEndValid) {
         ASSERT_TRUE(p.run_all()) << c.mesh;
         ASSERT_GT(p.record(Stage::FixedQH).metrics.flipped, 0) << c.mesh;
         expect_valid(p.record(Stage::Repaired).result);
-        EXPECT_EQ(p.record(Stage::Repaired).result.values.front().first, "faults_before");
+        EXPECT_TRUE(p.record(Stage::Repaired).result.repair.has_value());
     }
 }
 
@@ -462,9 +462,9 @@ TEST(Repair, BlownUpRoundIsRejected) {
     const Mesh pig = read_mesh(test::data_path("pig.off")).mesh;
     const StageResult r = repair_map(pig, fixed_qh_map(pig), local_only());
     expect_valid(r);
-    std::map<std::string, double> v(r.values.begin(), r.values.end());
-    const double before = v.at("unflipped_area_log_abs_mean_before");  // not blown up, by blown_up()'s rule
-    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), std::max(2.0 * before, before + 0.5));
+    const RepairOutcome& v = *r.repair;
+    const double before = v.unflipped_before.area_log_abs_mean;  // not blown up, by blown_up()'s rule
+    EXPECT_LT(v.unflipped_after.area_log_abs_mean, std::max(2.0 * before, before + 0.5));
     const std::string& note = r.diagnostics.notes.back();
     EXPECT_NE(note.find("(rejected: area_log_abs_mean"), std::string::npos) << note;
 }
@@ -481,10 +481,10 @@ TEST(Repair, PolishBringsReopenedHolesBackToTheSurface) {
     const StageResult kept = repair_map(pig, UV, plain), polished = repair_map(pig, UV, local_only());
     expect_valid(kept);
     expect_valid(polished);
-    std::map<std::string, double> k(kept.values.begin(), kept.values.end()), q(polished.values.begin(), polished.values.end());
-    EXPECT_GT(k.at("unflipped_area_log_abs_mean_after"), 1.1 * k.at("unflipped_area_log_abs_mean_before"));
-    EXPECT_LT(q.at("unflipped_area_log_abs_mean_after"), 1.05 * q.at("unflipped_area_log_abs_mean_before"));
-    EXPECT_LT(q.at("unflipped_qc_mean_after"), q.at("unflipped_qc_mean_before"));
+    const RepairOutcome &k = *kept.repair, &q = *polished.repair;
+    EXPECT_GT(k.unflipped_after.area_log_abs_mean, 1.1 * k.unflipped_before.area_log_abs_mean);
+    EXPECT_LT(q.unflipped_after.area_log_abs_mean, 1.05 * q.unflipped_before.area_log_abs_mean);
+    EXPECT_LT(q.unflipped_after.qc_mean, q.unflipped_before.qc_mean);
     std::string notes;
     for (const std::string& n : polished.diagnostics.notes) notes += n + "\n";
     EXPECT_NE(notes.find("polished"), std::string::npos) << notes;
@@ -499,9 +499,9 @@ TEST(Repair, WholeChartWhenTheRegionIsNotLocal) {
     const RowMatrix2d UV = fixed_qh_map(pig);
     const StageResult r = repair_map(pig, UV);
     expect_valid(r);
-    std::map<std::string, double> v(r.values.begin(), r.values.end());
-    EXPECT_LT(v.at("unflipped_area_log_abs_mean_after"), v.at("unflipped_area_log_abs_mean_before"));
-    EXPECT_LT(v.at("unflipped_qc_mean_after"), v.at("unflipped_qc_mean_before"));
+    const RepairOutcome& v = *r.repair;
+    EXPECT_LT(v.unflipped_after.area_log_abs_mean, v.unflipped_before.area_log_abs_mean);
+    EXPECT_LT(v.unflipped_after.qc_mean, v.unflipped_before.qc_mean);
     std::string notes;
     for (const std::string& n : r.diagnostics.notes) notes += n + "\n";
     // Its input's outer loop has no crossing, and the embedding inside it folds nothing.
@@ -548,11 +548,11 @@ TEST(Repair, WholeChartStopsOnceAsGoodAsItsInput) {
     const StageResult near = repair_map(pig, UV, input), full = repair_map(pig, UV);
     expect_valid(near);
     expect_valid(full);
-    std::map<std::string, double> v(near.values.begin(), near.values.end());
+    const RepairOutcome& v = *near.repair;
     const DistortionSummary a = distortion_summary(pig.V, pig.F, near.UV, pig.F);
     const DistortionSummary b = distortion_summary(pig.V, pig.F, full.UV, pig.F);
-    EXPECT_LE(a.qc_mean, v.at("unflipped_qc_mean_before"));
-    EXPECT_LE(a.area_log_abs_mean, v.at("unflipped_area_log_abs_mean_before"));
+    EXPECT_LE(a.qc_mean, v.unflipped_before.qc_mean);
+    EXPECT_LE(a.area_log_abs_mean, v.unflipped_before.area_log_abs_mean);
     EXPECT_LT(b.area_log_abs_mean, 0.95 * a.area_log_abs_mean);
     auto scaffolds = [](const StageResult& r) {
         const std::string& note = r.diagnostics.notes.back();
@@ -592,9 +592,9 @@ TEST(Repair, AreaWeightIsRaisedWhereScafMissesTheBar) {
 // its default repair is less distorted than its input; without SCAF its faults stay.
 TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
     auto rose = [](const StageResult& r) {
-        std::map<std::string, double> v(r.values.begin(), r.values.end());
-        return v.at("unflipped_qc_mean_after") > 1.1 * v.at("unflipped_qc_mean_before") ||
-               v.at("unflipped_area_log_abs_mean_after") > 1.1 * v.at("unflipped_area_log_abs_mean_before");
+        const RepairOutcome& v = *r.repair;
+        return v.unflipped_after.qc_mean > 1.1 * v.unflipped_before.qc_mean ||
+               v.unflipped_after.area_log_abs_mean > 1.1 * v.unflipped_before.area_log_abs_mean;
     };
     auto warned = [](const StageResult& r, const std::string& what) {
         for (const std::string& w : r.diagnostics.warnings)
@@ -636,8 +636,8 @@ TEST(Repair, FaultsTradedForSliversAreNoRepair) {
     EXPECT_NE(r.diagnostics.notes.back().find("best map rejected (qc_mean"), std::string::npos)
         << r.diagnostics.notes.back();
     const StageResult whole = repair_map(femur, UV);
-    std::map<std::string, double> v(whole.values.begin(), whole.values.end());
-    EXPECT_LT(v.at("faults_after"), 0.1 * v.at("faults_before"));
+    const RepairOutcome& v = *whole.repair;
+    EXPECT_LT(v.faults_after, 0.1 * v.faults_before);
     auto warned = [&](const std::string& what) {
         return std::any_of(whole.diagnostics.warnings.begin(), whole.diagnostics.warnings.end(),
                            [&](const std::string& w) { return w.find(what) != std::string::npos; });
@@ -966,11 +966,11 @@ TEST(PipelineBeyondPaper, DefaultRepairFallsBackToAnEarlierStage) {
     EXPECT_NE(w.find("from free-conformal's map instead: fixed-qh's repair left "), std::string::npos) << w;
     EXPECT_NE(w.find("free-qh's made its other faces more distorted (QC mean "), std::string::npos) << w;  // its numbers
     EXPECT_NE(w.find("free-conformal's, taken: QC mean "), std::string::npos) << w;
-    std::map<std::string, double> v(rec.result.values.begin(), rec.result.values.end());
-    EXPECT_LE(v.at("unflipped_area_log_abs_mean_after"), 1.1 * v.at("unflipped_area_log_abs_mean_before"));
-    EXPECT_LE(v.at("unflipped_qc_mean_after"), 1.1 * v.at("unflipped_qc_mean_before"));
+    const RepairOutcome& v = *rec.result.repair;
+    EXPECT_LE(v.unflipped_after.area_log_abs_mean, 1.1 * v.unflipped_before.area_log_abs_mean);
+    EXPECT_LE(v.unflipped_after.qc_mean, 1.1 * v.unflipped_before.qc_mean);
     // The fallback's before-values are free-conformal's own faces.
-    EXPECT_NEAR(v.at("faults_before"), double(fault_count(p.record(Stage::FreeConformal).result.diagnostics)), 0.0);
+    EXPECT_NEAR(v.faults_before, double(fault_count(p.record(Stage::FreeConformal).result.diagnostics)), 0.0);
 
     params.repair_from = Stage::FixedQH;
     p.set_params(params);

@@ -83,7 +83,14 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"factored_during_previous_stage", r.solve.factored_ahead},
                   {"waited_for_factor_seconds", r.solve.waited_seconds}};
     j["metrics"] = to_json(rec.metrics);
-    for (const auto& [name, value] : r.values) j["values"][name] = value;
+    if (const auto& o = r.repair) {  // under the names repair_table.sh reads
+        j["values"] = {{"faults_before", o->faults_before},
+                       {"faults_after", o->faults_after},
+                       {"unflipped_qc_mean_before", o->unflipped_before.qc_mean},
+                       {"unflipped_qc_mean_after", o->unflipped_after.qc_mean},
+                       {"unflipped_area_log_abs_mean_before", o->unflipped_before.area_log_abs_mean},
+                       {"unflipped_area_log_abs_mean_after", o->unflipped_after.area_log_abs_mean}};
+    }
     nlohmann::json diags = nlohmann::json::array();
     const StageDiagnostics& d = r.diagnostics;
     if (!d.flipped_faces.empty())

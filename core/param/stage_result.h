@@ -1,5 +1,6 @@
 #pragma once
 // What every stage function returns: the map, how its solve went, and what is wrong with it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,23 +21,22 @@ struct StageDiagnostics {
     std::vector<std::string> warnings;
 };
 
+// What a repair reports besides its map: the faults (flipped, degenerate, crossings) before and
+// after, and the summary on the faces that were no fault in its input, before and after (their
+// qc_mean and area_log_abs_mean: the 10% bar).
+struct RepairOutcome {
+    int faults_before = 0, faults_after = 0;
+    DistortionSummary unflipped_before, unflipped_after;
+};
+
 struct StageResult {
     RowMatrix2d UV;  // #V by 2, in the map's own units (3D scale for stages 1-3)
     SolveInfo solve;
     StageDiagnostics diagnostics;
     DistortionSummary metrics;  // METRICS.md summary of UV on the stage's mesh
     double seconds = 0.0;       // whole stage, assembly and evaluation included
-    // Named numbers a stage reports besides the summary (e.g. the repair's before/after on the
-    // faces it did not have to fix), in the order they were added.
-    std::vector<std::pair<std::string, double>> values;
+    std::optional<RepairOutcome> repair;  // the repaired stage's (repair_map), else none
 };
-
-// The value `name` of r.values, or `otherwise` when r has none by that name.
-inline double stage_value(const StageResult& r, const std::string& name, double otherwise = 0.0) {
-    for (const auto& [n, v] : r.values)
-        if (n == name) return v;
-    return otherwise;
-}
 
 // Flipped and degenerate faces and boundary crossings: what makes a map no valid layout (and
 // what the repair removes).

@@ -220,7 +220,7 @@ struct Pipeline::Impl {
         if (taken) {
             std::ostringstream w;
             w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
-              << (stage_value(*taken, "faults_before") == 0 ? " (valid as it was)" : "") << ": " << tried << "; "
+              << (taken->repair && taken->repair->faults_before == 0 ? " (valid as it was)" : "") << ": " << tried << "; "
               << stage_name(repaired_from) << "'s, taken: " << summary_text(taken->metrics);
             taken->diagnostics.warnings.insert(taken->diagnostics.warnings.begin(), w.str());
         } else

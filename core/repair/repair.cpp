@@ -162,13 +162,7 @@ bool within_bar(const DistortionSummary& after, const DistortionSummary& before)
 }
 
 bool kept_the_rest(const StageResult& repaired) {
-    auto value = [&](const std::string& name) { return stage_value(repaired, name); };
-    DistortionSummary after, before;
-    after.qc_mean = value("unflipped_qc_mean_after");
-    after.area_log_abs_mean = value("unflipped_area_log_abs_mean_after");
-    before.qc_mean = value("unflipped_qc_mean_before");
-    before.area_log_abs_mean = value("unflipped_area_log_abs_mean_before");
-    return within_bar(after, before);
+    return !repaired.repair || within_bar(repaired.repair->unflipped_after, repaired.repair->unflipped_before);
 }
 
 namespace {
@@ -233,12 +227,7 @@ void fill_result(const Setup& in, const DistortionSummary& was, Attempt best, st
         now = summary_on(result, in.kept);
     }
     const int after = std::min(best.faults, before);
-    r.values = {{"faults_before", before},
-                {"faults_after", after},
-                {"unflipped_qc_mean_before", was.qc_mean},
-                {"unflipped_qc_mean_after", now.qc_mean},
-                {"unflipped_area_log_abs_mean_before", was.area_log_abs_mean},
-                {"unflipped_area_log_abs_mean_after", now.area_log_abs_mean}};
+    r.repair = RepairOutcome{before, after, was, now};
     while (!log.empty() && (log.back() == ' ' || log.back() == ';')) log.pop_back();  // each part ends in "; "
     r.diagnostics.notes.push_back("repair: " + std::to_string(before) + " faults (flipped, degenerate, crossings) -> " +
                                   std::to_string(after) + (log.empty() ? "" : "; " + log));
@@ -264,7 +253,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV), &r.metrics);
     r.UV = UV;
     if (fault_count(r.diagnostics) == 0) {
-        r.values = {{"faults_before", 0}, {"faults_after", 0}};
+        r.repair = RepairOutcome{};
         r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
         r.seconds = seconds_since(t0);
         return r;
