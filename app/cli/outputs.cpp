@@ -17,6 +17,7 @@
 #include "app/io/layout_png.h"
 #include "app/io/report.h"
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree::cli {
 
@@ -37,7 +38,7 @@ int int_option(const Args& args, const std::string& name, int fallback) {
 }
 
 void require_suffix(const Args& args, const std::string& name, const std::string& ext) {
-    if (args.has(name) && lower_extension_of(args.get(name)) != ext)
+    if (args.has(name) && lower_extension(args.get(name)) != ext)
         throw IoError(args.get(name) + ": unknown " + name + " extension (expected " + ext + ")");
 }
 
@@ -145,7 +146,7 @@ void check_export_args(const Args& args) {
     if (args.has("-o")) export_format_of(args.get("-o"));
     require_suffix(args, "--layout-png", ".png");
     require_suffix(args, "--faces-csv", ".csv");
-    if (args.has("--report") && lower_extension_of(args.get("--report")) != ".json")
+    if (args.has("--report") && lower_extension(args.get("--report")) != ".json")
         throw IoError(args.get("--report") + ": unknown --report extension (expected .json)");
     const std::vector<Output> outputs = planned_outputs(args);
     require_distinct_outputs(outputs);

@@ -6,6 +6,7 @@
 #include "app/io/gltf_export.h"
 #include "app/io/obj_mtl_export.h"
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 
@@ -13,7 +14,7 @@ ExportFormat export_format_of(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw IoError(path + ": is a directory; give a file name (.glb, .gltf or .obj)");
-    const std::string ext = lower_extension_of(path);
+    const std::string ext = lower_extension(path);
     if (ext == ".glb") return ExportFormat::Glb;
     if (ext == ".gltf") return ExportFormat::Gltf;
     if (ext == ".obj") return ExportFormat::Obj;

@@ -53,10 +53,5 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
     return std::filesystem::path(path).replace_extension(ext).string();
 }
 
-std::string lower_extension_of(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
 
 }  // namespace bfree

@@ -20,7 +20,5 @@ void write_files_atomic(const std::vector<FilePart>& parts);
 // The file name of `path` without directories, and `path` with its extension replaced.
 std::string file_name_of(const std::string& path);
 std::string replace_extension(const std::string& path, const std::string& ext);
-// The extension of `path` in lower case, with its dot (".glb"); empty when there is none.
-std::string lower_extension_of(const std::string& path);
 
 }  // namespace bfree

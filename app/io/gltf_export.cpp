@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/metrics/boundary_intersections.h"
 #include "core/metrics/distortion.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 
@@ -230,7 +231,7 @@ std::string glb_bytes(const ExportInput& input, const ExportOptions& options) {
 }
 
 void export_gltf(const ExportInput& input, const ExportOptions& options, const std::string& path) {
-    const std::string ext = lower_extension_of(path);
+    const std::string ext = lower_extension(path);
     if (ext == ".glb" || ext == ".gltf") require_float_positions(input.disk.mesh, path);
     if (ext == ".glb") {
         write_files_atomic({{path, glb_bytes(input, options)}});

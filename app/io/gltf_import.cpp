@@ -16,6 +16,7 @@
 #include "app/io/file_set.h"
 #include "core/error.h"
 #include "core/mesh/weld.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 
@@ -292,11 +293,11 @@ tinygltf::Model load_model(const std::string& path) {
     loader.SetImageLoader(skip_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    const bool ok = lower_extension_of(path) == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+    const bool ok = lower_extension(path) == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                                                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) {
         // tinygltf's words alone ("Invalid magic.") do not say what the file was taken for.
-        const std::string kind = lower_extension_of(path) == ".glb" ? "not a valid GLB file" : "not a valid glTF file";
+        const std::string kind = lower_extension(path) == ".glb" ? "not a valid GLB file" : "not a valid glTF file";
         throw IoError(path + ": " + kind + (err.empty() ? "" : ": " + one_line(err)));
     }
     return model;
@@ -305,7 +306,7 @@ tinygltf::Model load_model(const std::string& path) {
 }  // namespace
 
 bool is_gltf_extension(const std::string& path) {
-    const std::string ext = lower_extension_of(path);
+    const std::string ext = lower_extension(path);
     return ext == ".gltf" || ext == ".glb";
 }
 
@@ -391,7 +392,7 @@ std::string percent_decoded(const std::string& uri) {
 }  // namespace
 
 std::vector<std::string> gltf_external_files(const std::string& path) {
-    if (lower_extension_of(path) != ".gltf") return {};
+    if (lower_extension(path) != ".gltf") return {};
     std::ifstream in(path);
     nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return {};

@@ -14,6 +14,7 @@
 #include "app/io/file_set.h"
 #include "app/io/json_text.h"
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 
@@ -167,7 +168,7 @@ std::string obj_side_file(const std::string& obj_path, const std::string& ext) {
 }
 
 void export_obj(const ExportInput& in, const ExportOptions& o, const std::string& path) {
-    if (lower_extension_of(path) != ".obj") throw IoError(path + ": unknown OBJ extension (expected .obj)");
+    if (lower_extension(path) != ".obj") throw IoError(path + ": unknown OBJ extension (expected .obj)");
     const std::string mtl = obj_side_file(path, ".mtl"), png = obj_side_file(path, ".png");
     ObjFiles files = obj_files(in, o, file_name_of(mtl), file_name_of(png));
     // Moved into the vector: an initializer list would copy the (large) OBJ text.

@@ -15,14 +15,6 @@
 namespace bfree {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-    auto dot = path.find_last_of('.');
-    auto slash = path.find_last_of('/');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string ext = path.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 // A parse failure: carries the line number so read_mesh can name it.
 struct ParseError {
@@ -577,6 +569,15 @@ MeshFile read_mesh_from_string(const std::string& name, const std::string& conte
         std::string where = e.line > 0 ? " (line " + std::to_string(e.line) + ")" : "";
         throw IoError(name + ": " + e.what + where);
     }
+}
+
+std::string lower_extension(const std::string& path) {
+    auto dot = path.find_last_of('.');
+    auto slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string ext = path.substr(dot);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
 }
 
 MeshFile read_mesh(const std::string& path) {

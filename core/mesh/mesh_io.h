@@ -27,6 +27,9 @@ MeshFile read_mesh(const std::string& path);
 // Same for text already in memory; `name` is used in messages and for the extension.
 MeshFile read_mesh_from_string(const std::string& name, const std::string& content);
 
+// The extension of `path` in lower case, with its dot (".off" of "A.OFF"); empty without one.
+std::string lower_extension(const std::string& path);
+
 // Whether read_mesh knows the extension of `path`.
 bool is_mesh_extension(const std::string& path);
 
