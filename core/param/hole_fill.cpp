@@ -22,11 +22,16 @@ FilledMesh fill_holes(const Mesh& mesh, const Boundary& boundary) {
         Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
         for (int i : loop) centre += mesh.V.row(i);
         out.mesh.V.row(v) = centre / double(loop.size());
-        // The loop runs along existing faces' half-edges a->b; the fan face uses b->a.
-        for (size_t j = 0; j < loop.size(); ++j) out.mesh.F.row(f++) << loop[(j + 1) % loop.size()], loop[j], v;
+        for (const Eigen::RowVector3i& t : hole_fan(loop, v)) out.mesh.F.row(f++) = t;
         ++v;
     }
     return out;
+}
+
+std::vector<Eigen::RowVector3i> hole_fan(const std::vector<int>& loop, int centre) {
+    std::vector<Eigen::RowVector3i> fan;
+    for (size_t j = 0; j < loop.size(); ++j) fan.emplace_back(loop[(j + 1) % loop.size()], loop[j], centre);
+    return fan;
 }
 
 }  // namespace bfree

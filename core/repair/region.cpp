@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/ops/tensors.h"
+#include "core/param/hole_fill.h"
 
 namespace bfree::repair_detail {
 namespace {
@@ -189,10 +190,9 @@ Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& st
         extra.push_back(c2 / double(loop.size()));
         c3 /= double(loop.size());
         s /= double(loop.size());
-        for (size_t j = 0; j < loop.size(); ++j) {  // the loop runs a->b along chart faces; the fan uses b->a
-            const int va = loop[j], vb = loop[(j + 1) % loop.size()];
-            tris.emplace_back(vb, va, centre);
-            add_3d_reference(mesh.V.row(vb), mesh.V.row(va), c3, s, params.fan_weight, ref, w);
+        for (const Eigen::RowVector3i& t : hole_fan(loop, centre)) {
+            tris.push_back(t);
+            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), c3, s, params.fan_weight, ref, w);
         }
         ++a.fans;
     }
