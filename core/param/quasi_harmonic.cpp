@@ -57,22 +57,12 @@ PoissonSystem free_quasi_harmonic_system(const DiskGeometry& disk, const RowMatr
     const Mesh& mesh = disk.mesh();
     const FaceTensors t = face_tensors(mesh, UV1);
     const auto K = stiffness_blocks(mesh, t, tensors_of(mesh, t, option, "free-qh"), "free-qh");
-    PoissonSystem s;
-    s.L = disk.pattern().assemble(K);
-    s.b = apply_blocks(mesh.F, mesh.num_vertices(), K, t.fragment);
-    for (int f = 0; f < mesh.num_faces(); ++f) s.constant += (t.fragment[f].transpose() * K[f] * t.fragment[f]).trace();
-    return s;
+    return poisson_system(disk.pattern().assemble(K), mesh, K, t);
 }
 
 StageResult free_quasi_harmonic(const DiskGeometry& disk, const RowMatrix2d& UV1, Tensor option, SolverCache* cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    const PoissonSystem system = free_quasi_harmonic_system(disk, UV1, option);
-    StageResult r;
-    r.solve.assemble_seconds = seconds_since(t0);
-    r.UV = solve_pinned(disk, system, UV1, cache, "free-qh", r.solve);
-    r.diagnostics = diagnose(disk, r.UV, &r.metrics);
-    r.seconds = seconds_since(t0);
-    return r;
+    return solve_free_stage(disk, free_quasi_harmonic_system(disk, UV1, option), UV1, cache, "free-qh", t0);
 }
 
 SparseMatrix fixed_quasi_harmonic_operator(const DiskGeometry& disk, const RowMatrix2d& UV2, Tensor option) {
