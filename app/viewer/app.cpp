@@ -182,6 +182,9 @@ void App::load_initial() {
         } else if (!options_.no_cut) load_sibling_cut();
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
+        // A batch run (screenshots of a list of meshes) learns that this one did not load; the
+        // window shows the error as ever, and the screenshot is still written.
+        if (options_.headless()) exit_code_ = 2;
     }
     if (doc_) start_document();
 }

@@ -152,8 +152,11 @@ cut_script)
     test "$(grep -c "state: mesh .*hand.off picks [0-9]* polylines 7 cut_edges 75 disk 1" "$out-formats.log")" -eq 2
     "$BFREE_CLI" param "$src/tests/data/hand.off" --cut "$out.paths" > /dev/null ;;
 bad_input)
-    # A missing mesh: the error is in the window, nothing crashes, the exit code stays 0.
-    view /nonexistent/mesh.off --screenshot "$out-missing.png" > "$out-missing.log"
+    # A missing mesh: the error is in the window, nothing crashes, the screenshot is written, and
+    # a headless run exits 2 (as the CLI does), so that a batch of screenshots sees it.
+    rc=0
+    view /nonexistent/mesh.off --screenshot "$out-missing.png" > "$out-missing.log" || rc=$?
+    test "$rc" -eq 2
     grep -q "error: .*nonexistent" "$out-missing.log"
     test -s "$out-missing.png"
     # A broken mesh and a bad cut on top of a loaded mesh: the mesh and its cut stay.
