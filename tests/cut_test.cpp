@@ -112,10 +112,21 @@ TEST(CutIo, EdgeListsAndSelectionsParse) {
     EXPECT_THROW(parse_cut_file("c.cut", "0 7\n", 5), IoError);
     EXPECT_THROW(parse_cut_file("c.cut", "3 3\n", 5), IoError);
     EXPECT_EQ(parse_cut_file("d.cut", format_edge_list(e.edges, "two\nlines"), 5).edges, e.edges);
-    // An edge repeated, either way round, is one edge (its repeats had become paths of their own).
+    // An edge repeated, either way round, is one edge (its repeats had become paths of their own);
+    // a pair that is no edge is named by its place in the file, repeats counted.
     const CutFile twice = parse_cut_file("t.cut", "0 1\n1 2\n0 1\n2 1\n", 5);
-    ASSERT_EQ(twice.edges.rows(), 2);
-    EXPECT_EQ(twice.edges.row(1), Eigen::RowVector2i(1, 2));
+    EdgeList mesh_edges(3, 2);
+    mesh_edges << 0, 1, 1, 2, 2, 3;
+    const EdgeList once = checked_cut_edges("t.cut", twice.edges, mesh_edges);
+    ASSERT_EQ(once.rows(), 2);
+    EXPECT_EQ(once.row(1), Eigen::RowVector2i(1, 2));
+    const CutFile wrong = parse_cut_file("w.cut", "0 1\n0 1\n1 3\n", 5);
+    try {
+        checked_cut_edges("w.cut", wrong.edges, mesh_edges);
+        ADD_FAILURE();
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), "w.cut: pair 3 (1, 3) is not an edge of the mesh");
+    }
 }
 
 namespace {

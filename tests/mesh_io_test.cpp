@@ -101,6 +101,7 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
         "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
     EXPECT_EQ(read_mesh_from_string("a.stl", ascii).mesh.num_vertices(), 4);
+    EXPECT_EQ(read_mesh_from_string("z.stl", ascii + "\x1a\n").mesh.num_faces(), 2);  // a DOS trailer after endsolid
     // Cut after its first facet: refused, where it had loaded as a one-triangle mesh.
     EXPECT_NE(error_of("cut.stl", ascii.substr(0, ascii.find("endfacet") + 9)).find("ends without 'endsolid' (truncated?)"),
               std::string::npos);

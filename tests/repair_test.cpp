@@ -303,6 +303,11 @@ TEST(Repair, ValidMapIsReturnedUnchanged) {
     const StageResult r = repair_map(h, UV);
     EXPECT_EQ(r.UV, UV);  // bit for bit
     EXPECT_EQ(r.metrics.qc_mean, p.record(Stage::FixedQH).metrics.qc_mean);
+    // Its before/after numbers are the map's own (they had been 0 in the report).
+    ASSERT_TRUE(r.repair.has_value());
+    EXPECT_EQ(r.repair->faults_before, 0);
+    EXPECT_EQ(r.repair->unflipped_before.qc_mean, r.metrics.qc_mean);
+    EXPECT_EQ(r.repair->unflipped_after.area_log_abs_mean, r.metrics.area_log_abs_mean);
 }
 
 TEST(Repair, MirroredMapKeepsItsOrientation) {

@@ -11,8 +11,7 @@ namespace {
 EdgeList edges_from_file(const std::string& cut_path, const Mesh& mesh) {
     const CutFile cut = read_cut_file(cut_path, mesh.num_vertices());
     if (cut.edges.rows() > 0) {
-        check_cut_edges(cut_path, cut.edges, edge_incidence(mesh.F).E);
-        return cut.edges;
+        return checked_cut_edges(cut_path, cut.edges, edge_incidence(mesh.F).E);
     }
     const std::vector<std::vector<int>> paths = joined_picks(cut_path, cut, EdgeGraph(mesh));
     if (paths.empty()) throw IoError(cut_path + ": cut file names no edges");

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>

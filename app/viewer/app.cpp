@@ -131,10 +131,15 @@ void App::log(const std::string& text) {
     // A message of 40 KB (a glTF error quoting its data URI) had overflowed ImGui's 16-bit draw
     // list and aborted the viewer: the middle of a long one is left out.
     constexpr size_t kHead = 400, kTail = 150;
-    const std::string message = text.size() <= kHead + kTail + 40
-                                    ? text
-                                    : text.substr(0, kHead) + " [... " + std::to_string(text.size() - kHead - kTail) +
-                                          " characters ...] " + text.substr(text.size() - kTail);
+    std::string message = text;
+    if (text.size() > kHead + kTail + 40) {
+        auto at_char = [&](size_t i) {  // back to the start of a UTF-8 character
+            while (i > 0 && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) --i;
+            return i;
+        };
+        const size_t head = at_char(kHead), tail = at_char(text.size() - kTail);
+        message = text.substr(0, head) + " [... " + std::to_string(tail - head) + " bytes ...] " + text.substr(tail);
+    }
     view_.messages.push_back(message);
     ++view_.messages_logged;
     // The Messages list can be below the fold: errors and warnings also show over the panes.
@@ -261,7 +266,7 @@ void App::open_file(const Action& action) {
     try {
         auto doc = load_document(path, "");
         // No cut joins separate pieces: such a file would replace the session by nothing usable.
-        if (doc_ && doc->check.pieces > 1) {
+        if (doc_ && doc->check.pieces > 1 && doc->file_map.empty()) {  // its own UV map is still shown
             log("error: " + path + ": " + doc->check.message + " (the current mesh stays loaded)");
             return;
         }

@@ -147,8 +147,8 @@ void load_cut(Document& doc, const std::string& path) {
         require_plain_file(path);
         const CutFile file = read_cut_file(path, doc.mesh.num_vertices());
         if (file.edges.rows() > 0) {
-            check_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
-            doc.cut.set(SeamChains(file.edges, doc.mesh.num_vertices()).polylines(), {});
+            const EdgeList edges = checked_cut_edges(path, file.edges, edge_incidence(doc.mesh.F).E);
+            doc.cut.set(SeamChains(edges, doc.mesh.num_vertices()).polylines(), {});
         } else if (std::vector<std::vector<int>> polylines = joined_picks(path, file, *doc.graph); !polylines.empty()) {
             // .paths picks or selection landmarks: kept as picks, so the cut stays editable
             std::vector<int> picks = file.picks.empty() ? file.landmarks : std::vector<int>{};
@@ -228,8 +228,8 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_cancelled = out.cancelled;
     doc.stages_reset = false;
     doc.pipeline_error = out.error;
-    doc.refused_cut_revision = doc.cut_revision;
-    doc.refused_params = doc.params;
+    doc.refused_cut_revision = out.cut_revision;  // the run's, not edits made while it ran
+    doc.refused_params = out.params;
     if (!out.pipeline)
         return "error: " + out.error + (doc.result_revision > 0 ? " (the previous results stay on screen)" : "");
     doc.pipeline = std::move(out.pipeline);

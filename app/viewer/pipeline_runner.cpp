@@ -62,6 +62,7 @@ PipelineOutcome PipelineRunner::run(PipelineJob job) {
     PipelineOutcome out;
     out.tag = job.tag;
     out.cut_revision = job.cut_revision;
+    out.params = job.params;
     try {
         if (!job.pipeline) {
             out.rebuilt = true;

@@ -41,6 +41,7 @@ struct PipelineOutcome {
     int stages_computed = 0;  // by this run; the others were still valid from before
     int tag = 0;
     int cut_revision = -1;
+    PipelineParams params;  // the job's
     bool rebuilt = false;  // the job cut the mesh anew, along `edges` (else it went on with its disk)
     EdgeList edges = EdgeList(0, 2);
 };

@@ -224,8 +224,9 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
         const int s = ctx.runner.running_stage();
         std::snprintf(label, sizeof label, "%s%s", s >= 0 ? "running " : "",
                       s >= 0 ? kStageNames[s] : s == PipelineRunner::kMeasuring ? "measuring the maps" : "cutting the mesh");
-        // Dark text: ImGui's white was unreadable where the yellow bar runs under it.
-        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(20, 20, 20, 255));
+        // A darker fill than ImGui's yellow, under which its white label had been unreadable
+        // (the label sits after the fill's end, over the frame, until the bar is nearly full).
+        ImGui::PushStyleColor(ImGuiCol_PlotHistogram, IM_COL32(150, 105, 20, 255));
         ImGui::ProgressBar(float(ctx.runner.progress()), ImVec2(-1, 0), label);
         ImGui::PopStyleColor();
     } else if (ctx.doc) {

@@ -40,14 +40,9 @@ void check_index(const std::string& name, long v, int num_vertices, int line_no)
                       " out of range (mesh has " + std::to_string(num_vertices) + " vertices)");
 }
 
-// An edge given twice (either way round) is one edge: its repeats had become paths of their own.
 EdgeList to_edges(const std::vector<std::pair<int, int>>& pairs) {
-    std::set<std::pair<int, int>> seen;
-    std::vector<std::pair<int, int>> unique;
-    for (const auto& [a, b] : pairs)
-        if (seen.insert(std::minmax(a, b)).second) unique.emplace_back(a, b);
-    EdgeList E(unique.size(), 2);
-    for (size_t k = 0; k < unique.size(); ++k) E.row(k) << unique[k].first, unique[k].second;
+    EdgeList E(pairs.size(), 2);
+    for (size_t k = 0; k < pairs.size(); ++k) E.row(k) << pairs[k].first, pairs[k].second;
     return E;
 }
 
@@ -149,11 +144,19 @@ CutFile read_cut_file(const std::string& path, int num_vertices) {
     return parse_cut_file(path, buffer.str(), num_vertices);
 }
 
-void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges) {
-    for (int k = 0; k < cut.rows(); ++k)
+EdgeList checked_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges) {
+    std::set<std::pair<int, int>> seen;
+    std::vector<int> kept;
+    for (int k = 0; k < cut.rows(); ++k) {
         if (find_edge(mesh_edges, cut(k, 0), cut(k, 1)) < 0)
             throw IoError(name + ": pair " + std::to_string(k + 1) + " (" + std::to_string(cut(k, 0)) + ", " +
                           std::to_string(cut(k, 1)) + ") is not an edge of the mesh");
+        // An edge given twice, either way round, is one (its repeats had become paths of their own).
+        if (seen.insert(std::minmax(cut(k, 0), cut(k, 1))).second) kept.push_back(k);
+    }
+    EdgeList out(Eigen::Index(kept.size()), 2);
+    for (size_t i = 0; i < kept.size(); ++i) out.row(Eigen::Index(i)) = cut.row(kept[i]);
+    return out;
 }
 
 std::string format_selection(const EdgeList& edges) {

@@ -28,8 +28,9 @@ CutFile parse_cut_file(const std::string& name, const std::string& content, int 
 // where picks cannot be joined (different components).
 std::vector<std::vector<int>> joined_picks(const std::string& path, const CutFile& file, const EdgeGraph& graph);
 
-// Checks that every pair is an edge of F; throws IoError naming the file and the first pair that is not.
-void check_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges);
+// The cut's pairs, each edge once, checked against the mesh's edges (#E by 2): throws IoError
+// naming the file and the first pair (as numbered in the file) that is no edge.
+EdgeList checked_cut_edges(const std::string& name, const EdgeList& cut, const EdgeList& mesh_edges);
 
 // Writes an edge list with a comment header.
 std::string format_edge_list(const EdgeList& edges, const std::string& comment);

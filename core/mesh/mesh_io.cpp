@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -512,11 +513,14 @@ MeshFile parse_stl_ascii(std::string_view text) {
     FaceBuilder faces;
     std::vector<long> poly;
     bool in_loop = false, ended = false;
+    long loop_line = 0;  // the facet's line, for messages about it
     while (reader.next(line)) {
         tok.split(line);
         if (tok.items.empty()) continue;
         const long ln = reader.number;
-        ended = tok.items[0] == "endsolid";
+        if (tok.items[0] == "endsolid") ended = true;  // a trailer after it (DOS ^Z) is fine
+        if (tok.items[0] == "facet" || tok.items[0] == "outer") ended = false;
+        if (tok.items[0] == "facet") loop_line = ln;
         if (tok.items[0] == "outer") {
             in_loop = true;
             poly.clear();
@@ -527,7 +531,7 @@ MeshFile parse_stl_ascii(std::string_view text) {
         } else if (tok.items[0] == "endloop") {
             if (!in_loop) fail("endloop without outer loop", ln);
             in_loop = false;
-            faces.add(poly, {}, long(weld.positions().size()), ln);
+            faces.add(poly, {}, long(weld.positions().size()), loop_line > 0 ? loop_line : ln);
         }
     }
     if (in_loop) fail("file ends inside a facet", reader.number);

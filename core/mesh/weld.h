@@ -1,6 +1,6 @@
 #pragma once
 // Exact welding of equal positions, for formats that store a corner per triangle (STL, glTF):
-// +0 and -0 are one position (writers emit both), and NaN stays apart (it equals nothing).
+// +0 and -0 are one position (writers emit both), and a non-finite one stays apart.
 #include <array>
 #include <cstddef>
 #include <unordered_map>

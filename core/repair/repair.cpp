@@ -253,7 +253,7 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
     r.diagnostics = diagnose(fd, boundary_self_intersections(mesh.F, UV), &r.metrics);
     r.UV = UV;
     if (fault_count(r.diagnostics) == 0) {
-        r.repair = RepairOutcome{};
+        r.repair = RepairOutcome{0, 0, r.metrics, r.metrics};  // every face unflipped, unchanged
         r.diagnostics.notes.push_back("repair: nothing to repair, map unchanged");
         r.seconds = seconds_since(t0);
         return r;
