@@ -169,7 +169,7 @@ TEST(AutoCut, BranchesOpenTheProtrusionsTheHandleLoopsMiss) {
     auto area = [&](const EdgeList& edges) {
         Pipeline p(cut_along_edges(femur, edges).mesh);
         EXPECT_TRUE(p.run_all());
-        return p.record(Stage::FixedQH).metrics.area_log_abs_mean;
+        return p.record(Stage::FixedQH).result.metrics.area_log_abs_mean;
     };
     const double loops_only = area(handle_cut(femur)), with_branches = area(cut.edges);
     EXPECT_GT(loops_only, 2.0);

@@ -95,9 +95,9 @@ TEST(Stages123, PlanarMeshThroughThePipelineIsNearlyIsometric) {
     const Mesh m = planar_l_shape();
     Pipeline p(m);
     ASSERT_TRUE(p.run_all());
-    EXPECT_GT(p.record(Stage::Circle).metrics.area_log_abs_mean, 0.1);
-    EXPECT_LT(p.record(Stage::FreeQH).metrics.area_log_abs_mean, 0.25 * p.record(Stage::Circle).metrics.area_log_abs_mean);
-    EXPECT_LT(p.record(Stage::FreeConformal).metrics.qc_mean, p.record(Stage::Circle).metrics.qc_mean);
+    EXPECT_GT(p.record(Stage::Circle).result.metrics.area_log_abs_mean, 0.1);
+    EXPECT_LT(p.record(Stage::FreeQH).result.metrics.area_log_abs_mean, 0.25 * p.record(Stage::Circle).result.metrics.area_log_abs_mean);
+    EXPECT_LT(p.record(Stage::FreeConformal).result.metrics.qc_mean, p.record(Stage::Circle).result.metrics.qc_mean);
 }
 
 TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion) {
@@ -106,13 +106,13 @@ TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion
         ASSERT_TRUE(p.run_all());
         for (int k = 0; k < kNumPaperStages; ++k) {  // the two beyond the paper are skipped here
             ASSERT_TRUE(p.done(Stage(k))) << stage_name(Stage(k));
-            EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
-            EXPECT_EQ(p.record(Stage(k)).metrics.boundary_self_intersections, 0) << stage_name(Stage(k));
+            EXPECT_EQ(p.record(Stage(k)).result.metrics.flipped, 0) << stage_name(Stage(k));
+            EXPECT_EQ(p.record(Stage(k)).result.metrics.boundary_self_intersections, 0) << stage_name(Stage(k));
             EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), m.num_vertices());
             EXPECT_TRUE(p.record(Stage(k)).result.UV.allFinite());
         }
-        EXPECT_LT(p.record(Stage::FreeConformal).metrics.area_log_abs_mean,
-                  p.record(Stage::Circle).metrics.area_log_abs_mean);
+        EXPECT_LT(p.record(Stage::FreeConformal).result.metrics.area_log_abs_mean,
+                  p.record(Stage::Circle).result.metrics.area_log_abs_mean);
     }
 }
 
@@ -131,8 +131,8 @@ TEST(Pipeline, ExtremeScalesGiveTheSameMapScaled) {
         ASSERT_TRUE(p.run_all()) << s;
         EXPECT_EQ(p.mesh().V, scaled.V) << "mesh() is the caller's";
         for (int k = 0; k <= int(Stage::FixedQH); ++k) {
-            EXPECT_NEAR(p.record(Stage(k)).metrics.qc_mean, unit.record(Stage(k)).metrics.qc_mean, 1e-9);
-            EXPECT_NEAR(p.record(Stage(k)).metrics.area_log_abs_mean, unit.record(Stage(k)).metrics.area_log_abs_mean, 1e-9);
+            EXPECT_NEAR(p.record(Stage(k)).result.metrics.qc_mean, unit.record(Stage(k)).result.metrics.qc_mean, 1e-9);
+            EXPECT_NEAR(p.record(Stage(k)).result.metrics.area_log_abs_mean, unit.record(Stage(k)).result.metrics.area_log_abs_mean, 1e-9);
             if (k == 0) continue;
             const RowMatrix2d& a = unit.record(Stage(k)).result.UV;
             const RowMatrix2d b = p.record(Stage(k)).result.UV / s;
@@ -486,12 +486,12 @@ TEST(Pipeline, HoleFillKeepsOnlyOriginalVertices) {
     ASSERT_TRUE(p.run_all());
     for (int k = 0; k < kNumPaperStages; ++k) {
         EXPECT_EQ(p.record(Stage(k)).result.UV.rows(), tube.num_vertices());
-        EXPECT_EQ(p.record(Stage(k)).metrics.flipped, 0) << stage_name(Stage(k));
+        EXPECT_EQ(p.record(Stage(k)).result.metrics.flipped, 0) << stage_name(Stage(k));
     }
     Pipeline natural(tube);
     ASSERT_TRUE(natural.run_all());
-    const double filled = p.record(Stage::Circle).metrics.area_log_abs_mean;
-    const double free_hole = natural.record(Stage::Circle).metrics.area_log_abs_mean;
+    const double filled = p.record(Stage::Circle).result.metrics.area_log_abs_mean;
+    const double free_hole = natural.record(Stage::Circle).result.metrics.area_log_abs_mean;
     EXPECT_LT(filled, 0.5 * free_hole) << filled << " against " << free_hole;  // measured 0.25 / 0.68
 }
 
@@ -504,5 +504,5 @@ TEST(Pipeline, SingleTriangleMapsToItsOwnShape) {
     Pipeline p(t);
     ASSERT_TRUE(p.run_all());
     EXPECT_LT(rigid_residual(t.V.leftCols<2>(), p.record(Stage::FreeConformal).result.UV), 1e-10);
-    EXPECT_NEAR(p.record(Stage::FixedQH).metrics.qc_max, 1.0, 1e-10);
+    EXPECT_NEAR(p.record(Stage::FixedQH).result.metrics.qc_max, 1.0, 1e-10);
 }

@@ -302,7 +302,7 @@ TEST(Repair, ValidMapIsReturnedUnchanged) {
     const RowMatrix2d& UV = p.record(Stage::FixedQH).result.UV;
     const StageResult r = repair_map(h, UV);
     EXPECT_EQ(r.UV, UV);  // bit for bit
-    EXPECT_EQ(r.metrics.qc_mean, p.record(Stage::FixedQH).metrics.qc_mean);
+    EXPECT_EQ(r.metrics.qc_mean, p.record(Stage::FixedQH).result.metrics.qc_mean);
     // Its before/after numbers are the map's own (they had been 0 in the report).
     ASSERT_TRUE(r.repair.has_value());
     EXPECT_EQ(r.repair->faults_before, 0);
@@ -377,7 +377,7 @@ TEST(Repair, RealMeshesEndValid) {
         params.repair = true;
         Pipeline p(m, params);
         ASSERT_TRUE(p.run_all()) << c.mesh;
-        ASSERT_GT(p.record(Stage::FixedQH).metrics.flipped, 0) << c.mesh;
+        ASSERT_GT(p.record(Stage::FixedQH).result.metrics.flipped, 0) << c.mesh;
         expect_valid(p.record(Stage::Repaired).result);
         EXPECT_TRUE(p.record(Stage::Repaired).result.repair.has_value());
     }
@@ -857,7 +857,7 @@ TEST(PipelineBeyondPaper, CancelStopsARunningRepair) {
     EXPECT_EQ(p.record(Stage::Repaired).state, StageState::Stale);  // not Failed: it may run again
     p.set_progress(nullptr);
     EXPECT_TRUE(p.run_all());
-    EXPECT_EQ(p.record(Stage::Repaired).metrics.flipped, 0);
+    EXPECT_EQ(p.record(Stage::Repaired).result.metrics.flipped, 0);
 }
 
 TEST(Refine, ArapEnergyTwoWaysAndItFalls) {

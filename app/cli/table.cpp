@@ -42,7 +42,7 @@ std::string stage_table(const Pipeline& p) {
             rows.push_back({stage_name(s), state_name(rec.state), "-", "-", "-", "-", "-", "-"});
             continue;
         }
-        const DistortionSummary& m = rec.metrics;
+        const DistortionSummary& m = rec.result.metrics;
         rows.push_back({stage_name(s), num(rec.result.seconds, "%.3f"), std::to_string(m.flipped),
                         std::to_string(m.degenerate), num(m.qc_mean),
                         num(m.area_log_abs_mean), num(m.angle_err_mean_deg, "%.3f"),

@@ -22,7 +22,7 @@ static StageMap stage_map(const StageRecord& rec, Stage s, int num_vertices) {
     // drops them, the guard keeps the exporters' indexing safe regardless.
     return {stage_name(s),
             RowMatrix2d(rec.result.UV.topRows(std::min<Eigen::Index>(num_vertices, rec.result.UV.rows()))),
-            rec.metrics};
+            rec.result.metrics};
 }
 
 ExportInput export_input(const Mesh& original, const CutMesh& disk, const std::array<StageRecord, kNumStages>& records,

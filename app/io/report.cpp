@@ -82,7 +82,7 @@ nlohmann::json stage_json(const Pipeline& pipeline, Stage stage) {
                   {"reused_factor", r.solve.reused_factor},
                   {"factored_during_previous_stage", r.solve.factored_ahead},
                   {"waited_for_factor_seconds", r.solve.waited_seconds}};
-    j["metrics"] = to_json(rec.metrics);
+    j["metrics"] = to_json(rec.result.metrics);
     if (const auto& o = r.repair) {  // under the names repair_table.sh reads
         j["values"] = {{"faults_before", o->faults_before},
                        {"faults_after", o->faults_after},

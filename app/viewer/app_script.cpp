@@ -107,7 +107,7 @@ void App::print_state() const {
     std::cout << "\n";
     if (!doc_->file_map.empty()) {  // in every pane until a run; no stage is computed yet
         std::cout << "results: none yet, showing the " << doc_->file_map << " (flipped "
-                  << doc_->records[0].metrics.flipped << ")\n";
+                  << doc_->records[0].result.metrics.flipped << ")\n";
         for (int k = 0; k < kNumStages; ++k) std::cout << "stage " << stage_name(Stage(k)) << " not-run\n";
         std::cout << std::flush;
         return;
@@ -118,7 +118,7 @@ void App::print_state() const {
               << " (" << last_run_text(*doc_) << ")\n";
     for (int k = 0; k < kNumStages; ++k) {
         const StageRecord& r = doc_->records[k];
-        std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.metrics.flipped;
+        std::cout << "stage " << stage_name(Stage(k)) << " " << state_name(r.state) << " flipped " << r.result.metrics.flipped;
         if (r.state == StageState::Done && r.source) std::cout << " from " << stage_name(*r.source);
         if (r.state != StageState::Stale && !outdated(*doc_, Stage(k)).empty()) std::cout << " outdated";
         std::cout << "\n";

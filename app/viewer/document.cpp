@@ -75,7 +75,6 @@ void show_file_map(Document& doc, const MeshFile& file) {
     rec.state = StageState::Done;
     rec.result.UV = file.UV;
     rec.result.diagnostics = diagnose(doc.disk.mesh, file.UV, &rec.result.metrics);
-    rec.metrics = rec.result.metrics;
     const FaceDistortion d = face_distortion(doc.disk.mesh.V, doc.disk.mesh.F, file.UV, doc.disk.mesh.F);
     for (int k = 0; k < kNumStages; ++k) {
         doc.records[k] = rec;

@@ -31,7 +31,7 @@ HeatmapRanges compute_ranges(const Document& doc) {
     for (int k = 0; k < kNumStages; ++k) {
         if (doc.records[k].state != StageState::Done) continue;
         // The exports' ranges (app/io/heatmap.h), so a baked map matches its pane.
-        const DistortionSummary& m = doc.records[k].metrics;
+        const DistortionSummary& m = doc.records[k].result.metrics;
         for (const auto& [mode, kind] : {std::pair{ColorMode::QC, Heatmap::Qc}, std::pair{ColorMode::Area, Heatmap::Area}}) {
             const HeatmapScale scale = heatmap_scale(kind, m);
             r.automatic[int(mode)][k] = {float(scale.lo), float(scale.hi)};

@@ -170,7 +170,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         pane.fit_uv_pending = true;
     }
     if (ctx.doc && (file_map || ctx.doc->records[stage].state == StageState::Done)) {
-        const DistortionSummary& m = ctx.doc->records[stage].metrics;
+        const DistortionSummary& m = ctx.doc->records[stage].result.metrics;
         // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
         const char* format = m.qc_mean < 1e4 ? "mean QC %.3f  |log A| %.3f" : "mean QC %.3g  |log A| %.3f";
         ImGui::Text(format, m.qc_mean, m.area_log_abs_mean);

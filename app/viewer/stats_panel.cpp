@@ -65,14 +65,14 @@ void metrics_table(const Document& d, bool scroll) {
         const glm::vec3 c = stage_color(k);
         ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", d.file_map.empty() ? kStageNames[k] : "file map");
         if (r.state == StageState::Done && ImGui::IsItemHovered())  // the report's other numbers
-            ImGui::SetTooltip("qc max %.4g, |log A| p95 %.4f over %d faces", r.metrics.qc_max, r.metrics.area_log_abs_p95,
-                              r.metrics.faces);
+            ImGui::SetTooltip("qc max %.4g, |log A| p95 %.4f over %d faces", r.result.metrics.qc_max, r.result.metrics.area_log_abs_p95,
+                              r.result.metrics.faces);
         if (r.state != StageState::Done) {
             ImGui::TableNextColumn();
             ImGui::TextDisabled("%s", stage_state_text(d, Stage(k)));  // as the stage list says it
             continue;
         }
-        const DistortionSummary& m = r.metrics;
+        const DistortionSummary& m = r.result.metrics;
         ImGui::TableNextColumn();
         if (d.file_map.empty()) ImGui::Text("%.3f", r.result.seconds);
         else ImGui::TextDisabled("-");  // read, not computed

@@ -297,7 +297,6 @@ struct Pipeline::Impl {
             result.diagnostics.warnings = notes.warnings;
         }
         if (scale != 1.0) result.UV *= scale;  // the caller's units (metrics are scale-free)
-        rec.metrics = result.metrics;
         rec.source = s == Stage::Repaired ? std::optional<Stage>(repaired_from) : std::nullopt;
         rec.result = std::move(result);
         rec.state = StageState::Done;

@@ -61,7 +61,6 @@ struct StageRecord {
     StageState state = StageState::Stale;
     std::string error;        // when Failed
     StageResult result;       // when Done: UV on the pipeline's mesh, solve info, diagnostics
-    DistortionSummary metrics;  // when Done
     // When Done, for Repaired: the stage whose map it repaired. That is repair_source(), or an
     // earlier stage when the default source's repair left faults or squeezed faces
     // (Impl::repair_stage).
