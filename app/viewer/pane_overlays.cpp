@@ -139,17 +139,9 @@ void preview_line(const ViewState& view, const Rect& pane) {
     ImGui::PopTextWrapPos();
 }
 
-void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& actions) {
-    PaneState& pane = view.panes[i];
-    char name[24];
-    std::snprintf(name, sizeof name, "##pane%d", i);
-    ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
-    ImGui::SetNextWindowBgAlpha(0.85f);  // at 0.55 its green "valid" was hard to read over a light checker
-    ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                    ImGuiWindowFlags_NoMove);
+// The pane's stage (a combo; "file map" for a file's own UVs) and its 3D / UV switch.
+void stage_and_view_controls(PaneState& pane, bool file_map) {
     int stage = int(pane.stage);
-    const bool file_map = ctx.doc && !ctx.doc->file_map.empty();
     if (file_map) {  // one map, no stages to choose from until a run
         ImGui::AlignTextToFramePadding();
         ImGui::Text("file map");
@@ -169,54 +161,82 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         pane.view = PaneView(v);
         pane.fit_uv_pending = true;
     }
-    if (ctx.doc && (file_map || ctx.doc->records[stage].state == StageState::Done)) {
-        const DistortionSummary& m = ctx.doc->records[stage].result.metrics;
-        // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
-        const char* format = m.qc_mean < 1e4 ? "mean QC %.3f  |log A| %.3f" : "mean QC %.3g  |log A| %.3f";
-        ImGui::Text(format, m.qc_mean, m.area_log_abs_mean);
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("area-weighted means over the faces (METRICS.md): QC = s1/s2 (1: conformal),\n"
-                              "|log A| of the normalized UV / 3D area ratio (0: area kept); p95 in the table");
-        const float used = ImGui::GetItemRectMax().x - pane.rect.x;
-        fault_summary(m, ctx.doc->records[stage].result.diagnostics, pane.rect.w - 24 - used);
-        // A fallback repair is of an earlier stage's map: said here too, as the pane beside may
-        // show the stage it was not made from.
-        const std::optional<Stage>& source = ctx.doc->records[stage].source;
-        if (Stage(stage) == Stage::Repaired && source && *source != ctx.doc->params.repair_source())
-            ImGui::TextColored(kWarningColor, "repaired from %s's map (%s's repair fell short)", stage_name(*source),
-                               stage_name(ctx.doc->params.repair_source()));
-        if (const std::string what = outdated(*ctx.doc, Stage(stage)); !what.empty()) {
-            // A run that refused the mesh as it is (an annulus cut) would refuse it again.
-            const std::string state = !ctx.doc->check.is_disk         ? "it is no disk now"
-                                      : ctx.runner.busy()            ? "running"
-                                      : refused_as_is(*ctx.doc)      ? "not run: see the error in the sidebar"
-                                                                     : "Run (R) updates it";
-            ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
-            ImGui::TextColored(kWarningColor, "outdated: %s changed (%s)", what.c_str(), state.c_str());
-            ImGui::PopTextWrapPos();
-        }
-        if (!ctx.doc->check.is_disk && i == view.active_pane) cut_buttons(view, actions);
-    } else if (ctx.doc && ctx.doc->check.pieces > 1) {  // no cut can join them
+}
+
+// A computed map's lines: its means, its faults, where a repair came from, whether it is outdated.
+void map_summary(const PanelContext& ctx, const PaneState& pane) {
+    const Document& doc = *ctx.doc;
+    const Stage stage = pane.stage;
+    const StageRecord& rec = doc.records[int(stage)];
+    const DistortionSummary& m = rec.result.metrics;
+    // 3 significant digits where 3 decimals would be wide (a circle stage's QC can reach 1e8).
+    const char* format = m.qc_mean < 1e4 ? "mean QC %.3f  |log A| %.3f" : "mean QC %.3g  |log A| %.3f";
+    ImGui::Text(format, m.qc_mean, m.area_log_abs_mean);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("area-weighted means over the faces (METRICS.md): QC = s1/s2 (1: conformal),\n"
+                          "|log A| of the normalized UV / 3D area ratio (0: area kept); p95 in the table");
+    const float used = ImGui::GetItemRectMax().x - pane.rect.x;
+    fault_summary(m, rec.result.diagnostics, pane.rect.w - 24 - used);
+    // A fallback repair is of an earlier stage's map: said here too, as the pane beside may
+    // show the stage it was not made from.
+    if (stage == Stage::Repaired && rec.source && *rec.source != doc.params.repair_source())
+        ImGui::TextColored(kWarningColor, "repaired from %s's map (%s's repair fell short)", stage_name(*rec.source),
+                           stage_name(doc.params.repair_source()));
+    if (const std::string what = outdated(doc, stage); !what.empty()) {
+        // A run that refused the mesh as it is (an annulus cut) would refuse it again.
+        const std::string state = !doc.check.is_disk       ? "it is no disk now"
+                                  : ctx.runner.busy()      ? "running"
+                                  : refused_as_is(doc)     ? "not run: see the error in the sidebar"
+                                                           : "Run (R) updates it";
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
+        ImGui::TextColored(kWarningColor, "outdated: %s changed (%s)", what.c_str(), state.c_str());
+        ImGui::PopTextWrapPos();
+    }
+}
+
+// Why a pane has no map: separate pieces, no cut yet, not run yet, or no mesh.
+void no_map_status(const PanelContext& ctx, const PaneState& pane, bool active, ViewState& view, Actions& actions) {
+    if (!ctx.doc) {
+        ImGui::TextDisabled("no mesh: Open (Ctrl+O) or drop a mesh file on the window");
+    } else if (ctx.doc->check.pieces > 1) {  // no cut can join them
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
         ImGui::TextDisabled("no map: the mesh has %d separate pieces; bfree maps one connected piece at a time "
                             "(split the file into its pieces and open one)", ctx.doc->check.pieces);
         ImGui::PopTextWrapPos();
-    } else if (ctx.doc && !ctx.doc->check.is_disk) {
+    } else if (!ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut");
-        if (i == view.active_pane) cut_buttons(view, actions);
-    } else if (ctx.doc && !outdated(*ctx.doc, Stage(stage)).empty()) {  // asked for since the last run
+        if (active) cut_buttons(view, actions);
+    } else if (!outdated(*ctx.doc, pane.stage).empty()) {  // asked for since the last run
         ImGui::TextDisabled("not computed yet: %s", ctx.runner.busy() ? "running" : "Run (R) computes it");
-    } else if (ctx.doc) {
-        ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[stage].state));
     } else {
-        ImGui::TextDisabled("no mesh: Open (Ctrl+O) or drop a mesh file on the window");
+        ImGui::TextDisabled("stage %s", state_name(ctx.doc->records[int(pane.stage)].state));
+    }
+}
+
+void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& actions) {
+    PaneState& pane = view.panes[i];
+    char name[24];
+    std::snprintf(name, sizeof name, "##pane%d", i);
+    ImGui::SetNextWindowPos(ImVec2(pane.rect.x + 6, pane.rect.y + 6));
+    ImGui::SetNextWindowBgAlpha(0.85f);  // at 0.55 its green "valid" was hard to read over a light checker
+    ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                    ImGuiWindowFlags_NoMove);
+    const bool file_map = ctx.doc && !ctx.doc->file_map.empty();
+    const bool active = i == view.active_pane;
+    stage_and_view_controls(pane, file_map);
+    if (ctx.doc && (file_map || ctx.doc->records[int(pane.stage)].state == StageState::Done)) {
+        map_summary(ctx, pane);
+        if (!ctx.doc->check.is_disk && active) cut_buttons(view, actions);
+    } else {
+        no_map_status(ctx, pane, active, view, actions);
     }
     if (view.cut_tool) preview_line(view, pane.rect);
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
         colorbar(view, shown_range(view, ctx.ranges, pane.stage), ctx.ranges.automatic[int(view.color)][int(pane.stage)],
                  pane.rect);
-    if (i == view.active_pane && view.pane_count > 1)
+    if (active && view.pane_count > 1)
         ImGui::GetBackgroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
                                                 ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),
                                                 IM_COL32(90, 140, 220, 200), 0, 0, 2.0f);
