@@ -42,10 +42,7 @@ std::vector<std::vector<int>> parse_through(const std::string& text) {
     return lines;
 }
 
-}  // namespace
-
-int cmd_cut(int argc, char** argv) {
-    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes", "--prune"});
+void check_cut_args(const Args& args) {
     if (args.positional.size() != 1) throw UsageError("cut takes one MESH");
     if (args.has("--through") == args.has("--auto")) throw UsageError("cut needs --through i,j,k[/l,m,...] or --auto");
     if (args.has("--through") && (args.has("--landmarks") || args.has("--cut-holes")))
@@ -54,39 +51,47 @@ int cmd_cut(int argc, char** argv) {
     if (is_loadable_mesh(args.get("-o")))
         throw IoError(args.get("-o") + ": -o names a mesh file; a cut is written as an edge list, *.selection.txt or *.paths");
     require_not_input({{args.get("-o"), "-o"}}, args.positional);
-    const Input in = load_input(args.positional[0]);
-    require_clean(in.report, in.path, in.file.origin);
+}
+
+// The cut asked for: its paths, the picks they join (as a .paths file keeps them), and how it
+// was made (for the file's comment).
+struct CutPaths {
     std::vector<std::vector<int>> paths, picks;
     std::string how;
+};
+
+CutPaths compute_cut(const Args& args, const Input& in) {
+    CutPaths c;
     try {
         if (args.has("--auto")) {
             const int landmarks = args.integer("--landmarks", 0, 2);
             require_landmarks_fit(landmarks, in.file.mesh, in.path);
             const AutoCut cut = auto_cut(in.file.mesh, {landmarks, args.has("--cut-holes")});
-            paths = picks = cut.paths;
-            how = cut.method;
-            if (!cut.landmarks.empty()) how += ": landmarks";
-            for (int v : cut.landmarks) how += " " + std::to_string(v);
+            c.paths = c.picks = cut.paths;
+            c.how = cut.method;
+            if (!cut.landmarks.empty()) c.how += ": landmarks";
+            for (int v : cut.landmarks) c.how += " " + std::to_string(v);
         } else {
             const EdgeGraph graph(in.file.mesh);
-            picks = parse_through(args.get("--through"));
-            for (const auto& line : picks) paths.push_back(path_through(graph, line));
-            how = "through " + args.get("--through");
+            c.picks = parse_through(args.get("--through"));
+            for (const auto& line : c.picks) c.paths.push_back(path_through(graph, line));
+            c.how = "through " + args.get("--through");
         }
     } catch (const InvalidInputError& e) {
         throw InvalidInputError(in.path + ": " + e.what());
     } catch (const TopologyError& e) {
         throw TopologyError(in.path + ": " + e.what());
     }
-    // --prune drops branches that end inside the surface (slits that open nothing needed).
-    const EdgeList edges = args.has("--prune") ? prune_dangling(in.file.mesh, polyline_edges(paths)) : polyline_edges(paths);
-    const CutCheck check = check_cut(in.file.mesh, edges);
-    std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
-              << edges.rows() << " cut edges)\n";
+    return c;
+}
+
+// Refuses a cut that leaves no disk or has no edges (nothing is written then), with advice;
+// warns where param would refuse what is written (an annulus) or it leaves a slit.
+void require_usable_cut(const Args& args, const Input& in, const CutPaths& c, const EdgeList& edges, const CutCheck& check) {
     if (!check.is_disk) {
         // Pruned away: on a closed genus-0 mesh a cut is a tree, every branch ends inside, and
         // --prune removes them all; the advice is then to drop it, not to add --auto.
-        const bool pruned_all = args.has("--prune") && edges.rows() == 0 && !paths.empty();
+        const bool pruned_all = args.has("--prune") && edges.rows() == 0 && !c.paths.empty();
         throw TopologyError(in.path + ": the cut leaves no disk: " + check.message + "; nothing written (" +
                             (pruned_all ? "--prune removed every branch: a closed mesh's cut ends inside the "
                                           "surface everywhere; drop --prune"
@@ -104,11 +109,27 @@ int cmd_cut(int argc, char** argv) {
     if (check.message != check.after.topology())
         std::cerr << "bfree: warning: " << in.path << ": " << check.message
                   << (check.after.boundary_loops.size() == 2 ? "; param takes it only with --holes fill" : "") << "\n";
-    const std::string comment = "bfree cut of " + in.path + ", " + how;
+}
+
+}  // namespace
+
+int cmd_cut(int argc, char** argv) {
+    const Args args = parse_args(argc, argv, 2, {"--through", "-o", "--landmarks"}, {"--auto", "--cut-holes", "--prune"});
+    check_cut_args(args);
+    const Input in = load_input(args.positional[0]);
+    require_clean(in.report, in.path, in.file.origin);
+    const CutPaths c = compute_cut(args, in);
+    // --prune drops branches that end inside the surface (slits that open nothing needed).
+    const EdgeList edges = args.has("--prune") ? prune_dangling(in.file.mesh, polyline_edges(c.paths)) : polyline_edges(c.paths);
+    const CutCheck check = check_cut(in.file.mesh, edges);
+    std::cout << "before: " << in.report.topology() << "\nafter:  " << check.after.topology() << " ("
+              << edges.rows() << " cut edges)\n";
+    require_usable_cut(args, in, c, edges, check);
+    const std::string comment = "bfree cut of " + in.path + ", " + c.how;
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
         switch (cut_format(args.get("-o"))) {
             case CutFormat::Selection: out << format_selection(edges); break;
-            case CutFormat::Paths: out << format_paths(picks, comment); break;
+            case CutFormat::Paths: out << format_paths(c.picks, comment); break;
             case CutFormat::EdgeList: out << format_edge_list(edges, comment); break;
         }
     });
