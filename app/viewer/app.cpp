@@ -822,6 +822,47 @@ void App::pace(double seconds, double render_seconds) {
     }
 }
 
+// The headless script with its frame: wait for the first run first, settle and take the
+// --screenshot last. False when the script cannot be read.
+bool App::prepare_script() {
+    try {
+        if (!options_.script.empty()) script_ = read_script(options_.script);
+    } catch (const std::exception& e) {
+        std::cerr << "bfree-view: " << e.what() << "\n";
+        return false;
+    }
+    script_.insert(script_.begin(), ScriptCommand{0, {"wait"}});
+    script_.push_back({0, {"frames", std::to_string(std::max(options_.frames, 2))}});
+    if (!options_.screenshot.empty()) script_.push_back({0, {"screenshot", options_.screenshot}});
+    return true;
+}
+
+// One pass of the loop: events, results, the script's commands, the frame and its actions.
+// Returns the pass's seconds and, of those, the drawing's.
+std::pair<double, double> App::loop_pass() {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (options_.headless() || runner_.busy() || view_.drag_pane >= 0) glfwPollEvents();
+    else glfwWaitEventsTimeout(0.1);
+    hold_quick_taps();
+    poll_runner();
+    for (const std::string& path : dropped_) open_file(make_action(Action::Type::OpenMesh, -1, path));
+    dropped_.clear();
+    refresh_statistics();
+    Actions actions;
+    if (options_.headless()) script_step(actions);
+    if (timed_frames_ > 0 && spin_pane_ != kSpinNone)
+        for (int i = 0; i < view_.pane_count; ++i)
+            if (spin_pane_ == kSpinAll || spin_pane_ == i) view_.panes[i].camera3d.rotate(2.0f, 0.0f);
+    const auto drawn = std::chrono::steady_clock::now();
+    frame(actions);
+    take_screenshots();
+    if (timed_frames_ > 0) glFinish();
+    glfwSwapBuffers(window_);
+    const double render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawn).count();
+    for (const Action& a : actions) apply(a);
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), render_seconds};
+}
+
 int App::run() {
     if (!create_window()) return 2;
     init_imgui();
@@ -832,42 +873,11 @@ int App::run() {
         std::cerr << "bfree-view: " << e.what() << "\n";
         return 2;
     }
-    if (options_.headless()) {
-        try {
-            if (!options_.script.empty()) script_ = read_script(options_.script);
-        } catch (const std::exception& e) {
-            std::cerr << "bfree-view: " << e.what() << "\n";
-            return 1;
-        }
-        // Without a script: wait for the first run, settle, then the screenshot.
-        script_.insert(script_.begin(), ScriptCommand{0, {"wait"}});
-        script_.push_back({0, {"frames", std::to_string(std::max(options_.frames, 2))}});
-        if (!options_.screenshot.empty()) script_.push_back({0, {"screenshot", options_.screenshot}});
-    }
+    if (options_.headless() && !prepare_script()) return 1;
     load_initial();
     const auto start = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window_)) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (options_.headless() || runner_.busy() || view_.drag_pane >= 0) glfwPollEvents();
-        else glfwWaitEventsTimeout(0.1);
-        hold_quick_taps();
-        poll_runner();
-        for (const std::string& path : dropped_) open_file(make_action(Action::Type::OpenMesh, -1, path));
-        dropped_.clear();
-        refresh_statistics();
-        Actions actions;
-        if (options_.headless()) script_step(actions);
-        if (timed_frames_ > 0 && spin_pane_ != kSpinNone)
-            for (int i = 0; i < view_.pane_count; ++i)
-                if (spin_pane_ == kSpinAll || spin_pane_ == i) view_.panes[i].camera3d.rotate(2.0f, 0.0f);
-        const auto drawn = std::chrono::steady_clock::now();
-        frame(actions);
-        take_screenshots();
-        if (timed_frames_ > 0) glFinish();
-        glfwSwapBuffers(window_);
-        const double render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawn).count();
-        for (const Action& a : actions) apply(a);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const auto [seconds, render_seconds] = loop_pass();
         if (timed_frames_ > 0) {
             timed_ms_ += seconds * 1000.0;
             ++timed_count_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <imgui.h>
@@ -41,6 +42,8 @@ class App {
     void init_imgui();
     void load_initial();
     void load_sibling_cut();
+    bool prepare_script();
+    std::pair<double, double> loop_pass();
     void frame(Actions& actions);
     void hold_quick_taps();
     void handle_mouse(Actions& actions);
