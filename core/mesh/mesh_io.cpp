@@ -166,6 +166,33 @@ long obj_index(std::string_view s, long count, long line, const char* what) {
     return i > 0 ? i - 1 : count + i;
 }
 
+// An OBJ `f` record's corners (`v`, `v/vt`, `v//vn`, `v/vt/vn`, negative = relative) into poly
+// and poly_uv; whether every corner has a texture coordinate (else poly_uv is empty).
+bool parse_obj_face(const Tokens& tok, long num_vertices, long num_uvs, long ln, std::vector<long>& poly,
+                    std::vector<long>& poly_uv) {
+    poly.clear();
+    poly_uv.clear();
+    bool has_uv = true;
+    for (size_t k = 1; k < tok.items.size(); ++k) {
+        std::string_view t = tok.items[k];
+        size_t slash = t.find('/');
+        poly.push_back(obj_index(t.substr(0, slash), num_vertices, ln, "vertex"));
+        std::string_view rest = slash == std::string_view::npos ? "" : t.substr(slash + 1);
+        std::string_view vt = rest.substr(0, rest.find('/'));
+        if (vt.empty()) {
+            has_uv = false;
+        } else {
+            long u = obj_index(vt, num_uvs, ln, "texture coordinate");
+            if (u < 0 || u >= num_uvs)
+                fail("face references texture coordinate " + std::to_string(u + 1) + " but there are " +
+                         std::to_string(num_uvs), ln);
+            poly_uv.push_back(u);
+        }
+    }
+    if (!has_uv) poly_uv.clear();
+    return has_uv;
+}
+
 MeshFile parse_obj(std::string_view text) {
     MeshFile out;
     std::vector<std::array<double, 3>> verts;
@@ -193,26 +220,7 @@ MeshFile parse_obj(std::string_view text) {
             if (tok.items.size() < 3) fail("texture coordinate needs 2 values", ln);
             uvs.push_back({need_double(tok.items[1], ln, "u"), need_double(tok.items[2], ln, "v")});
         } else if (key == "f") {
-            poly.clear();
-            poly_uv.clear();
-            bool has_uv = true;
-            for (size_t k = 1; k < tok.items.size(); ++k) {
-                std::string_view t = tok.items[k];
-                size_t slash = t.find('/');
-                poly.push_back(obj_index(t.substr(0, slash), long(verts.size()), ln, "vertex"));
-                std::string_view rest = slash == std::string_view::npos ? "" : t.substr(slash + 1);
-                std::string_view vt = rest.substr(0, rest.find('/'));
-                if (vt.empty()) {
-                    has_uv = false;
-                } else {
-                    long u = obj_index(vt, long(uvs.size()), ln, "texture coordinate");
-                    if (u < 0 || u >= long(uvs.size()))
-                        fail("face references texture coordinate " + std::to_string(u + 1) +
-                                 " but there are " + std::to_string(uvs.size()), ln);
-                    poly_uv.push_back(u);
-                }
-            }
-            if (!has_uv) poly_uv.clear();
+            const bool has_uv = parse_obj_face(tok, long(verts.size()), long(uvs.size()), ln, poly, poly_uv);
             all_faces_have_uv = all_faces_have_uv && has_uv;
             faces.add(poly, poly_uv, long(verts.size()), ln);
         } else if (key == "l" || key == "p") {
