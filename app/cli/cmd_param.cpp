@@ -107,6 +107,44 @@ class TerminalProgress {
     double shown_ = 0.0;
 };
 
+// The failed stage's error, or where the pipeline stopped.
+[[noreturn]] void raise_failure(const Pipeline& pipeline, const Input& in, Stage final_stage) {
+    for (int k = 0; k < kNumStages; ++k)
+        if (pipeline.record(Stage(k)).state == StageState::Failed)
+            throw SolverError(in.path + ": stage " + stage_name(Stage(k)) + " failed: " + pipeline.record(Stage(k)).error);
+    throw SolverError(in.path + ": pipeline stopped before " + stage_name(final_stage));
+}
+
+// A stage that fell short (the repair left faults) still writes its map, but says so where a
+// user looks, not only in the report.
+void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
+    for (int k = 0; k < kNumStages; ++k)
+        if (pipeline.record(Stage(k)).state == StageState::Done)
+            for (const std::string& w : pipeline.record(Stage(k)).result.diagnostics.warnings)
+                std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
+}
+
+void write_report(const Args& args, const Input& in, const Pipeline& pipeline, const PipelineParams& params,
+                  Stage final_stage, std::chrono::steady_clock::time_point t0) {
+    nlohmann::json j;
+    j["mesh"] = to_json(in.report);
+    j["mesh"]["file"] = in.path;
+    j["mesh"]["polygons_triangulated"] = in.file.polygons_triangulated;
+    j["mesh"]["notes"] = in.file.notes;
+    if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
+    j["options"] = to_json(params);
+    j["options"]["final"] = stage_name(final_stage);
+    j["stages"] = nlohmann::json::array();
+    for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
+    j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};
+    j["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
+    write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << json_text(j, 2) << "\n"; });
+    std::cout << "wrote " << args.get("--report") << " (report)\n";
+}
+
 }  // namespace
 
 int cmd_param(int argc, char** argv) {
@@ -139,40 +177,12 @@ int cmd_param(int argc, char** argv) {
         ok = pipeline.run_to(final_stage);
     }
     std::cout << stage_table(pipeline);
-    if (!ok) {
-        for (int k = 0; k < kNumStages; ++k)
-            if (pipeline.record(Stage(k)).state == StageState::Failed)
-                throw SolverError(in.path + ": stage " + stage_name(Stage(k)) + " failed: " + pipeline.record(Stage(k)).error);
-        throw SolverError(in.path + ": pipeline stopped before " + stage_name(final_stage));
-    }
-    // A stage that fell short (the repair left faults) still writes its map, but says so where a
-    // user looks, not only in the report.
-    for (int k = 0; k < kNumStages; ++k)
-        if (pipeline.record(Stage(k)).state == StageState::Done)
-            for (const std::string& w : pipeline.record(Stage(k)).result.diagnostics.warnings)
-                std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
+    if (!ok) raise_failure(pipeline, in, final_stage);
+    warn_shortfalls(pipeline, in);
     // Everything is computed and every output was checked writable; now write, each atomically.
     for (const std::string& note : in.file.notes) std::cout << "note: " << in.path << ": " << note << "\n";
     write_exports(args, in, pipeline, final_stage);
-    if (args.has("--report")) {
-        nlohmann::json j;
-        j["mesh"] = to_json(in.report);
-        j["mesh"]["file"] = in.path;
-        j["mesh"]["polygons_triangulated"] = in.file.polygons_triangulated;
-        j["mesh"]["notes"] = in.file.notes;
-        if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
-        j["options"] = to_json(params);
-        j["options"]["final"] = stage_name(final_stage);
-        j["stages"] = nlohmann::json::array();
-        for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
-        j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};
-        j["seconds_total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
-        j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
-        write_file_atomic(args.get("--report"), [&](std::ostream& out) { out << json_text(j, 2) << "\n"; });
-        std::cout << "wrote " << args.get("--report") << " (report)\n";
-    }
+    if (args.has("--report")) write_report(args, in, pipeline, params, final_stage, t0);
     return kExitOk;
 }
 
