@@ -15,17 +15,23 @@ namespace {
 constexpr int kSettleFrames = 2;  // ImGui sizes auto-resized windows one frame late
 constexpr std::chrono::seconds kWaitLimit(40);  // waitpicks / waitdone give up after this
 
-// The whole word as an integer: "3x" is an error, not 3 (and never std::stoi's own words).
-int integer(const std::string& word) {
+// The whole word read by `read` (std::stoi, std::stof), or nothing: "3x" is not 3, and the
+// library's own words ("stoi") never reach the user.
+template <typename Read>
+auto whole_word(const std::string& word, Read read) -> std::optional<decltype(read(word, nullptr))> {
     size_t used = 0;
-    int v = 0;
     try {
-        v = std::stoi(word, &used);
+        const auto v = read(word, &used);
+        if (!word.empty() && used == word.size()) return v;
     } catch (const std::exception&) {
-        used = 0;
     }
-    if (used != word.size() || word.empty()) throw std::invalid_argument("not an integer: '" + word + "'");
-    return v;
+    return std::nullopt;
+}
+
+int integer(const std::string& word) {
+    const auto v = whole_word(word, [](const std::string& w, size_t* used) { return std::stoi(w, used); });
+    if (!v) throw std::invalid_argument("not an integer: '" + word + "'");
+    return *v;
 }
 
 // Argument i, or an error that says it is missing (std::vector::at had said "_M_range_check").
@@ -39,14 +45,9 @@ int number(const ScriptCommand& c, size_t i) { return integer(argument(c, i)); }
 // A finite number in [lo, hi] (a zoom of nan had blanked its pane).
 float real(const ScriptCommand& c, size_t i, float lo, float hi) {
     const std::string& word = argument(c, i);
-    size_t used = 0;
-    float v = 0;
-    try {
-        v = std::stof(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size() || !std::isfinite(v)) throw std::invalid_argument("not a finite number: '" + word + "'");
+    const auto read = whole_word(word, [](const std::string& w, size_t* used) { return std::stof(w, used); });
+    if (!read || !std::isfinite(*read)) throw std::invalid_argument("not a finite number: '" + word + "'");
+    const float v = *read;
     if (v < lo || v > hi) {
         std::ostringstream range;
         range << word << " is outside [" << lo << ", " << hi << "]";
