@@ -147,6 +147,9 @@ void App::log(const std::string& text) {
         view_.alerts_unseen = view_.alert.empty() ? 0 : view_.alerts_unseen + 1;
         view_.alert = message;
     }
+    // A batch run learns of a failed load, cut, export or run in its script, not only of a
+    // refused line (each an error the window shows; the script goes on, as a user would).
+    if (options_.headless() && message.rfind("error", 0) == 0 && exit_code_ == 0) exit_code_ = 1;
     if (view_.messages.size() > 200) view_.messages.erase(view_.messages.begin());
     std::cout << "[bfree-view] " << message << std::endl;
 }

@@ -11,6 +11,12 @@ src=$BFREE_SOURCE_DIR
 # The app has its own timeout, shorter than ctest's.
 view() { timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' "$BFREE_VIEW" --timeout 90 "$@"; }
 script() { printf '%s\n' "$@" > "$out.txt"; }
+# A run whose script provokes errors on purpose exits 1 (a batch run learns of them).
+view_with_errors() {
+    rc=0
+    view "$@" || rc=$?
+    test "$rc" -eq 1
+}
 check() { "$PNG_CHECK" "$@"; }
 # Real input through xdotool: the viewer runs $out.txt in the background; once it has printed
 # its `layout`, the shell commands $1 run ($wid the window, $px $py the middle of pane 1 below
@@ -169,7 +175,7 @@ bad_input)
         "$(head -c 30000 /dev/zero | base64 -w0)" > "$out-long.gltf"
     script "wait" "open $out-broken.off" "loadcut $out-bad.cut" "loadcut /nonexistent.cut" "open $out-pipe.off" \
            "open $out-long.gltf" "print" "screenshot $out.png"
-    view --script "$out.txt" > "$out.log"
+    view_with_errors --script "$out.txt" > "$out.log"
     test "$(grep -c 'error:' "$out.log")" -ge 5
     grep -q "pipe.off: not a regular file" "$out.log"
     test "$(grep "long.gltf" "$out.log" | wc -c)" -lt 2000
@@ -193,7 +199,7 @@ outdated_cut)
     # pane headers), and are not exported; the 3D camera the user turned stays as it was.
     script "frames 2" "orbit 1 90 0" "screenshot $out-turned.png" "autocut auto" "wait" \
            "screenshot $out-cut.png" "clear" "export $out.glb fixed-qh" "print" "screenshot $out.png" "undo" "print"
-    view "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
+    view_with_errors "$src/tests/data/femur.off" --script "$out.txt" > "$out.log"
     grep -q "error: not exported: the cut changed since the maps on screen were computed" "$out.log"
     grep -q "results: outdated (the cut changed)" "$out.log"
     # Undo brings back the cut the results were computed on: current again, without a re-run.
@@ -205,7 +211,7 @@ outdated_cut)
     if check color "$out-cut.png" 330 0 950 300 255 191 77 30 100; then exit 1; fi
     # Options changed with "re-run after edits" off: outdated too, and not exported.
     script "wait" "rerun off" "set holes fill" "frames 3" "export $out-options.glb" "screenshot-now $out-options.png"
-    view --script "$out.txt" > "$out-options.log"
+    view_with_errors --script "$out.txt" > "$out-options.log"
     grep -q "error: not exported: the options changed since" "$out-options.log"
     test ! -e "$out-options.glb"
     check color "$out-options.png" 330 0 950 300 255 191 77 30 300
@@ -219,7 +225,7 @@ drop_files)
     # A PNG is neither (it had been read as a cut file, its bytes quoted in the error).
     script "drop $src/tests/data/pig.off" "wait" "print" "drop $src/assets/screenshot.png" "drop $src/assets/bunny.off" "wait" \
            "drop $src/assets/bunny.cut" "wait" "print" "screenshot $out.png"
-    view --script "$out.txt" > "$out.log"
+    view_with_errors --script "$out.txt" > "$out.log"
     grep -q "state: mesh .*pig.off picks 0 polylines 0 cut_edges 0 disk 1" "$out.log"
     grep -q "screenshot.png: neither a mesh nor a cut file by its name (meshes: .obj .off .ply .stl .glb .gltf" "$out.log"
     grep -q "state: mesh .*bunny.off .* cut_edges 337 disk 1" "$out.log"
@@ -236,7 +242,7 @@ open_replaces_drawing)
     # A cut drawn and not saved is not thrown away without a question (a drop asks as the Open
     # dialog does; a script's `open` replaces as told).
     script "pick 100 200" "drop $src/tests/data/femur.off" "frames 3" "print" "open $src/tests/data/femur.off" "frames 3" "print"
-    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-unsaved.log"
+    view_with_errors "$src/tests/data/hand.off" --script "$out.txt" > "$out-unsaved.log"
     grep -q "confirm: The cut drawn on hand.off is not saved (Save keeps it). Discard it and open femur.off?" "$out-unsaved.log"
     test "$(grep -c "^state: mesh .*hand.off picks 2" "$out-unsaved.log")" -eq 1
     test "$(grep -c "^confirm:" "$out-unsaved.log")" -eq 1
@@ -246,7 +252,7 @@ export)
     # The texture has the panes' checker cells (`cells 8`: 8 squares along a side).
     script "export $out.glb fixed-qh qc" "cells 8" "export $out-obj.obj free-qh" "export /nonexistent/dir/x.glb" "help on" \
            "screenshot $out.png"
-    view --script "$out.txt" > "$out.log"
+    view_with_errors --script "$out.txt" > "$out.log"
     grep -q "exported fixed-qh: export.glb" "$out.log"
     grep -q "exported free-qh: export-obj.obj, export-obj.mtl" "$out.log"
     grep -q "error: export: .*nonexistent" "$out.log"
@@ -279,7 +285,7 @@ write_guards)
     cp "$out-mesh.obj" "$out-mesh.orig"
     script "wait" "savecut $out-mesh.obj" "export $out-mesh.obj" "set repair on" "wait" "export $out.glb" "print" \
            "set repair off" "set fixed-qh off" "wait" "print"
-    view "$out-mesh.obj" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
+    view_with_errors "$out-mesh.obj" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
     cmp "$out-mesh.obj" "$out-mesh.orig"
     test "$(grep -c "is the open mesh; choose another name" "$out.log")" -eq 2
     grep -q "exported repaired: write_guards.glb" "$out.log"
@@ -292,7 +298,7 @@ stage_currency)
     # an option change on a mesh that needs a cut waits for it without an error; Run with the
     # cut cleared says why it does not run; Reset and Cancel say what they did.
     script "wait" "rerun off" "set repair on" "export $out.glb" "print" "clear" "run" "frames 3" "print" "undo" "reset" "print"
-    view "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
+    view_with_errors "$src/tests/data/hand.off" --cut "$src/tests/data/hand.cut" --script "$out.txt" > "$out.log"
     grep -q "stage fixed-qh done flipped 1$" "$out.log"
     grep -q "stage refined skipped flipped 0$" "$out.log"  # still switched off: nothing to catch up on
     grep -q "stage repaired skipped flipped 0 outdated" "$out.log"
@@ -318,7 +324,7 @@ stage_currency)
     grep -q "cut from hand.cut beside the mesh" "$out-sibling.log"
     grep -q "state: mesh .*hand.off .* disk 1" "$out-sibling.log"
     cp "$src/tests/data/pig.off" "$out-pig.off" && printf '1 2\n3 999999\n' > "$out-pig.cut"
-    view "$out-pig.off" --script "$out.txt" > "$out-badsibling.log"
+    view_with_errors "$out-pig.off" --script "$out.txt" > "$out-badsibling.log"
     grep -q "error: .*stage_currency-pig.cut.* (the cut file beside the mesh; the mesh is loaded without it)" "$out-badsibling.log"
     grep -q "state: mesh .*stage_currency-pig.off picks 0 polylines 0 cut_edges 0 disk 1" "$out-badsibling.log" ;;
 hover_check)
