@@ -144,6 +144,9 @@ TEST(GltfImport, NodeTransformsStripsAndGlb) {
     const GltfMesh b = read_gltf(write_text(temp_dir() + "/strip.glb", glb));
     EXPECT_EQ(b.V, g.V);
     EXPECT_EQ(b.F, g.F);
+    // glTF 1.0's binary (header version 1) lays its chunks out otherwise: not read as 2.0.
+    expect_refused(write_text(temp_dir() + "/v1.glb", glb.substr(0, 4) + u32(1) + glb.substr(8)),
+                   "GLB header version 1; bfree reads GLB version 2");
 }
 
 TEST(GltfImport, PointsAndLinesOnlyOrNoTrianglesAreRefused) {

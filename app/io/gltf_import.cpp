@@ -286,6 +286,17 @@ struct Collector {
     }
 };
 
+// tinygltf reads a GLB of any header version; version 1 (glTF 1.0's KHR_binary_glTF) lays its
+// chunks out otherwise, and a later one may.
+void check_glb_version(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char header[8] = {};
+    if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return;
+    const uint32_t version = header[4] | header[5] << 8 | header[6] << 16 | uint32_t(header[7]) << 24;
+    if (version != 2)
+        throw IoError(path + ": GLB header version " + std::to_string(version) + "; bfree reads GLB version 2 (glTF 2.0)");
+}
+
 tinygltf::Model load_model(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
@@ -301,6 +312,7 @@ tinygltf::Model load_model(const std::string& path) {
         const std::string kind = lower_extension(path) == ".glb" ? "not a valid GLB file" : "not a valid glTF file";
         throw IoError(path + ": " + kind + (err.empty() ? "" : ": " + one_line(err)));
     }
+    if (lower_extension(path) == ".glb") check_glb_version(path);
     return model;
 }
 
