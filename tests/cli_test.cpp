@@ -333,6 +333,25 @@ TEST(Cli, FailedWriteToStandardOutputIsAnError) {
         EXPECT_EQ(WEXITSTATUS(status), 2) << command;
         EXPECT_NE(read_text(d + "/err").find("bfree: error: cannot write to standard output"), std::string::npos) << command;
     }
+    // Nor does such a run replace the files it was to write (it had, then exited 2).
+    write_text(d + "/keep.obj", "KEEP");
+    write_text(d + "/keep.cut", "KEEP");
+    for (const std::string& command : {"param " + data_path("nefertiti.off") + " -o " + d + "/keep.obj --report " + d + "/r.json",
+                                       "cut " + data_path("anchor.off") + " --auto -o " + d + "/keep.cut"}) {
+        const int status = std::system((std::string(BFREE_CLI) + " " + command + " >/dev/full 2>/dev/null").c_str());
+        EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+    }
+    EXPECT_EQ(read_text(d + "/keep.obj"), "KEEP");
+    EXPECT_EQ(read_text(d + "/keep.cut"), "KEEP");
+    EXPECT_FALSE(fs::exists(d + "/r.json") || fs::exists(d + "/keep.mtl"));
+    // A closed pipe is the same write error, not a death by SIGPIPE (exit 141, no message).
+    // (It starts once `true` has gone, so that nothing reads.)
+    const std::string piped = "bash -c '(sleep 0.5; exec " + std::string(BFREE_CLI) + " info " + data_path("nefertiti.off") +
+                              " --json 2>" + d + "/err) | true; exit ${PIPESTATUS[0]}'";
+    const int status = std::system(piped.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    EXPECT_NE(read_text(d + "/err").find("the pipe closed"), std::string::npos);
 }
 
 // A name near the 255-byte limit is written (its temporary had been name + ".tmp-PID", over

@@ -126,6 +126,7 @@ int cmd_cut(int argc, char** argv) {
               << edges.rows() << " cut edges)\n";
     require_usable_cut(args, in, c, edges, check);
     const std::string comment = "bfree cut of " + in.path + ", " + c.how;
+    require_stdout();
     write_file_atomic(args.get("-o"), [&](std::ostream& out) {
         switch (cut_format(args.get("-o"))) {
             case CutFormat::Selection: out << format_selection(edges); break;

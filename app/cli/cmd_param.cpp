@@ -181,6 +181,7 @@ int cmd_param(int argc, char** argv) {
     warn_shortfalls(pipeline, in);
     // Everything is computed and every output was checked writable; now write, each atomically.
     for (const std::string& note : in.file.notes) std::cout << "note: " << in.path << ": " << note << "\n";
+    require_stdout();
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) write_report(args, in, pipeline, params, final_stage, t0);
     return kExitOk;

@@ -12,4 +12,8 @@ int cmd_cut(int argc, char** argv);
 
 constexpr int kExitOk = 0, kExitUsage = 1, kExitInput = 2, kExitFailure = 3;
 
+// Throws IoError when what was printed so far did not reach standard output (a full disk, a
+// closed pipe): asked before files are written, so that a failed run replaces none of them.
+void require_stdout();
+
 }  // namespace bfree::cli

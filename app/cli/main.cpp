@@ -1,4 +1,5 @@
 // bfree: command-line front end of the core pipeline.
+#include <csignal>
 #include <cstring>
 #include <iostream>
 
@@ -43,9 +44,20 @@ exit codes: 0 ok, 1 usage, 2 bad input or I/O, 3 topology or solver failure
 
 }  // namespace
 
+namespace bfree::cli {
+
+void require_stdout() {
+    if (!std::cout.flush()) throw IoError("cannot write to standard output (disk full, or the pipe closed?)");
+}
+
+}  // namespace bfree::cli
+
 int main(int argc, char** argv) {
     using namespace bfree;
     using namespace bfree::cli;
+    // A closed pipe (`bfree info --json | head -1`) is a write error, reported as any other
+    // (exit 2), not a silent death by SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
     if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
         (argc < 2 ? std::cerr : std::cout) << kUsage;
         return argc < 2 ? kExitUsage : kExitOk;
@@ -64,7 +76,7 @@ int main(int argc, char** argv) {
                                                 : throw UsageError("unknown command '" + command + "'");
         // A table or JSON that did not reach its file (a full disk) is a failed run:
         // `info --json > /dev/full` had exited 0.
-        if (!std::cout.flush()) throw IoError("cannot write to standard output (disk full?)");
+        require_stdout();
         return code;
     } catch (const UsageError& e) {
         std::cerr << "bfree: " << e.what() << "\n" << kUsage;
