@@ -13,6 +13,7 @@ add_library(bfree_io STATIC
   io/export_input.cpp
   io/face_csv.cpp
   io/file_set.cpp
+  io/folder_listing.cpp
   io/gltf_export.cpp
   io/gltf_import.cpp
   io/heatmap.cpp

@@ -475,8 +475,10 @@ void App::export_map(const Action& action, Stage stage) {
 }
 
 void App::poll_runner() {
+    ++frames_since_results_;
     std::optional<PipelineOutcome> out = runner_.poll();
     if (!out || !doc_ || out->tag != doc_->generation) return;
+    frames_since_results_ = 0;
     const std::string message = adopt_outcome(*doc_, std::move(*out));
     restore_panes_after_file_map();
     // A run that went through answers an earlier message ("not exported: run first"); a stage's

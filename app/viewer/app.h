@@ -130,6 +130,7 @@ class App {
     double timed_ms_ = 0;
     int timed_count_ = 0;
     int wait_frames_ = 0;       // frames spent in the current waiting command
+    int frames_since_results_ = 1 << 20;  // since a run's outcome was adopted (poll_runner)
     std::chrono::steady_clock::time_point wait_start_;
     int exit_code_ = 0;
 };

@@ -96,6 +96,9 @@ void App::print_state() const {
               << (doc_->check.is_disk ? 1 : 0) << " check '" << doc_->check.message << "'\n";
     if (!view_.hovered_fault.empty()) std::cout << "hover: " << view_.hovered_fault << "\n";
     if (view_.confirm) std::cout << "confirm: " << view_.confirm_question << "\n";
+    if (view_.show_open)
+        std::cout << "open: '" << view_.open_path << "' lists " << view_.open_listing.folder << ": "
+                  << view_.open_listing.entries.size() << " entries, " << view_.open_listing.others << " other files\n";
     if (view_.preview_checked && !view_.preview_path.empty())
         std::cout << "preview: disk " << (view_.preview_is_disk ? 1 : 0) << " '" << view_.preview_message << "'\n";
     std::cout << "params: " << json_text(to_json(doc_->params)) << "\n";  // as the CLI's report has them
@@ -175,7 +178,9 @@ std::optional<bool> App::output_command(const ScriptCommand& c) {
         spin_pane_ = argument(c, 1) == "all" ? kSpinAll : pane_index(c, view_.pane_count);
         timed_frames_ = number(c, 2);
     } else if (w == "screenshot") {
-        if (runner_.busy()) return false;
+        // New numbers are drawn in the columns sized for the old ones for a frame (ImGui sizes
+        // tables one frame late): a screenshot then had "104" for 10474 flipped faces.
+        if (runner_.busy() || frames_since_results_ <= kSettleFrames) return false;
         if (c.words.size() < 2) throw std::invalid_argument("screenshot FILE [PANE]");
         const int pane = c.words.size() > 2 ? pane_index({c.line, {w, c.words[2]}}, view_.pane_count) : -1;
         screenshots_.push_back({c.words[1], pane});
@@ -204,14 +209,19 @@ void App::print_layout() const {
     std::cout << std::flush;
 }
 
-// wait, waitpicks N, waitrunning STAGE, waitdone STAGE: true once their condition holds (the
-// last three also after kWaitLimit).
+// wait, waitpicks N, waitmesh NAME, waitrunning STAGE, waitdone STAGE: true once their condition holds (the
+// last four also after kWaitLimit).
 std::optional<bool> App::wait_command(const ScriptCommand& c) {
     const std::string& w = c.words[0];
     const bool idle = !runner_.busy();
     if (w == "wait") return idle;
     const bool waited_enough = wait_frames_ > 0 && std::chrono::steady_clock::now() - wait_start_ > kWaitLimit;
     if (w == "waitpicks") return (doc_ && int(doc_->cut.picks().size()) >= number(c, 1)) || waited_enough;
+    if (w == "waitmesh") {  // until the open mesh's path ends with NAME (one opened by real input)
+        const std::string& name = argument(c, 1);
+        const std::string path = doc_ ? doc_->path : "";
+        return (path.size() >= name.size() && path.compare(path.size() - name.size(), name.size(), name) == 0) || waited_enough;
+    }
     if (w != "waitrunning" && w != "waitdone") return std::nullopt;
     const auto s = stage_from_name(argument(c, 1));
     if (!s) throw std::invalid_argument("unknown stage");

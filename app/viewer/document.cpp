@@ -23,9 +23,11 @@ namespace {
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 std::string job_name(const Document& doc) {
-    const int lines = int(doc.cut.polylines().size());
-    if (lines == 0) return file_name(doc.path);
-    return file_name(doc.path) + " cut by " + std::to_string(lines) + (lines == 1 ? " polyline" : " polylines");
+    // Edges, not polylines: a loaded or automatic cut's polylines are its chains between branch
+    // points, a count no one drew.
+    const Eigen::Index edges = doc.cut.edges().rows();
+    if (edges == 0) return file_name(doc.path);
+    return file_name(doc.path) + " cut along " + std::to_string(edges) + (edges == 1 ? " edge" : " edges");
 }
 
 // The edges of `mesh` whose two faces give an endpoint different texture coordinates (FUV, #F by

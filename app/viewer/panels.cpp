@@ -3,6 +3,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "app/io/folder_listing.h"
 #include "app/viewer/widgets.h"
 
 namespace bfree::viewer {
@@ -59,24 +63,85 @@ void draw_help(ViewState& view) {
     ImGui::End();
 }
 
+namespace {
+
+// The folder the typed path is in: its subfolders (a click goes in) and the meshes and cut
+// files there (a click picks one, a double click opens it).
+void folder_browser(ViewState& view, Actions& actions) {
+    const std::string folder = browsed_folder(view.open_path);
+    if (ImGui::IsWindowAppearing() || view.open_listing.folder != folder) view.open_listing = list_folder(folder);
+    const FolderListing& l = view.open_listing;
+    ImGui::TextDisabled("in %s", l.folder.c_str());
+    const float height = std::min(260.0f, ImGui::GetIO().DisplaySize.y * 0.35f);
+    ImGui::BeginChild("##folder", ImVec2(0, height), true);
+    const std::string base = l.folder == "/" ? "/" : l.folder + "/";
+    std::string go;  // a folder clicked: listed next frame
+    if (l.folder != "/" && ImGui::Selectable("../")) go = std::filesystem::path(l.folder).parent_path().string() + "/";
+    for (const FolderEntry& e : l.entries) {
+        const std::string path = base + e.name;
+        if (e.folder) {
+            if (ImGui::Selectable((e.name + "/").c_str())) go = path + "/";
+            continue;
+        }
+        if (ImGui::Selectable(e.name.c_str(), view.open_path == path, ImGuiSelectableFlags_AllowDoubleClick)) {
+            view.open_path = path;
+            view.open_cursor_end = 2;  // Return opens it
+            if (ImGui::IsMouseDoubleClicked(0)) {
+                actions.push_back(make_action(Action::Type::OpenMesh, -1, path));
+                view.show_open = false;
+            }
+        }
+    }
+    if (!l.error.empty()) ImGui::TextColored(kErrorColor, "%s", l.error.c_str());
+    else if (l.entries.empty()) ImGui::TextDisabled("no folders, meshes or cut files here");
+    if (l.truncated) ImGui::TextDisabled("(the first %zu entries only)", l.entries.size());
+    if (l.others > 0) ImGui::TextDisabled("%d other files not shown", l.others);
+    ImGui::EndChild();
+    if (!go.empty()) {
+        view.open_path = go;
+        view.open_cursor_end = 2;
+    }
+}
+
+// Puts the cursor at the end of the text: after a folder was entered, typing goes on after it
+// (selected all, the first key had replaced the folder's path).
+int cursor_to_end(ImGuiInputTextCallbackData* data) {
+    data->CursorPos = data->SelectionStart = data->SelectionEnd = data->BufTextLen;
+    return 0;
+}
+
+}  // namespace
+
 void draw_open_dialog(ViewState& view, Actions& actions) {
     if (!view.show_open) return;
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
     ImGui::Begin("Open", &view.show_open, ImGuiWindowFlags_NoSavedSettings);
     ImGui::PushTextWrapPos(0.0f);  // the window's width: at 520 pixels the line ran past it
     ImGui::TextDisabled("mesh (.obj .off .ply .stl .glb .gltf) or cut file (.cut .paths .selection.txt); Esc closes");
     ImGui::PopTextWrapPos();
     ImGui::SetNextItemWidth(-70);
     // Typing goes to the path at once (Ctrl+O then a path): else the keys act as shortcuts.
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter =
-        ImGui::InputText("##path", &view.open_path, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    // Focused on the first frame, the field is active (and its cursor can move) on the second.
+    const bool to_end = view.open_cursor_end > 0;
+    if (ImGui::IsWindowAppearing() || view.open_cursor_end == 2) ImGui::SetKeyboardFocusHere();
+    if (to_end) --view.open_cursor_end;
+    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue |
+                                      (to_end ? ImGuiInputTextFlags_CallbackAlways : ImGuiInputTextFlags_AutoSelectAll);
+    const bool enter = ImGui::InputText("##path", &view.open_path, flags, to_end ? cursor_to_end : nullptr);
     ImGui::SameLine();
+    std::error_code ec;
+    const bool is_folder = std::filesystem::is_directory(view.open_path, ec);
     if ((ImGui::Button("Open") || enter) && !view.open_path.empty()) {
-        actions.push_back(make_action(Action::Type::OpenMesh, -1, view.open_path));
-        view.show_open = false;
+        if (is_folder) {  // Return on a folder goes into it, as in a file manager
+            if (view.open_path.back() != '/') view.open_path += '/';
+            view.open_cursor_end = 2;
+        } else {
+            actions.push_back(make_action(Action::Type::OpenMesh, -1, view.open_path));
+            view.show_open = false;
+        }
     }
+    folder_browser(view, actions);
     if (!view.recent.empty()) ImGui::TextUnformatted("recent");
     for (const std::string& r : view.recent)
         if (ImGui::Selectable(r.c_str())) view.open_path = r;

@@ -3,7 +3,8 @@
 //   pick V...            pick vertices (cut tool); each extends the open polyline
 //   preview V            show the live path from the last pick to V (as when hovering V)
 //   newpath | undo | redo | clear | autocut auto|K | cuttool on|off | rerun on|off (after edits)
-//   waitpicks N | waitdone STAGE   (wait until the cut has N picks / STAGE is done)
+//   waitpicks N | waitdone STAGE | waitmesh NAME   (wait until the cut has N picks / STAGE is
+//                                  done / the open mesh's path ends with NAME)
 //   layout                         print the panes' and named widgets' rectangles (for xdotool)
 //   run | step | reset | wait | cancel (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle

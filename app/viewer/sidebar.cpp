@@ -323,8 +323,8 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Button("Save")) actions.push_back(make_action(Action::Type::SaveCut, -1, view.cut_path));
     ImGui::SameLine();
     if (ImGui::Button("Load")) actions.push_back(make_action(Action::Type::LoadCut, -1, view.cut_path));
-    ImGui::TextDisabled("%d polylines, %d picks%s", int(d.cut.polylines().size()), int(d.cut.picks().size()),
-                        d.cut.drawing() ? ", drawing" : "");
+    ImGui::TextDisabled("%d cut edges in %d paths, %d picks%s", int(d.cut.edges().rows()), int(d.cut.polylines().size()),
+                        int(d.cut.picks().size()), d.cut.drawing() ? ", drawing" : "");
     cut_status(d);
     if (!view.preview_path.empty() && view.preview_checked) {
         ImGui::PushStyleColor(ImGuiCol_Text, view.preview_is_disk ? kOkColor : kErrorColor);

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/io/folder_listing.h"
 #include "app/render/camera.h"
 #include "app/viewer/actions.h"
 #include "core/pipeline/pipeline.h"
@@ -74,6 +75,8 @@ struct ViewState {
     bool show_help = false;
     bool show_open = false;
     std::string open_path;
+    FolderListing open_listing;  // of browsed_folder(open_path), listed again when that changes
+    int open_cursor_end = 0;       // frames left in which the path field takes the keys, cursor at its end
     std::vector<std::string> recent;
     std::string cut_path = "cut.txt";
     std::string screenshot_path = "bfree-view.png";

@@ -419,6 +419,20 @@ xdotool type --delay 30 '$src/tests/data/pig.offxy'; xdotool key --delay 1 BackS
 xdotool key --delay 1 Return"
     grep -q "opened .*pig.off" "$out.log"
     tail -12 "$out.log" | grep -q "color checker" ;;
+xdotool_open_browse)
+    # The Open dialog lists the typed path's folder; Return on a folder goes into it (it had
+    # tried to open the folder as a mesh), and a name typed after it opens from there.
+    script "wait" "panes 1" "layout" "waitmesh /pig.off" "print"
+    drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3
+xdotool key --delay 1 ctrl+o; sleep 1
+xdotool type --delay 30 '$src/tests/data'; xdotool key --delay 1 Return; sleep 0.5
+xdotool type --delay 30 'pig.off'; xdotool key --delay 1 Return"
+    grep -q "opened $src/tests/data/pig.off" "$out.log"
+    if grep -q "error" "$out.log"; then exit 1; fi
+    printf '%s\n' "openui $src/tests/data/" "frames 3" "print" > "$out-list.txt"
+    view --script "$out-list.txt" > "$out-list.log"
+    n=$(ls "$src/tests/data" | grep -c -E '\.(off|cut|txt)$')
+    grep -q "open: '$src/tests/data/' lists $src/tests/data: $n entries, 1 other files" "$out-list.log" ;;
 *)
     echo "unknown case $case_name"; exit 2 ;;
 esac

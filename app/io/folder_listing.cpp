@@ -1,0 +1,69 @@
+#include "app/io/folder_listing.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "app/io/mesh_loader.h"
+#include "core/cut/cut_io.h"
+
+namespace bfree {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowered(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+bool before(const FolderEntry& a, const FolderEntry& b) {
+    if (a.folder != b.folder) return a.folder;
+    const std::string la = lowered(a.name), lb = lowered(b.name);
+    return la != lb ? la < lb : a.name < b.name;
+}
+
+}  // namespace
+
+std::string browsed_folder(const std::string& typed) {
+    std::error_code ec;
+    fs::path p = typed.empty() ? fs::current_path(ec) : fs::path(typed);
+    if (!fs::is_directory(p, ec)) p = p.parent_path();
+    if (p.empty()) p = fs::current_path(ec);
+    p = fs::absolute(p, ec).lexically_normal();
+    std::string s = p.string();
+    while (s.size() > 1 && s.back() == '/') s.pop_back();
+    return s;
+}
+
+FolderListing list_folder(const std::string& folder, size_t max_entries) {
+    FolderListing l;
+    l.folder = folder;
+    std::error_code ec;
+    fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
+    if (ec) {
+        l.error = folder + ": " + ec.message();
+        return l;
+    }
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+        if (ec) {
+            l.error = folder + ": " + ec.message();
+            break;
+        }
+        const std::string name = it->path().filename().string();
+        std::error_code type_ec;
+        const bool is_folder = it->is_directory(type_ec);  // follows links, as opening would
+        const bool shown = name[0] != '.' && (is_folder || is_loadable_mesh(name) || is_cut_file_name(name));
+        if (!shown) {
+            ++l.others;
+        } else if (l.entries.size() < max_entries) {
+            l.entries.push_back({name, is_folder});
+        } else {
+            l.truncated = true;
+        }
+    }
+    std::sort(l.entries.begin(), l.entries.end(), before);
+    return l;
+}
+
+}  // namespace bfree
