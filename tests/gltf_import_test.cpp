@@ -280,3 +280,31 @@ TEST(GltfImport, UnknownExtensionsListGltf) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("(expected .obj, .off, .ply, .stl, .gltf or .glb)"), std::string::npos) << r.err;
 }
+
+// Nodes: a chain of 100 (translations adding up) loads; a node reached twice, through a loop
+// or a second parent, is refused as that (a depth limit of 64 had called a chain of 66 a loop).
+// JSON nested 20,000 levels deep had overflowed tinygltf's recursive parser (SIGSEGV).
+TEST(GltfImport, NodeTreesAndDeepJson) {
+    std::string bin;
+    json doc = make_doc({square()}, bin);
+    doc["nodes"] = json::array();
+    for (int k = 0; k < 100; ++k) {
+        json node = {{"translation", {0.0, 0.0, 1.0}}};
+        if (k < 99) node["children"] = {k + 1};
+        else node["mesh"] = 0;
+        doc["nodes"].push_back(node);
+    }
+    const GltfMesh g = read_gltf(write_gltf("chain100", doc, bin));
+    EXPECT_DOUBLE_EQ(g.V(0, 2), 100.0);
+    json loop = doc;
+    loop["nodes"][99]["children"] = {50};
+    expect_refused(write_gltf("loop", loop, bin), "node 50 is reached twice (the hierarchy loops, or a node has two parents)");
+    json two_parents = doc;
+    two_parents["scenes"][0]["nodes"] = {0, 99};
+    expect_refused(write_gltf("twoparents", two_parents, bin), "node 99 is reached twice");
+    std::string deep = make_doc({square()}, bin = "").dump();
+    deep.insert(deep.size() - 1, ",\"extras\":" + std::string(20000, '[') + std::string(20000, ']'));
+    const std::string dir = temp_dir();
+    write_text(dir + "/deep.bin", bin);
+    expect_refused(write_text(dir + "/deep.gltf", deep), "JSON nested over 256 levels deep");
+}

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -196,6 +197,8 @@ struct Collector {
     std::vector<Eigen::RowVector2d> UV;
     std::vector<std::array<int, 3>> F;
     int primitives = 0, ignored = 0, without_uv = 0;
+    std::vector<char> visited = {};  // per node, by visit()
+    static constexpr int kMaxNodeDepth = 10000;
 
     void add_primitive(const tinygltf::Primitive& prim, const Matrix4& M) {
         if (prim.extensions.count("KHR_draco_mesh_compression"))
@@ -270,9 +273,18 @@ struct Collector {
         for (Eigen::Index i = 0; i < T.rows(); ++i) UV.emplace_back(T(i, 0), 1.0 - T(i, 1));
     }
 
+    // glTF's nodes form trees: a node reached twice loops or has two parents. (A depth limit had
+    // stood for both, and refused a plain chain of 66 nodes as a loop.)
     void visit(int node_index, const Matrix4& parent, int depth) {
-        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > 64)
-            throw IoError(path + ": node " + std::to_string(node_index) + " does not exist (or the hierarchy loops)");
+        if (node_index < 0 || node_index >= int(model.nodes.size()))
+            throw IoError(path + ": node " + std::to_string(node_index) + " does not exist (" +
+                          std::to_string(model.nodes.size()) + " nodes)");
+        visited.resize(model.nodes.size(), 0);
+        if (visited[node_index]++)
+            throw IoError(path + ": node " + std::to_string(node_index) +
+                          " is reached twice (the hierarchy loops, or a node has two parents); glTF requires trees");
+        if (depth > kMaxNodeDepth)  // each level is a stack frame
+            throw IoError(path + ": nodes nested over " + std::to_string(kMaxNodeDepth) + " levels deep");
         const tinygltf::Node& node = model.nodes[node_index];
         const Matrix4 M = parent * local_matrix(node, node_index, path);
         if (node.mesh >= 0) add_mesh(node.mesh, M);
@@ -297,10 +309,48 @@ void check_glb_version(const std::string& path) {
         throw IoError(path + ": GLB header version " + std::to_string(version) + "; bfree reads GLB version 2 (glTF 2.0)");
 }
 
+// The JSON of a .gltf, or a .glb's JSON chunk (empty when its header is not GLB's).
+std::string json_text_of(const std::string& path, bool glb) {
+    std::ifstream in(path, std::ios::binary);
+    if (!glb) return std::string(std::istreambuf_iterator<char>(in), {});
+    unsigned char header[20] = {};
+    if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return "";
+    const uint32_t length = header[12] | header[13] << 8 | header[14] << 16 | uint32_t(header[15]) << 24;
+    std::string json(std::min<uint64_t>(length, uint64_t(1) << 30), '\0');
+    in.read(json.data(), std::streamsize(json.size()));
+    json.resize(size_t(in.gcount()));
+    return json;
+}
+
+// tinygltf's JSON parser recurses once per level of [ and {: 20,000 levels (a 40 KB file)
+// overflowed the stack. No glTF needs more than a few dozen.
+void check_json_nesting(const std::string& path, bool glb) {
+    constexpr int kMaxDepth = 256;
+    const std::string json = json_text_of(path, glb);
+    int depth = 0;
+    bool in_string = false;
+    for (size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxDepth)
+                throw IoError(path + ": JSON nested over " + std::to_string(kMaxDepth) + " levels deep (byte " +
+                              std::to_string(i) + "); not a glTF bfree reads");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
 tinygltf::Model load_model(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
     if (!std::ifstream(path)) throw IoError(path + ": cannot open file (missing or unreadable)");
+    check_json_nesting(path, lower_extension(path) == ".glb");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skip_image, nullptr);
     tinygltf::Model model;
