@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -123,6 +125,29 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     const MeshFile z = read_mesh_from_string("z.stl", signed_zero);
     EXPECT_EQ(z.mesh.num_vertices(), 4);
     EXPECT_EQ(std::signbit(z.mesh.V(0, 0)), false);
+    // Keywords in capitals (as some exporters write them) read the same; a line that is no
+    // keyword is refused (a capital solid before a lower-case one had lost its faces silently).
+    std::string upper = ascii;
+    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+    EXPECT_EQ(read_mesh_from_string("u.stl", upper).mesh.num_faces(), 2);
+    EXPECT_EQ(read_mesh_from_string("two.stl", upper + ascii).mesh.num_faces(), 4);
+    std::string typo = ascii;
+    typo.replace(typo.find("vertex 1 0 0"), 6, "vertx ");
+    EXPECT_NE(error_of("typo.stl", typo).find("'vertx' is no ASCII STL keyword (line 5)"), std::string::npos) << error_of("typo.stl", typo);
+}
+
+// A UTF-8 byte order mark before the first line is skipped: in an OBJ it had hidden the first
+// vertex, and every face pointed one vertex on.
+TEST(MeshIo, ByteOrderMarkIsSkipped) {
+    const std::string bom = "\xEF\xBB\xBF";
+    const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\nf 1 2 3\n";
+    const MeshFile o = read_mesh_from_string("b.obj", bom + obj);
+    EXPECT_EQ(o.mesh.V, read_mesh_from_string("p.obj", obj).mesh.V);
+    const std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\nendsolid t\n";
+    EXPECT_EQ(read_mesh_from_string("b.stl", bom + stl).mesh.num_faces(), 1);
+    const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    EXPECT_EQ(read_mesh_from_string("b.ply", bom + ply).mesh.num_faces(), 1);
 }
 
 // A device never ends: refused by what it is (a link named .off to /dev/zero had read as

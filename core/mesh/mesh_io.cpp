@@ -85,6 +85,10 @@ struct LineReader {
     }
 };
 
+std::string_view without_bom(std::string_view text) {
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 std::string_view strip_comment(std::string_view line) {
     auto hash = line.find('#');
     return hash == std::string_view::npos ? line : line.substr(0, hash);
@@ -513,6 +517,14 @@ MeshFile parse_stl_binary(std::string_view text) {
     return out;
 }
 
+std::string lowered(std::string_view s) {
+    std::string out(s);
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return out;
+}
+
+// Keywords in any case (exporters write FACET NORMAL); a line that is none of them is an error,
+// but after an endsolid anything may follow (a DOS ^Z, another solid).
 MeshFile parse_stl_ascii(std::string_view text) {
     LineReader reader{text};
     Tokens tok;
@@ -526,20 +538,23 @@ MeshFile parse_stl_ascii(std::string_view text) {
         tok.split(line);
         if (tok.items.empty()) continue;
         const long ln = reader.number;
-        if (tok.items[0] == "endsolid") ended = true;  // a trailer after it (DOS ^Z) is fine
-        if (tok.items[0] == "facet" || tok.items[0] == "outer") ended = false;
-        if (tok.items[0] == "facet") loop_line = ln;
-        if (tok.items[0] == "outer") {
+        const std::string word = lowered(tok.items[0]);
+        if (word == "endsolid") ended = true;
+        if (word == "facet" || word == "outer") ended = false;
+        if (word == "facet") loop_line = ln;
+        if (word == "outer") {
             in_loop = true;
             poly.clear();
-        } else if (tok.items[0] == "vertex") {
+        } else if (word == "vertex") {
             if (!in_loop || tok.items.size() < 4) fail("misplaced or incomplete vertex", ln);
             poly.push_back(weld.add({need_double(tok.items[1], ln, "x"), need_double(tok.items[2], ln, "y"),
                                      need_double(tok.items[3], ln, "z")}));
-        } else if (tok.items[0] == "endloop") {
+        } else if (word == "endloop") {
             if (!in_loop) fail("endloop without outer loop", ln);
             in_loop = false;
             faces.add(poly, {}, long(weld.positions().size()), loop_line > 0 ? loop_line : ln);
+        } else if (!ended && word != "solid" && word != "facet" && word != "endfacet" && word != "endsolid") {
+            fail("'" + std::string(tok.items[0].substr(0, 40)) + "' is no ASCII STL keyword", ln);
         }
     }
     if (in_loop) fail("file ends inside a facet", reader.number);
@@ -556,7 +571,8 @@ MeshFile parse_stl(std::string_view text) {
         std::memcpy(&n, text.data() + 80, 4);
         if (text.size() == 84 + 50 * std::uint64_t(n)) return parse_stl_binary(text);
     }
-    if (text.substr(0, 5) == "solid") return parse_stl_ascii(text);
+    text = without_bom(text);
+    if (lowered(text.substr(0, 5)) == "solid") return parse_stl_ascii(text);
     fail("neither ascii STL ('solid ...') nor binary STL of consistent size");
 }
 
@@ -573,10 +589,12 @@ MeshFile read_mesh_from_string(const std::string& name, const std::string& conte
         throw IoError(name + ": unknown mesh extension '" + ext + "' (expected .obj, .off, .ply or .stl)");
     if (content.empty()) throw IoError(name + ": file is empty");
     try {
-        if (ext == ".obj") return parse_obj(content);
-        if (ext == ".off") return parse_off(content);
-        if (ext == ".ply") return parse_ply(content);
-        return parse_stl(content);
+        // A UTF-8 byte order mark (Windows editors) had made an OBJ's first line unknown, and
+        // every face then pointed one vertex on.
+        if (ext == ".obj") return parse_obj(without_bom(content));
+        if (ext == ".off") return parse_off(without_bom(content));
+        if (ext == ".ply") return parse_ply(without_bom(content));
+        return parse_stl(content);  // binary first: its 80-byte header may start with anything
     } catch (const ParseError& e) {
         std::string where = e.line > 0 ? " (line " + std::to_string(e.line) + ")" : "";
         throw IoError(name + ": " + e.what + where);
