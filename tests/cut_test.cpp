@@ -146,6 +146,27 @@ void expect_valid_disk_cut(const Mesh& mesh, const EdgeList& edges) {
 }
 }  // namespace
 
+// A tetrahedron's two farthest vertices share an edge: a cut of one edge opens nothing, and
+// the error says so plainly (it had read "it left cut does not open the mesh yet").
+TEST(AutoCut, OneEdgeCutIsRefusedPlainly) {
+    Mesh tet;
+    tet.V.resize(4, 3);
+    tet.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+    tet.F.resize(4, 3);
+    tet.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+    AutoCutOptions two;
+    two.landmarks = 2;
+    try {
+        auto_cut(tet, two);
+        FAIL() << "a one-edge cut was accepted";
+    } catch (const TopologyError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "automatic cut (tree of shortest paths joining 2 landmarks) did not make a disk: cut does not open "
+                  "the mesh yet: a path needs two or more edges; try more landmarks");
+    }
+    EXPECT_TRUE(inspect(cut_along_edges(tet, auto_cut(tet, {}).edges).mesh).is_disk());
+}
+
 TEST(AutoCut, TorusAndGenusThreeMeshesBecomeDisks) {
     expect_valid_disk_cut(torus(24, 12), auto_cut(torus(24, 12)).edges);
     for (const char* name : {"3torus.off", "elephant.off"}) {

@@ -264,7 +264,10 @@ AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
     cut.method = steps.empty() ? "no cut needed" : steps[0];
     for (size_t i = 1; i < steps.size(); ++i) cut.method += ", then " + steps[i];
     const CutCheck check = check_cut(mesh, cut.edges);
-    if (!check.is_disk) throw TopologyError("automatic cut: it left " + check.message);
+    // (Two landmarks joined by one edge open nothing: a tetrahedron's farthest pair.)
+    if (!check.is_disk)
+        throw TopologyError("automatic cut (" + cut.method + ") did not make a disk: " + check.message +
+                            (options.landmarks ? "; try more landmarks" : ""));
     return cut;
 }
 
