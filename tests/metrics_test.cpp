@@ -56,7 +56,7 @@ TEST(Metrics, FarOutScalesGiveTheSameSummary) {
     const RowMatrix2d UV = planar_uv(m, A);
     const DistortionSummary unit = distortion_summary(m.V, m.F, UV, m.F);
     ASSERT_GT(unit.angle_err_mean_deg, 1.0);
-    for (const auto& [sv, su] : std::vector<std::pair<double, double>>{{1e80, 1e80}, {1e-140, 1e-140}, {1e80, 1.0}, {1.0, 1e-150}}) {
+    for (const auto& [sv, su] : std::vector<std::pair<double, double>>{{1e80, 1e80}, {1e-140, 1e-140}, {1e-300, 1e-300}, {1e80, 1.0}, {1.0, 1e-150}, {1.0, 1e300}, {1.0, 1e-300}}) {
         const RowMatrix3d V = m.V * sv;
         const DistortionSummary s = distortion_summary(V, m.F, UV * su, m.F);
         EXPECT_EQ(s.degenerate, 0) << sv << " " << su;

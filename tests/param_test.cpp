@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "core/mesh/validate.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_mesh.h"
 #include "core/mesh/mesh_io.h"
@@ -117,16 +118,18 @@ TEST(Pipeline, HemisphereAndCutCylinderAreFlipFreeAndStage1ShrinksAreaDistortion
 }
 
 // The method is scale-free, and so must the pipeline be: a hemisphere 1e-20 or 1e100 across maps
-// to the same map, scaled (it had failed with "stiffness not finite" and "not positive definite").
+// to the same map, scaled (it had failed with "stiffness not finite" and "not positive definite";
+// at 1e-200 validation had found every face zero-area: its edge lengths squared underflowed).
 // Stages 1-3 are in 3D units up to a translation (the pinned vertex sits at its stage-0
 // position, and stage 0's circle is a unit one in the pipeline's own units).
 TEST(Pipeline, ExtremeScalesGiveTheSameMapScaled) {
     const Mesh h = hemisphere(6, 16);
     Pipeline unit(h);
     ASSERT_TRUE(unit.run_all());
-    for (const double s : {1e-20, 1e-120, 1e100, 1e140}) {
+    for (const double s : {1e-20, 1e-120, 1e-200, 1e-300, 1e100, 1e140}) {
         Mesh scaled = h;
         scaled.V *= s;
+        EXPECT_EQ(inspect(scaled).zero_area_faces, 0) << s;
         Pipeline p(scaled);
         ASSERT_TRUE(p.run_all()) << s;
         EXPECT_EQ(p.mesh().V, scaled.V) << "mesh() is the caller's";

@@ -1,5 +1,7 @@
 #include "core/mesh/mesh.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 
@@ -12,13 +14,16 @@ double face_area(const Mesh& mesh, int f) {
     return 0.5 * (b - a).cross(c - a).norm();
 }
 
+double distance(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) {
+    const Eigen::RowVector3d d = b - a;
+    const double m = d.cwiseAbs().maxCoeff();
+    return m > 0.0 && std::isfinite(m) ? m * (d / m).norm() : m;  // NaN and inf as they are
+}
+
 double longest_edge(const Mesh& mesh, int f) {
     double longest = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d a = mesh.V.row(mesh.F(f, k));
-        const Eigen::Vector3d b = mesh.V.row(mesh.F(f, (k + 1) % 3));
-        longest = std::max(longest, (b - a).norm());
-    }
+    for (int k = 0; k < 3; ++k)
+        longest = std::max(longest, distance(mesh.V.row(mesh.F(f, k)), mesh.V.row(mesh.F(f, (k + 1) % 3))));
     return longest;
 }
 
@@ -30,7 +35,7 @@ double surface_area(const Mesh& mesh) {
 
 double bounding_diagonal(const Mesh& mesh) {
     if (mesh.V.rows() == 0) return 0.0;
-    return (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    return distance(mesh.V.colwise().minCoeff(), mesh.V.colwise().maxCoeff());
 }
 
 }  // namespace bfree

@@ -20,8 +20,11 @@ struct Mesh {
 // 3D area of face f.
 double face_area(const Mesh& mesh, int f);
 
-// Length of the longest edge of face f.
+// Length of the longest edge of face f; at any scale (norm() squares: 1e-200 gave 0, 1e300 inf).
 double longest_edge(const Mesh& mesh, int f);
+
+// |a - b|, without the underflow or overflow of its square.
+double distance(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b);
 
 // Total 3D surface area.
 double surface_area(const Mesh& mesh);

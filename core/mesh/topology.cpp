@@ -158,7 +158,7 @@ std::vector<std::vector<int>> boundary_loops(const RowMatrix3i& F, int num_verti
 double loop_length(const RowMatrix3d& V, const std::vector<int>& loop) {
     double length = 0.0;
     for (size_t k = 0; k < loop.size(); ++k)
-        length += (V.row(loop[(k + 1) % loop.size()]) - V.row(loop[k])).norm();
+        length += distance(V.row(loop[k]), V.row(loop[(k + 1) % loop.size()]));
     return length;
 }
 

@@ -69,8 +69,7 @@ Stage PipelineParams::repair_source() const {
 // 1e-300, products past 1e308): a grid scaled by 1e-20 had failed with "stiffness not finite", by
 // 1e100 with "not positive definite", where the method itself is scale-free.
 double work_scale(const Mesh& m) {
-    if (m.num_vertices() == 0) return 1.0;
-    const double size = (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
+    const double size = bounding_diagonal(m);  // 0 for no vertices
     if (!std::isfinite(size) || !(size > 0.0) || (size >= std::ldexp(1.0, -20) && size <= std::ldexp(1.0, 40))) return 1.0;
     return std::ldexp(1.0, std::ilogb(size));
 }
