@@ -38,7 +38,46 @@ void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange
     dl->AddText(ImVec2(std::clamp(x - 0.5f * tw, left, right), p.y + h + 2), white, buf);
 }
 
+// The bar's colours, with pointed ends where values beyond the range take the end colour
+// (matplotlib's "extend"): the top of every quantity, and the bottom of log area; QC's 1 and
+// angle error's 0 are true minima.
+void colorbar_strip(ImDrawList* dl, ColorMode mode, ImVec2 p, float w, float h) {
+    const render::Colormap map = colormap_of(mode);
+    constexpr int kSteps = 64;
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
+        dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
+    }
+    dl->AddTriangleFilled(ImVec2(p.x + w, p.y), ImVec2(p.x + w + 9, p.y + 0.5f * h), ImVec2(p.x + w, p.y + h),
+                          to_u32(render::colormap(map, 1.0f)));
+    if (mode == ColorMode::Area)
+        dl->AddTriangleFilled(ImVec2(p.x, p.y), ImVec2(p.x, p.y + h), ImVec2(p.x - 9, p.y + 0.5f * h),
+                              to_u32(render::colormap(map, 0.0f)));
+}
+
+// A low pane's colorbar: one line, "lo [bar] hi", with the own-range tick but no words (the
+// sidebar names the quantity, the header counts the flips).
+void compact_colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own, const Rect& pane) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    char lo[32], hi[32];
+    std::snprintf(lo, sizeof lo, "%.3g", r.lo);
+    std::snprintf(hi, sizeof hi, "%.3g", r.hi);
+    const float font = ImGui::GetFontSize(), lw = ImGui::CalcTextSize(lo).x, hw = ImGui::CalcTextSize(hi).x;
+    const float w = std::min(200.0f, 0.45f * pane.w), h = 10;
+    const ImVec2 p(pane.x + pane.w - w - hw - 24, pane.y + pane.h - font - 8);
+    dl->AddRectFilled(ImVec2(p.x - lw - 20, p.y - 3), ImVec2(p.x + w + hw + 18, p.y + font + 3), IM_COL32(20, 20, 24, 200), 4.0f);
+    const ImVec2 bar(p.x, p.y + 0.5f * (font - h));
+    colorbar_strip(dl, view.color, bar, w, h);
+    const ImU32 text = IM_COL32(235, 235, 235, 255);
+    dl->AddText(ImVec2(p.x - lw - 12, p.y), text, lo);
+    dl->AddText(ImVec2(p.x + w + 13, p.y), text, hi);
+    if (!view.lock_range || view.manual_range || !(own.hi > own.lo)) return;
+    const float t = colorbar_position(own.hi, r);
+    if (t <= 0.9f) dl->AddLine(ImVec2(p.x + w * t, bar.y - 2), ImVec2(p.x + w * t, bar.y + h + 2), IM_COL32(255, 255, 255, 255), 2.0f);
+}
+
 void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own, const Rect& pane) {
+    if (compact_pane(pane)) return compact_colorbar(view, r, own, pane);
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
@@ -51,19 +90,7 @@ void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own,
     const float label_y = p.y - ImGui::GetFontSize() - 3 - (stacked ? fs.y + 2 : 0.0f);
     dl->AddRectFilled(ImVec2(p.x - 14, label_y - 5), ImVec2(p.x + w + 14, p.y + h + ImGui::GetFontSize() + 6),
                       IM_COL32(20, 20, 24, 200), 4.0f);
-    const render::Colormap map = colormap_of(view.color);
-    constexpr int kSteps = 64;
-    for (int i = 0; i < kSteps; ++i) {
-        const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
-        dl->AddRectFilled(ImVec2(x0, p.y), ImVec2(x1 + 1, p.y + h), to_u32(render::colormap(map, (i + 0.5f) / kSteps)));
-    }
-    // Pointed ends where values beyond the range take the end colour (matplotlib's "extend"):
-    // the top of every quantity, and the bottom of log area; QC's 1 and angle error's 0 are true minima.
-    dl->AddTriangleFilled(ImVec2(p.x + w, p.y), ImVec2(p.x + w + 9, p.y + 0.5f * h), ImVec2(p.x + w, p.y + h),
-                          to_u32(render::colormap(map, 1.0f)));
-    if (view.color == ColorMode::Area)
-        dl->AddTriangleFilled(ImVec2(p.x, p.y), ImVec2(p.x, p.y + h), ImVec2(p.x - 9, p.y + 0.5f * h),
-                              to_u32(render::colormap(map, 0.0f)));
+    colorbar_strip(dl, view.color, p, w, h);
     const ImU32 text = IM_COL32(235, 235, 235, 255);
     dl->AddText(ImVec2(p.x, label_y), text, label);
     char buf[32];

@@ -260,10 +260,13 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (original_generation_ < 0) return;  // no mesh yet
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
-    // Mesh and layout go between the header (top, 58 px) and the colorbar or the pane's edge
+    // Mesh and layout go between the header (top, 58 or 68 px) and the colorbar or the pane's edge
     // (bottom), not centred with the larger margin on both sides: at 1024x640 the colorbar had
     // covered the layouts' bottoms and a third of the 3D bunny.
-    const float top = 58.0f, bottom = colorbar ? 76.0f : 12.0f, h = std::max(pane.rect.h, 1.0f);
+    // (Under 420 pixels wide the header takes a third line, the fault summary: 77 px; the fit
+    // lets the top of the mesh pass under its last 9.)
+    const float top = pane.rect.w < 420.0f ? 68.0f : 58.0f, bottom = !colorbar ? 12.0f : compact_pane(pane.rect) ? 30.0f : 76.0f;
+    const float h = std::max(pane.rect.h, 1.0f);
     const float fill = std::clamp(0.96f * (h - top - bottom) / h, 0.3f, 0.92f), shift = (bottom - top) / h;
     if (pane.face_pending) pane.camera3d.face_broad_side(extent_);
     if (pane.fit_pending) pane.camera3d.fit(center_, extent_, aspect, fill, 0.92f, shift, fit_points_), pane.moved3d = false;
@@ -375,9 +378,11 @@ void Scene::render_pane(const ViewState& view, const PaneState& pane, int w, int
     (uv ? uv_boundary_[int(pane.stage)] : boundary_)->draw(GL_LINES);
     // Seams keep their chain colours over the checker (each seam's two UV sides match its 3D
     // chain); over a heatmap they would read as values (a yellow seam as QC's top), so there
-    // they are all white (viridis) or near black (the area map, white in its middle).
+    // they are all white (viridis) or, over the area map (white in its middle), near black on the
+    // surface and light grey in a layout, whose outline they are (near black had vanished on
+    // the dark background).
     line_.set("use_override", view.color == ColorMode::Checker ? 0 : 1);
-    line_.set("override_color", viridis ? glm::vec3(1.0f) : glm::vec3(0.08f));
+    line_.set("override_color", viridis ? glm::vec3(1.0f) : uv ? glm::vec3(0.78f) : glm::vec3(0.08f));
     if (uv) uv_lines_[int(pane.stage)]->draw(GL_LINES);
     line_.set("use_override", 0);
     // Fault outlines over the boundary and seam lines (faults sit on collapsed holes' loops) but

@@ -38,7 +38,7 @@ void file_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     if (ImGui::Button("Export...")) view.show_export = true;
     remember_widget(view, "export_open");
     ImGui::SetNextItemWidth(190);
-    ImGui::InputText("##shot", &view.screenshot_path);
+    path_field("##shot", view.screenshot_path);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     const char* targets[] = {"window", "pane 1", "pane 2", "pane 3", "pane 4"};
@@ -318,7 +318,7 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 0, 12, view.auto_cut_landmarks < 2 ? "auto" : "%d");
     if (view.auto_cut_landmarks == 1) view.auto_cut_landmarks = 0;
     ImGui::SetNextItemWidth(-112);
-    ImGui::InputText("##cutfile", &view.cut_path);
+    path_field("##cutfile", view.cut_path);
     ImGui::SameLine();
     if (ImGui::Button("Save")) actions.push_back(make_action(Action::Type::SaveCut, -1, view.cut_path));
     ImGui::SameLine();
@@ -335,7 +335,7 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
 
 void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::SetNextItemWidth(-90);
-    ImGui::InputText("file", &view.export_path);
+    path_field("file", view.export_path);
     ImGui::SetNextItemWidth(-90);
     // First entry: the last stage computed, as the CLI's -o writes (the repaired map once the
     // repair is on); then each stage by name.
@@ -356,7 +356,9 @@ void export_section(const PanelContext& ctx, ViewState& view, Actions& actions) 
     ImGui::SameLine();
     ImGui::RadioButton("area##x", &view.export_heatmap, 2);
     ImGui::Checkbox("every stage as a UV set (glTF)", &view.export_all_uv);
-    ImGui::TextDisabled("texture: %d squares a side, the panes' cells (View)", int(std::lround(view.checker_cells)));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("texture: %d squares a side, the panes' cells (View)", int(std::lround(view.checker_cells)));
+    ImGui::PopStyleColor();
     const int stage = view.export_stage >= 0 ? view.export_stage : ctx.doc ? int(final_stage(*ctx.doc)) : int(Stage::FixedQH);
     const std::string why = ctx.doc ? export_refusal(*ctx.doc, Stage(stage)) : "no mesh loaded";
     if (!why.empty()) ImGui::BeginDisabled();
@@ -396,7 +398,10 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     file_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
-    if (ImGui::CollapsingHeader("Cut", ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
+    // The cut's state in its header too: the section's status line is below the fold in
+    // windows under 800 pixels high ("###" keeps the header's id as its text changes).
+    const std::string cut_header = !ctx.doc ? "Cut###cut" : ctx.doc->check.is_disk ? "Cut: disk \xE2\x9C\x93###cut" : "Cut: no disk yet###cut";
+    if (ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
     if (view.show_export) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Export")) {
         if (view.show_export) ImGui::SetScrollHereY(0.0f);

@@ -29,19 +29,25 @@ void value_cell(double v) {
     else ImGui::Text("%.3g", v);
 }
 
+// Milliseconds to 3 significant digits at most (pig's stages had all read "0.000" seconds).
+void milliseconds_cell(double seconds) {
+    const double ms = seconds * 1000.0;
+    ImGui::Text(ms >= 100 ? "%.0f" : ms >= 10 ? "%.1f" : "%.2f", ms);
+}
+
 // Compact, so that every column fits beside the histogram in a 1280-pixel window (with the
 // crossings last, they were cut off there); the headers' tooltips say what each one counts.
 // `scroll`: the table is narrower than its columns (a small window), which then scroll
-// sideways with the stage names kept in view.
-void metrics_table(const Document& d, bool scroll) {
+// sideways with the stage names kept in view; `caption`: a line below it stays free.
+void metrics_table(const Document& d, bool scroll, bool caption) {
     ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
     if (scroll) flags |= ImGuiTableFlags_ScrollX;
-    const ImVec2 size(0, scroll ? -ImGui::GetTextLineHeightWithSpacing() : 0);  // the caption below stays
+    const ImVec2 size(0, scroll && caption ? -ImGui::GetTextLineHeightWithSpacing() : 0);  // the caption below stays
     if (!ImGui::BeginTable("metrics", 10, flags, size)) return;
     if (scroll) ImGui::TableSetupScrollFreeze(1, 0);
     const char* columns[][2] = {
         {"stage", "pipeline stage"},
-        {"s", "seconds of its solve"},
+        {"ms", "milliseconds of its solve"},
         {"flip", "flipped faces: UV orientation opposite to the one carrying more 3D area"},
         {"degen", "degenerate faces: UV area zero (to 1e-12 of the longest edge squared) or not finite"},
         {"crossings", "UV boundary self-intersections (pairs of crossing boundary edges)"},
@@ -74,7 +80,7 @@ void metrics_table(const Document& d, bool scroll) {
         }
         const DistortionSummary& m = r.result.metrics;
         ImGui::TableNextColumn();
-        if (d.file_map.empty()) ImGui::Text("%.3f", r.result.seconds);
+        if (d.file_map.empty()) milliseconds_cell(r.result.seconds);
         else ImGui::TextDisabled("-");  // read, not computed
         fault_cell(m.flipped);
         fault_cell(m.degenerate);
@@ -86,6 +92,19 @@ void metrics_table(const Document& d, bool scroll) {
         ImGui::TableNextColumn(); ImGui::Text("%.3g", m.sym_dirichlet);
     }
     ImGui::EndTable();
+}
+
+// An axis label on a dark patch, so that it stays readable over the curves.
+void plot_text(ImDrawList* dl, ImVec2 at, const char* text) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    dl->AddRectFilled(at, ImVec2(at.x + size.x + 4, at.y + size.y), IM_COL32(30, 32, 38, 220));
+    dl->AddText(ImVec2(at.x + 2, at.y), IM_COL32(200, 200, 200, 255), text);
+}
+
+void plot_label(ImDrawList* dl, ImVec2 at, float value) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2g", value);
+    plot_text(dl, at, label);
 }
 
 void histogram(const PanelContext& ctx, const ViewState& view, float width) {
@@ -115,16 +134,30 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
         bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
         outliers += !(v >= r.lo && v <= r.hi);
     }
+    const float tallest = *std::max_element(bins, bins + kBins);
     ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, FLT_MAX, ImVec2(width, 86));
+    const char* range_kind = view.manual_range ? "the range typed in the View section"
+                             : view.lock_range ? "the colour range shared by the panes (each stage's p95 by 3D area, the widest)"
+                                               : "this stage's colour range (its p95 by 3D area)";
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("bars: faces per bin, %d bins (tallest %d); x: %s; faces beyond it are counted in the end bins (%d)",
+                          kBins, int(tallest), range_kind, outliers);
+    // The y scale: the tallest bar's count, in the top right corner (QC's tall bars are left).
+    char top[32];
+    std::snprintf(top, sizeof top, "%d faces", int(tallest));
+    const float top_w = ImGui::CalcTextSize(top).x + 6;
+    plot_text(ImGui::GetWindowDrawList(), ImVec2(ImGui::GetItemRectMax().x - top_w, ImGui::GetItemRectMin().y + 1), top);
     // The range as an axis under the bars (as an overlay the tallest bars hid it).
     char lo[32], hi[32];
     std::snprintf(lo, sizeof lo, "%.3g", r.lo);
     std::snprintf(hi, sizeof hi, "%.3g", r.hi);
     const float left = ImGui::GetCursorPosX();
     ImGui::TextUnformatted(lo);
-    // The note between the ends where it fits (at 700 pixels wide it ran into both).
+    // The note between the ends where it fits (at 700 pixels wide it ran into both). QC and the
+    // angle error start at their least value: only the top bin holds faces beyond.
     char note[64];
-    std::snprintf(note, sizeof note, outliers == 1 ? "end bins include 1 outlier" : "end bins include %d outliers", outliers);
+    const char* bins_word = mode == ColorMode::Area ? "end bins" : "top bin";
+    std::snprintf(note, sizeof note, "%s: +%d beyond", bins_word, outliers);
     const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
     if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
         ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
@@ -135,18 +168,11 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
 }
 
 // Fig. 6 of the paper: one curve per stage along the face sequence.
-// An axis label on a dark patch, so that it stays readable over the curves.
-void plot_label(ImDrawList* dl, ImVec2 at, float value) {
-    char label[32];
-    std::snprintf(label, sizeof label, "%.2g", value);
-    const ImVec2 size = ImGui::CalcTextSize(label);
-    dl->AddRectFilled(at, ImVec2(at.x + size.x + 4, at.y + size.y), IM_COL32(30, 32, 38, 220));
-    dl->AddText(ImVec2(at.x + 2, at.y), IM_COL32(200, 200, 200, 255), label);
-}
-
-void curve_plot(const char* title, const std::array<std::vector<float>, kNumStages>& curves, float lo, float hi,
-                ImVec2 size) {
+void curve_plot(const char* title, const std::array<std::vector<float>, kNumStages>& curves, float lo, float hi) {
     ImGui::TextUnformatted(title);
+    // What the legend leaves (two lines: six stage names wrap at 300 pixels).
+    const ImVec2 size(ImGui::GetContentRegionAvail().x,
+                      std::max(40.0f, ImGui::GetContentRegionAvail().y - 2 * ImGui::GetTextLineHeightWithSpacing()));
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p = ImGui::GetCursorScreenPos();
     dl->PushClipRect(p, ImVec2(p.x + size.x, p.y + size.y), true);
@@ -163,24 +189,73 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
             dl->AddLine(at(i - 1), at(i), to_u32(stage_color(k)), 1.2f);
         }
     }
-    // The "1" line's label moves right where it would cover the bottom or top one (0.8 .. 2: 17
-    // pixels above the bottom).
-    const float font = ImGui::GetFontSize(), label_y = y1 - 0.5f * font;
-    const bool crowded = label_y + font > p.y + size.y - font || label_y < p.y + font;
+    // The "1" line's label at the right edge, off the top and bottom labels on the left (it had
+    // sat on the line in the middle of the curves).
+    const float font = ImGui::GetFontSize();
     plot_label(dl, p, hi);
-    plot_label(dl, ImVec2(p.x + (crowded ? 3.0f * font : 0.0f), label_y), 1.0f);
+    plot_label(dl, ImVec2(p.x + size.x - 2.2f * font, y1 - 0.5f * font), 1.0f);
     plot_label(dl, ImVec2(p.x, p.y + size.y - font), lo);
     dl->PopClipRect();
     ImGui::Dummy(size);
-    // The legend: the stage list's numbers in their curves' colours (stages without results draw no curve).
-    ImGui::TextDisabled("faces in order; stages");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("x: the faces in file order, each point the mean of 1/%d of them; y: clamped to %.2g .. %.2g",
+                          int(std::max_element(curves.begin(), curves.end(), [](const auto& a, const auto& b) {
+                                  return a.size() < b.size();
+                              })->size()),
+                          lo, hi);
+    // The legend: the stages' names in their curves' colours (stages without results draw no curve).
+    bool first = true;
     for (int k = 0; k < kNumStages; ++k) {
         if (curves[k].empty()) continue;
-        ImGui::SameLine();
+        const float after = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize(kStageNames[k]).x;
+        if (!first && after < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();  // else wraps
+        first = false;
         const glm::vec3 c = stage_color(k);
-        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%d", k);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kStageNames[k]);
+        ImGui::TextColored(ImVec4(c.r, c.g, c.b, 1), "%s", kStageNames[k]);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// `legend`: the fault colours' line under the table (a tab has no room for it).
+void table_and_caption(const PanelContext& ctx, bool scroll, bool legend) {
+    const int k = first_outdated(*ctx.doc);
+    metrics_table(*ctx.doc, scroll, legend || k < kNumStages);
+    if (k < kNumStages && ctx.runner.busy())
+        ImGui::TextDisabled("from %s on: the run going on updates these maps", kStageNames[k]);
+    else if (k < kNumStages)
+        ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since these maps were computed", kStageNames[k],
+                           outdated(*ctx.doc, Stage(k)).c_str());
+    else if (legend) ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
+}
+
+// The plots' tabs; `with_table`: the table is one of them (a window too narrow for both).
+void plot_tabs(const PanelContext& ctx, ViewState& view, bool with_table) {
+    const float w = ImGui::GetContentRegionAvail().x;
+    auto tab_flags = [&](int tab) { return view.plot_request == tab ? ImGuiTabItemFlags_SetSelected : 0; };
+    if (ImGui::BeginTabBar("plots")) {
+        if (with_table && ImGui::BeginTabItem("table")) {
+            table_and_caption(ctx, true, false);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("histogram", nullptr, tab_flags(0))) {
+            histogram(ctx, view, w);
+            ImGui::EndTabItem();
+        }
+        // The paper's Fig. 6: per-face ratios along the face sequence, one curve per stage.
+        if (ImGui::BeginTabItem("area ratio", nullptr, tab_flags(1))) {
+            curve_plot("UV / 3D area per face (normalized)", ctx.curves.area_ratio, 0.0f, 3.0f);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("angle ratio", nullptr, tab_flags(2))) {
+            curve_plot("largest UV / 3D corner angle per face", ctx.curves.angle_ratio, 0.8f, 2.0f);
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    view.plot_request = -1;
 }
 
 }  // namespace
@@ -191,41 +266,23 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
         ImGui::End();
         return;
     }
-    // The table's natural width where the plots keep 280 pixels, else a share of the window.
-    constexpr float kTableWidth = 640, kPlotsWidth = 280;
+    // The table's natural width where the plots keep 280 pixels, else a share of the window;
+    // under 200 pixels for the plots (a 1024-pixel window) the table is a tab beside them,
+    // whole, where it had scrolled its numbers out of sight.
+    constexpr float kTableWidth = 640, kPlotsWidth = 280, kLeastPlotsWidth = 200;
     const float avail = ImGui::GetContentRegionAvail().x;
-    const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, 0.55f * avail));
+    if (avail < kTableWidth + kLeastPlotsWidth) {
+        plot_tabs(ctx, view, true);
+        ImGui::End();
+        return;
+    }
+    const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, avail - kLeastPlotsWidth));
     ImGui::BeginChild("table", ImVec2(table_w, 0));
-    metrics_table(*ctx.doc, table_w < kTableWidth);
-    const int k = first_outdated(*ctx.doc);
-    if (k < kNumStages && ctx.runner.busy())
-        ImGui::TextDisabled("from %s on: the run going on updates these maps", kStageNames[k]);
-    else if (k < kNumStages)
-        ImGui::TextColored(kWarningColor, "outdated from %s on: %s changed since these maps were computed", kStageNames[k],
-                           outdated(*ctx.doc, Stage(k)).c_str());
-    else ImGui::TextDisabled("flipped faces: magenta; degenerate: dark grey; every fault outlined (UV), dotted where tiny");
+    table_and_caption(ctx, table_w < kTableWidth, true);
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));
-    const float w = ImGui::GetContentRegionAvail().x;
-    auto tab_flags = [&](int tab) { return view.plot_request == tab ? ImGuiTabItemFlags_SetSelected : 0; };
-    if (ImGui::BeginTabBar("plots")) {
-        if (ImGui::BeginTabItem("histogram", nullptr, tab_flags(0))) {
-            histogram(ctx, view, w);
-            ImGui::EndTabItem();
-        }
-        // The paper's Fig. 6: per-face ratios along the face sequence, one curve per stage.
-        if (ImGui::BeginTabItem("area ratio", nullptr, tab_flags(1))) {
-            curve_plot("UV / 3D area per face (normalized)", ctx.curves.area_ratio, 0.0f, 3.0f, ImVec2(w, 100));
-            ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("angle ratio", nullptr, tab_flags(2))) {
-            curve_plot("largest UV / 3D corner angle per face", ctx.curves.angle_ratio, 0.8f, 2.0f, ImVec2(w, 100));
-            ImGui::EndTabItem();
-        }
-        ImGui::EndTabBar();
-    }
-    view.plot_request = -1;
+    plot_tabs(ctx, view, false);
     ImGui::EndChild();
     ImGui::End();
 }

@@ -23,6 +23,10 @@ struct Rect {
     bool contains(const glm::vec2& p) const { return p.x >= x && p.y >= y && p.x < x + w && p.y < y + h; }
 };
 
+// A pane this low gets the one-line colorbar (pane_overlays.cpp), and its fit leaves room for
+// that only: in a 960x600 window the full one and the header had left the mesh 66 of 200 pixels.
+inline bool compact_pane(const Rect& pane) { return pane.h < 260.0f; }
+
 struct PaneState {
     Stage stage = Stage::Circle;
     PaneView view = PaneView::Surface3D;

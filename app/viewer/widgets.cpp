@@ -1,5 +1,7 @@
 #include "app/viewer/widgets.h"
 
+#include <imgui_stdlib.h>
+
 namespace bfree::viewer {
 namespace {
 
@@ -33,6 +35,11 @@ void button_action(const char* label, Actions& actions, Action::Type type, bool 
     if (!enabled) ImGui::BeginDisabled();
     if (ImGui::Button(label)) actions.push_back(make_action(type));
     if (!enabled) ImGui::EndDisabled();
+}
+
+void path_field(const char* label, std::string& path) {
+    ImGui::InputText(label, &path);
+    if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && !path.empty()) ImGui::SetTooltip("%s", path.c_str());
 }
 
 }  // namespace bfree::viewer

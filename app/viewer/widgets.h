@@ -1,6 +1,8 @@
 #pragma once
 // What the panels (sidebar.cpp, stats_panel.cpp, pane_overlays.cpp, panels.cpp) share: colours,
 // the stages' and colour modes' names, small ImGui helpers. Internal to app/viewer.
+#include <string>
+
 #include <glm/glm.hpp>
 #include <imgui.h>
 
@@ -31,5 +33,8 @@ void remember_widget(ViewState& view, const char* name);
 
 // A button that emits `type`, greyed out unless `enabled`.
 void button_action(const char* label, Actions& actions, Action::Type type, bool enabled = true);
+
+// A file path field whose whole text shows on hover (a long one is cut off in the sidebar).
+void path_field(const char* label, std::string& path);
 
 }  // namespace bfree::viewer

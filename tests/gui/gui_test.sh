@@ -419,6 +419,13 @@ xdotool type --delay 30 '$src/tests/data/pig.offxy'; xdotool key --delay 1 BackS
 xdotool key --delay 1 Return"
     grep -q "opened .*pig.off" "$out.log"
     tail -12 "$out.log" | grep -q "color checker" ;;
+small_window)
+    # At 960x600 (panes 315x201) the colorbar is one line and the fit leaves the mesh the rest:
+    # the full colorbar and its margin had left the QC-coloured bunny about 7,000 pixels of
+    # pane 1 (purple, QC near 1), now about 8,500.
+    script "wait" "color qc" "screenshot $out.png"
+    view --size 960x600 --script "$out.txt" > "$out.log"
+    check color "$out.png" 330 0 315 200 70 40 120 45 7800 ;;
 xdotool_open_browse)
     # The Open dialog lists the typed path's folder; Return on a folder goes into it (it had
     # tried to open the folder as a mesh), and a name typed after it opens from there.
