@@ -187,7 +187,11 @@ void App::load_initial() {
             load_cut(*doc_, options_.cut);
             add_recent(options_.cut);
             view_.cut_path = options_.cut;
-        } else if (!options_.no_cut) load_sibling_cut();
+        } else if (!options_.no_cut) {
+            load_sibling_cut();
+        } else {  // Save still offers the name a later open finds (it had offered "cut.txt")
+            view_.cut_path = std::filesystem::path(doc_->path).replace_extension(".cut").string();
+        }
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
         // A batch run (screenshots of a list of meshes) learns that this one did not load; the

@@ -17,7 +17,7 @@ inline const ImVec4 kOkColor(0.45f, 0.9f, 0.45f, 1.0f);
 inline const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
 inline const ImVec4 kFaultColor(1.0f, 0.3f, 1.0f, 1.0f);  // fault counts: the flip magenta, lightened for text
 inline const char* const kStageNames[kNumStages] = {"circle", "free-conformal", "free-qh", "fixed-qh", "refined", "repaired"};
-inline const char* const kColorNames[kNumColorModes] = {"checkerboard", "conformal (QC)", "area (log)", "angle error"};
+inline const char* const kColorNames[kNumColorModes] = {"checkerboard  (K)", "conformal QC  (Q)", "area, log  (A)", "angle error  (G)"};  // with their keys
 
 ImU32 to_u32(const glm::vec3& c);
 
