@@ -156,65 +156,89 @@ bool hopeless_start(const Augmented& a) {
     return inverted > kHopelessStart * moving;
 }
 
+namespace {
+
+// The augmented problem's triangles as they are gathered: vertex ids, reference inverses, weights.
+struct TriangleSet {
+    std::vector<Eigen::RowVector3i> tris;
+    std::vector<Eigen::Matrix2d> ref;
+    std::vector<double> w;
+};
+
+// The chart's faces: faulty ones and slivers aim for their 3D shape at the local scale, the
+// others keep their current shape (untouched where nothing pulls).
+void add_chart_faces(const Mesh& mesh, const RowMatrix2d& X0, const Faults& faults, const std::vector<double>& scale,
+                     TriangleSet& set) {
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+        const Eigen::Vector3i t = mesh.F.row(f).transpose();
+        set.tris.push_back(t.transpose());
+        if (faults.bad_face[f] || faults.sliver[f]) {
+            const double s = (scale[t[0]] + scale[t[1]] + scale[t[2]]) / 3.0;
+            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), mesh.V.row(t[2]), s, 1.0, set.ref, set.w);
+        } else {
+            Eigen::Matrix2d E;
+            E.col(0) = (X0.row(t[1]) - X0.row(t[0])).transpose();
+            E.col(1) = (X0.row(t[2]) - X0.row(t[0])).transpose();
+            set.ref.push_back(E.inverse());
+            set.w.push_back(0.5 * E.determinant());
+        }
+    }
+}
+
+// A fan over each inner loop the faults involve, its centre a new vertex at the loop's mean
+// (in `start`), aiming for the 3D fan to the loop's 3D centroid. Returns the centres.
+std::vector<Eigen::RowVector2d> add_hole_fans(const Mesh& mesh, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
+                                              const std::vector<double>& scale, double fan_weight, TriangleSet& set) {
+    std::vector<Eigen::RowVector2d> centres;
+    for (int k = 0; k < int(b.loops.size()); ++k) {
+        if (k == b.outer || !faults.loop_involved[k]) continue;
+        const std::vector<int>& loop = b.loops[k];
+        const int centre = mesh.num_vertices() + int(centres.size());
+        Eigen::RowVector2d c2 = Eigen::RowVector2d::Zero();
+        Eigen::Vector3d c3 = Eigen::Vector3d::Zero();
+        double s = 0.0;
+        for (int v : loop) c2 += start.row(v), c3 += mesh.V.row(v).transpose(), s += scale[v];
+        centres.push_back(c2 / double(loop.size()));
+        c3 /= double(loop.size());
+        s /= double(loop.size());
+        for (const Eigen::RowVector3i& t : hole_fan(loop, centre)) {
+            set.tris.push_back(t);
+            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), c3, s, fan_weight, set.ref, set.w);
+        }
+    }
+    return centres;
+}
+
+}  // namespace
+
 Augmented augment(const Mesh& mesh, const RowMatrix2d& X0, const RowMatrix2d& start, const Boundary& b, const Faults& faults,
                   const std::vector<double>& scale, const std::vector<char>& free_chart, bool scaffold, bool whole_scaffold,
                   const RepairParams& params) {
     const int n = mesh.num_vertices();
     Augmented a;
-    std::vector<Eigen::RowVector3i> tris;
-    std::vector<Eigen::Matrix2d> ref;
-    std::vector<double> w;
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-        const Eigen::Vector3i t = mesh.F.row(f).transpose();
-        tris.push_back(t.transpose());
-        if (faults.bad_face[f] || faults.sliver[f]) {
-            const double s = (scale[t[0]] + scale[t[1]] + scale[t[2]]) / 3.0;
-            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), mesh.V.row(t[2]), s, 1.0, ref, w);
-        } else {  // its current shape: untouched where nothing pulls
-            Eigen::Matrix2d E;
-            E.col(0) = (X0.row(t[1]) - X0.row(t[0])).transpose();
-            E.col(1) = (X0.row(t[2]) - X0.row(t[0])).transpose();
-            ref.push_back(E.inverse());
-            w.push_back(0.5 * E.determinant());
-        }
-    }
-    std::vector<Eigen::RowVector2d> extra;
-    for (int k = 0; k < int(b.loops.size()); ++k) {
-        if (k == b.outer || !faults.loop_involved[k]) continue;
-        const std::vector<int>& loop = b.loops[k];
-        const int centre = n + int(extra.size());
-        Eigen::RowVector2d c2 = Eigen::RowVector2d::Zero();
-        Eigen::Vector3d c3 = Eigen::Vector3d::Zero();
-        double s = 0.0;
-        for (int v : loop) c2 += start.row(v), c3 += mesh.V.row(v).transpose(), s += scale[v];
-        extra.push_back(c2 / double(loop.size()));
-        c3 /= double(loop.size());
-        s /= double(loop.size());
-        for (const Eigen::RowVector3i& t : hole_fan(loop, centre)) {
-            tris.push_back(t);
-            add_3d_reference(mesh.V.row(t[0]), mesh.V.row(t[1]), c3, s, params.fan_weight, ref, w);
-        }
-        ++a.fans;
-    }
+    TriangleSet set;
+    add_chart_faces(mesh, X0, faults, scale, set);
+    const std::vector<Eigen::RowVector2d> centres = add_hole_fans(mesh, start, b, faults, scale, params.fan_weight, set);
+    a.fans = int(centres.size());
     Scaffold sc;
     if (scaffold) {
         sc = build_scaffold(start, b.loops[b.outer], n + a.fans, params.scaffold_rings);
         for (int t = 0; t < sc.F.rows(); ++t) {
-            tris.push_back(sc.F.row(t));
-            ref.push_back(sc.ref_inverse[t]);
-            w.push_back(params.scaffold_weight * sc.ref_area[t]);
+            set.tris.push_back(sc.F.row(t));
+            set.ref.push_back(sc.ref_inverse[t]);
+            set.w.push_back(params.scaffold_weight * sc.ref_area[t]);
         }
         a.scaffold_vertices = int(sc.X.rows());
     }
     const int total = n + a.fans + a.scaffold_vertices;
     a.X.resize(total, 2);
     a.X.topRows(n) = start;
-    for (int i = 0; i < a.fans; ++i) a.X.row(n + i) = extra[i];
+    for (int i = 0; i < a.fans; ++i) a.X.row(n + i) = centres[i];
     if (a.scaffold_vertices) a.X.bottomRows(a.scaffold_vertices) = sc.X;
-    a.problem.F.resize(int(tris.size()), 3);
-    for (int t = 0; t < int(tris.size()); ++t) a.problem.F.row(t) = tris[t];
-    a.problem.ref_inverse = std::move(ref);
-    a.problem.weight = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
+    a.problem.F.resize(int(set.tris.size()), 3);
+    for (int t = 0; t < int(set.tris.size()); ++t) a.problem.F.row(t) = set.tris[t];
+    a.problem.ref_inverse = std::move(set.ref);
+    a.problem.weight = Eigen::Map<const Eigen::VectorXd>(set.w.data(), Eigen::Index(set.w.size()));
     a.problem.free.assign(total, 1);
     for (int v = 0; v < n; ++v) a.problem.free[v] = free_chart[v], a.free_chart += free_chart[v];
     if (a.scaffold_vertices) {
