@@ -285,6 +285,8 @@ bool unsaved_cut(const Document& doc) { return doc.cut_revision != doc.saved_cut
 
 const char* stage_state_text(const Document& doc, Stage stage) {
     const StageState state = doc.records[int(stage)].state;
+    // "stale" said nothing to a user where no run can compute the stage.
+    if (state == StageState::Stale) return doc.check.pieces > 1 ? "no map" : !doc.check.is_disk ? "needs a cut" : "to run";
     const bool stale = (state == StageState::Done || state == StageState::Skipped) && !outdated(doc, stage).empty();
     return !stale ? state_name(state) : state == StageState::Done ? "outdated" : "to run";
 }

@@ -226,10 +226,8 @@ void no_map_status(const PanelContext& ctx, const PaneState& pane, bool active, 
     if (!ctx.doc) {
         ImGui::TextDisabled("no mesh: Open (Ctrl+O) or drop a mesh file on the window");
     } else if (ctx.doc->check.pieces > 1) {  // no cut can join them
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + pane.rect.w - 40);
-        ImGui::TextDisabled("no map: the mesh has %d separate pieces; bfree maps one connected piece at a time "
-                            "(split the file into its pieces and open one)", ctx.doc->check.pieces);
-        ImGui::PopTextWrapPos();
+        // Short: the sidebar and the message say what to do (four panes had repeated it all).
+        ImGui::TextDisabled("no map: %d separate pieces", ctx.doc->check.pieces);
     } else if (!ctx.doc->check.is_disk) {
         ImGui::TextDisabled("no map yet: the mesh needs a cut");
         if (active) cut_buttons(view, actions);

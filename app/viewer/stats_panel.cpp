@@ -116,12 +116,11 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     if (d.records[int(stage)].state != StageState::Done) {
         const StageState state = d.records[int(stage)].state;
         const std::string text = stage_state_text(d, stage);
-        const char* why = text == "skipped"                 ? " (not asked for: Pipeline options)"
-                          : d.check.pieces > 1               ? " (no map: the mesh is in separate pieces)"
-                          : !d.check.is_disk                 ? " (no map until the mesh is cut into a disk)"
-                          : state == StageState::Stale       ? " (Run computes it)"
-                                                             : "";
-        ImGui::TextDisabled("stage %s%s", text.c_str(), why);
+        if (d.check.pieces > 1) ImGui::TextDisabled("no map: the mesh is in separate pieces");
+        else if (!d.check.is_disk) ImGui::TextDisabled("no map until the mesh is cut into a disk");
+        else ImGui::TextDisabled("stage %s%s", text.c_str(), text == "skipped"               ? " (not asked for: Pipeline options)"
+                                                           : state == StageState::Stale ? " (Run computes it)"
+                                                                                        : "");
         return;
     }
     ViewState as_shown = view;
