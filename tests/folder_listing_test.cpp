@@ -54,3 +54,21 @@ TEST(FolderListing, TypedPathBrowsesItsFolder) {
     EXPECT_EQ(browsed_folder("bare-name.off"), fs::current_path().string());
     EXPECT_EQ(browsed_folder("/"), "/");
 }
+
+// The typed name filters the listing and Tab completes it, case-insensitively, as far as the
+// matches agree; a lone folder gets its '/'.
+TEST(FolderListing, TypedNameFiltersAndCompletes) {
+    FolderListing l;
+    l.entries = {{"Models", true}, {"bull.off", false}, {"bunny.off", false}, {"BUNNY.cut", false}, {"pig.off", false}};
+    EXPECT_EQ(completed_name(l, "pi"), "pig.off");
+    EXPECT_EQ(completed_name(l, "bu"), "bu");       // bull, bunny: nothing in common after "bu"
+    EXPECT_EQ(completed_name(l, "bun"), "bunny.");  // bunny.off and BUNNY.cut, typed case kept
+    EXPECT_EQ(completed_name(l, "mo"), "Models/");
+    EXPECT_EQ(completed_name(l, "x"), "x");
+    EXPECT_TRUE(name_matches(l.entries[3], "bun"));
+    EXPECT_FALSE(name_matches(l.entries[4], "pigs"));
+    const std::string d = fs::canonical(temp_dir()).string();
+    EXPECT_EQ(typed_name(d + "/half"), "half");
+    EXPECT_EQ(typed_name(d + "/"), "");
+    EXPECT_EQ(typed_name(d), "");  // a folder, typed without its '/'
+}

@@ -66,4 +66,36 @@ FolderListing list_folder(const std::string& folder, size_t max_entries) {
     return l;
 }
 
+std::string typed_name(const std::string& typed) {
+    std::error_code ec;
+    if (typed.empty() || typed.back() == '/' || fs::is_directory(typed, ec)) return "";
+    return fs::path(typed).filename().string();
+}
+
+bool name_matches(const FolderEntry& e, const std::string& prefix) {
+    return e.name.size() >= prefix.size() && lowered(e.name.substr(0, prefix.size())) == lowered(prefix);
+}
+
+std::string completed_name(const FolderListing& l, const std::string& prefix) {
+    const FolderEntry* first = nullptr;
+    size_t common = 0;
+    int matches = 0;
+    for (const FolderEntry& e : l.entries) {
+        if (!name_matches(e, prefix)) continue;
+        if (!first) {
+            first = &e;
+            common = e.name.size();
+        } else {
+            size_t k = prefix.size();
+            while (k < common && k < e.name.size() && std::tolower((unsigned char)e.name[k]) == std::tolower((unsigned char)first->name[k])) ++k;
+            common = k;
+        }
+        ++matches;
+    }
+    if (!first) return prefix;
+    if (matches == 1) return first->name + (first->folder ? "/" : "");
+    // Where the matches differ only in case from the typed prefix on, the typed case is kept.
+    return common > prefix.size() ? prefix + first->name.substr(prefix.size(), common - prefix.size()) : prefix;
+}
+
 }  // namespace bfree

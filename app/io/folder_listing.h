@@ -26,4 +26,15 @@ std::string browsed_folder(const std::string& typed);
 // Never throws: an unreadable or missing folder comes back with `error` set.
 FolderListing list_folder(const std::string& folder, size_t max_entries = 2000);
 
+// The part of a typed path after its folder: what the listing is filtered by ("" for a path
+// that names a folder, or ends in '/').
+std::string typed_name(const std::string& typed);
+
+// Whether an entry's name starts with `prefix`, case-insensitively (as the filter shows them).
+bool name_matches(const FolderEntry& e, const std::string& prefix);
+
+// Tab completion: `prefix` extended as far as every matching entry agrees (a folder's name
+// with its '/' when it is the only match); `prefix` itself when nothing matches.
+std::string completed_name(const FolderListing& l, const std::string& prefix);
+
 }  // namespace bfree

@@ -71,13 +71,21 @@ void folder_browser(ViewState& view, Actions& actions) {
     const std::string folder = browsed_folder(view.open_path);
     if (ImGui::IsWindowAppearing() || view.open_listing.folder != folder) view.open_listing = list_folder(folder);
     const FolderListing& l = view.open_listing;
-    ImGui::TextDisabled("in %s", l.folder.c_str());
+    std::string filter = typed_name(view.open_path);
+    // A file picked (clicked, or typed whole) filters nothing: the others stay in view.
+    if (std::any_of(l.entries.begin(), l.entries.end(), [&](const FolderEntry& e) { return !e.folder && e.name == filter; }))
+        filter.clear();
+    if (filter.empty()) ImGui::TextDisabled("in %s (Tab completes)", l.folder.c_str());
+    else ImGui::TextDisabled("in %s, starting '%s' (Tab completes)", l.folder.c_str(), filter.c_str());
     const float height = std::min(260.0f, ImGui::GetIO().DisplaySize.y * 0.35f);
     ImGui::BeginChild("##folder", ImVec2(0, height), true);
     const std::string base = l.folder == "/" ? "/" : l.folder + "/";
     std::string go;  // a folder clicked: listed next frame
     if (l.folder != "/" && ImGui::Selectable("../")) go = std::filesystem::path(l.folder).parent_path().string() + "/";
+    int shown = 0;
     for (const FolderEntry& e : l.entries) {
+        if (!name_matches(e, filter)) continue;
+        ++shown;
         const std::string path = base + e.name;
         if (e.folder) {
             if (ImGui::Selectable((e.name + "/").c_str())) go = path + "/";
@@ -94,6 +102,7 @@ void folder_browser(ViewState& view, Actions& actions) {
     }
     if (!l.error.empty()) ImGui::TextColored(kErrorColor, "%s", l.error.c_str());
     else if (l.entries.empty()) ImGui::TextDisabled("no folders, meshes or cut files here");
+    else if (shown == 0) ImGui::TextDisabled("none of its %zu entries starts '%s'", l.entries.size(), filter.c_str());
     if (l.truncated) ImGui::TextDisabled("(the first %zu entries only)", l.entries.size());
     if (l.others > 0) ImGui::TextDisabled("%d other files not shown", l.others);
     ImGui::EndChild();
@@ -103,10 +112,29 @@ void folder_browser(ViewState& view, Actions& actions) {
     }
 }
 
-// Puts the cursor at the end of the text: after a folder was entered, typing goes on after it
+struct PathFieldState {
+    const FolderListing* listing;
+    bool to_end;
+};
+
+// The path field's callback. Tab completes the typed name from the listing, as a shell does.
+// After a folder was entered, the cursor goes to the end, so that typing goes on after it
 // (selected all, the first key had replaced the folder's path).
-int cursor_to_end(ImGuiInputTextCallbackData* data) {
-    data->CursorPos = data->SelectionStart = data->SelectionEnd = data->BufTextLen;
+int path_field_callback(ImGuiInputTextCallbackData* data) {
+    const PathFieldState& state = *static_cast<const PathFieldState*>(data->UserData);
+    if (data->EventFlag == ImGuiInputTextFlags_CallbackCompletion) {
+        const std::string text(data->Buf, size_t(data->BufTextLen));
+        const size_t slash = text.find_last_of('/');
+        const size_t start = slash == std::string::npos ? 0 : slash + 1;
+        const std::string name = text.substr(start);
+        if (browsed_folder(text) != state.listing->folder) return 0;  // listed next frame
+        const std::string done = completed_name(*state.listing, name);
+        if (done == name) return 0;
+        data->DeleteChars(int(start), int(name.size()));
+        data->InsertChars(int(start), done.c_str());
+        return 0;
+    }
+    if (state.to_end) data->CursorPos = data->SelectionStart = data->SelectionEnd = data->BufTextLen;
     return 0;
 }
 
@@ -126,9 +154,10 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
     const bool to_end = view.open_cursor_end > 0;
     if (ImGui::IsWindowAppearing() || view.open_cursor_end == 2) ImGui::SetKeyboardFocusHere();
     if (to_end) --view.open_cursor_end;
-    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue |
+    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion |
                                       (to_end ? ImGuiInputTextFlags_CallbackAlways : ImGuiInputTextFlags_AutoSelectAll);
-    const bool enter = ImGui::InputText("##path", &view.open_path, flags, to_end ? cursor_to_end : nullptr);
+    PathFieldState state{&view.open_listing, to_end};
+    const bool enter = ImGui::InputText("##path", &view.open_path, flags, path_field_callback, &state);
     ImGui::SameLine();
     std::error_code ec;
     const bool is_folder = std::filesystem::is_directory(view.open_path, ec);

@@ -428,12 +428,12 @@ small_window)
     check color "$out.png" 330 0 315 200 70 40 120 45 7800 ;;
 xdotool_open_browse)
     # The Open dialog lists the typed path's folder; Return on a folder goes into it (it had
-    # tried to open the folder as a mesh), and a name typed after it opens from there.
+    # tried to open the folder as a mesh), and a name typed after it, completed by Tab, opens.
     script "wait" "panes 1" "layout" "waitmesh /pig.off" "print"
     drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3
 xdotool key --delay 1 ctrl+o; sleep 1
 xdotool type --delay 30 '$src/tests/data'; xdotool key --delay 1 Return; sleep 0.5
-xdotool type --delay 30 'pig.off'; xdotool key --delay 1 Return"
+xdotool type --delay 30 'pi'; xdotool key --delay 1 Tab; sleep 0.3; xdotool key --delay 1 Return"
     grep -q "opened $src/tests/data/pig.off" "$out.log"
     if grep -q "error" "$out.log"; then exit 1; fi
     printf '%s\n' "openui $src/tests/data/" "frames 3" "print" > "$out-list.txt"
