@@ -112,6 +112,12 @@ TEST(CutIo, EdgeListsAndSelectionsParse) {
     EXPECT_THROW(parse_cut_file("c.cut", "0 7\n", 5), IoError);
     EXPECT_THROW(parse_cut_file("c.cut", "3 3\n", 5), IoError);
     EXPECT_EQ(parse_cut_file("d.cut", format_edge_list(e.edges, "two\nlines"), 5).edges, e.edges);
+    // A byte order mark before the first line is skipped, in every cut format (it had read as
+    // "expected an integer, got binary data").
+    const std::string bom = "\xEF\xBB\xBF";
+    EXPECT_EQ(parse_cut_file("b.cut", bom + "0 1\n1 2\n", 5).edges, e.edges);
+    EXPECT_EQ(parse_cut_file("b.selection.txt", bom + "3 4\n\n0 1 1 2\n", 5).edges.rows(), 2);
+    EXPECT_EQ(parse_cut_file("b.paths", bom + "path 0 1 2\n", 5).picks.size(), 1u);
     // An edge repeated, either way round, is one edge (its repeats had become paths of their own);
     // a pair that is no edge is named by its place in the file, repeats counted.
     const CutFile twice = parse_cut_file("t.cut", "0 1\n1 2\n0 1\n2 1\n", 5);
@@ -165,6 +171,19 @@ TEST(AutoCut, OneEdgeCutIsRefusedPlainly) {
                   "the mesh yet: a path needs two or more edges; try more landmarks");
     }
     EXPECT_TRUE(inspect(cut_along_edges(tet, auto_cut(tet, {}).edges).mesh).is_disk());
+}
+
+// The cut graph's lengths do not underflow: at 1e-170 every edge had been 0 long, and the cut
+// ran out of memory. It opens the mesh into a disk as at unit size (near ties of lengths may
+// go another way at roundoff level).
+TEST(AutoCut, TinyMeshesAreCutAsAtUnitSize) {
+    const Mesh s = icosphere(3);
+    Mesh tiny = s;
+    tiny.V *= 1e-170;
+    const AutoCut cut = auto_cut(tiny, {}), unit = auto_cut(s, {});
+    EXPECT_TRUE(inspect(cut_along_edges(tiny, cut.edges).mesh).is_disk());
+    EXPECT_EQ(cut.landmarks.size(), unit.landmarks.size());
+    EXPECT_NEAR(double(cut.edges.rows()), double(unit.edges.rows()), 0.1 * double(unit.edges.rows()));
 }
 
 TEST(AutoCut, TorusAndGenusThreeMeshesBecomeDisks) {

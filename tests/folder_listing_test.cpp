@@ -32,8 +32,8 @@ TEST(FolderListing, FoldersFirstThenMeshesAndCutsByName) {
     EXPECT_EQ(names(l), (std::vector<std::string>{"Alpha/", "zeta/", "a.cut", "A.OBJ", "b.off", "c.glb", "x.selection.txt"}));
     EXPECT_EQ(l.others, 2);  // notes.pdf, .hidden.off
     EXPECT_FALSE(l.truncated);
-    const FolderListing few = list_folder(d, 3);
-    EXPECT_EQ(few.entries.size(), 3u);
+    const FolderListing few = list_folder(d, 3);  // the first 3 in order: both folders kept
+    EXPECT_EQ(names(few), (std::vector<std::string>{"Alpha/", "zeta/", "a.cut"}));
     EXPECT_TRUE(few.truncated);
 }
 

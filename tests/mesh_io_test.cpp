@@ -131,6 +131,9 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return char(std::toupper(c)); });
     EXPECT_EQ(read_mesh_from_string("u.stl", upper).mesh.num_faces(), 2);
     EXPECT_EQ(read_mesh_from_string("two.stl", upper + ascii).mesh.num_faces(), 4);
+    // Nor does anything between a second solid and its first facet pass unseen.
+    EXPECT_NE(error_of("second.stl", ascii + "solid b\nvertx 0 0 0\n" + ascii.substr(8)).find("'vertx' is no ASCII STL keyword"),
+              std::string::npos);
     std::string typo = ascii;
     typo.replace(typo.find("vertex 1 0 0"), 6, "vertx ");
     EXPECT_NE(error_of("typo.stl", typo).find("'vertx' is no ASCII STL keyword (line 5)"), std::string::npos) << error_of("typo.stl", typo);

@@ -152,3 +152,15 @@ TEST(LoopSubdivide, MovesVerticesByLoopsRules) {
         EXPECT_TRUE(made(0.5 * (ring(k) + ring(k + 1)))) << k;
     }
 }
+
+// Lengths at any scale: norm() squares, and at 1e-170 gave 0 (1e300: inf); NaN stays NaN
+// (a scaled norm by maxCoeff had dropped it).
+TEST(Mesh, DistanceAtAnyScaleKeepsNan) {
+    const Eigen::RowVector3d o(0, 0, 0);
+    for (const double s : {1.0, 1e-170, 1e-300, 1e300})
+        EXPECT_NEAR(distance(o, Eigen::RowVector3d(3 * s, 4 * s, 0)) / s, 5.0, 1e-14) << s;
+    EXPECT_EQ(distance(o, Eigen::RowVector3d(0.3, 0.4, 1.2)), Eigen::RowVector3d(0.3, 0.4, 1.2).norm());  // same bits
+    EXPECT_TRUE(std::isnan(distance(o, Eigen::RowVector3d(0, NAN, 0))));
+    EXPECT_TRUE(std::isnan(distance(o, Eigen::RowVector3d(INFINITY, NAN, 0))));
+    EXPECT_EQ(distance(o, Eigen::RowVector3d(-INFINITY, 1, 0)), INFINITY);
+}

@@ -40,7 +40,7 @@ FolderListing list_folder(const std::string& folder, size_t max_entries) {
     FolderListing l;
     l.folder = folder;
     std::error_code ec;
-    fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
+    fs::directory_iterator it(folder, ec);  // (skip_permission_denied would list an unreadable folder as empty)
     if (ec) {
         l.error = folder + ": " + ec.message();
         return l;
@@ -56,13 +56,14 @@ FolderListing list_folder(const std::string& folder, size_t max_entries) {
         const bool shown = name[0] != '.' && (is_folder || is_loadable_mesh(name) || is_cut_file_name(name));
         if (!shown) {
             ++l.others;
-        } else if (l.entries.size() < max_entries) {
-            l.entries.push_back({name, is_folder});
         } else {
-            l.truncated = true;
+            l.entries.push_back({name, is_folder});
         }
     }
+    // Sorted before the cut, so that the folders and the first names are the ones kept.
     std::sort(l.entries.begin(), l.entries.end(), before);
+    l.truncated = l.entries.size() > max_entries;
+    if (l.truncated) l.entries.resize(max_entries);
     return l;
 }
 

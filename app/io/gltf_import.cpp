@@ -309,37 +309,33 @@ void check_glb_version(const std::string& path) {
         throw IoError(path + ": GLB header version " + std::to_string(version) + "; bfree reads GLB version 2 (glTF 2.0)");
 }
 
-// The JSON of a .gltf, or a .glb's JSON chunk (empty when its header is not GLB's).
-std::string json_text_of(const std::string& path, bool glb) {
-    std::ifstream in(path, std::ios::binary);
-    if (!glb) return std::string(std::istreambuf_iterator<char>(in), {});
-    unsigned char header[20] = {};
-    if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return "";
-    const uint32_t length = header[12] | header[13] << 8 | header[14] << 16 | uint32_t(header[15]) << 24;
-    std::string json(std::min<uint64_t>(length, uint64_t(1) << 30), '\0');
-    in.read(json.data(), std::streamsize(json.size()));
-    json.resize(size_t(in.gcount()));
-    return json;
-}
-
 // tinygltf's JSON parser recurses once per level of [ and {: 20,000 levels (a 40 KB file)
-// overflowed the stack. No glTF needs more than a few dozen.
+// overflowed the stack. No glTF needs more than a few dozen. Read as a stream (a .gltf's
+// embedded buffers can be hundreds of MB): the whole .gltf, or a .glb's JSON chunk.
 void check_json_nesting(const std::string& path, bool glb) {
     constexpr int kMaxDepth = 256;
-    const std::string json = json_text_of(path, glb);
+    std::ifstream in(path, std::ios::binary);
+    uint64_t length = UINT64_MAX;
+    if (glb) {
+        unsigned char header[20] = {};
+        if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return;
+        length = header[12] | header[13] << 8 | header[14] << 16 | uint64_t(header[15]) << 24;
+    }
     int depth = 0;
-    bool in_string = false;
-    for (size_t i = 0; i < json.size(); ++i) {
-        const char c = json[i];
+    bool in_string = false, escaped = false;
+    uint64_t i = 0;
+    for (std::istreambuf_iterator<char> it(in), end; it != end && i < length; ++it, ++i) {
+        const char c = *it;
         if (in_string) {
-            if (c == '\\') ++i;
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
             else if (c == '"') in_string = false;
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
             if (++depth > kMaxDepth)
                 throw IoError(path + ": JSON nested over " + std::to_string(kMaxDepth) + " levels deep (byte " +
-                              std::to_string(i) + "); not a glTF bfree reads");
+                              std::to_string(i + (glb ? 20 : 0)) + "); not a glTF bfree reads");
         } else if (c == ']' || c == '}') {
             --depth;
         }

@@ -156,6 +156,9 @@ void App::log(const std::string& text) {
 
 namespace {
 
+// Where a mesh's own cut is looked for, and what Save offers for it.
+std::string sibling_cut_path(const std::string& mesh) { return std::filesystem::path(mesh).replace_extension(".cut").string(); }
+
 // `path`, or where a file of that name exists, the first free "stem-2.ext", "stem-3.ext"...:
 // F12 twice had overwritten the first screenshot without a word. Absolute, for the message.
 std::string unused_path(const std::string& path) {
@@ -189,8 +192,8 @@ void App::load_initial() {
             view_.cut_path = options_.cut;
         } else if (!options_.no_cut) {
             load_sibling_cut();
-        } else {  // Save still offers the name a later open finds (it had offered "cut.txt")
-            view_.cut_path = std::filesystem::path(doc_->path).replace_extension(".cut").string();
+        } else {
+            view_.cut_path = sibling_cut_path(doc_->path);  // Save offers the name a later open finds (not "cut.txt")
         }
     } catch (const std::exception& e) {
         log(std::string("error: ") + e.what());
@@ -206,7 +209,7 @@ void App::load_initial() {
 // seams win; a cut that does not fit is an error, and the mesh stays loaded without it.
 void App::load_sibling_cut() {
     namespace fs = std::filesystem;
-    view_.cut_path = fs::path(doc_->path).replace_extension(".cut").string();
+    view_.cut_path = sibling_cut_path(doc_->path);
     std::error_code ec;
     if (!doc_->file_map.empty() || !fs::exists(view_.cut_path, ec)) return;
     try {

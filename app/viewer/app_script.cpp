@@ -141,8 +141,7 @@ void App::script_step(Actions& actions) {
     try {
         done = run_command(cmd, actions);
     } catch (const std::exception& e) {
-        log("error: script line " + std::to_string(cmd.line) + " (" + cmd.words[0] + "): " + e.what());
-        exit_code_ = 1;
+        log("error: script line " + std::to_string(cmd.line) + " (" + cmd.words[0] + "): " + e.what());  // exit 1 (log)
     }
     if (!done) {
         if (wait_frames_++ == 0) wait_start_ = std::chrono::steady_clock::now();

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/mesh/mesh_io.h"
+
 namespace bfree::viewer {
 
 std::vector<ScriptCommand> read_script(const std::string& path) {
@@ -12,6 +14,7 @@ std::vector<ScriptCommand> read_script(const std::string& path) {
     std::vector<ScriptCommand> out;
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
+        if (line == 1) text = std::string(without_bom(text));
         const auto hash = text.find('#');
         if (hash != std::string::npos) text.resize(hash);
         std::istringstream words(text);

@@ -29,7 +29,7 @@ void value_cell(double v) {
     else ImGui::Text("%.3g", v);
 }
 
-// Milliseconds to 3 significant digits at most (pig's stages had all read "0.000" seconds).
+// Milliseconds, to 3 significant digits under 100 (pig's stages had all read "0.000" seconds).
 void milliseconds_cell(double seconds) {
     const double ms = seconds * 1000.0;
     ImGui::Text(ms >= 100 ? "%.0f" : ms >= 10 ? "%.1f" : "%.2f", ms);
@@ -128,11 +128,13 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
     constexpr int kBins = 48;
     float bins[kBins] = {};
-    int outliers = 0;  // beyond the range, counted in an end bin
+    int below = 0, above = 0;  // beyond the range, counted in an end bin
     for (float v : face_values(d.distortion[int(stage)], mode)) {
         bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
-        outliers += !(v >= r.lo && v <= r.hi);
+        below += v < r.lo;
+        above += !(v <= r.lo) && !(v <= r.hi);  // NaN: the top bin, as colorbar_position puts it
     }
+    const int outliers = below + above;
     const float tallest = *std::max_element(bins, bins + kBins);
     ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, FLT_MAX, ImVec2(width, 86));
     const char* range_kind = view.manual_range ? "the range typed in the View section"
@@ -152,11 +154,11 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     std::snprintf(hi, sizeof hi, "%.3g", r.hi);
     const float left = ImGui::GetCursorPosX();
     ImGui::TextUnformatted(lo);
-    // The note between the ends where it fits (at 700 pixels wide it ran into both). QC and the
-    // angle error start at their least value: only the top bin holds faces beyond.
+    // The note between the ends where it fits (at 700 pixels wide it ran into both).
     char note[64];
-    const char* bins_word = mode == ColorMode::Area ? "end bins" : "top bin";
-    std::snprintf(note, sizeof note, "%s: +%d beyond", bins_word, outliers);
+    if (below == 0) std::snprintf(note, sizeof note, "top bin: +%d beyond", above);
+    else if (above == 0) std::snprintf(note, sizeof note, "first bin: +%d below", below);
+    else std::snprintf(note, sizeof note, "end bins: +%d below, +%d above", below, above);
     const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
     if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
         ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
@@ -265,19 +267,17 @@ void draw_stats(const PanelContext& ctx, const Rect& rect, ViewState& view) {
         ImGui::End();
         return;
     }
-    // The table's natural width where the plots keep 280 pixels, else a share of the window;
-    // under 200 pixels for the plots (a 1024-pixel window) the table is a tab beside them,
-    // whole, where it had scrolled its numbers out of sight.
-    constexpr float kTableWidth = 640, kPlotsWidth = 280, kLeastPlotsWidth = 200;
-    const float avail = ImGui::GetContentRegionAvail().x;
-    if (avail < kTableWidth + kLeastPlotsWidth) {
+    // The table at its natural width beside the plots where they keep 200 pixels, else (a
+    // 1024-pixel window) the table is one of their tabs, whole: beside them it had scrolled its
+    // numbers out of sight.
+    constexpr float kTableWidth = 640, kLeastPlotsWidth = 200;
+    if (ImGui::GetContentRegionAvail().x < kTableWidth + kLeastPlotsWidth) {
         plot_tabs(ctx, view, true);
         ImGui::End();
         return;
     }
-    const float table_w = std::min(kTableWidth, std::max(avail - kPlotsWidth, avail - kLeastPlotsWidth));
-    ImGui::BeginChild("table", ImVec2(table_w, 0));
-    table_and_caption(ctx, table_w < kTableWidth, true);
+    ImGui::BeginChild("table", ImVec2(kTableWidth, 0));
+    table_and_caption(ctx, false, true);
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("plots", ImVec2(0, 0));

@@ -66,7 +66,7 @@ std::vector<std::vector<int>> join_loops(const Mesh& mesh) {
             std::vector<int> p = graph.shortest_path_to_any(v, reached);
             auto length = [&](const std::vector<int>& q) {
                 double s = 0;
-                for (size_t i = 0; i + 1 < q.size(); ++i) s += (mesh.V.row(q[i]) - mesh.V.row(q[i + 1])).norm();
+                for (size_t i = 0; i + 1 < q.size(); ++i) s += distance(mesh.V.row(q[i]), mesh.V.row(q[i + 1]));
                 return s;
             };
             if (!p.empty() && (best.empty() || length(p) < length(best))) best = p;
@@ -196,7 +196,7 @@ EdgeList handle_cut(const Mesh& mesh) {
         }
     auto in_tree = [&](int e) { return parent[inc.E(e, 0)] == inc.E(e, 1) || parent[inc.E(e, 1)] == inc.E(e, 0); };
     auto loop_length = [&](int e) {
-        return dist[inc.E(e, 0)] + dist[inc.E(e, 1)] + (mesh.V.row(inc.E(e, 0)) - mesh.V.row(inc.E(e, 1))).norm();
+        return dist[inc.E(e, 0)] + dist[inc.E(e, 1)] + distance(mesh.V.row(inc.E(e, 0)), mesh.V.row(inc.E(e, 1)));
     };
     std::vector<int> order;  // interior non-tree edges, longest loop first (maximum spanning cotree)
     for (int e = 0; e < inc.E.rows(); ++e)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 namespace {
@@ -86,7 +87,8 @@ CutFile parse_paths(const std::string& name, const std::string& content, int num
 
 }  // namespace
 
-CutFile parse_cut_file(const std::string& name, const std::string& content, int num_vertices) {
+CutFile parse_cut_file(const std::string& name, const std::string& text, int num_vertices) {
+    const std::string content(without_bom(text));
     if (cut_format(name) == CutFormat::Paths) return parse_paths(name, content, num_vertices);
     std::istringstream in(content);
     std::string line;

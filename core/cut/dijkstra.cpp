@@ -22,7 +22,8 @@ EdgeGraph::EdgeGraph(const Mesh& mesh, double boundary_scale) : V_(mesh.V) {
     std::vector<int> fill(start_.begin(), start_.end() - 1);
     for (int e = 0; e < inc.E.rows(); ++e) {  // edges are sorted, so neighbours are too
         const int a = inc.E(e, 0), b = inc.E(e, 1);
-        const double l = (mesh.V.row(a) - mesh.V.row(b)).norm() * (inc.face_count[e] == 1 ? boundary_scale : 1.0);
+        // (distance: norm() squares, and at 1e-170 every edge was 0 long: the cut ran out of memory)
+        const double l = distance(mesh.V.row(a), mesh.V.row(b)) * (inc.face_count[e] == 1 ? boundary_scale : 1.0);
         neighbor_[fill[a]] = b;
         length_[fill[a]++] = l;
         neighbor_[fill[b]] = a;

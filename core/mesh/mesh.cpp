@@ -14,11 +14,7 @@ double face_area(const Mesh& mesh, int f) {
     return 0.5 * (b - a).cross(c - a).norm();
 }
 
-double distance(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) {
-    const Eigen::RowVector3d d = b - a;
-    const double m = d.cwiseAbs().maxCoeff();
-    return m > 0.0 && std::isfinite(m) ? m * (d / m).norm() : m;  // NaN and inf as they are
-}
+double distance(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) { return safe_norm(b - a); }
 
 double longest_edge(const Mesh& mesh, int f) {
     double longest = 0.0;

@@ -23,7 +23,17 @@ double face_area(const Mesh& mesh, int f);
 // Length of the longest edge of face f; at any scale (norm() squares: 1e-200 gave 0, 1e300 inf).
 double longest_edge(const Mesh& mesh, int f);
 
-// |a - b|, without the underflow or overflow of its square.
+// |d|, without the underflow or overflow of its square (at 1e-170 norm() gives 0): norm()
+// itself where that is safe, so ordinary meshes get the same bits; NaN stays NaN.
+template <class Vector>
+double safe_norm(const Vector& d) {
+    const double n = d.norm();
+    if ((n > 1e-150 && n < 1e150) || n != n) return n;
+    const double m = d.cwiseAbs().maxCoeff();
+    return m > 0.0 && m < INFINITY ? m * (d / m).norm() : m;
+}
+
+// |a - b| by safe_norm.
 double distance(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b);
 
 // Total 3D surface area.

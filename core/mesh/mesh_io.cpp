@@ -85,10 +85,6 @@ struct LineReader {
     }
 };
 
-std::string_view without_bom(std::string_view text) {
-    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
-}
-
 std::string_view strip_comment(std::string_view line) {
     auto hash = line.find('#');
     return hash == std::string_view::npos ? line : line.substr(0, hash);
@@ -540,7 +536,7 @@ MeshFile parse_stl_ascii(std::string_view text) {
         const long ln = reader.number;
         const std::string word = lowered(tok.items[0]);
         if (word == "endsolid") ended = true;
-        if (word == "facet" || word == "outer") ended = false;
+        if (word == "facet" || word == "outer" || word == "solid") ended = false;
         if (word == "facet") loop_line = ln;
         if (word == "outer") {
             in_loop = true;
@@ -577,6 +573,10 @@ MeshFile parse_stl(std::string_view text) {
 }
 
 }  // namespace
+
+std::string_view without_bom(std::string_view text) {
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
 
 bool is_mesh_extension(const std::string& path) {
     const std::string ext = lower_extension(path);

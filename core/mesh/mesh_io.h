@@ -4,6 +4,7 @@
 // Polygons are fan-triangulated and counted. Throws IoError naming the file, the line
 // (where there is one) and the problem.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/mesh/file_origin.h"
@@ -32,5 +33,9 @@ std::string lower_extension(const std::string& path);
 
 // Whether read_mesh knows the extension of `path`.
 bool is_mesh_extension(const std::string& path);
+
+// `text` without a leading UTF-8 byte order mark (Windows editors write one): every text format
+// bfree reads skips it (mesh files, cut files, viewer scripts).
+std::string_view without_bom(std::string_view text);
 
 }  // namespace bfree

@@ -49,9 +49,7 @@ double rescale_factor(const Matrix& X, const RowMatrix3i& F) {
     std::vector<double> edges;
     edges.reserve(F.rows());
     for (int f = 0; f < F.rows(); ++f) {
-        const Eigen::RowVectorXd d = X.row(F(f, 1)) - X.row(F(f, 0));
-        const double m = d.cwiseAbs().maxCoeff();  // norm() alone squares: 1e-300 gave 0
-        const double e = m > 0.0 ? m * (d / m).norm() : 0.0;
+        const double e = safe_norm(X.row(F(f, 1)) - X.row(F(f, 0)));  // norm() alone: 0 at 1e-300
         if (e > 0.0 && std::isfinite(e)) edges.push_back(e);
     }
     if (edges.empty()) return 1.0;
