@@ -166,6 +166,11 @@ TEST(Metrics, OverlappingBoundaryIsDetectedWithoutFlips) {
     const auto crossings = boundary_self_intersections(m.F, UV);
     EXPECT_GT(crossings.size(), 0u);
     EXPECT_EQ(count_boundary_self_intersections(m.F, m.V.leftCols<2>()), 0);
+    // The same at any scale (its products of differences had underflowed at 1e-300).
+    for (const double s : {1e-300, 1e-150, 1e150, 1e300}) {
+        EXPECT_EQ(boundary_self_intersections(m.F, RowMatrix2d(UV * s)), crossings) << s;
+        EXPECT_EQ(count_boundary_self_intersections(m.F, RowMatrix2d(m.V.leftCols<2>() * s)), 0) << s;
+    }
     // The Pipeline's path, with the loops found once (DiskGeometry), finds the same pairs.
     const DiskGeometry disk(m);
     EXPECT_EQ(diagnose(disk, UV).boundary_crossings, crossings);

@@ -42,6 +42,20 @@ std::vector<Segment> boundary_segments(const std::vector<std::vector<int>>& loop
     return segs;
 }
 
+// 1, or the power of two (exact) that brings a layout far from unit size near it: the
+// crossing tests multiply differences, which underflow at 1e-300 and overflow at 1e300.
+double to_unit_size(const RowMatrix2d& UV) {
+    double extent = 0.0;
+    for (int k = 0; k < 2; ++k) {
+        const auto finite = UV.col(k).array().isFinite();
+        if (!finite.any()) continue;
+        extent = std::max(extent, finite.select(UV.col(k).array(), -INFINITY).maxCoeff() -
+                                      finite.select(UV.col(k).array(), INFINITY).minCoeff());
+    }
+    if (!(extent > 0.0) || !std::isfinite(extent) || (extent >= 1e-40 && extent <= 1e40)) return 1.0;
+    return std::ldexp(1.0, -std::ilogb(extent));
+}
+
 }  // namespace
 
 std::vector<std::pair<int, int>> boundary_self_intersections(const RowMatrix3i& FUV, const RowMatrix2d& UV) {
@@ -53,6 +67,7 @@ std::vector<std::pair<int, int>> boundary_self_intersections(const RowMatrix3i& 
 std::vector<std::pair<int, int>> boundary_self_intersections(const std::vector<std::vector<int>>& loops,
                                                              const std::vector<std::vector<int>>& faces,
                                                              const RowMatrix2d& UV) {
+    if (const double f = to_unit_size(UV); f != 1.0) return boundary_self_intersections(loops, faces, RowMatrix2d(UV * f));
     const std::vector<Segment> segs = boundary_segments(loops, faces, UV);
     std::vector<std::pair<int, int>> crossings;
     if (segs.size() < 2) return crossings;
