@@ -93,7 +93,9 @@ TEST(Validate, DefectsAreNamedAsInTheFile) {
     Mesh plain = grid(1, 1);  // no file: the triangle's number
     plain.F.conservativeResize(3, 3);
     plain.F.row(2) = plain.F.row(1);
-    EXPECT_EQ(refusal_of({plain}), "m: 1 duplicate face (first: face 2 (counting from 0))");
+    MeshFile no_file;
+    no_file.mesh = plain;
+    EXPECT_EQ(refusal_of(no_file), "m: 1 duplicate face (first: face 2 (counting from 0))");
 }
 
 TEST(Validate, TopologyErrorsSayWhatToDo) {
