@@ -119,6 +119,8 @@ void App::init_imgui() {
         io.Fonts->AddFontFromFileTTF(kFontPath, 15.0f, nullptr, font_ranges_.Data);
     }
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    // After ImGui's: characters go to it through hold_quick_taps, in order with the key taps.
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned c) { app_of(w)->on_char(c); });
     ImGui_ImplOpenGL3_Init("#version 330 core");
     imgui_ready_ = true;
 }
@@ -600,7 +602,8 @@ void App::check_preview() {
 // dialog's path at 170 ms a frame (4 panes, llvmpipe). Such a tap of a key that text fields act
 // on is shown down for one frame, with the modifiers it went down with, in the order typed: one
 // a frame, since a text field acts on one key a frame, and up for a frame before the same key
-// again. Typed characters need none of this (ImGui queues them), shortcuts neither (key_taps_).
+// again. Typed characters go to ImGui in order with those taps; shortcuts need none of this
+// (key_taps_).
 void App::hold_quick_taps() {
     ImGuiIO& io = ImGui::GetIO();
     auto physically_down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
@@ -612,13 +615,19 @@ void App::hold_quick_taps() {
     int released = -1;
     if (held_tap_ && !physically_down(held_tap_->key)) io.KeysDown[held_tap_->key] = false, released = held_tap_->key;
     held_tap_.reset();
-    for (const KeyTap& t : key_taps_)
-        if (edits_text(t) && !physically_down(t.key)) queued_taps_.push_back(t);
-    if (!queued_taps_.empty() && queued_taps_.front().key != released) {
-        held_tap_ = queued_taps_.front();
-        queued_taps_.erase(queued_taps_.begin());
+    for (const Typed& t : typed_)
+        if (t.is_char || (edits_text(t.tap) && !physically_down(t.tap.key))) queued_.push_back(t);
+    typed_.clear();
+    // The characters up to the first waiting tap now; that tap held this frame (unless its key
+    // must be up for a frame first); what follows it from the next frame on.
+    size_t k = 0;
+    for (; k < queued_.size() && queued_[k].is_char; ++k) io.AddInputCharacter(queued_[k].codepoint);
+    if (k < queued_.size() && queued_[k].tap.key != released) {
+        held_tap_ = queued_[k].tap;
         io.KeysDown[held_tap_->key] = true;
+        ++k;
     }
+    queued_.erase(queued_.begin(), queued_.begin() + long(k));
     auto down = [&](int left, int right) { return physically_down(left) || physically_down(right); };
     io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) || (held_tap_ && held_tap_->ctrl);
     io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT) || (held_tap_ && held_tap_->shift);

@@ -33,8 +33,11 @@ class App {
     // GLFW callbacks (through the window user pointer; no globals).
     void on_scroll(double dy) { scroll_ += float(dy); }
     void on_key(int key, int action, int mods) {
-        if (action == GLFW_PRESS) key_taps_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+        if (action != GLFW_PRESS) return;
+        key_taps_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+        typed_.push_back({false, 0, key_taps_.back()});
     }
+    void on_char(unsigned codepoint) { typed_.push_back({true, codepoint, {}}); }
     void on_drop(int count, const char** paths);
 
   private:
@@ -117,7 +120,16 @@ class App {
     // Taps of text-editing keys that came and went between two frames, shown to ImGui as held
     // down for a frame each (hold_quick_taps): the one this frame, and those after it.
     std::optional<KeyTap> held_tap_;
-    std::vector<KeyTap> queued_taps_;
+    // Keys and typed characters in the order they came (GLFW's callbacks): a character typed
+    // after such a tap reaches ImGui only after the tap's frame (typed right after a quick
+    // Ctrl+A, it had gone in first and then been selected and replaced).
+    struct Typed {
+        bool is_char;
+        unsigned codepoint;
+        KeyTap tap;
+    };
+    std::vector<Typed> typed_;   // since the last frame
+    std::vector<Typed> queued_;  // waiting: text-editing taps and the characters after them
     std::vector<std::string> dropped_;
     std::vector<std::pair<std::string, int>> screenshots_;  // path, pane (-1 window); this frame
 

@@ -410,11 +410,12 @@ xdotool_open_typed)
     # Ctrl+O, then a path typed at once and Return: the keys go to the path field, not to the
     # shortcuts (A would switch the colour to area), and the mesh opens. The keys are taps of
     # 1 ms, shorter than a frame, which ImGui 1.86 alone loses (it reads key state once a
-    # frame): two Backspaces mend the typed path, and a Ctrl+A selects a wrong one to replace it.
+    # frame): two Backspaces mend the typed path, and a Ctrl+A selects a wrong one to replace it,
+    # the path typed at once after it (its first characters had gone in before the Ctrl+A).
     script "wait" "reset" "layout" "waitdone circle" "print"
     drive "xdotool mousemove --window \$wid \$px \$py; sleep 0.3
 xdotool key --delay 1 ctrl+o; sleep 1
-xdotool type --delay 30 'wrong'; sleep 0.5; xdotool key --delay 1 ctrl+a; sleep 0.5
+xdotool type --delay 30 'wrong'; sleep 0.5; xdotool key --delay 1 ctrl+a
 xdotool type --delay 30 '$src/tests/data/pig.offxy'; xdotool key --delay 1 BackSpace BackSpace; sleep 0.3
 xdotool key --delay 1 Return"
     grep -q "opened .*pig.off" "$out.log"
