@@ -1,6 +1,9 @@
 // The bfree command line: bad input gets one clear line naming the file and the problem, the
 // documented exit code, and no output file; good input gets the table and the files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -652,5 +655,29 @@ TEST(Cli, BeyondPaperUsageErrorsExit1) {
         const CliResult r = run_cli("param " + mesh + " " + bad);
         EXPECT_EQ(r.code, 1) << bad << "\n" << r.err;
         EXPECT_FALSE(r.err.empty()) << bad;
+    }
+}
+
+// An output that is a link is written through it (the link stays); a device or FIFO is
+// written in place, not replaced by a regular file (a rename had made /dev/null one).
+TEST(Cli, OutputsThroughLinksAndIntoDevices) {
+    const std::string d = temp_dir();
+    write_text(d + "/real.cut", "old");
+    fs::create_symlink(d + "/real.cut", d + "/link.cut");
+    ASSERT_EQ(run_cli("cut " + data_path("anchor.off") + " --auto -o " + d + "/link.cut").code, 0);
+    EXPECT_TRUE(fs::is_symlink(d + "/link.cut"));
+    EXPECT_NE(read_text(d + "/real.cut").find("bfree cut of"), std::string::npos);
+    ASSERT_EQ(::mkfifo((d + "/fifo.cut").c_str(), 0644), 0);
+    // Something must read the FIFO, or the writer waits: a shell reads it into a file.
+    const std::string reader = "cat " + d + "/fifo.cut > " + d + "/from_fifo.txt &";
+    ASSERT_EQ(std::system(reader.c_str()), 0);
+    ASSERT_EQ(run_cli("cut " + data_path("anchor.off") + " --auto -o " + d + "/fifo.cut").code, 0);
+    EXPECT_EQ(fs::status(d + "/fifo.cut").type(), fs::file_type::fifo);
+    for (int wait = 0; wait < 50 && read_text(d + "/from_fifo.txt").empty(); ++wait) ::usleep(20000);
+    EXPECT_NE(read_text(d + "/from_fifo.txt").find("bfree cut of"), std::string::npos);
+    // A null device of its own (where mknod is allowed), so that a failure breaks no one's /dev/null.
+    if (::mknod((d + "/null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
+        ASSERT_EQ(run_cli("cut " + data_path("anchor.off") + " --auto -o " + d + "/null").code, 0);
+        EXPECT_EQ(fs::status(d + "/null").type(), fs::file_type::character);
     }
 }

@@ -18,14 +18,37 @@ std::string temp_path_for(const std::string& path) {
     return (p.parent_path() / name).string();
 }
 
-void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+std::string rename_target(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);  // through links
     // Said before anything is written ("cannot rename into place: Is a directory" had come after).
-    std::error_code dir_ec;
-    if (std::filesystem::is_directory(path, dir_ec)) throw IoError(path + ": is a directory, not a file to write");
+    if (fs::is_directory(st)) throw IoError(path + ": is a directory, not a file to write");
+    if (fs::exists(st) && !fs::is_regular_file(st)) return "";
+    if (!fs::is_symlink(fs::symlink_status(path, ec)) || !fs::exists(st)) return path;  // a dangling link is replaced
+    const fs::path target = fs::canonical(path, ec);
+    return ec ? path : target.string();
+}
+
+namespace {
+
+void write_in_place(const std::string& path, const std::function<void(std::ostream&)>& write) {
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
+    write(out);
+    out.flush();
+    if (!out) throw IoError(path + ": write failed");
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& asked, const std::function<void(std::ostream&)>& write) {
+    const std::string path = rename_target(asked);
+    if (path.empty()) return write_in_place(asked, write);
     const std::string tmp = temp_path_for(path);
     {
         std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
+        if (!out) throw IoError(asked + ": cannot write: " + std::strerror(errno));
         try {
             write(out);
         } catch (...) {  // nothing partial is left behind, whatever the writer threw
@@ -36,14 +59,14 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
         out.flush();
         if (!out) {
             std::remove(tmp.c_str());
-            throw IoError(path + ": write failed (disk full?)");
+            throw IoError(asked + ": write failed (disk full?)");
         }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
         std::remove(tmp.c_str());
-        throw IoError(path + ": cannot rename into place: " + ec.message());
+        throw IoError(asked + ": cannot rename into place: " + ec.message());
     }
 }
 

@@ -11,6 +11,11 @@ namespace bfree {
 // one (name + ".tmp-PID" had failed after the solve with "cannot write").
 std::string temp_path_for(const std::string& path);
 
+// Where an atomic write of `path` renames its temporary to: `path`, or the file a symbolic link
+// there names (the link stays a link); empty for a device, FIFO or socket, which is written in
+// place (a rename had made /dev/null a regular file). Throws IoError for a directory.
+std::string rename_target(const std::string& path);
+
 // Throws IoError naming `path` when it cannot be written.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 

@@ -30,7 +30,19 @@ void write_temp(const FilePart& part) {
 
 }  // namespace
 
-void write_files_atomic(const std::vector<FilePart>& parts) {
+void write_files_atomic(const std::vector<FilePart>& asked) {
+    // Renamed onto what a link names; a device or FIFO written in place (rename_target).
+    std::vector<FilePart> parts;
+    for (const FilePart& p : asked) {
+        const std::string target = rename_target(p.path);
+        if (!target.empty()) {
+            parts.push_back({target, p.bytes});
+            continue;
+        }
+        std::ofstream out(p.path, std::ios::binary);
+        out.write(p.bytes.data(), std::streamsize(p.bytes.size()));
+        if (!out.flush()) throw IoError(p.path + ": cannot write");
+    }
     try {
         for (const FilePart& p : parts) write_temp(p);
     } catch (const IoError&) {
