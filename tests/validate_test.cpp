@@ -166,3 +166,19 @@ TEST(Mesh, DistanceAtAnyScaleKeepsNan) {
     EXPECT_TRUE(std::isnan(distance(o, Eigen::RowVector3d(INFINITY, NAN, 0))));
     EXPECT_EQ(distance(o, Eigen::RowVector3d(-INFINITY, 1, 0)), INFINITY);
 }
+
+// A mesh under 1e-300 across is refused with its size (at 1e-320 its coordinates are subnormal:
+// the map was written with a texture scale of inf); 1e-299 is kept.
+TEST(Validate, MeshesTooSmallToRepresentAreRefused) {
+    Mesh m = grid(2, 2);
+    m.V *= 1e-320;
+    try {
+        require_clean(inspect(m), "m", FileOrigin{});
+        FAIL() << "a subnormal mesh was taken";
+    } catch (const InvalidInputError& e) {
+        EXPECT_NE(std::string(e.what()).find("m: mesh is 1.41e-320 across, under 1e-300"), std::string::npos) << e.what();
+    }
+    Mesh small = grid(2, 2);
+    small.V *= 1e-299;
+    EXPECT_NO_THROW(require_clean(inspect(small), "m", FileOrigin{}));
+}

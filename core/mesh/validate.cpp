@@ -1,5 +1,7 @@
 #include "core/mesh/validate.h"
 
+#include <cstdio>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -92,6 +94,7 @@ MeshReport inspect(const Mesh& mesh) {
     std::sort(r.boundary_loops.begin(), r.boundary_loops.end(),
               [](const BoundaryLoopInfo& a, const BoundaryLoopInfo& b) { return a.length > b.length; });
     count_vertex_defects(mesh, inc, r);
+    r.extent = bounding_diagonal(mesh);
     face_defects.get();
     r.zero_area_faces = faces_part.zero_area_faces;
     r.duplicate_faces = faces_part.duplicate_faces;
@@ -140,6 +143,12 @@ void require_clean(const MeshReport& r, const std::string& name, const FileOrigi
     if (r.huge_vertices > 0)
         throw InvalidInputError(prefix + count_of(r.huge_vertices, "vertex has", "vertices have") +
                                 " coordinates beyond 1e150, where areas overflow; rescale the mesh");
+    if (r.extent > 0.0 && r.extent < kMinExtent) {
+        char size[32];
+        std::snprintf(size, sizeof size, "%.3g", r.extent);
+        throw InvalidInputError(prefix + "mesh is " + size + " across, under 1e-300: its coordinates have lost their precision "
+                                "(subnormal from 1e-308); rescale the mesh");
+    }
     if (r.duplicate_faces > 0)
         throw InvalidInputError(prefix + faces_of(r.duplicate_face_ids, origin, "duplicate face", "duplicate faces") +
                                 " (first: " + origin.face(r.duplicate_face_ids.front()) + ")");

@@ -15,6 +15,9 @@ struct BoundaryLoopInfo {
 
 // Coordinates beyond this are refused (param, metrics): face areas, their squares, overflow.
 constexpr double kMaxCoordinate = 1e150;
+// Meshes smaller across are refused: their coordinates are near or in the subnormal range
+// (1e-308), where they have lost their precision (at 1e-320 the written map's texture scale was inf).
+constexpr double kMinExtent = 1e-300;
 
 struct MeshReport {
     int vertices = 0;  // all rows of V
@@ -32,6 +35,7 @@ struct MeshReport {
     int unreferenced_vertices = 0;
     int non_finite_vertices = 0;
     int huge_vertices = 0;            // |coordinate| > kMaxCoordinate: areas would overflow
+    double extent = 0.0;              // bounding box diagonal
     int openmesh_rejected_faces = 0;  // faces OpenMesh's add_face refused
     std::vector<int> zero_area_face_ids, duplicate_face_ids, non_manifold_vertex_ids;
 
