@@ -336,6 +336,7 @@ TEST(Cli, FailedWriteToStandardOutputIsAnError) {
         EXPECT_EQ(WEXITSTATUS(status), 2) << command;
         EXPECT_NE(read_text(d + "/err").find("bfree: error: cannot write to standard output"), std::string::npos) << command;
     }
+    EXPECT_EQ(WEXITSTATUS(std::system((std::string(BFREE_CLI) + " --help >/dev/full 2>/dev/null").c_str())), 2);
     // Nor does such a run replace the files it was to write (it had, then exited 2).
     write_text(d + "/keep.obj", "KEEP");
     write_text(d + "/keep.cut", "KEEP");

@@ -134,6 +134,11 @@ TEST(MeshIo, StlAsciiAndBinaryWeldVertices) {
     // Nor does anything between a second solid and its first facet pass unseen.
     EXPECT_NE(error_of("second.stl", ascii + "solid b\nvertx 0 0 0\n" + ascii.substr(8)).find("'vertx' is no ASCII STL keyword"),
               std::string::npos);
+    // A loop without its endloop: refused where the facet had been dropped unseen.
+    std::string open_loop = ascii;
+    open_loop.erase(open_loop.find("endloop\n"), 8);
+    EXPECT_NE(error_of("open.stl", open_loop).find("'endfacet' inside a loop (its endloop missing) (line 7)"), std::string::npos)
+        << error_of("open.stl", open_loop);
     std::string typo = ascii;
     typo.replace(typo.find("vertex 1 0 0"), 6, "vertx ");
     EXPECT_NE(error_of("typo.stl", typo).find("'vertx' is no ASCII STL keyword (line 5)"), std::string::npos) << error_of("typo.stl", typo);
@@ -146,6 +151,12 @@ TEST(MeshIo, ByteOrderMarkIsSkipped) {
     const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\nf 1 2 3\n";
     const MeshFile o = read_mesh_from_string("b.obj", bom + obj);
     EXPECT_EQ(o.mesh.V, read_mesh_from_string("p.obj", obj).mesh.V);
+    EXPECT_TRUE(o.notes.empty());
+    // Elsewhere in an OBJ (or any line with no OBJ keyword: "F 1 2 3") the line is skipped, as OBJ
+    // readers do, and said in a note, not lost unseen.
+    const MeshFile mid = read_mesh_from_string("m.obj", obj + bom + "f 1 3 4\nF 2 3 4\nvn 0 0 1\ng part\n");
+    ASSERT_EQ(mid.notes.size(), 1u);
+    EXPECT_EQ(mid.notes[0], "2 lines with no OBJ keyword skipped (first: line 6 '" + bom + "f')");
     const std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\nendsolid t\n";
     EXPECT_EQ(read_mesh_from_string("b.stl", bom + stl).mesh.num_faces(), 1);
     const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

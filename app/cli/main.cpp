@@ -58,13 +58,14 @@ int main(int argc, char** argv) {
     // A closed pipe (`bfree info --json | head -1`) is a write error, reported as any other
     // (exit 2), not a silent death by SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
-    if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
-        (argc < 2 ? std::cerr : std::cout) << kUsage;
-        return argc < 2 ? kExitUsage : kExitOk;
+    if (argc < 2) {
+        std::cerr << kUsage;
+        return kExitUsage;
     }
-    for (int i = 2; i < argc; ++i)  // `bfree param --help`, as users type it
+    for (int i = 1; i < argc; ++i)  // `bfree --help`, and `bfree param --help` as users type it
         if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
-            std::cout << kUsage;
+            // (> /dev/full had exited 0)
+            if (!(std::cout << kUsage << std::flush)) return std::cerr << "bfree: error: cannot write to standard output\n", kExitInput;
             return kExitOk;
         }
     const std::string command = argv[1];

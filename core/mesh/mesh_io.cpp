@@ -193,6 +193,15 @@ bool parse_obj_face(const Tokens& tok, long num_vertices, long num_uvs, long ln,
     return has_uv;
 }
 
+// The OBJ format's other keywords (normals, groups, materials, free-form geometry), read past.
+bool is_obj_keyword(std::string_view key) {
+    static constexpr std::string_view kKeys[] = {"vn", "vp", "g", "o", "s", "usemtl", "mtllib", "cstype", "deg",
+                                                 "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
+                                                 "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp",
+                                                 "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech"};
+    return std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys);
+}
+
 MeshFile parse_obj(std::string_view text) {
     MeshFile out;
     std::vector<std::array<double, 3>> verts;
@@ -201,7 +210,8 @@ MeshFile parse_obj(std::string_view text) {
     FaceBuilder faces;
     faces.index_base = 1;
     bool all_faces_have_uv = true;
-    int ignored_elements = 0;
+    int ignored_elements = 0, unknown = 0;
+    std::string first_unknown;
     LineReader reader{text};
     Tokens tok;
     std::string_view line;
@@ -225,10 +235,17 @@ MeshFile parse_obj(std::string_view text) {
             faces.add(poly, poly_uv, long(verts.size()), ln);
         } else if (key == "l" || key == "p") {
             ++ignored_elements;
+        } else if (!is_obj_keyword(key)) {
+            if (unknown++ == 0) first_unknown = "line " + std::to_string(ln) + " '" + std::string(key.substr(0, 20)) + "'";
         }
     }
     if (ignored_elements > 0)
         out.notes.push_back(std::to_string(ignored_elements) + " line/point elements ignored");
+    // Said, not refused (OBJ readers skip what they do not know), so that "F 1 2 3" or a stray
+    // byte order mark inside the file does not lose a face or a vertex unseen.
+    if (unknown > 0)
+        out.notes.push_back(std::to_string(unknown) + (unknown == 1 ? " line" : " lines") +
+                            " with no OBJ keyword skipped (first: " + first_unknown + ")");
     finish(out, verts, faces, std::move(vertex_lines));
     if (all_faces_have_uv && !uvs.empty()) {
         out.UV.resize(uvs.size(), 2);
@@ -539,8 +556,11 @@ MeshFile parse_stl_ascii(std::string_view text) {
         if (word == "facet" || word == "outer" || word == "solid") ended = false;
         if (word == "facet") loop_line = ln;
         if (word == "outer") {
+            if (in_loop) fail("'outer loop' inside a loop (its endloop missing)", ln);
             in_loop = true;
             poly.clear();
+        } else if (in_loop && (word == "endfacet" || word == "facet" || word == "endsolid")) {
+            fail("'" + word + "' inside a loop (its endloop missing)", ln);  // the facet had been dropped
         } else if (word == "vertex") {
             if (!in_loop || tok.items.size() < 4) fail("misplaced or incomplete vertex", ln);
             poly.push_back(weld.add({need_double(tok.items[1], ln, "x"), need_double(tok.items[2], ln, "y"),
