@@ -72,3 +72,10 @@ TEST(FolderListing, TypedNameFiltersAndCompletes) {
     EXPECT_EQ(typed_name(d + "/"), "");
     EXPECT_EQ(typed_name(d), "");  // a folder, typed without its '/'
 }
+
+// Numbers in names by their value, as file managers show them.
+TEST(FolderListing, NumbersInNamesSortByValue) {
+    const std::string d = temp_dir();
+    for (const char* f : {"m10.off", "m2.off", "m02b.off", "M1.off"}) write_text(d + "/" + f, "");
+    EXPECT_EQ(names(list_folder(d)), (std::vector<std::string>{"M1.off", "m2.off", "m02b.off", "m10.off"}));
+}

@@ -17,10 +17,33 @@ std::string lowered(std::string s) {
     return s;
 }
 
+// Case-insensitive, with runs of digits by their value: mesh_2 before mesh_10.
+int natural_compare(const std::string& a, const std::string& b) {
+    size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (std::isdigit((unsigned char)a[i]) && std::isdigit((unsigned char)b[j])) {
+            size_t i1 = i, j1 = j;
+            while (i1 < a.size() && a[i1] == '0') ++i1;  // leading zeros do not count
+            while (j1 < b.size() && b[j1] == '0') ++j1;
+            size_t i2 = i1, j2 = j1;
+            while (i2 < a.size() && std::isdigit((unsigned char)a[i2])) ++i2;
+            while (j2 < b.size() && std::isdigit((unsigned char)b[j2])) ++j2;
+            if (i2 - i1 != j2 - j1) return i2 - i1 < j2 - j1 ? -1 : 1;
+            if (const int c = a.compare(i1, i2 - i1, b, j1, j2 - j1); c != 0) return c;
+            i = i2, j = j2;
+            continue;
+        }
+        const int ca = std::tolower((unsigned char)a[i]), cb = std::tolower((unsigned char)b[j]);
+        if (ca != cb) return ca < cb ? -1 : 1;
+        ++i, ++j;
+    }
+    return i < a.size() ? 1 : j < b.size() ? -1 : 0;
+}
+
 bool before(const FolderEntry& a, const FolderEntry& b) {
     if (a.folder != b.folder) return a.folder;
-    const std::string la = lowered(a.name), lb = lowered(b.name);
-    return la != lb ? la < lb : a.name < b.name;
+    const int c = natural_compare(a.name, b.name);
+    return c != 0 ? c < 0 : a.name < b.name;
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ struct FolderEntry {
 
 struct FolderListing {
     std::string folder;                // absolute, as listed
-    std::vector<FolderEntry> entries;  // folders first, then files; each group by name, case-insensitive
+    std::vector<FolderEntry> entries;  // folders first, then files; each by name, case-insensitive, numbers by value
     int others = 0;                    // entries left out: files neither meshes nor cut files, hidden ones (".name")
     bool truncated = false;            // more than the limit asked for: the first ones in this order kept
     std::string error;                 // empty, or why the folder could not be read

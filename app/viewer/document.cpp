@@ -286,6 +286,7 @@ bool unsaved_cut(const Document& doc) { return doc.cut_revision != doc.saved_cut
 const char* stage_state_text(const Document& doc, Stage stage) {
     const StageState state = doc.records[int(stage)].state;
     // "stale" said nothing to a user where no run can compute the stage.
+    if (state == StageState::Stale && !doc.params.runs(stage)) return "off";  // not "needs a cut": no cut runs it
     if (state == StageState::Stale) return doc.check.pieces > 1 ? "no map" : !doc.check.is_disk ? "needs a cut" : "to run";
     const bool stale = (state == StageState::Done || state == StageState::Skipped) && !outdated(doc, stage).empty();
     return !stale ? state_name(state) : state == StageState::Done ? "outdated" : "to run";
@@ -326,16 +327,22 @@ void reset_stages(Document& doc) {
 
 Stage final_stage(const Document& doc) { return doc.params.last_stage(); }
 
+std::string duration_text(double seconds) {
+    char text[32];
+    if (seconds >= 1.0) std::snprintf(text, sizeof text, "%.3g s", seconds);
+    else std::snprintf(text, sizeof text, "%.3g ms", seconds * 1000.0);
+    return text;
+}
+
 std::string last_run_text(const Document& doc) {
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "last run %.2f s: ", doc.last_run_seconds);
+    const std::string seconds = "last run " + duration_text(doc.last_run_seconds) + ": ";
     if (!doc.file_map.empty() || (doc.result_revision == 0 && doc.pipeline_error.empty())) return "not run yet";
     if (doc.stages_reset) return "reset: no stage computed";
-    if (!doc.pipeline_error.empty()) return seconds + std::string("stopped (below)");
+    if (!doc.pipeline_error.empty()) return seconds + "stopped (below)";
     const std::string count =
         std::to_string(doc.last_run_stages) + (doc.last_run_stages == 1 ? " stage computed" : " stages computed");
-    if (doc.last_run_cancelled) return seconds + std::string("cancelled, ") + count;
-    if (doc.last_run_stages == 0) return seconds + std::string("every stage was up to date");
+    if (doc.last_run_cancelled) return seconds + "cancelled, " + count;
+    if (doc.last_run_stages == 0) return seconds + "every stage was up to date";
     return seconds + count;
 }
 

@@ -98,6 +98,10 @@ void reset_stages(Document& doc);
 // The map an export takes by default, as the CLI's -o does: the last stage the options on
 // screen run (the repaired map once the repair is on; exported once it is computed).
 Stage final_stage(const Document& doc);
+
+// "0.06 ms", "68.1 ms", "1.02 s": 3 significant digits (fast stages had read "0.000 s").
+std::string duration_text(double seconds);
+
 // The sidebar's line about the last run: "last run 0.42 s: 4 stages computed", "... cancelled", ...
 std::string last_run_text(const Document& doc);
 

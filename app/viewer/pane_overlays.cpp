@@ -257,6 +257,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
         no_map_status(ctx, pane, active, view, actions);
     }
     if (view.cut_tool) preview_line(view, pane.rect);
+    pane.header_bottom = 6 + ImGui::GetWindowHeight();
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
         colorbar(view, shown_range(view, ctx.ranges, pane.stage), ctx.ranges.automatic[int(view.color)][int(pane.stage)],

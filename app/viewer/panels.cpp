@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/io/folder_listing.h"
+#include "core/cut/cut_io.h"
 #include "app/viewer/widgets.h"
 
 namespace bfree::viewer {
@@ -71,33 +72,46 @@ void folder_browser(ViewState& view, Actions& actions) {
     const std::string folder = browsed_folder(view.open_path);
     if (ImGui::IsWindowAppearing() || view.open_listing.folder != folder) view.open_listing = list_folder(folder);
     const FolderListing& l = view.open_listing;
-    std::string filter = typed_name(view.open_path);
-    // A file picked (clicked, or typed whole) filters nothing: the others stay in view.
-    if (std::any_of(l.entries.begin(), l.entries.end(), [&](const FolderEntry& e) { return !e.folder && e.name == filter; }))
-        filter.clear();
+    // A file clicked filters nothing (the others stay in view); one typed or completed does.
+    const std::string filter = view.open_picked ? "" : typed_name(view.open_path);
     if (filter.empty()) ImGui::TextDisabled("in %s (Tab completes)", l.folder.c_str());
     else ImGui::TextDisabled("in %s, starting '%s' (Tab completes)", l.folder.c_str(), filter.c_str());
     const float height = std::min(260.0f, ImGui::GetIO().DisplaySize.y * 0.35f);
     ImGui::BeginChild("##folder", ImVec2(0, height), true);
     const std::string base = l.folder == "/" ? "/" : l.folder + "/";
     std::string go;  // a folder clicked: listed next frame
-    if (l.folder != "/" && ImGui::Selectable("../")) go = std::filesystem::path(l.folder).parent_path().string() + "/";
+    // A double click's second click lands in the new listing: not a click of its own (a double
+    // click on ../ had gone up twice).
+    const bool second_click = ImGui::IsMouseDoubleClicked(0);
+    if (l.folder != "/" && ImGui::Selectable("../") && !second_click) go = std::filesystem::path(l.folder).parent_path().string() + "/";
     int shown = 0;
     for (const FolderEntry& e : l.entries) {
         if (!name_matches(e, filter)) continue;
         ++shown;
         const std::string path = base + e.name;
         if (e.folder) {
-            if (ImGui::Selectable((e.name + "/").c_str())) go = path + "/";
+            if (ImGui::Selectable((e.name + "/").c_str()) && !second_click) go = path + "/";
             continue;
         }
-        if (ImGui::Selectable(e.name.c_str(), view.open_path == path, ImGuiSelectableFlags_AllowDoubleClick)) {
-            view.open_path = path;
-            view.open_cursor_end = 2;  // Return opens it
-            if (ImGui::IsMouseDoubleClicked(0)) {
-                actions.push_back(make_action(Action::Type::OpenMesh, -1, path));
-                view.show_open = false;
-            }
+        // Cut files apart from meshes, in the sidebar's grey.
+        const bool cut = is_cut_file_name(e.name);
+        if (cut) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        const bool clicked = ImGui::Selectable(e.name.c_str(), view.open_path == path);
+        if (cut) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered() && ImGui::CalcTextSize(e.name.c_str()).x > ImGui::GetContentRegionAvail().x)
+            ImGui::SetTooltip("%s", e.name.c_str());  // a long name is cut off
+        if (!clicked) continue;
+        // A second click on the same file within half a second opens it: ImGui's own double click
+        // (0.3 s, read once a frame) missed quick clicks at 150 ms a frame.
+        const double now = ImGui::GetTime();
+        const bool twice = view.open_path == path && now - view.open_click_time < 0.5;
+        view.open_path = path;
+        view.open_picked = true;
+        view.open_click_time = now;
+        view.open_cursor_end = 2;  // Return opens it
+        if (twice) {
+            actions.push_back(make_action(Action::Type::OpenMesh, -1, path));
+            view.show_open = false;
         }
     }
     if (!l.error.empty()) ImGui::TextColored(kErrorColor, "%s", l.error.c_str());
@@ -108,6 +122,7 @@ void folder_browser(ViewState& view, Actions& actions) {
     ImGui::EndChild();
     if (!go.empty()) {
         view.open_path = go;
+        view.open_picked = false;
         view.open_cursor_end = 2;
     }
 }
@@ -144,6 +159,7 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
     if (!view.show_open) return;
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // the panes' text had shown through the listing
     ImGui::Begin("Open", &view.show_open, ImGuiWindowFlags_NoSavedSettings);
     ImGui::PushTextWrapPos(0.0f);  // the window's width: at 520 pixels the line ran past it
     ImGui::TextDisabled("mesh (.obj .off .ply .stl .glb .gltf) or cut file (.cut .paths .selection.txt); Esc closes");
@@ -158,6 +174,7 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
                                       (to_end ? ImGuiInputTextFlags_CallbackAlways : ImGuiInputTextFlags_AutoSelectAll);
     PathFieldState state{&view.open_listing, to_end};
     const bool enter = ImGui::InputText("##path", &view.open_path, flags, path_field_callback, &state);
+    if (ImGui::IsItemEdited()) view.open_picked = false, view.open_missing.clear();
     ImGui::SameLine();
     std::error_code ec;
     const bool is_folder = std::filesystem::is_directory(view.open_path, ec);
@@ -165,15 +182,20 @@ void draw_open_dialog(ViewState& view, Actions& actions) {
         if (is_folder) {  // Return on a folder goes into it, as in a file manager
             if (view.open_path.back() != '/') view.open_path += '/';
             view.open_cursor_end = 2;
+        } else if (!std::filesystem::exists(view.open_path, ec)) {  // said here, the dialog open to mend it
+            view.open_missing = view.open_path;
+            view.open_cursor_end = 2;
         } else {
             actions.push_back(make_action(Action::Type::OpenMesh, -1, view.open_path));
             view.show_open = false;
         }
     }
+    if (!view.open_missing.empty() && view.open_missing == view.open_path)
+        ImGui::TextColored(kErrorColor, "no such file or folder: %s", view.open_missing.c_str());
     folder_browser(view, actions);
     if (!view.recent.empty()) ImGui::TextUnformatted("recent");
     for (const std::string& r : view.recent)
-        if (ImGui::Selectable(r.c_str())) view.open_path = r;
+        if (ImGui::Selectable(r.c_str())) view.open_path = r, view.open_picked = true;
     ImGui::End();
 }
 

@@ -260,12 +260,12 @@ void Scene::fit(PaneState& pane, bool colorbar) const {
     const int k = int(pane.stage);
     if (original_generation_ < 0) return;  // no mesh yet
     const float aspect = pane.rect.h > 0 ? pane.rect.w / pane.rect.h : 1.0f;
-    // Mesh and layout go between the header (top, 58 or 68 px) and the colorbar or the pane's edge
-    // (bottom), not centred with the larger margin on both sides: at 1024x640 the colorbar had
-    // covered the layouts' bottoms and a third of the 3D bunny.
-    // (Under 420 pixels wide the header takes a third line, the fault summary: 77 px; the fit
-    // lets the top of the mesh pass under its last 9.)
-    const float top = pane.rect.w < 420.0f ? 68.0f : 58.0f, bottom = !colorbar ? 12.0f : compact_pane(pane.rect) ? 30.0f : 76.0f;
+    // Mesh and layout go between the header (top: 58 px, or below a header of three lines, as in
+    // a 960-pixel window's panes, where the layouts' tops had been under it) and the colorbar or
+    // the pane's edge (bottom), not centred with the larger margin on both sides: at 1024x640
+    // the colorbar had covered the layouts' bottoms and a third of the 3D bunny.
+    const float top = std::max(58.0f, pane.header_bottom + 2.0f);
+    const float bottom = !colorbar ? 12.0f : compact_pane(pane.rect) ? 30.0f : 76.0f;
     const float h = std::max(pane.rect.h, 1.0f);
     const float fill = std::clamp(0.96f * (h - top - bottom) / h, 0.3f, 0.92f), shift = (bottom - top) / h;
     if (pane.face_pending) pane.camera3d.face_broad_side(extent_);

@@ -183,7 +183,7 @@ void stage_list(const Document& d) {
         ImGui::TextColored(c, "%s", stage_state_text(d, Stage(k)));
         ImGui::TableNextColumn();
         if (r.state == StageState::Done) {
-            ImGui::Text("%.3f s%s", r.result.seconds, r.result.diagnostics.notes.empty() ? "" : "  (i)");
+            ImGui::Text("%s%s", duration_text(r.result.seconds).c_str(), r.result.diagnostics.notes.empty() ? "" : "  (i)");
             notes_tooltip(r.result.diagnostics.notes);
         }
         // The repair's fallback took an earlier stage's map: say which, under the stage's name.
@@ -400,7 +400,10 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
     // The cut's state in its header too: the section's status line is below the fold in
     // windows under 800 pixels high ("###" keeps the header's id as its text changes).
-    const std::string cut_header = !ctx.doc ? "Cut###cut" : ctx.doc->check.is_disk ? "Cut: disk \xE2\x9C\x93###cut" : "Cut: no disk yet###cut";
+    const std::string cut_header = !ctx.doc                  ? "Cut###cut"
+                                   : ctx.doc->check.is_disk   ? "Cut: disk \xE2\x9C\x93###cut"
+                                   : ctx.doc->check.pieces > 1 ? "Cut: the mesh is in pieces (no cut joins them)###cut"
+                                                              : "Cut: no disk yet###cut";
     if (ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
     if (view.show_export) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Export")) {

@@ -42,7 +42,10 @@ void milliseconds_cell(double seconds) {
 void metrics_table(const Document& d, bool scroll, bool caption) {
     ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
     if (scroll) flags |= ImGuiTableFlags_ScrollX;
-    const ImVec2 size(0, scroll && caption ? -ImGui::GetTextLineHeightWithSpacing() : 0);  // the caption below stays
+    // The caption below stays; without one, room for the rows and the scrollbar under them (the
+    // last row had been under it).
+    const float rows_h = (kNumStages + 1) * (ImGui::GetTextLineHeight() + 2 * ImGui::GetStyle().CellPadding.y + 1);
+    const ImVec2 size(0, !scroll ? 0 : caption ? -ImGui::GetTextLineHeightWithSpacing() : rows_h + ImGui::GetStyle().ScrollbarSize + 2);
     if (!ImGui::BeginTable("metrics", 10, flags, size)) return;
     if (scroll) ImGui::TableSetupScrollFreeze(1, 0);
     const char* columns[][2] = {
@@ -75,7 +78,10 @@ void metrics_table(const Document& d, bool scroll, bool caption) {
                               r.result.metrics.faces);
         if (r.state != StageState::Done) {
             ImGui::TableNextColumn();
-            ImGui::TextDisabled("%s", stage_state_text(d, Stage(k)));  // as the stage list says it
+            // As the stage list says it, but no map's reasons as a dash: "needs a cut" had widened
+            // the column and pushed the last one out of a 960-pixel window.
+            const std::string text = stage_state_text(d, Stage(k));
+            ImGui::TextDisabled("%s", text == "needs a cut" || text == "no map" ? "-" : text.c_str());
             continue;
         }
         const DistortionSummary& m = r.result.metrics;
@@ -94,17 +100,11 @@ void metrics_table(const Document& d, bool scroll, bool caption) {
     ImGui::EndTable();
 }
 
-// An axis label on a dark patch, so that it stays readable over the curves.
+// A label on a dark patch, so that it stays readable over the histogram's bars.
 void plot_text(ImDrawList* dl, ImVec2 at, const char* text) {
     const ImVec2 size = ImGui::CalcTextSize(text);
     dl->AddRectFilled(at, ImVec2(at.x + size.x + 4, at.y + size.y), IM_COL32(30, 32, 38, 220));
     dl->AddText(ImVec2(at.x + 2, at.y), IM_COL32(200, 200, 200, 255), text);
-}
-
-void plot_label(ImDrawList* dl, ImVec2 at, float value) {
-    char label[32];
-    std::snprintf(label, sizeof label, "%.2g", value);
-    plot_text(dl, at, label);
 }
 
 void histogram(const PanelContext& ctx, const ViewState& view, float width) {
@@ -135,19 +135,36 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
         above += !(v <= r.lo) && !(v <= r.hi);  // NaN: the top bin, as colorbar_position puts it
     }
     const int outliers = below + above;
-    const float tallest = *std::max_element(bins, bins + kBins);
-    ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, FLT_MAX, ImVec2(width, 86));
+    // The end bins hold the faces beyond the range too: where one is the tallest (bunny's circle:
+    // 4,894 faces beyond its p95), the scale is the inner bins' and that bar is clipped, its
+    // count written over it, so that it does not flatten every other bar.
+    const float tallest = *std::max_element(bins, bins + kBins), inner = *std::max_element(bins + 1, bins + kBins - 1);
+    const bool clipped = outliers > 0 && inner > 0 && tallest > 1.25f * inner;
+    const float scale = clipped ? 1.1f * inner : tallest;
+    ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, scale, ImVec2(width, 86));
     const char* range_kind = view.manual_range ? "the range typed in the View section"
                              : view.lock_range ? "the colour range shared by the panes (each stage's p95 by 3D area, the widest)"
                                                : "this stage's colour range (its p95 by 3D area)";
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("bars: faces per bin, %d bins (tallest %d); x: %s; faces beyond it are counted in the end bins (%d)",
                           kBins, int(tallest), range_kind, outliers);
-    // The y scale: the tallest bar's count, in the top right corner (QC's tall bars are left).
-    char top[32];
-    std::snprintf(top, sizeof top, "%d faces", int(tallest));
+    // The y scale: the top's count, in the corner away from the tallest bar; a clipped end
+    // bar's own count over it.
+    const ImVec2 box0 = ImGui::GetItemRectMin(), box1 = ImGui::GetItemRectMax();
+    char top[48];
+    std::snprintf(top, sizeof top, "%d faces", int(scale));
+    const int argmax = int(std::max_element(clipped ? bins + 1 : bins, clipped ? bins + kBins - 1 : bins + kBins) - bins);
+    const bool right = argmax < kBins / 2;
     const float top_w = ImGui::CalcTextSize(top).x + 6;
-    plot_text(ImGui::GetWindowDrawList(), ImVec2(ImGui::GetItemRectMax().x - top_w, ImGui::GetItemRectMin().y + 1), top);
+    plot_text(ImGui::GetWindowDrawList(), ImVec2(right ? box1.x - top_w : box0.x + 2, box0.y + 1), top);
+    if (clipped) {
+        for (int e : {0, kBins - 1}) {
+            if (bins[e] <= scale) continue;
+            std::snprintf(top, sizeof top, "%d", int(bins[e]));
+            const float w = ImGui::CalcTextSize(top).x + 4, x = e == 0 ? box0.x + 2 : box1.x - w - 2;
+            plot_text(ImGui::GetWindowDrawList(), ImVec2(x, box0.y + 0.5f * (box1.y - box0.y)), top);
+        }
+    }
     // The range as an axis under the bars (as an overlay the tallest bars hid it).
     char lo[32], hi[32];
     std::snprintf(lo, sizeof lo, "%.3g", r.lo);
@@ -156,9 +173,9 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     ImGui::TextUnformatted(lo);
     // The note between the ends where it fits (at 700 pixels wide it ran into both).
     char note[64];
-    if (below == 0) std::snprintf(note, sizeof note, "top bin: +%d beyond", above);
-    else if (above == 0) std::snprintf(note, sizeof note, "first bin: +%d below", below);
-    else std::snprintf(note, sizeof note, "end bins: +%d below, +%d above", below, above);
+    if (below == 0) std::snprintf(note, sizeof note, "last bar: +%d faces above", above);
+    else if (above == 0) std::snprintf(note, sizeof note, "first bar: +%d faces below", below);
+    else std::snprintf(note, sizeof note, "end bars: +%d below, +%d above", below, above);
     const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
     if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
         ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
@@ -175,27 +192,33 @@ void curve_plot(const char* title, const std::array<std::vector<float>, kNumStag
     const ImVec2 size(ImGui::GetContentRegionAvail().x,
                       std::max(40.0f, ImGui::GetContentRegionAvail().y - 2 * ImGui::GetTextLineHeightWithSpacing()));
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    dl->PushClipRect(p, ImVec2(p.x + size.x, p.y + size.y), true);
-    dl->AddRectFilled(p, ImVec2(p.x + size.x, p.y + size.y), IM_COL32(30, 32, 38, 255));
-    const float y1 = p.y + size.y * (1 - (1 - lo) / (hi - lo));
-    dl->AddLine(ImVec2(p.x, y1), ImVec2(p.x + size.x, y1), IM_COL32(120, 120, 120, 255));
+    // The y axis' labels in a margin of their own, left of the curves (over them, they had hidden
+    // the curves and been hard to read).
+    const float font = ImGui::GetFontSize(), margin = ImGui::CalcTextSize("0.8").x + 6;
+    const ImVec2 q = ImGui::GetCursorScreenPos(), p(q.x + margin, q.y), area(size.x - margin, size.y);
+    dl->PushClipRect(q, ImVec2(q.x + size.x, q.y + size.y), true);
+    dl->AddRectFilled(p, ImVec2(p.x + area.x, p.y + area.y), IM_COL32(30, 32, 38, 255));
+    const float y1 = p.y + area.y * (1 - (1 - lo) / (hi - lo));
+    dl->AddLine(ImVec2(p.x, y1), ImVec2(p.x + area.x, y1), IM_COL32(120, 120, 120, 255));
     for (int k = 0; k < kNumStages; ++k) {
         const auto& c = curves[k];
         for (size_t i = 1; i < c.size(); ++i) {
             auto at = [&](size_t j) {
                 const float t = std::clamp((c[j] - lo) / (hi - lo), 0.0f, 1.0f);
-                return ImVec2(p.x + size.x * float(j) / float(c.size() - 1), p.y + size.y * (1 - t));
+                return ImVec2(p.x + area.x * float(j) / float(c.size() - 1), p.y + area.y * (1 - t));
             };
             dl->AddLine(at(i - 1), at(i), to_u32(stage_color(k)), 1.2f);
         }
     }
-    // The "1" line's label at the right edge, off the top and bottom labels on the left (it had
-    // sat on the line in the middle of the curves).
-    const float font = ImGui::GetFontSize();
-    plot_label(dl, p, hi);
-    plot_label(dl, ImVec2(p.x + size.x - 2.2f * font, y1 - 0.5f * font), 1.0f);
-    plot_label(dl, ImVec2(p.x, p.y + size.y - font), lo);
+    auto axis_label = [&](float y, float value) {
+        char label[16];
+        std::snprintf(label, sizeof label, "%.2g", value);
+        dl->AddText(ImVec2(p.x - ImGui::CalcTextSize(label).x - 4, std::clamp(y - 0.5f * font, q.y, q.y + size.y - font)),
+                    IM_COL32(200, 200, 200, 255), label);
+    };
+    axis_label(p.y, hi);
+    if (y1 - p.y > font && p.y + area.y - y1 > font) axis_label(y1, 1.0f);  // clear of the ends
+    axis_label(p.y + area.y, lo);
     dl->PopClipRect();
     ImGui::Dummy(size);
     if (ImGui::IsItemHovered())

@@ -39,6 +39,7 @@ struct PaneState {
     // colorbar comes or goes (a fit without it had left the colorbar over the layout's bottom).
     bool moved3d = false, moved_uv = false;
     Rect rect;                // where it was drawn this frame
+    float header_bottom = 0;  // of its header box, pixels below the pane's top (last frame): the fit stays under it
 };
 
 struct ValueRange {
@@ -81,6 +82,9 @@ struct ViewState {
     std::string open_path;
     FolderListing open_listing;  // of browsed_folder(open_path), listed again when that changes
     int open_cursor_end = 0;       // frames left in which the path field takes the keys, cursor at its end
+    bool open_picked = false;      // the path is a file clicked in the listing: the listing is not filtered by it
+    double open_click_time = -1;   // of that click (ImGui's clock): a second one on it soon opens it
+    std::string open_missing;      // a path Open found missing, said until the path changes
     std::vector<std::string> recent;
     std::string cut_path = "cut.txt";
     std::string screenshot_path = "bfree-view.png";

@@ -2,6 +2,8 @@
 
 #include <imgui_stdlib.h>
 
+#include <cstdio>
+
 namespace bfree::viewer {
 namespace {
 
