@@ -676,6 +676,27 @@ TEST(Cli, OutputsThroughLinksAndIntoDevices) {
     EXPECT_EQ(fs::status(d + "/fifo.cut").type(), fs::file_type::fifo);
     for (int wait = 0; wait < 50 && read_text(d + "/from_fifo.txt").empty(); ++wait) ::usleep(20000);
     EXPECT_NE(read_text(d + "/from_fifo.txt").find("bfree cut of"), std::string::npos);
+    // A FIFO no process reads is refused, where the run had waited for a reader forever.
+    const int fifo_run = std::system(("timeout 30 " + std::string(BFREE_CLI) + " cut " + data_path("anchor.off") +
+                                      " --auto -o " + d + "/fifo.cut > /dev/null 2> " + d + "/err").c_str());
+    EXPECT_EQ(WEXITSTATUS(fifo_run), 2);
+    EXPECT_NE(read_text(d + "/err").find("a FIFO no process reads"), std::string::npos) << read_text(d + "/err");
+    // A link to /dev/stdout is written in place: the log stdout goes to keeps the table and gets
+    // the report after it (renamed onto, the log had been replaced).
+    fs::create_symlink("/dev/stdout", d + "/stdout.json");
+    write_text(d + "/log.txt", "earlier lines\n");
+    ASSERT_EQ(std::system((std::string(BFREE_CLI) + " param " + data_path("nefertiti.off") + " --report " + d +
+                           "/stdout.json >> " + d + "/log.txt").c_str()), 0);
+    const std::string log = read_text(d + "/log.txt");
+    EXPECT_EQ(log.rfind("earlier lines\n", 0), 0u);
+    EXPECT_NE(log.find("fixed-qh"), std::string::npos);
+    EXPECT_NE(log.find("\"stages\""), std::string::npos);
+    EXPECT_TRUE(fs::is_symlink(d + "/stdout.json"));
+    // Two outputs that are one file through a link are refused, as two under one name are.
+    fs::create_symlink(d + "/out.png", d + "/lp.png");
+    const CliResult same = run_cli("param " + data_path("nefertiti.off") + " -o " + d + "/out.obj --layout-png " + d + "/lp.png");
+    EXPECT_EQ(same.code, 2);
+    EXPECT_NE(same.err.find("written by both"), std::string::npos) << same.err;
     // A null device of its own (where mknod is allowed), so that a failure breaks no one's /dev/null.
     if (::mknod((d + "/null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
         ASSERT_EQ(run_cli("cut " + data_path("anchor.off") + " --auto -o " + d + "/null").code, 0);

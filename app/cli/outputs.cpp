@@ -60,12 +60,33 @@ std::vector<Output> planned_outputs(const Args& args) {
     return outputs;
 }
 
-// Two outputs under one name would silently overwrite each other (-o x.obj writes x.png).
+// Where `path` leads through its links, also to a file that does not exist yet.
+std::filesystem::path resolved(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path p = fs::absolute(path, ec);
+    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+        const fs::path next = fs::read_symlink(p, ec);
+        if (ec) break;
+        p = next.is_absolute() ? next : p.parent_path() / next;
+    }
+    const fs::path canonical = fs::weakly_canonical(p, ec);
+    return ec ? p.lexically_normal() : canonical;  // (a name over 255 bytes fails here: as written)
+}
+
+// The same file, through links too (one to a file not written yet included), or the same path.
+bool same_file(const std::string& a, const std::string& b) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    return fs::exists(a, ec) && fs::exists(b, ec) ? fs::equivalent(a, b, ec) : resolved(a) == resolved(b);
+}
+
+// Two outputs under one name, or one a link to the other, would silently overwrite each other
+// (-o x.obj writes x.png; --layout-png lp.png with lp.png -> x.png had replaced the texture).
 void require_distinct_outputs(const std::vector<Output>& outputs) {
-    auto normal = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); };
     for (size_t i = 0; i < outputs.size(); ++i)
         for (size_t j = i + 1; j < outputs.size(); ++j)
-            if (normal(outputs[i].path) == normal(outputs[j].path))
+            if (same_file(outputs[i].path, outputs[j].path))
                 throw IoError(outputs[j].path + ": written by both " + outputs[i].option + " and " + outputs[j].option +
                               "; choose another name");
 }
@@ -90,13 +111,6 @@ void require_writable(const std::vector<Output>& outputs, const std::string& sta
     }
 }
 
-// The same file, through links too, or the same path where one does not exist yet.
-bool same_file(const std::string& a, const std::string& b) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    return fs::exists(a, ec) && fs::exists(b, ec) ? fs::equivalent(a, b, ec)
-                                                  : fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
-}
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "core/error.h"
@@ -26,14 +28,36 @@ std::string rename_target(const std::string& path) {
     if (fs::is_directory(st)) throw IoError(path + ": is a directory, not a file to write");
     if (fs::exists(st) && !fs::is_regular_file(st)) return "";
     if (!fs::is_symlink(fs::symlink_status(path, ec)) || !fs::exists(st)) return path;  // a dangling link is replaced
+    // A link into /proc or /dev (/dev/stdout, /proc/self/fd/1) is a stream, whatever it ends at:
+    // renamed onto, a log that stdout was appended to had been replaced.
+    for (fs::path p = path; fs::is_symlink(fs::symlink_status(p, ec)); ) {
+        const fs::path next = fs::read_symlink(p, ec);
+        if (ec) break;
+        p = next.is_absolute() ? next : p.parent_path() / next;
+        const std::string s = p.lexically_normal().string();
+        if (s.rfind("/proc/", 0) == 0 || s.rfind("/dev/", 0) == 0) return "";
+    }
     const fs::path target = fs::canonical(path, ec);
     return ec ? path : target.string();
+}
+
+void require_reader(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::status(path, ec).type() != std::filesystem::file_type::fifo) return;
+    // Opened for writing, a FIFO no process reads blocks until one does: the run had hung.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd < 0 && errno == ENXIO) throw IoError(path + ": a FIFO no process reads; start its reader first");
+    if (fd >= 0) ::close(fd);
 }
 
 namespace {
 
 void write_in_place(const std::string& path, const std::function<void(std::ostream&)>& write) {
-    std::ofstream out(path, std::ios::binary);
+    require_reader(path);
+    // Appended: /proc/self/fd/1 opens the file stdout goes to anew, and truncated it had lost the
+    // log (`>> log`); what this process printed goes first.
+    std::cout.flush();
+    std::ofstream out(path, std::ios::binary | std::ios::app);
     if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
     write(out);
     out.flush();

@@ -12,9 +12,13 @@ namespace bfree {
 std::string temp_path_for(const std::string& path);
 
 // Where an atomic write of `path` renames its temporary to: `path`, or the file a symbolic link
-// there names (the link stays a link); empty for a device, FIFO or socket, which is written in
-// place (a rename had made /dev/null a regular file). Throws IoError for a directory.
+// there names (the link stays a link); empty for a device, FIFO or socket, or a link into /dev
+// or /proc (/dev/stdout), which is written in place (a rename had made /dev/null a regular
+// file). Throws IoError for a directory.
 std::string rename_target(const std::string& path);
+
+// Throws IoError when `path` is a FIFO that no process reads (writing would wait for one).
+void require_reader(const std::string& path);
 
 // Throws IoError naming `path` when it cannot be written.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);

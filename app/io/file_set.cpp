@@ -28,21 +28,8 @@ void write_temp(const FilePart& part) {
     if (!out) throw IoError(part.path + ": write failed (disk full?)");
 }
 
-}  // namespace
-
-void write_files_atomic(const std::vector<FilePart>& asked) {
-    // Renamed onto what a link names; a device or FIFO written in place (rename_target).
-    std::vector<FilePart> parts;
-    for (const FilePart& p : asked) {
-        const std::string target = rename_target(p.path);
-        if (!target.empty()) {
-            parts.push_back({target, p.bytes});
-            continue;
-        }
-        std::ofstream out(p.path, std::ios::binary);
-        out.write(p.bytes.data(), std::streamsize(p.bytes.size()));
-        if (!out.flush()) throw IoError(p.path + ": cannot write");
-    }
+// Each part to its temporary, then each renamed into place; on a failure no temporary is left.
+void rename_parts(const std::vector<FilePart>& parts) {
     try {
         for (const FilePart& p : parts) write_temp(p);
     } catch (const IoError&) {
@@ -59,11 +46,35 @@ void write_files_atomic(const std::vector<FilePart>& asked) {
     }
 }
 
+}  // namespace
+
+void write_files_atomic(const std::vector<FilePart>& asked) {
+    // A device or FIFO is written in place, once every other part is in place (rename_target).
+    // One file alone goes through a link to the file it names; a set of files does not (an OBJ
+    // written through a link elsewhere had its .mtl and .png beside the link, not beside it).
+    std::vector<FilePart> parts;
+    std::vector<const FilePart*> in_place;
+    for (const FilePart& p : asked) {
+        const std::string target = rename_target(p.path);
+        if (target.empty()) {
+            require_reader(p.path);
+            in_place.push_back(&p);
+        } else {
+            parts.push_back({asked.size() == 1 ? target : p.path, p.bytes});
+        }
+    }
+    rename_parts(parts);
+    for (const FilePart* p : in_place) {
+        std::ofstream out(p->path, std::ios::binary | std::ios::app);  // as write_file_atomic's
+        out.write(p->bytes.data(), std::streamsize(p->bytes.size()));
+        if (!out.flush()) throw IoError(p->path + ": cannot write");
+    }
+}
+
 std::string file_name_of(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 std::string replace_extension(const std::string& path, const std::string& ext) {
     return std::filesystem::path(path).replace_extension(ext).string();
 }
-
 
 }  // namespace bfree

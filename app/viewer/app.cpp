@@ -618,11 +618,12 @@ void App::hold_quick_taps() {
     for (const Typed& t : typed_)
         if (t.is_char || (edits_text(t.tap) && !physically_down(t.tap.key))) queued_.push_back(t);
     typed_.clear();
-    // The characters up to the first waiting tap now; that tap held this frame (unless its key
-    // must be up for a frame first); what follows it from the next frame on.
+    // The characters up to the first waiting tap now; that tap held in a frame of its own (with
+    // Ctrl down, InputText drops the frame's characters), unless its key must be up for a frame
+    // first; what follows it from the next frame on.
     size_t k = 0;
     for (; k < queued_.size() && queued_[k].is_char; ++k) io.AddInputCharacter(queued_[k].codepoint);
-    if (k < queued_.size() && queued_[k].tap.key != released) {
+    if (k == 0 && k < queued_.size() && queued_[k].tap.key != released) {
         held_tap_ = queued_[k].tap;
         io.KeysDown[held_tap_->key] = true;
         ++k;

@@ -329,8 +329,14 @@ Stage final_stage(const Document& doc) { return doc.params.last_stage(); }
 
 std::string duration_text(double seconds) {
     char text[32];
-    if (seconds >= 1.0) std::snprintf(text, sizeof text, "%.3g s", seconds);
-    else std::snprintf(text, sizeof text, "%.3g ms", seconds * 1000.0);
+    const double ms = seconds * 1000.0;
+    // Fixed decimals by size (%.3g had written 999.6 ms as "1e+03 ms").
+    if (ms < 9.995) std::snprintf(text, sizeof text, "%.2f ms", ms);
+    else if (ms < 99.95) std::snprintf(text, sizeof text, "%.1f ms", ms);
+    else if (ms < 999.5) std::snprintf(text, sizeof text, "%.0f ms", ms);
+    else if (seconds < 9.995) std::snprintf(text, sizeof text, "%.2f s", seconds);
+    else if (seconds < 99.95) std::snprintf(text, sizeof text, "%.1f s", seconds);
+    else std::snprintf(text, sizeof text, "%.0f s", seconds);
     return text;
 }
 

@@ -198,7 +198,8 @@ bool is_obj_keyword(std::string_view key) {
     static constexpr std::string_view kKeys[] = {"vn", "vp", "g", "o", "s", "usemtl", "mtllib", "cstype", "deg",
                                                  "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
                                                  "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp",
-                                                 "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech"};
+                                                 "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech",
+                                                 "call", "csh", "\x1a"};  // \x1a: a DOS end of file
     return std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys);
 }
 
@@ -236,7 +237,11 @@ MeshFile parse_obj(std::string_view text) {
         } else if (key == "l" || key == "p") {
             ++ignored_elements;
         } else if (!is_obj_keyword(key)) {
-            if (unknown++ == 0) first_unknown = "line " + std::to_string(ln) + " '" + std::string(key.substr(0, 20)) + "'";
+            if (unknown++ == 0) {
+                std::string shown(key.substr(0, 20));  // printable, for a terminal
+                for (char& c : shown) c = std::isprint(static_cast<unsigned char>(c)) || (c & 0x80) ? c : '?';
+                first_unknown = "line " + std::to_string(ln) + " '" + shown + "'";
+            }
         }
     }
     if (ignored_elements > 0)

@@ -193,7 +193,7 @@ options_during_run)
     test "$(grep -c "pipeline finished" "$out.log")" -eq 2  # the cut's run and the last: the first repair was stopped
     grep -q "stage repaired done" "$out.log"
     grep -q '"whole_chart":"input"' "$out.log"
-    grep -q "results: current (last run .* m*s: 1 stage computed)" "$out.log" ;;
+    grep -q "results: current (last run [0-9.]* m\?s: 1 stage computed)" "$out.log" ;;
 outdated_cut)
     # Results of an earlier cut stay on screen, marked outdated (orange, about 570 pixels in the
     # pane headers), and are not exported; the 3D camera the user turned stays as it was.
