@@ -50,12 +50,8 @@ void require_reader(const std::string& path) {
     if (fd >= 0) ::close(fd);
 }
 
-namespace {
-
 void write_in_place(const std::string& path, const std::function<void(std::ostream&)>& write) {
     require_reader(path);
-    // Appended: /proc/self/fd/1 opens the file stdout goes to anew, and truncated it had lost the
-    // log (`>> log`); what this process printed goes first.
     std::cout.flush();
     std::ofstream out(path, std::ios::binary | std::ios::app);
     if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
@@ -63,8 +59,6 @@ void write_in_place(const std::string& path, const std::function<void(std::ostre
     out.flush();
     if (!out) throw IoError(path + ": write failed");
 }
-
-}  // namespace
 
 void write_file_atomic(const std::string& asked, const std::function<void(std::ostream&)>& write) {
     const std::string path = rename_target(asked);

@@ -20,6 +20,10 @@ std::string rename_target(const std::string& path);
 // Throws IoError when `path` is a FIFO that no process reads (writing would wait for one).
 void require_reader(const std::string& path);
 
+// Where rename_target says so: appended in place (/proc/self/fd/1 reopens the file stdout goes
+// to, and truncated it had lost a `>> log`), after what this process printed to stdout.
+void write_in_place(const std::string& path, const std::function<void(std::ostream&)>& write);
+
 // Throws IoError naming `path` when it cannot be written.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 

@@ -64,11 +64,8 @@ void write_files_atomic(const std::vector<FilePart>& asked) {
         }
     }
     rename_parts(parts);
-    for (const FilePart* p : in_place) {
-        std::ofstream out(p->path, std::ios::binary | std::ios::app);  // as write_file_atomic's
-        out.write(p->bytes.data(), std::streamsize(p->bytes.size()));
-        if (!out.flush()) throw IoError(p->path + ": cannot write");
-    }
+    for (const FilePart* p : in_place)
+        write_in_place(p->path, [&](std::ostream& out) { out.write(p->bytes.data(), std::streamsize(p->bytes.size())); });
 }
 
 std::string file_name_of(const std::string& path) { return std::filesystem::path(path).filename().string(); }
