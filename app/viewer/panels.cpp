@@ -66,8 +66,31 @@ void draw_help(ViewState& view) {
 
 namespace {
 
+// A file in the listing: a click picks it, a second click on it within half a second opens it
+// (ImGui's own double click, 0.3 s and read once a frame, missed quick clicks at 150 ms a frame).
+// Cut files apart from meshes, in the sidebar's grey.
+void file_entry(const std::string& name, const std::string& path, ViewState& view, Actions& actions) {
+    const bool cut = is_cut_file_name(name);
+    if (cut) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    const bool clicked = ImGui::Selectable(name.c_str(), view.open_path == path);
+    if (cut) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(name.c_str()).x > ImGui::GetContentRegionAvail().x)
+        ImGui::SetTooltip("%s", name.c_str());  // a long name is cut off
+    if (!clicked) return;
+    const double now = ImGui::GetTime();
+    const bool twice = view.open_path == path && now - view.open_click_time < 0.5;
+    view.open_path = path;
+    view.open_picked = true;
+    view.open_click_time = now;
+    view.open_cursor_end = 2;  // Return opens it
+    if (twice) {
+        actions.push_back(make_action(Action::Type::OpenMesh, -1, path));
+        view.show_open = false;
+    }
+}
+
 // The folder the typed path is in: its subfolders (a click goes in) and the meshes and cut
-// files there (a click picks one, a double click opens it).
+// files there (file_entry).
 void folder_browser(ViewState& view, Actions& actions) {
     const std::string folder = browsed_folder(view.open_path);
     if (ImGui::IsWindowAppearing() || view.open_listing.folder != folder) view.open_listing = list_folder(folder);
@@ -93,26 +116,7 @@ void folder_browser(ViewState& view, Actions& actions) {
             if (ImGui::Selectable((e.name + "/").c_str()) && !second_click) go = path + "/";
             continue;
         }
-        // Cut files apart from meshes, in the sidebar's grey.
-        const bool cut = is_cut_file_name(e.name);
-        if (cut) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        const bool clicked = ImGui::Selectable(e.name.c_str(), view.open_path == path);
-        if (cut) ImGui::PopStyleColor();
-        if (ImGui::IsItemHovered() && ImGui::CalcTextSize(e.name.c_str()).x > ImGui::GetContentRegionAvail().x)
-            ImGui::SetTooltip("%s", e.name.c_str());  // a long name is cut off
-        if (!clicked) continue;
-        // A second click on the same file within half a second opens it: ImGui's own double click
-        // (0.3 s, read once a frame) missed quick clicks at 150 ms a frame.
-        const double now = ImGui::GetTime();
-        const bool twice = view.open_path == path && now - view.open_click_time < 0.5;
-        view.open_path = path;
-        view.open_picked = true;
-        view.open_click_time = now;
-        view.open_cursor_end = 2;  // Return opens it
-        if (twice) {
-            actions.push_back(make_action(Action::Type::OpenMesh, -1, path));
-            view.show_open = false;
-        }
+        file_entry(e.name, path, view, actions);
     }
     if (!l.error.empty()) ImGui::TextColored(kErrorColor, "%s", l.error.c_str());
     else if (l.entries.empty()) ImGui::TextDisabled("no folders, meshes or cut files here");
