@@ -99,7 +99,8 @@ void folder_browser(ViewState& view, Actions& actions) {
     const std::string filter = view.open_picked ? "" : typed_name(view.open_path);
     if (filter.empty()) ImGui::TextDisabled("in %s (Tab completes)", l.folder.c_str());
     else ImGui::TextDisabled("in %s, starting '%s' (Tab completes)", l.folder.c_str(), filter.c_str());
-    const float height = std::min(260.0f, ImGui::GetIO().DisplaySize.y * 0.35f);
+    // About 14 rows at 800 pixels high, more in a taller window (it had stayed at 14 at 1080).
+    const float height = ImGui::GetIO().DisplaySize.y * 0.35f;
     ImGui::BeginChild("##folder", ImVec2(0, height), true);
     const std::string base = l.folder == "/" ? "/" : l.folder + "/";
     std::string go;  // a folder clicked: listed next frame
