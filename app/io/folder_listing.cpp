@@ -6,16 +6,12 @@
 
 #include "app/io/mesh_loader.h"
 #include "core/cut/cut_io.h"
+#include "core/mesh/mesh_io.h"
 
 namespace bfree {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowered(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return s;
-}
 
 // Case-insensitive, with runs of digits by their value: mesh_2 before mesh_10.
 int natural_compare(const std::string& a, const std::string& b) {

@@ -298,13 +298,18 @@ struct Collector {
     }
 };
 
+// A GLB header's little-endian 32-bit field at `bytes`.
+uint32_t le32(const unsigned char* bytes) {
+    return bytes[0] | bytes[1] << 8 | bytes[2] << 16 | uint32_t(bytes[3]) << 24;
+}
+
 // tinygltf reads a GLB of any header version; version 1 (glTF 1.0's KHR_binary_glTF) lays its
 // chunks out otherwise, and a later one may.
 void check_glb_version(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     unsigned char header[8] = {};
     if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return;
-    const uint32_t version = header[4] | header[5] << 8 | header[6] << 16 | uint32_t(header[7]) << 24;
+    const uint32_t version = le32(header + 4);
     if (version != 2)
         throw IoError(path + ": GLB header version " + std::to_string(version) + "; bfree reads GLB version 2 (glTF 2.0)");
 }
@@ -319,7 +324,7 @@ void check_json_nesting(const std::string& path, bool glb) {
     if (glb) {
         unsigned char header[20] = {};
         if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return;
-        length = header[12] | header[13] << 8 | header[14] << 16 | uint64_t(header[15]) << 24;
+        length = le32(header + 12);  // the JSON chunk's
     }
     int depth = 0;
     bool in_string = false, escaped = false;

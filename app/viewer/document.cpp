@@ -14,6 +14,7 @@
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/error.h"
+#include "core/mesh/mesh_io.h"
 #include "core/param/stage_result.h"
 #include "app/io/mesh_loader.h"
 
@@ -128,8 +129,7 @@ std::string made_for_note(const std::string& cut_path, const std::string& mesh_p
     if (at == std::string::npos) return "";
     // The path ends at the mesh extension ("of /x/My Models/hand.off, landmarks 1 2"; bfree-view
     // writes the path alone).
-    std::string named = line.substr(at + 8), lower = named;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string named = line.substr(at + 8), lower = lowered(named);
     size_t end = std::string::npos;
     for (const char* ext : {".off", ".obj", ".ply", ".stl", ".gltf", ".glb"})
         for (size_t k = lower.find(ext); k != std::string::npos; k = lower.find(ext, k + 1))

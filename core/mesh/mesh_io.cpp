@@ -535,11 +535,6 @@ MeshFile parse_stl_binary(std::string_view text) {
     return out;
 }
 
-std::string lowered(std::string_view s) {
-    std::string out(s);
-    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return out;
-}
 
 // Keywords in any case (exporters write FACET NORMAL); a line that is none of them is an error,
 // but after an endsolid anything may follow (a DOS ^Z, another solid).
@@ -630,9 +625,13 @@ std::string lower_extension(const std::string& path) {
     auto dot = path.find_last_of('.');
     auto slash = path.find_last_of('/');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string ext = path.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
+    return lowered(std::string_view(path).substr(dot));
+}
+
+std::string lowered(std::string_view text) {
+    std::string out(text);
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return out;
 }
 
 MeshFile read_mesh(const std::string& path) {

@@ -31,6 +31,9 @@ MeshFile read_mesh_from_string(const std::string& name, const std::string& conte
 // The extension of `path` in lower case, with its dot (".off" of "A.OFF"); empty without one.
 std::string lower_extension(const std::string& path);
 
+// `text` in lower case (ASCII letters; other bytes as they are).
+std::string lowered(std::string_view text);
+
 // Whether read_mesh knows the extension of `path`.
 bool is_mesh_extension(const std::string& path);
 
