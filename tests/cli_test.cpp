@@ -1,6 +1,7 @@
 // The bfree command line: bad input gets one clear line naming the file and the problem, the
 // documented exit code, and no output file; good input gets the table and the files.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
@@ -669,13 +670,18 @@ TEST(Cli, OutputsThroughLinksAndIntoDevices) {
     EXPECT_TRUE(fs::is_symlink(d + "/link.cut"));
     EXPECT_NE(read_text(d + "/real.cut").find("bfree cut of"), std::string::npos);
     ASSERT_EQ(::mkfifo((d + "/fifo.cut").c_str(), 0644), 0);
-    // Something must read the FIFO, or the writer waits: a shell reads it into a file.
-    const std::string reader = "cat " + d + "/fifo.cut > " + d + "/from_fifo.txt &";
-    ASSERT_EQ(std::system(reader.c_str()), 0);
+    // Something must read the FIFO, or the writer waits: this test holds it open for reading
+    // (a background `cat`, when it had not opened it in time, waited forever and held ctest's
+    // output open), and reads what came once the run is over (the cut file fits the pipe's buffer).
+    const int reader = ::open((d + "/fifo.cut").c_str(), O_RDONLY | O_NONBLOCK);
+    ASSERT_GE(reader, 0);
     ASSERT_EQ(run_cli("cut " + data_path("anchor.off") + " --auto -o " + d + "/fifo.cut").code, 0);
     EXPECT_EQ(fs::status(d + "/fifo.cut").type(), fs::file_type::fifo);
-    for (int wait = 0; wait < 50 && read_text(d + "/from_fifo.txt").empty(); ++wait) ::usleep(20000);
-    EXPECT_NE(read_text(d + "/from_fifo.txt").find("bfree cut of"), std::string::npos);
+    std::string from_fifo(65536, '\0');
+    const ssize_t got = ::read(reader, from_fifo.data(), from_fifo.size());
+    ::close(reader);
+    from_fifo.resize(size_t(std::max<ssize_t>(got, 0)));
+    EXPECT_NE(from_fifo.find("bfree cut of"), std::string::npos);
     // A FIFO no process reads is refused, where the run had waited for a reader forever.
     const int fifo_run = std::system(("timeout 30 " + std::string(BFREE_CLI) + " cut " + data_path("anchor.off") +
                                       " --auto -o " + d + "/fifo.cut > /dev/null 2> " + d + "/err").c_str());
