@@ -526,6 +526,19 @@ TEST(CliCut, ThroughAutoAndFormats) {
     r = run_cli("info " + data_path("pig.off") + " --auto-cut --cut-holes");
     EXPECT_NE(r.out.find("joined 6 inner loops to the outer one"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("topology: disk (components 1, Euler characteristic 1"), std::string::npos) << r.out;
+    // Where free holes fold, param names the cut that joins them; cut open, pig folds nowhere.
+    r = run_cli("param " + data_path("pig.off"));
+    EXPECT_NE(r.out.find("pig.off: 222 faults at fixed-qh with its 6 holes free, where the stages fold; "
+                         "--auto-cut --cut-holes joins them to the outer loop"),
+              std::string::npos)
+        << r.out;
+    r = run_cli("param " + data_path("pig.off") + " --auto-cut --cut-holes");
+    EXPECT_EQ(r.out.find("holes free"), std::string::npos) << r.out;
+    std::istringstream table(r.out.substr(r.out.find("\nfixed-qh ") + 1));
+    std::string stage, seconds, flipped, degenerate;
+    table >> stage >> seconds >> flipped >> degenerate;
+    EXPECT_EQ(flipped + " " + degenerate, "0 0") << r.out;
+    EXPECT_EQ(run_cli("param " + data_path("nefertiti.off")).out.find("holes free"), std::string::npos);
     r = run_cli("info " + ball + " --auto-cut");
     EXPECT_NE(r.out.find("after the cut"), std::string::npos);
     EXPECT_EQ(run_cli("param " + data_path("elephant.off") + " --auto-cut").code, 0);

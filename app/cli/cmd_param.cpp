@@ -124,6 +124,16 @@ void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
                 std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
 }
 
+// Free holes are where the paper's stages fold (README, "Method choices and known failure
+// modes"); where they did, the cut that avoids it is named.
+void note_free_holes(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
+    const size_t loops = in.disk_report.boundary_loops.size();
+    const std::optional<PaperFaults> f = last_paper_faults(pipeline.records());
+    if (params.holes != Holes::Natural || loops < 3 || !f || f->faults == 0) return;
+    std::cout << "note: " << in.path << ": " << f->faults << " faults at " << stage_name(f->stage) << " with its "
+              << loops - 1 << " holes free, where the stages fold; --auto-cut --cut-holes joins them to the outer loop\n";
+}
+
 void write_report(const Args& args, const Input& in, const Pipeline& pipeline, const PipelineParams& params,
                   Stage final_stage, std::chrono::steady_clock::time_point t0) {
     nlohmann::json j;
@@ -181,6 +191,7 @@ int cmd_param(int argc, char** argv) {
     warn_shortfalls(pipeline, in);
     // Everything is computed and every output was checked writable; now write, each atomically.
     for (const std::string& note : in.file.notes) std::cout << "note: " << in.path << ": " << note << "\n";
+    note_free_holes(pipeline, in, params);
     require_stdout();
     write_exports(args, in, pipeline, final_stage);
     if (args.has("--report")) write_report(args, in, pipeline, params, final_stage, t0);

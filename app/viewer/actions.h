@@ -23,7 +23,7 @@ struct Action {
         Undo,
         Redo,
         ClearCut,
-        AutoCut,       // index: landmarks
+        AutoCut,       // index: landmarks, cut_holes
         Screenshot,    // text: PNG path, index: pane or -1 for the window
         Export,        // text: .glb/.gltf/.obj path, index: stage (settings from ViewState)
         FitAll,
@@ -33,9 +33,18 @@ struct Action {
     std::string text;
     PipelineParams params;
     bool replace = false;  // SaveCut, Export: the user agreed to replace the files there
+    bool cut_holes = false;  // AutoCut: every hole joined to the outer loop too (AutoCutOptions)
 };
 
 using Actions = std::vector<Action>;
+
+inline Action auto_cut_action(int landmarks, bool cut_holes) {
+    Action a;
+    a.type = Action::Type::AutoCut;
+    a.index = landmarks;
+    a.cut_holes = cut_holes;
+    return a;
+}
 
 inline Action make_action(Action::Type type, int index = -1, std::string text = {}) {
     Action a;

@@ -338,7 +338,7 @@ void App::apply_cut_action(const Action& a) {
             case Action::Type::Undo: if (!d.cut.undo()) return; break;
             case Action::Type::Redo: if (!d.cut.redo()) return; break;
             case Action::Type::ClearCut: d.cut.clear(); break;
-            case Action::Type::AutoCut: log("auto cut: " + auto_cut(d, a.index)); break;
+            case Action::Type::AutoCut: log("auto cut: " + auto_cut(d, a.index, a.cut_holes)); break;
             default: return;
         }
     } catch (const std::exception& e) {

@@ -180,13 +180,17 @@ void save_cut(const Document& doc, const std::string& path) {
     write_file_atomic(path, [&](std::ostream& out) { out << text; });
 }
 
-std::string auto_cut(Document& doc, int landmarks) {
+std::string auto_cut(Document& doc, int landmarks, bool cut_holes) {
     // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles and
-    // branches to far extremities, an annulus's hole joined to the outer loop.
-    const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, false});
+    // branches to far extremities, an annulus's hole joined to the outer loop (every hole's with
+    // cut_holes).
+    const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, cut_holes});
     doc.cut.set(cut.paths, cut.landmarks);
     cut_changed(doc);
-    return cut.method;
+    // Free holes are a failure mode of the stages (METHOD.md), so the way to cut them is named.
+    const size_t loops = doc.check.after.boundary_loops.size();
+    if (loops < 3 || cut_holes) return cut.method;
+    return cut.method + "; its " + std::to_string(loops - 1) + " holes stay free (\"Auto cut joins the holes too\" cuts them)";
 }
 
 void cut_changed(Document& doc) {
@@ -223,6 +227,16 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
     return job;
 }
 
+std::string free_holes_folds(const Document& doc) {
+    const size_t loops = doc.check.after.boundary_loops.size();
+    const std::optional<PaperFaults> f = last_paper_faults(doc.records);
+    if (loops < 3 || doc.results_cut_revision != doc.cut_revision || doc.results_params.holes != Holes::Natural || !f ||
+        f->faults == 0)
+        return "";
+    return std::to_string(f->faults) + " faults at " + stage_name(f->stage) + " with " + std::to_string(loops - 1) +
+           " holes free";
+}
+
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     doc.last_run_seconds = out.seconds;
     doc.last_run_stages = out.stages_computed;
@@ -245,7 +259,12 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     std::ostringstream msg;
     if (!out.error.empty()) msg << "error: " << out.error;
     else if (out.cancelled) msg << "pipeline cancelled";
-    else msg << "pipeline finished in " << std::fixed << std::setprecision(2) << out.seconds << " s";  // as the sidebar
+    else  // seconds as the sidebar shows them
+    {
+        msg << "pipeline finished in " << std::fixed << std::setprecision(2) << out.seconds << " s";
+        const std::string folds = free_holes_folds(doc);
+        if (!folds.empty()) msg << "; " << folds << " (\"Auto cut joins the holes too\" cuts them)";
+    }
     return msg.str();
 }
 

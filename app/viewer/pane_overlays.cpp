@@ -149,7 +149,8 @@ void fault_summary(const DistortionSummary& m, const StageDiagnostics& d, float 
 // The ways to cut a mesh that is no disk, in the active pane's header: the sidebar's Cut section
 // can be below the fold.
 void cut_buttons(ViewState& view, Actions& actions) {
-    if (ImGui::Button("Auto cut##pane")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    if (ImGui::Button("Auto cut##pane"))
+        actions.push_back(auto_cut_action(view.auto_cut_landmarks, view.auto_cut_holes));
     ImGui::SameLine();
     ImGui::Checkbox("cut tool (C): click vertices##pane", &view.cut_tool);
 }

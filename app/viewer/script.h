@@ -2,7 +2,7 @@
 // Headless scripts: one command per line, words separated by spaces, `#` comments.
 //   pick V...            pick vertices (cut tool); each extends the open polyline
 //   preview V            show the live path from the last pick to V (as when hovering V)
-//   newpath | undo | redo | clear | autocut auto|K | cuttool on|off | rerun on|off (after edits)
+//   newpath | undo | redo | clear | autocut auto|K [holes] | cuttool on|off | rerun on|off (after edits)
 //   waitpicks N | waitdone STAGE | waitmesh NAME   (wait until the cut has N picks / STAGE is
 //                                  done / the open mesh's path ends with NAME)
 //   layout                         print the panes' and named widgets' rectangles (for xdotool)

@@ -311,12 +311,26 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     button_action("Redo", actions, Action::Type::Redo, d.cut.can_redo());
     ImGui::SameLine();
     button_action("Clear", actions, Action::Type::ClearCut, !d.cut.polylines().empty());
-    if (ImGui::Button("Auto cut")) actions.push_back(make_action(Action::Type::AutoCut, view.auto_cut_landmarks));
+    if (ImGui::Button("Auto cut")) actions.push_back(auto_cut_action(view.auto_cut_landmarks, view.auto_cut_holes));
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-90);
     // 0 lets the shape choose (AutoCutOptions::landmarks); 1 means nothing, so it reads as auto too.
     ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 0, 12, view.auto_cut_landmarks < 2 ? "auto" : "%d");
     if (view.auto_cut_landmarks == 1) view.auto_cut_landmarks = 0;
+    // An annulus's one hole is joined anyway; more stay free unless asked (README, "Holes").
+    if (d.report.boundary_loops.size() > 2) {
+        ImGui::Checkbox("Auto cut joins the holes too", &view.auto_cut_holes);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("every hole joined to the outer boundary by a shortest path, as the CLI's --cut-holes:\n"
+                              "free holes are where the paper's stages fold (METHOD.md, failure modes); pig's\n"
+                              "fixed-qh has 222 flipped faces with free holes, none with them cut");
+        const std::string folds = free_holes_folds(d);
+        if (!folds.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+            ImGui::TextWrapped("%s: tick this, then Auto cut", folds.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
     ImGui::SetNextItemWidth(-112);
     path_field("##cutfile", view.cut_path);
     ImGui::SameLine();
@@ -400,8 +414,11 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
     // The cut's state in its header too: the section's status line is below the fold in
     // windows under 800 pixels high ("###" keeps the header's id as its text changes).
+    // Holes left free are named: they are where the stages fold (Auto cut can join them).
+    const size_t holes = ctx.doc ? std::max<size_t>(ctx.doc->check.after.boundary_loops.size(), 1) - 1 : 0;
+    const std::string disk = holes == 0 ? "disk" : "disk with " + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
     const std::string cut_header = !ctx.doc                  ? "Cut###cut"
-                                   : ctx.doc->check.is_disk   ? "Cut: disk \xE2\x9C\x93###cut"
+                                   : ctx.doc->check.is_disk   ? "Cut: " + disk + " \xE2\x9C\x93###cut"
                                    : ctx.doc->check.pieces > 1 ? "Cut: the mesh is in pieces (no cut joins them)###cut"
                                                               : "Cut: no disk yet###cut";
     if (ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);

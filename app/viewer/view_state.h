@@ -68,6 +68,7 @@ struct ViewState {
     bool cut_tool = false;        // clicks on the surface pick cut vertices
     bool auto_run = true;         // re-run the pipeline after a cut or option edit
     int auto_cut_landmarks = 0;  // 0: chosen from the shape
+    bool auto_cut_holes = false;  // Auto cut joins every hole to the outer loop too
     int hovered_vertex = -1;
     std::vector<int> preview_path;  // last pick -> hovered vertex
     // Topology the cut would have with the preview committed, checked once the mouse rests

@@ -342,6 +342,7 @@ void Pipeline::set_progress(Progress progress) { impl_->progress = std::move(pro
 const Mesh& Pipeline::mesh() const { return impl_->scale == 1.0 ? impl_->mesh : impl_->input; }
 const PipelineParams& Pipeline::params() const { return impl_->params; }
 const StageRecord& Pipeline::record(Stage stage) const { return impl_->records[int(stage)]; }
+const std::array<StageRecord, kNumStages>& Pipeline::records() const { return impl_->records; }
 bool Pipeline::cancelled() const { return impl_->cancelled; }
 int Pipeline::analyses() const { return impl_->cache->analyses(); }
 int Pipeline::factorizations() const { return impl_->cache->factorizations(); }
@@ -391,6 +392,12 @@ bool Pipeline::run_to(Stage last) {
             impl_->records[k].state = StageState::Skipped;
     if (finished() && impl_->progress) impl_->progress(last, 1.0);
     return finished();
+}
+
+std::optional<PaperFaults> last_paper_faults(const std::array<StageRecord, kNumStages>& records) {
+    for (int k = int(Stage::FixedQH); k >= 0; --k)
+        if (records[k].state == StageState::Done) return PaperFaults{Stage(k), fault_count(records[k].result.diagnostics)};
+    return std::nullopt;
 }
 
 std::optional<Stage> Pipeline::last_done() const {

@@ -87,6 +87,7 @@ class Pipeline {
     const Mesh& mesh() const;
     const PipelineParams& params() const;
     const StageRecord& record(Stage stage) const;
+    const std::array<StageRecord, kNumStages>& records() const;
     bool done(Stage stage) const { return record(stage).state == StageState::Done; }
 
     // Runs the first stale stage. False when nothing was left, it failed, or it was cancelled.
@@ -107,5 +108,14 @@ class Pipeline {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The last of the paper's stages (0-3) that is done and its faults (flipped, degenerate and
+// boundary crossings); nullopt when none is. On a mesh whose holes are free, whether they folded
+// (README, "Method choices and known failure modes"), so the cut that avoids it can be named.
+struct PaperFaults {
+    Stage stage;
+    int faults;
+};
+std::optional<PaperFaults> last_paper_faults(const std::array<StageRecord, kNumStages>& records);
 
 }  // namespace bfree

@@ -120,6 +120,18 @@ repair_settings)
     # ...and changes nothing: both prints show the same options
     test "$(grep '^params: ' "$out.log" | sort -u | wc -l)" -eq 1
     test -s "$out.png" ;;
+autocut_holes)
+    # pig's 6 holes stay free after a plain auto cut and fold at fixed-qh (the log says how to cut
+    # them, after the run and after the cut); "autocut auto holes" joins them to the outer loop, and fixed-qh is then valid.
+    script "autocut auto" "wait" "print" "autocut auto holes" "wait" "print" "screenshot $out.png"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
+    grep -q 'pipeline finished in 0.[0-9]* s; 222 faults at fixed-qh with 6 holes free ("Auto cut joins the holes too" cuts them)' "$out.log"
+    grep -q 'auto cut: no cut needed; its 6 holes stay free ("Auto cut joins the holes too" cuts them)' "$out.log"
+    grep -q "auto cut: joined 6 inner loops to the outer one" "$out.log"
+    test "$(grep -c '^stage fixed-qh done flipped 0$' "$out.log")" -eq 1
+    grep "^stage fixed-qh done flipped" "$out.log" | head -1 | grep -qv "flipped 0$"
+    grep -q "cut_edges 31 disk 1 check 'disk'" "$out.log"
+    test -s "$out.png" ;;
 repair_fallback)
     # femur's fixed-qh repair leaves a fault; the viewer takes free-conformal's repaired map, says
     # so in its stage list (print) and keeps the warning (README "Valid layouts").
