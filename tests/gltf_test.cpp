@@ -10,6 +10,7 @@
 #include "app/io/checker_texture.h"
 #include "app/io/gltf_export.h"
 #include "app/io/gltf_import.h"
+#include "core/mesh/validate.h"
 #include "core/error.h"
 #include "core/mesh/shapes.h"
 #include "tests/export_test_util.h"
@@ -174,6 +175,28 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
         EXPECT_NEAR(s.qc_mean, in.maps[0].metrics.qc_mean, 1e-5);
         EXPECT_EQ(s.flipped, in.maps[0].metrics.flipped);
     }
+}
+
+// The export's _BFREE_VERTEX ids weld exactly the seam copies: a mesh whose own vertices coincide
+// (here the hand already cut open, whose cut's two sides share positions; CGAL's
+// elephant-with-holes has 65 such vertices) reads back as itself. Welded by position, its cut
+// had closed again (and elephant-with-holes was refused, non-manifold).
+TEST(GltfExport, CoincidentVerticesOfTheMeshStayApart) {
+    const MeshFile file = read_mesh(data_path("hand.off"));
+    const Mesh opened = cut_along_edges(file.mesh, read_cut_file(data_path("hand.cut"), file.mesh.num_vertices()).edges).mesh;
+    const CutMesh disk = cut_along_edges(opened, EdgeList(0, 2));
+    Pipeline pipeline(disk.mesh);
+    ASSERT_TRUE(pipeline.run_all());
+    const ExportInput in = export_input(opened, disk, pipeline, Stage::FixedQH, {}, "hand opened");
+    const std::string path = temp_dir() + "/opened.glb";
+    export_gltf(in, {}, path);
+    expect_valid_gltf(path);
+    const MeshFile back = read_gltf_mesh(path);
+    EXPECT_EQ(back.mesh.F, opened.F);
+    EXPECT_EQ(back.mesh.num_vertices(), opened.num_vertices());
+    EXPECT_TRUE(inspect(back.mesh).is_disk()) << inspect(back.mesh).topology();
+    EXPECT_EQ(inspect(back.mesh).boundary_loops.size(), 1u);
+    EXPECT_TRUE(back.notes.empty()) << back.notes[0];  // nothing welded: the file has no seam
 }
 
 // A face squeezed to 1e-9 of the layout's size is a triangle in doubles and none in the file's

@@ -2,13 +2,17 @@
 // glTF 2.0 export of a UV map: positions, normals, indices, TEXCOORD_0 = the map in [0,1]^2
 // (aspect ratio kept; scale and offset in extras), vertices duplicated along seams only, a
 // material whose base colour texture is a checkerboard PNG, optionally one TEXCOORD_n per stage
-// and a distortion heatmap as COLOR_0; metadata (options, per-stage metrics) in asset.extras.
-// Checked with the Khronos validator in tests/gltf_test.cpp.
+// and a distortion heatmap as COLOR_0, and _BFREE_VERTEX (below); metadata (options, per-stage
+// metrics) in asset.extras. Checked with the Khronos validator in tests/gltf_test.cpp.
 #include <string>
 
 #include "app/io/export_input.h"
 
 namespace bfree {
+
+// The application-specific attribute (FLOAT SCALAR) holding each glTF vertex's vertex of the uncut
+// mesh, written below 2^24 vertices, so read_gltf_mesh welds exactly the seam copies.
+inline constexpr const char* kSourceVertexAttribute = "_BFREE_VERTEX";
 
 // By extension of `path`: .glb writes one file with everything embedded; .gltf writes `path`
 // plus <stem>.bin and <stem>.png beside it, all or none. Throws IoError naming the file that

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/io/file_set.h"
+#include "app/io/gltf_export.h"
 #include "core/error.h"
 #include "core/mesh/weld.h"
 #include "core/mesh/mesh_io.h"
@@ -195,8 +196,9 @@ struct Collector {
     const std::string& path;
     std::vector<Eigen::RowVector3d> V;
     std::vector<Eigen::RowVector2d> UV;
+    std::vector<double> source;  // _BFREE_VERTEX of the primitives that have it
     std::vector<std::array<int, 3>> F;
-    int primitives = 0, ignored = 0, without_uv = 0;
+    int primitives = 0, ignored = 0, without_uv = 0, with_source = 0;
     std::vector<char> visited = {};  // per node, by visit()
     static constexpr int kMaxNodeDepth = 10000;
 
@@ -242,6 +244,7 @@ struct Collector {
             V.push_back(p.head<3>().transpose());
         }
         add_texcoords(prim, P.rows());
+        add_source(prim, P.rows());
         const bool mirrored = M.topLeftCorner<3, 3>().determinant() < 0;  // a mirror flips the winding
         for (auto t : triangles(idx, prim.mode)) {
             if (mirrored) std::swap(t[1], t[2]);
@@ -271,6 +274,18 @@ struct Collector {
         const Eigen::MatrixXd T = read_accessor(model, tc->second, path, "TEXCOORD_0");
         if (T.rows() != count || T.cols() != 2) throw IoError(path + ": TEXCOORD_0 does not match POSITION");
         for (Eigen::Index i = 0; i < T.rows(); ++i) UV.emplace_back(T(i, 0), 1.0 - T(i, 1));
+    }
+
+    // bfree's own vertex ids (gltf_export.h); one of another type or count is someone else's.
+    void add_source(const tinygltf::Primitive& prim, Eigen::Index count) {
+        const auto s = prim.attributes.find(kSourceVertexAttribute);
+        if (s == prim.attributes.end() || s->second < 0 || s->second >= int(model.accessors.size())) return;
+        const tinygltf::Accessor& acc = model.accessors[s->second];
+        if (acc.type != TINYGLTF_TYPE_SCALAR || acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return;
+        const Eigen::MatrixXd S = read_accessor(model, s->second, path, kSourceVertexAttribute);
+        if (S.rows() != count || S.cols() != 1) return;
+        source.insert(source.end(), S.data(), S.data() + S.rows());
+        ++with_source;
     }
 
     // glTF's nodes form trees: a node reached twice loops or has two parents. (A depth limit had
@@ -379,7 +394,7 @@ GltfMesh read_gltf(const std::string& path) {
     if (model.asset.version.rfind("2.", 0) != 0)
         throw IoError(path + ": asset.version is '" + model.asset.version + "'; bfree reads glTF 2.0");
     refuse_extensions(model, path);
-    Collector c{model, path, {}, {}, {}};
+    Collector c{model, path, {}, {}, {}, {}};
     if (!model.scenes.empty()) {
         if (model.defaultScene >= int(model.scenes.size()))
             throw IoError(path + ": scene " + std::to_string(model.defaultScene) + " does not exist (" +
@@ -411,21 +426,61 @@ GltfMesh read_gltf(const std::string& path) {
     if (out.UV.rows() > 0 && std::find(used.begin(), used.end(), "KHR_texture_transform") != used.end())
         out.notes.push_back("KHR_texture_transform ignored: TEXCOORD_0 is measured as stored");
     out.primitives = c.primitives;
+    const double n = double(c.V.size());
+    if (c.primitives == 1 && c.with_source == 1 &&
+        std::all_of(c.source.begin(), c.source.end(), [n](double s) { return s >= 0 && s < n && s == std::floor(s); }))
+        out.source_vertex.assign(c.source.begin(), c.source.end());
     if (c.primitives > 1)
         out.notes.push_back("merged " + std::to_string(c.primitives) + " triangle primitives into one mesh");
     if (c.ignored > 0) out.notes.push_back(std::to_string(c.ignored) + " point/line primitives ignored");
     return out;
 }
 
-MeshFile read_gltf_mesh(const std::string& path) {
-    GltfMesh g = read_gltf(path);
-    MeshFile out;
+namespace {
+
+// The glTF vertex -> welded vertex map by g.source_vertex, the ids in ascending order becoming V's
+// rows (the uncut mesh's own order where every id is used); empty when there are no ids, or an id
+// has two positions (then they are not bfree's export's).
+std::vector<int> weld_by_source(const GltfMesh& g, RowMatrix3d& V) {
+    const std::vector<int>& source = g.source_vertex;
+    if (source.empty()) return {};
+    std::vector<int> slot(size_t(g.V.rows()), -1);
+    for (int id : source) slot[size_t(id)] = 0;
+    int n = 0;
+    for (int& s : slot)
+        if (s == 0) s = n++;
+    V.resize(n, 3);
+    std::vector<char> placed(size_t(n), 0);
+    std::vector<int> welded(source.size());
+    for (size_t i = 0; i < source.size(); ++i) {
+        const int k = slot[size_t(source[i])];
+        if (!placed[size_t(k)]) V.row(k) = g.V.row(Eigen::Index(i));
+        else if (V.row(k) != g.V.row(Eigen::Index(i))) return {};
+        placed[size_t(k)] = 1;
+        welded[i] = k;
+    }
+    return welded;
+}
+
+// The same for every vertex at identical positions.
+std::vector<int> weld_by_position(const GltfMesh& g, RowMatrix3d& V) {
     PositionWelder weld;
     std::vector<int> welded(size_t(g.V.rows()));
     for (Eigen::Index i = 0; i < g.V.rows(); ++i) welded[size_t(i)] = weld.add({g.V(i, 0), g.V(i, 1), g.V(i, 2)});
     const auto& unique = weld.positions();
-    out.mesh.V.resize(Eigen::Index(unique.size()), 3);
-    for (size_t i = 0; i < unique.size(); ++i) out.mesh.V.row(Eigen::Index(i)) << unique[i][0], unique[i][1], unique[i][2];
+    V.resize(Eigen::Index(unique.size()), 3);
+    for (size_t i = 0; i < unique.size(); ++i) V.row(Eigen::Index(i)) << unique[i][0], unique[i][1], unique[i][2];
+    return welded;
+}
+
+}  // namespace
+
+MeshFile read_gltf_mesh(const std::string& path) {
+    GltfMesh g = read_gltf(path);
+    MeshFile out;
+    std::vector<int> welded = weld_by_source(g, out.mesh.V);
+    const bool by_source = !welded.empty();
+    if (!by_source) welded = weld_by_position(g, out.mesh.V);
     out.mesh.F = g.F.unaryExpr([&](int v) { return welded[size_t(v)]; });
     if (g.UV.rows() > 0) {
         out.UV = g.UV;
@@ -433,8 +488,10 @@ MeshFile read_gltf_mesh(const std::string& path) {
     }
     out.notes = g.notes;
     if (out.mesh.V.rows() < g.V.rows())
-        out.notes.push_back("welded " + std::to_string(g.V.rows()) + " glTF vertices at identical positions into " +
-                            std::to_string(out.mesh.V.rows()));
+        out.notes.push_back("welded " + std::to_string(g.V.rows()) + " glTF vertices " +
+                            (by_source ? "by bfree's vertex ids (" + std::string(kSourceVertexAttribute) + ")"
+                                       : "at identical positions") +
+                            " into " + std::to_string(out.mesh.V.rows()));
     return out;
 }
 

@@ -15,6 +15,9 @@ struct GltfMesh {
     RowMatrix3d V;                   // #N by 3 positions of the glTF vertices (seam copies stay separate)
     RowMatrix3i F;                   // #T by 3 into V, counter-clockwise as glTF prescribes
     RowMatrix2d UV;                  // #N by 2 TEXCOORD_0 with v up (1 - t); empty when a primitive has none
+    // #N vertex of the uncut mesh per glTF vertex (bfree's own _BFREE_VERTEX, gltf_export.h);
+    // empty unless the file is one primitive that has it, holding whole numbers in [0, #N).
+    std::vector<int> source_vertex;
     int primitives = 0;              // triangle primitives merged
     std::vector<std::string> notes;  // non-fatal findings: merging, ignored primitives, ...
 };
@@ -29,8 +32,9 @@ GltfMesh read_gltf(const std::string& path);
 // overwrite them: `-o out.gltf` writes out.bin.
 std::vector<std::string> gltf_external_files(const std::string& path);
 
-// read_gltf as a MeshFile: glTF vertices at identical positions are welded back into one (glTF
-// duplicates them along seams), TEXCOORD_0 becomes UV with FUV the glTF indices.
+// read_gltf as a MeshFile: glTF's seam copies welded back into one vertex (by source_vertex where
+// the file has it and each id has one position, else every vertex at identical positions),
+// TEXCOORD_0 becomes UV with FUV the glTF indices.
 MeshFile read_gltf_mesh(const std::string& path);
 
 // .gltf or .glb, case-insensitive.
