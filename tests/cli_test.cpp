@@ -527,11 +527,26 @@ TEST(CliCut, ThroughAutoAndFormats) {
     EXPECT_NE(r.out.find("joined 6 inner loops to the outer one"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("topology: disk (components 1, Euler characteristic 1"), std::string::npos) << r.out;
     // Where free holes fold, param names the cut that joins them; cut open, pig folds nowhere.
-    r = run_cli("param " + data_path("pig.off"));
-    EXPECT_NE(r.out.find("pig.off: 222 faults at fixed-qh with its 6 holes free, where the stages fold; "
-                         "--auto-cut --cut-holes joins them to the outer loop"),
+    const std::string report = d + "/pig.json";
+    r = run_cli("param " + data_path("pig.off") + " --report " + report);
+    const std::string note =
+        data_path("pig.off") + ": 222 faults at fixed-qh with 6 holes free; --auto-cut --cut-holes joins them to the outer loop";
+    EXPECT_NE(r.out.find("note: " + note), std::string::npos) << r.out;
+    EXPECT_EQ(nlohmann::json::parse(read_text(report))["notes"], nlohmann::json::array({note}));
+    EXPECT_NE(run_cli("param " + data_path("pig.off") + " --holes fill").out.find("239 faults at fixed-qh with 6 holes filled;"),
+              std::string::npos);
+    EXPECT_EQ(run_cli("param " + data_path("pig.off") + " --final circle").out.find("holes"), std::string::npos);
+    // A cut of one's own: the advice names the cut file, and what replaces it.
+    ASSERT_EQ(run_cli("cut " + data_path("pig.off") + " --through 14,27 -o " + d + "/leg.cut").code, 0);
+    r = run_cli("param " + data_path("pig.off") + " --cut " + d + "/leg.cut");
+    EXPECT_NE(r.out.find("cut by " + d + "/leg.cut: 12 faults at fixed-qh with 5 holes free after the cut; joining each "
+                         "to the outer loop in the cut file, or --auto-cut --cut-holes in place of --cut, cuts them open"),
               std::string::npos)
         << r.out;
+    r = run_cli("cut " + data_path("pig.off") + " --auto -o " + d + "/none.cut");
+    EXPECT_NE(r.err.find("the cut has no edges (disk with 6 holes); --cut-holes joins the holes to the outer loop"),
+              std::string::npos)
+        << r.err;
     r = run_cli("param " + data_path("pig.off") + " --auto-cut --cut-holes");
     EXPECT_EQ(r.out.find("holes free"), std::string::npos) << r.out;
     std::istringstream table(r.out.substr(r.out.find("\nfixed-qh ") + 1));

@@ -102,7 +102,10 @@ void require_usable_cut(const Args& args, const Input& in, const CutPaths& c, co
     // no edges"), so none is written.
     if (edges.rows() == 0)
         throw InvalidInputError(in.path + (check.message == "disk" ? ": a disk already: it needs no cut (param maps it without --cut)"
-                                                                    : ": the cut has no edges (" + check.message + ")") +
+                                   : ": the cut has no edges (" + check.message + ")" +
+                                         (check.after.boundary_loops.size() > 2 && !args.has("--cut-holes")
+                                              ? "; --cut-holes joins the holes to the outer loop"
+                                              : "")) +
                                 "; nothing written");
     // An annulus or an interior slit is written, but param refuses the annulus unless its hole
     // is filled: a warning on stderr, as param's are, not a note.

@@ -124,18 +124,24 @@ void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
                 std::cerr << "bfree: warning: " << in.path << ": " << stage_name(Stage(k)) << ": " << w << "\n";
 }
 
-// Free holes are where the paper's stages fold (README, "Method choices and known failure
-// modes"); where they did, the cut that avoids it is named.
-void note_free_holes(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
+// Holes are where the paper's stages fold (README, "Method choices and known failure modes");
+// where the final free-boundary map has faults and the cut leaves two holes or more, the cut that
+// joins them to the outer loop is named. Returns the note (empty: none), for the report too.
+std::string free_holes_note(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
     const size_t loops = in.disk_report.boundary_loops.size();
-    const std::optional<PaperFaults> f = last_paper_faults(pipeline.records());
-    if (params.holes != Holes::Natural || loops < 3 || !f || f->faults == 0) return;
-    std::cout << "note: " << in.path << ": " << f->faults << " faults at " << stage_name(f->stage) << " with its "
-              << loops - 1 << " holes free, where the stages fold; --auto-cut --cut-holes joins them to the outer loop\n";
+    const std::optional<PaperFaults> f = final_paper_faults(pipeline.records());
+    if (loops < 3 || !f || f->faults == 0) return "";
+    const bool user_cut = in.has_cut && in.cut_source.rfind("auto-cut", 0) != 0;
+    return (in.has_cut ? in.path + " cut by " + in.cut_source : in.path) + ": " + std::to_string(f->faults) +
+           (f->faults == 1 ? " fault at " : " faults at ") + stage_name(f->stage) + " with " + std::to_string(loops - 1) +
+           " holes " + (params.holes == Holes::Fill ? "filled" : "free") + (in.has_cut ? " after the cut" : "") +
+           (user_cut ? "; joining each to the outer loop in the cut file, or --auto-cut --cut-holes in place of --cut, "
+                       "cuts them open"
+                     : "; --auto-cut --cut-holes joins them to the outer loop");
 }
 
 void write_report(const Args& args, const Input& in, const Pipeline& pipeline, const PipelineParams& params,
-                  Stage final_stage, std::chrono::steady_clock::time_point t0) {
+                  Stage final_stage, const std::string& holes_note, std::chrono::steady_clock::time_point t0) {
     nlohmann::json j;
     j["mesh"] = to_json(in.report);
     j["mesh"]["file"] = in.path;
@@ -144,6 +150,7 @@ void write_report(const Args& args, const Input& in, const Pipeline& pipeline, c
     if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
     j["options"] = to_json(params);
     j["options"]["final"] = stage_name(final_stage);
+    j["notes"] = holes_note.empty() ? nlohmann::json::array() : nlohmann::json::array({holes_note});
     j["stages"] = nlohmann::json::array();
     for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
     j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};
@@ -191,10 +198,11 @@ int cmd_param(int argc, char** argv) {
     warn_shortfalls(pipeline, in);
     // Everything is computed and every output was checked writable; now write, each atomically.
     for (const std::string& note : in.file.notes) std::cout << "note: " << in.path << ": " << note << "\n";
-    note_free_holes(pipeline, in, params);
+    const std::string holes_note = free_holes_note(pipeline, in, params);
+    if (!holes_note.empty()) std::cout << "note: " << holes_note << "\n";
     require_stdout();
     write_exports(args, in, pipeline, final_stage);
-    if (args.has("--report")) write_report(args, in, pipeline, params, final_stage, t0);
+    if (args.has("--report")) write_report(args, in, pipeline, params, final_stage, holes_note, t0);
     return kExitOk;
 }
 

@@ -53,10 +53,11 @@ EdgeList uv_seam_edges(const Mesh& mesh, const RowMatrix3i& FUV) {
     return edges;
 }
 
-// A file whose welded mesh is no disk, but whose texture seams cut it into one, gets those seams
-// as its cut, so that Run works at once (a re-imported export had needed a new cut).
+// A file whose texture seams cut its welded mesh into a disk gets those seams as its cut, so that
+// Run works at once and computes the map the file has (a re-imported export had needed a new
+// cut; a disk whose holes had been cut open had come back with them free).
 void cut_along_file_seams(Document& doc, const MeshFile& file) {
-    if (doc.check.is_disk || file.FUV.rows() != doc.mesh.num_faces()) return;
+    if (file.FUV.rows() != doc.mesh.num_faces()) return;
     const EdgeList seams = uv_seam_edges(doc.mesh, file.FUV);
     if (seams.rows() == 0 || !check_cut(doc.mesh, seams).is_disk) return;
     doc.cut.set(SeamChains(seams, doc.mesh.num_vertices()).polylines(), {});
@@ -229,12 +230,10 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
 
 std::string free_holes_folds(const Document& doc) {
     const size_t loops = doc.check.after.boundary_loops.size();
-    const std::optional<PaperFaults> f = last_paper_faults(doc.records);
-    if (loops < 3 || doc.results_cut_revision != doc.cut_revision || doc.results_params.holes != Holes::Natural || !f ||
-        f->faults == 0)
-        return "";
-    return std::to_string(f->faults) + " faults at " + stage_name(f->stage) + " with " + std::to_string(loops - 1) +
-           " holes free";
+    const std::optional<PaperFaults> f = final_paper_faults(doc.records);
+    if (loops < 3 || doc.results_cut_revision != doc.cut_revision || !f || f->faults == 0) return "";
+    return std::to_string(f->faults) + (f->faults == 1 ? " fault at " : " faults at ") + stage_name(f->stage) + " with " +
+           std::to_string(loops - 1) + " holes " + (doc.results_params.holes == Holes::Fill ? "filled" : "free");
 }
 
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {

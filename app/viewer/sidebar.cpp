@@ -322,12 +322,15 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
         ImGui::Checkbox("Auto cut joins the holes too", &view.auto_cut_holes);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("every hole joined to the outer boundary by a shortest path, as the CLI's --cut-holes:\n"
-                              "free holes are where the paper's stages fold (METHOD.md, failure modes); pig's\n"
-                              "fixed-qh has 222 flipped faces with free holes, none with them cut");
+                              "holes are where the paper's stages fold (METHOD.md, failure modes); CGAL's pig,\n"
+                              "head, lion and mech-holes-shark fold with their holes free, and none with them cut");
         const std::string folds = free_holes_folds(d);
         if (!folds.empty()) {
+            const StageRecord& repaired = d.records[int(Stage::Repaired)];
+            const bool mended = repaired.state == StageState::Done && fault_count(repaired.result.diagnostics) == 0;
             ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
-            ImGui::TextWrapped("%s: tick this, then Auto cut", folds.c_str());
+            ImGui::TextWrapped("%s%s: Auto cut with this box ticked joins them", folds.c_str(),
+                               mended ? " (mended by the repair)" : "");
             ImGui::PopStyleColor();
         }
     }
@@ -417,11 +420,16 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     // Holes left free are named: they are where the stages fold (Auto cut can join them).
     const size_t holes = ctx.doc ? std::max<size_t>(ctx.doc->check.after.boundary_loops.size(), 1) - 1 : 0;
     const std::string disk = holes == 0 ? "disk" : "disk with " + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
+    const bool folds = ctx.doc && !free_holes_folds(*ctx.doc).empty();
     const std::string cut_header = !ctx.doc                  ? "Cut###cut"
+                                   : folds                    ? "Cut: " + disk + ", which fold###cut"
                                    : ctx.doc->check.is_disk   ? "Cut: " + disk + " \xE2\x9C\x93###cut"
                                    : ctx.doc->check.pieces > 1 ? "Cut: the mesh is in pieces (no cut joins them)###cut"
                                                               : "Cut: no disk yet###cut";
-    if (ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) cut_section(ctx, view, actions);
+    if (folds) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    const bool cut_open = ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+    if (folds) ImGui::PopStyleColor();
+    if (cut_open) cut_section(ctx, view, actions);
     if (view.show_export) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Export")) {
         if (view.show_export) ImGui::SetScrollHereY(0.0f);

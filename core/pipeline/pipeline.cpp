@@ -394,8 +394,8 @@ bool Pipeline::run_to(Stage last) {
     return finished();
 }
 
-std::optional<PaperFaults> last_paper_faults(const std::array<StageRecord, kNumStages>& records) {
-    for (int k = int(Stage::FixedQH); k >= 0; --k)
+std::optional<PaperFaults> final_paper_faults(const std::array<StageRecord, kNumStages>& records) {
+    for (int k = int(Stage::FixedQH); k >= int(Stage::FreeQH); --k)
         if (records[k].state == StageState::Done) return PaperFaults{Stage(k), fault_count(records[k].result.diagnostics)};
     return std::nullopt;
 }

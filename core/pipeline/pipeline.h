@@ -109,13 +109,14 @@ class Pipeline {
     std::unique_ptr<Impl> impl_;
 };
 
-// The last of the paper's stages (0-3) that is done and its faults (flipped, degenerate and
-// boundary crossings); nullopt when none is. On a mesh whose holes are free, whether they folded
-// (README, "Method choices and known failure modes"), so the cut that avoids it can be named.
+// The last of the paper's free-boundary maps (fixed-qh, else free-qh) that is done and its faults
+// (flipped, degenerate and boundary crossings); nullopt when neither is. On a mesh with holes,
+// whether they folded (README, "Method choices and known failure modes"), so the cut that avoids
+// it can be named.
 struct PaperFaults {
     Stage stage;
     int faults;
 };
-std::optional<PaperFaults> last_paper_faults(const std::array<StageRecord, kNumStages>& records);
+std::optional<PaperFaults> final_paper_faults(const std::array<StageRecord, kNumStages>& records);
 
 }  // namespace bfree

@@ -2,7 +2,7 @@
 # Free holes against holes cut open (README, "Method choices and known failure modes"): each
 # holed mesh from Debian's libcgal-demo run with its holes free (as repair_table.sh does) and with
 # `--auto-cut --cut-holes`, which joins every hole to the outer loop by a shortest path; both with
-# --repair. Faults are fixed-qh's flipped faces + boundary crossings; qc and area are the final
+# --repair. Faults are fixed-qh's flipped and degenerate faces + boundary crossings; qc and area are the final
 # (repaired) map's over all faces, so the two columns compare the same faces.
 #   tests/bench/cut_holes_table.sh build/app/bfree /tmp/cgal/data/meshes
 # MESHES="pig lion" limits the table to those meshes.

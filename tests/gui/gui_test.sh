@@ -131,7 +131,16 @@ autocut_holes)
     test "$(grep -c '^stage fixed-qh done flipped 0$' "$out.log")" -eq 1
     grep "^stage fixed-qh done flipped" "$out.log" | head -1 | grep -qv "flipped 0$"
     grep -q "cut_edges 31 disk 1 check 'disk'" "$out.log"
-    test -s "$out.png" ;;
+    test -s "$out.png"
+    # Exported and opened again, the holes stay cut (the file's seams are its cut, though its
+    # welded mesh is a disk already), so a run computes the same valid map.
+    script "autocut auto holes" "wait" "export $out.glb fixed-qh" "wait"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out-export.log"
+    script "run" "wait" "print"
+    view "$out.glb" --script "$out.txt" > "$out-reopen.log"
+    grep -q "cut along the file's 31 seam edges" "$out-reopen.log"
+    grep -q "cut_edges 31 disk 1 check 'disk'" "$out-reopen.log"
+    grep -q "^stage fixed-qh done flipped 0$" "$out-reopen.log" ;;
 repair_fallback)
     # femur's fixed-qh repair leaves a fault; the viewer takes free-conformal's repaired map, says
     # so in its stage list (print) and keeps the warning (README "Valid layouts").
