@@ -181,12 +181,27 @@ void save_cut(const Document& doc, const std::string& path) {
     write_file_atomic(path, [&](std::ostream& out) { out << text; });
 }
 
+namespace {
+
+// A handle cut comes one path per edge ("16 cut edges in 16 paths" on the 3-torus); chained, its
+// paths are the loops' runs between branch points, which Undo takes back one at a time.
+std::vector<std::vector<int>> chained_paths(const AutoCut& cut, int num_vertices) {
+    std::vector<std::vector<int>> paths, edges;
+    for (const std::vector<int>& p : cut.paths) (p.size() == 2 ? edges : paths).push_back(p);
+    if (edges.empty()) return paths;
+    std::vector<std::vector<int>> chains = SeamChains(polyline_edges(edges), num_vertices).polylines();
+    chains.insert(chains.end(), paths.begin(), paths.end());
+    return chains;
+}
+
+}  // namespace
+
 std::string auto_cut(Document& doc, int landmarks, bool cut_holes) {
     // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles and
     // branches to far extremities, an annulus's hole joined to the outer loop (every hole's with
     // cut_holes).
     const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, cut_holes});
-    doc.cut.set(cut.paths, cut.landmarks);
+    doc.cut.set(chained_paths(cut, doc.mesh.num_vertices()), cut.landmarks);
     cut_changed(doc);
     // Free holes are a failure mode of the stages (METHOD.md), so the way to cut them is named.
     const size_t loops = doc.check.after.boundary_loops.size();

@@ -140,7 +140,11 @@ autocut_holes)
     view "$out.glb" --script "$out.txt" > "$out-reopen.log"
     grep -q "cut along the file's 31 seam edges" "$out-reopen.log"
     grep -q "cut_edges 31 disk 1 check 'disk'" "$out-reopen.log"
-    grep -q "^stage fixed-qh done flipped 0$" "$out-reopen.log" ;;
+    grep -q "^stage fixed-qh done flipped 0$" "$out-reopen.log"
+    # A handle cut's edges come as chains between branch points, not one path per edge.
+    script "autocut auto" "wait" "print"
+    view "$src/tests/data/3torus.off" --script "$out.txt" > "$out-torus.log"
+    grep -q "polylines 10 cut_edges 16 disk 1 check 'disk'" "$out-torus.log" ;;
 repair_fallback)
     # femur's fixed-qh repair leaves a fault; the viewer takes free-conformal's repaired map, says
     # so in its stage list (print) and keeps the warning (README "Valid layouts").
