@@ -626,8 +626,10 @@ TEST(Repair, WarnsOfFaultsLeftAndOfWorseDistortion) {
 
 // Fewer faults bought with slivers is no repair: femur cut with 2 branches, the rounds end at
 // 145 faults (from 192) but qc_mean 1.74 -> 9.7e7 on the other faces, so without SCAF the input
-// comes back, with the faults and the reason named. SCAF (by default) leaves 1 fault there,
-// with the other faces' area 0.48 -> 0.78: kept, and both warned.
+// comes back, with the faults and the reason named. SCAF (by default) makes it valid, with the
+// other faces' area 0.48 -> 0.78: kept, and warned. (Its map has one face squeezed to a sliver,
+// which the rigid motion onto the input had flipped: 1 fault was left until SCAF's own placement
+// was kept where the motion makes faults, repair.cpp's placed().)
 TEST(Repair, FaultsTradedForSliversAreNoRepair) {
     const Mesh closed = read_mesh(test::data_path("femur.off")).mesh;
     const Mesh femur = cut_along_edges(closed, auto_cut(closed, {2, false}).edges).mesh;
@@ -642,13 +644,45 @@ TEST(Repair, FaultsTradedForSliversAreNoRepair) {
         << r.diagnostics.notes.back();
     const StageResult whole = repair_map(femur, UV);
     const RepairOutcome& v = *whole.repair;
-    EXPECT_LT(v.faults_after, 0.1 * v.faults_before);
+    EXPECT_EQ(v.faults_after, 0);
+    expect_valid(whole);
     auto warned = [&](const std::string& what) {
         return std::any_of(whole.diagnostics.warnings.begin(), whole.diagnostics.warnings.end(),
                            [&](const std::string& w) { return w.find(what) != std::string::npos; });
     };
-    EXPECT_TRUE(warned("repair incomplete"));
+    EXPECT_FALSE(warned("repair incomplete"));
     EXPECT_TRUE(warned("more distorted"));
+}
+
+// Every 40th face of camel removed where it shares no vertex with another (461 holes), the holes
+// cut open: fixed-qh has 384 faults, and SCAF's valid map, though over the bar (area 0.21 ->
+// 0.82 on the other faces, symmetric Dirichlet 10), is taken as the only valid map. It had been
+// rejected, and the Pipeline then took the circle's map at qc_mean 36.9 after 22 s.
+TEST(PipelineBeyondPaper, ValidButDistortedScafMapBeatsTheCirclesMap) {
+    Mesh camel = read_mesh(test::data_path("camel.off")).mesh;
+    std::vector<char> used(camel.num_vertices(), 0), drop(camel.num_faces(), 0);
+    for (int f = 0; f < camel.num_faces(); f += 40) {
+        if (used[camel.F(f, 0)] || used[camel.F(f, 1)] || used[camel.F(f, 2)]) continue;
+        drop[f] = 1;
+        for (int c = 0; c < 3; ++c) used[camel.F(f, c)] = 1;
+    }
+    RowMatrix3i F(camel.num_faces() - std::count(drop.begin(), drop.end(), 1), 3);
+    for (int f = 0, k = 0; f < camel.num_faces(); ++f)
+        if (!drop[f]) F.row(k++) = camel.F.row(f);
+    camel.F = F;
+    ASSERT_EQ(inspect(camel).boundary_loops.size(), 461u);
+    const Mesh disk = cut_along_edges(camel, auto_cut(camel, {0, true}).edges).mesh;
+    PipelineParams params;
+    params.repair = true;
+    Pipeline p(disk, params);
+    ASSERT_TRUE(p.run_all());
+    const StageRecord& rec = p.record(Stage::Repaired);
+    EXPECT_EQ(*rec.source, Stage::FixedQH);
+    expect_valid(rec.result);
+    EXPECT_LT(rec.result.metrics.qc_mean, 5.0);
+    EXPECT_LT(rec.result.metrics.sym_dirichlet, kSqueezedDirichlet);
+    EXPECT_NE(rec.result.diagnostics.notes.back().find("taken, the only valid map"), std::string::npos)
+        << rec.result.diagnostics.notes.back();
 }
 
 // A round's scaffold counts towards its size: anchor's second round frees 299 of the chart's

@@ -269,7 +269,9 @@ struct Pipeline::Impl {
     // with --refine 20, ARAP's flips send 14 of the 117 to SCAF at over 10% more area, and SCAF
     // ends at nearly the same map from the other stages (pig, lion: within 4%), so trying them
     // took 2-6 times as long (mannequin-devil 1.2 -> 6.1 s) for femur alone.
-    static bool squeezed(const StageResult& r) { return !kept_the_rest(r) && !(r.metrics.sym_dirichlet <= 100.0); }
+    static bool squeezed(const StageResult& r) {
+        return !kept_the_rest(r) && !(r.metrics.sym_dirichlet <= kSqueezedDirichlet);
+    }
 
     static std::string summary_text(const DistortionSummary& m) {
         std::ostringstream o;

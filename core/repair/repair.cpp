@@ -73,16 +73,35 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
     return ((X.rowwise() - cx) * R.transpose()).rowwise() + cy;
 }
 
-// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
-// (the rounds' rule), and logs it.
-void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
+// SCAF's map, moved onto the input (aligned), with its check. SCAF's barrier can leave a boundary
+// vertex a hair from an edge, or a face squeezed to det J 1e-21, and the rigid motion's roundoff
+// then pushes it across: camel with 500 holes cut open came back with 2 crossings. Then the map
+// stays where SCAF left it, unless that one is blown up where the moved one is not (femur's
+// squeezed face, flipped by the motion, leaves the other faces' qc_mean at 1.8; unflipped, at 10).
+std::pair<RowMatrix2d, Check> placed(const Setup& in, const WholeChart& w) {
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
-    const RowMatrix2d X = aligned(in.mesh, w.UV, input, in.kept);
+    RowMatrix2d X = aligned(in.mesh, w.UV, input, in.kept);
     Check c = check(in, X);
+    if (fault_count(c.faults) == 0) return {std::move(X), std::move(c)};
+    Check raw = check(in, w.UV);
+    const bool blown = !blown_up(in, raw.kept, true).empty() && blown_up(in, c.kept, true).empty();
+    if (fault_count(raw.faults) >= fault_count(c.faults) || blown) return {std::move(X), std::move(c)};
+    return {w.UV, std::move(raw)};
+}
+
+// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
+// (the rounds' rule), or is valid where `best` is not and no worse than kSqueezedDirichlet: a
+// blown-up but unsqueezed valid map is still a layout, which the Pipeline weighs against the
+// earlier stages' repairs (measured: camel with 461 one-face holes cut open, SCAF's map at
+// area_log_abs_mean 0.82 against the input's 0.21, symmetric Dirichlet 10, had been rejected,
+// and the circle's map taken instead, at 2.87 and qc_mean 36.9). Logs it.
+void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
+    auto [X, c] = placed(in, w);
     StageDiagnostics& d = c.faults;
     const std::string why = blown_up(in, c.kept, true);
-    const bool distorted = !why.empty();
+    const bool only_valid = fault_count(d) == 0 && best.faults > 0 && c.kept.sym_dirichlet <= kSqueezedDirichlet;
+    const bool rejected = !why.empty() && !only_valid;
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
     note << "whole chart (SCAF from a mean value embedding inside "
@@ -93,11 +112,14 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
          << (w.beside_rounds ? ", beside the other attempt's rounds" : "") << "): " << w.scaffolds << " scaffolds, ";
     if (w.area_weight > in.params.polish_area_weight) note << "area weight raised to " << w.area_weight << ", ";
     note << fault_count(d) << " faults left"
-         << (distorted ? " (rejected: " + why + " on the other faces)" : "") << ", " << seconds_text(w.seconds) << "; ";
+         << (rejected       ? " (rejected: " + why + " on the other faces)"
+             : !why.empty() ? " (" + why + " on the other faces; taken, the only valid map)"
+                            : "")
+         << ", " << seconds_text(w.seconds) << "; ";
     log += note.str();
-    if (fault_count(d) >= best.faults || distorted) return;
+    if (fault_count(d) >= best.faults || rejected) return;
     const int fans = int(in.boundary.loops.size()) - 1;
-    best = {fault_count(d), X, std::move(d), in.mesh.num_vertices() + fans, "", nullptr};
+    best = {fault_count(d), std::move(X), std::move(d), in.mesh.num_vertices() + fans, "", nullptr};
 }
 
 // Both attempts (see repair_map). Their first rounds run side by side on the two cores, the
