@@ -532,7 +532,7 @@ TEST(CliCut, ThroughAutoAndFormats) {
     const std::string note =
         data_path("pig.off") + ": 222 faults at fixed-qh with 6 holes free; --auto-cut --cut-holes joins them to the outer loop";
     EXPECT_NE(r.out.find("note: " + note), std::string::npos) << r.out;
-    EXPECT_EQ(nlohmann::json::parse(read_text(report))["notes"], nlohmann::json::array({note}));
+    EXPECT_EQ(nlohmann::json::parse(read_text(report))["hints"], nlohmann::json::array({note}));
     EXPECT_NE(run_cli("param " + data_path("pig.off") + " --holes fill").out.find("239 faults at fixed-qh with 6 holes filled;"),
               std::string::npos);
     EXPECT_EQ(run_cli("param " + data_path("pig.off") + " --final circle").out.find("holes"), std::string::npos);
@@ -549,6 +549,7 @@ TEST(CliCut, ThroughAutoAndFormats) {
         << r.err;
     r = run_cli("param " + data_path("pig.off") + " --auto-cut --cut-holes");
     EXPECT_EQ(r.out.find("holes free"), std::string::npos) << r.out;
+    ASSERT_NE(r.out.find("\nfixed-qh "), std::string::npos) << r.out;
     std::istringstream table(r.out.substr(r.out.find("\nfixed-qh ") + 1));
     std::string stage, seconds, flipped, degenerate;
     table >> stage >> seconds >> flipped >> degenerate;

@@ -5,14 +5,15 @@
 #include <stb/stb_image.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app/io/checker_texture.h"
 #include "app/io/gltf_export.h"
 #include "app/io/gltf_import.h"
-#include "core/mesh/validate.h"
 #include "core/error.h"
 #include "core/mesh/shapes.h"
+#include "core/mesh/validate.h"
 #include "tests/export_test_util.h"
 
 using namespace bfree;
@@ -170,6 +171,9 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
         // Welded, it is the mesh as read (hand.off has no two vertices at one position).
         const MeshFile mf = read_gltf_mesh(d + name);
         EXPECT_EQ(mf.mesh.num_vertices(), in.original.num_vertices());
+        EXPECT_EQ(mf.notes, std::vector<std::string>{"welded " + std::to_string(in.disk.mesh.num_vertices()) +
+                                                     " glTF vertices by bfree's vertex ids (_BFREE_VERTEX) into " +
+                                                     std::to_string(in.original.num_vertices())});
         EXPECT_EQ(mf.FUV, in.disk.mesh.F);
         const DistortionSummary s = distortion_summary(mf.mesh.V, mf.mesh.F, mf.UV, mf.FUV);
         EXPECT_NEAR(s.qc_mean, in.maps[0].metrics.qc_mean, 1e-5);
@@ -197,6 +201,40 @@ TEST(GltfExport, CoincidentVerticesOfTheMeshStayApart) {
     EXPECT_TRUE(inspect(back.mesh).is_disk()) << inspect(back.mesh).topology();
     EXPECT_EQ(inspect(back.mesh).boundary_loops.size(), 1u);
     EXPECT_TRUE(back.notes.empty()) << back.notes[0];  // nothing welded: the file has no seam
+}
+
+// A _BFREE_VERTEX that is not what bfree writes is someone else's: the seam copies are welded by
+// position then, and the file still reads. Here in the hand's .gltf: pointed at TEXCOORD_0's
+// VEC2 accessor, and (in its .bin) every id 0, which disagrees with the positions.
+TEST(GltfImport, ForeignSourceVertexIdsFallBackToPositions) {
+    const std::string d = temp_dir();
+    const ExportInput in = hand_export_input();
+    const std::string path = d + "/h.gltf";
+    export_gltf(in, {}, path);
+    nlohmann::json j = nlohmann::json::parse(read_text(path));
+    nlohmann::json& attributes = j["meshes"][0]["primitives"][0]["attributes"];
+    const int ids = attributes["_BFREE_VERTEX"];
+    const std::string by_position = "welded " + std::to_string(in.disk.mesh.num_vertices()) +
+                                    " glTF vertices at identical positions into " + std::to_string(in.original.num_vertices());
+    auto read_with = [&](const nlohmann::json& doc) {
+        write_text(path, doc.dump());
+        return read_gltf_mesh(path);
+    };
+    nlohmann::json wrong_type = j;
+    wrong_type["meshes"][0]["primitives"][0]["attributes"]["_BFREE_VERTEX"] = attributes["TEXCOORD_0"];
+    MeshFile mf = read_with(wrong_type);
+    EXPECT_EQ(mf.notes, std::vector<std::string>{by_position});
+    EXPECT_EQ(mf.mesh.num_vertices(), in.original.num_vertices());
+    // Every id 0 in the buffer: one id, many positions.
+    const nlohmann::json& view = j["bufferViews"][j["accessors"][ids]["bufferView"].get<int>()];
+    std::fstream bin(d + "/h.bin", std::ios::in | std::ios::out | std::ios::binary);
+    bin.seekp(view.value("byteOffset", 0) + j["accessors"][ids].value("byteOffset", 0));
+    const std::vector<char> zeros(size_t(in.disk.mesh.num_vertices()) * 4, 0);
+    bin.write(zeros.data(), std::streamsize(zeros.size()));
+    bin.close();
+    mf = read_with(j);
+    EXPECT_EQ(mf.notes, std::vector<std::string>{by_position});
+    EXPECT_EQ(mf.mesh.F, in.original.F);
 }
 
 // A face squeezed to 1e-9 of the layout's size is a triangle in doubles and none in the file's

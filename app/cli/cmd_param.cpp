@@ -128,16 +128,13 @@ void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
 // where the final free-boundary map has faults and the cut leaves two holes or more, the cut that
 // joins them to the outer loop is named. Returns the note (empty: none), for the report too.
 std::string free_holes_note(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
-    const size_t loops = in.disk_report.boundary_loops.size();
-    const std::optional<PaperFaults> f = final_paper_faults(pipeline.records());
-    if (loops < 3 || !f || f->faults == 0) return "";
-    const bool user_cut = in.has_cut && in.cut_source.rfind("auto-cut", 0) != 0;
-    return (in.has_cut ? in.path + " cut by " + in.cut_source : in.path) + ": " + std::to_string(f->faults) +
-           (f->faults == 1 ? " fault at " : " faults at ") + stage_name(f->stage) + " with " + std::to_string(loops - 1) +
-           " holes " + (params.holes == Holes::Fill ? "filled" : "free") + (in.has_cut ? " after the cut" : "") +
-           (user_cut ? "; joining each to the outer loop in the cut file, or --auto-cut --cut-holes in place of --cut, "
-                       "cuts them open"
-                     : "; --auto-cut --cut-holes joins them to the outer loop");
+    const std::string folds = holes_fold_text(pipeline.records(), in.disk_report.boundary_loops.size(), params.holes);
+    if (folds.empty()) return "";
+    const bool cut = in.has_cut && in.cut_edges.rows() > 0;  // an automatic cut of a disk has none
+    return (cut ? in.path + " cut by " + in.cut_source : in.path) + ": " + folds + (cut ? " after the cut" : "") +
+           (cut && !in.cut_automatic ? "; joining each to the outer loop in the cut file, or --auto-cut --cut-holes in "
+                                       "place of --cut, cuts them open"
+                                     : "; --auto-cut --cut-holes joins them to the outer loop");
 }
 
 void write_report(const Args& args, const Input& in, const Pipeline& pipeline, const PipelineParams& params,
@@ -150,7 +147,7 @@ void write_report(const Args& args, const Input& in, const Pipeline& pipeline, c
     if (in.has_cut) j["cut"] = {{"source", in.cut_source}, {"edges", in.cut_edges.rows()}, {"after", to_json(in.disk_report)}};
     j["options"] = to_json(params);
     j["options"]["final"] = stage_name(final_stage);
-    j["notes"] = holes_note.empty() ? nlohmann::json::array() : nlohmann::json::array({holes_note});
+    j["hints"] = holes_note.empty() ? nlohmann::json::array() : nlohmann::json::array({holes_note});
     j["stages"] = nlohmann::json::array();
     for (int k = 0; k < kNumStages; ++k) j["stages"].push_back(stage_json(pipeline, Stage(k)));
     j["solver"] = {{"symbolic_analyses", pipeline.analyses()}, {"numeric_factorizations", pipeline.factorizations()}};

@@ -48,6 +48,7 @@ Input load_input(const std::string& path, const CutRequest& request) {
             const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);
             in.has_cut = true;
             in.cut_source = "auto-cut (" + cut.method + ")";
+            in.cut_automatic = true;
             in.cut_edges = cut.edges;
         } catch (const Error& e) {
             throw TopologyError(path + ": " + e.what());

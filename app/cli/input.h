@@ -25,6 +25,7 @@ struct Input {
     MeshReport report;         // inspect() of the mesh as read
     bool has_cut = false;
     std::string cut_source;    // the cut file, or "auto-cut (method)"
+    bool cut_automatic = false;  // --auto-cut's
     EdgeList cut_edges = EdgeList(0, 2);
     CutMesh disk;              // the mesh cut along cut_edges (or just compacted)
     MeshReport disk_report;

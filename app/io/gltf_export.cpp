@@ -119,11 +119,13 @@ json primitive(GltfParts& g, const ExportInput& in, const ExportOptions& o, json
     // Each vertex's vertex of the uncut mesh (floats: glTF allows no unsigned ints in attributes;
     // exact below 2^24), so an import welds the seam copies and only those: welded by position,
     // a mesh's own coincident vertices had become one (elephant-with-holes: 65 non-manifold).
-    std::vector<float> source(size_t(m.num_vertices()));
-    for (int v = 0; v < m.num_vertices(); ++v) source[size_t(v)] = float(in.disk.to_original[v]);
     json attributes = {{"POSITION", add_floats(g, to_floats(m.V), 3, true)},
                        {"NORMAL", add_floats(g, to_floats(disk_normals), 3, false)}};
-    if (in.original.num_vertices() < (1 << 24)) attributes[kSourceVertexAttribute] = add_floats(g, source, 1, false);
+    if (in.original.num_vertices() < (1 << 24)) {
+        std::vector<float> source(size_t(m.num_vertices()));
+        for (int v = 0; v < m.num_vertices(); ++v) source[size_t(v)] = float(in.disk.to_original[v]);
+        attributes[kSourceVertexAttribute] = add_floats(g, source, 1, false);
+    }
     const size_t maps = o.all_stages_uv ? in.maps.size() : 1;
     for (size_t k = 0; k < maps; ++k) {
         attributes["TEXCOORD_" + std::to_string(k)] = add_floats(g, texcoords(in.maps[k].UV), 2, false);

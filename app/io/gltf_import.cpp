@@ -281,9 +281,15 @@ struct Collector {
         const auto s = prim.attributes.find(kSourceVertexAttribute);
         if (s == prim.attributes.end() || s->second < 0 || s->second >= int(model.accessors.size())) return;
         const tinygltf::Accessor& acc = model.accessors[s->second];
-        if (acc.type != TINYGLTF_TYPE_SCALAR || acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return;
-        const Eigen::MatrixXd S = read_accessor(model, s->second, path, kSourceVertexAttribute);
-        if (S.rows() != count || S.cols() != 1) return;
+        if (acc.type != TINYGLTF_TYPE_SCALAR || acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT ||
+            Eigen::Index(acc.count) != count || acc.sparse.isSparse || acc.bufferView < 0)
+            return;
+        Eigen::MatrixXd S;
+        try {
+            S = read_accessor(model, s->second, path, kSourceVertexAttribute);
+        } catch (const IoError&) {
+            return;  // unreadable: the vertices are welded by position
+        }
         source.insert(source.end(), S.data(), S.data() + S.rows());
         ++with_source;
     }

@@ -195,6 +195,7 @@ void App::load_initial() {
         } else if (!options_.no_cut) {
             load_sibling_cut();
         } else {
+            if (doc_->cut_from_seams) drop_file_seams(*doc_);  // no cut at all, as asked
             view_.cut_path = sibling_cut_path(doc_->path);  // Save offers the name a later open finds (not "cut.txt")
         }
     } catch (const std::exception& e) {

@@ -251,10 +251,10 @@ std::optional<bool> App::document_command(const ScriptCommand& c, Actions& actio
     else if (w == "autocut") {
         // `auto` (or 0): landmarks chosen from the shape; `holes` after it: every hole joined to
         // the outer loop too. The sidebar's controls show what the cut used.
+        if (c.words.size() > 3 || (c.words.size() == 3 && c.words[2] != "holes"))
+            throw std::invalid_argument("autocut N|auto [holes], got '" + c.words.back() + "'");
         view_.auto_cut_landmarks = c.words.size() > 1 && c.words[1] == "auto" ? 0 : number(c, 1);
-        if (c.words.size() > 2 && c.words[2] != "holes")
-            throw std::invalid_argument("autocut N|auto [holes], got '" + c.words[2] + "'");
-        view_.auto_cut_holes = c.words.size() > 2;
+        view_.auto_cut_holes = c.words.size() == 3;
         actions.push_back(auto_cut_action(view_.auto_cut_landmarks, view_.auto_cut_holes));
     } else if (w == "run" || w == "step" || w == "reset") {
         if (!idle) return false;

@@ -55,11 +55,15 @@ EdgeList uv_seam_edges(const Mesh& mesh, const RowMatrix3i& FUV) {
 
 // A file whose texture seams cut its welded mesh into a disk gets those seams as its cut, so that
 // Run works at once and computes the map the file has (a re-imported export had needed a new
-// cut; a disk whose holes had been cut open had come back with them free).
+// cut). A disk already is cut only where its seams join its holes (an export with its holes cut
+// open had come back with them free); a slit seam of a map made elsewhere leaves it as it is.
 void cut_along_file_seams(Document& doc, const MeshFile& file) {
     if (file.FUV.rows() != doc.mesh.num_faces()) return;
     const EdgeList seams = uv_seam_edges(doc.mesh, file.FUV);
-    if (seams.rows() == 0 || !check_cut(doc.mesh, seams).is_disk) return;
+    if (seams.rows() == 0) return;
+    const CutCheck cut = check_cut(doc.mesh, seams);
+    if (!cut.is_disk || (doc.check.is_disk && cut.after.boundary_loops.size() >= doc.report.boundary_loops.size()))
+        return;
     doc.cut.set(SeamChains(seams, doc.mesh.num_vertices()).polylines(), {});
     cut_changed(doc);
     doc.cut_from_seams = true;
@@ -181,32 +185,25 @@ void save_cut(const Document& doc, const std::string& path) {
     write_file_atomic(path, [&](std::ostream& out) { out << text; });
 }
 
-namespace {
-
-// A handle cut comes one path per edge ("16 cut edges in 16 paths" on the 3-torus); chained, its
-// paths are the loops' runs between branch points, which Undo takes back one at a time.
-std::vector<std::vector<int>> chained_paths(const AutoCut& cut, int num_vertices) {
-    std::vector<std::vector<int>> paths, edges;
-    for (const std::vector<int>& p : cut.paths) (p.size() == 2 ? edges : paths).push_back(p);
-    if (edges.empty()) return paths;
-    std::vector<std::vector<int>> chains = SeamChains(polyline_edges(edges), num_vertices).polylines();
-    chains.insert(chains.end(), paths.begin(), paths.end());
-    return chains;
-}
-
-}  // namespace
-
 std::string auto_cut(Document& doc, int landmarks, bool cut_holes) {
     // Any connected manifold: landmark tree when closed genus 0, tree-cotree through handles and
     // branches to far extremities, an annulus's hole joined to the outer loop (every hole's with
     // cut_holes).
     const AutoCut cut = bfree::auto_cut(doc.mesh, {landmarks, cut_holes});
-    doc.cut.set(chained_paths(cut, doc.mesh.num_vertices()), cut.landmarks);
+    doc.cut.set(cut.paths, cut.landmarks);
     cut_changed(doc);
-    // Free holes are a failure mode of the stages (METHOD.md), so the way to cut them is named.
+    // Free holes are a failure mode of the stages (README, known failure modes), so the way to
+    // cut them is named.
     const size_t loops = doc.check.after.boundary_loops.size();
     if (loops < 3 || cut_holes) return cut.method;
     return cut.method + "; its " + std::to_string(loops - 1) + " holes stay free (\"Auto cut joins the holes too\" cuts them)";
+}
+
+void drop_file_seams(Document& doc) {
+    doc.cut.clear();
+    cut_changed(doc);
+    doc.cut_from_seams = false;
+    doc.saved_cut_revision = doc.cut_revision;
 }
 
 void cut_changed(Document& doc) {
@@ -244,11 +241,14 @@ PipelineJob continue_job(Document& doc, PipelineJob::Mode mode) {
 }
 
 std::string free_holes_folds(const Document& doc) {
-    const size_t loops = doc.check.after.boundary_loops.size();
-    const std::optional<PaperFaults> f = final_paper_faults(doc.records);
-    if (loops < 3 || doc.results_cut_revision != doc.cut_revision || !f || f->faults == 0) return "";
-    return std::to_string(f->faults) + (f->faults == 1 ? " fault at " : " faults at ") + stage_name(f->stage) + " with " +
-           std::to_string(loops - 1) + " holes " + (doc.results_params.holes == Holes::Fill ? "filled" : "free");
+    if (doc.results_cut_revision != doc.cut_revision) return "";
+    return holes_fold_text(doc.records, doc.check.after.boundary_loops.size(), doc.results_params.holes);
+}
+
+bool holes_can_stay_free(const Document& doc) {
+    const size_t loops = doc.report.boundary_loops.size();
+    // An annulus's one hole is joined anyway; a handle cut can add loops to a mesh with holes.
+    return loops >= 3 || (loops == 2 && doc.report.genus > 0) || doc.check.after.boundary_loops.size() >= 3;
 }
 
 std::string adopt_outcome(Document& doc, PipelineOutcome out) {
@@ -273,8 +273,7 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     std::ostringstream msg;
     if (!out.error.empty()) msg << "error: " << out.error;
     else if (out.cancelled) msg << "pipeline cancelled";
-    else  // seconds as the sidebar shows them
-    {
+    else {  // seconds as the sidebar shows them
         msg << "pipeline finished in " << std::fixed << std::setprecision(2) << out.seconds << " s";
         const std::string folds = free_holes_folds(doc);
         if (!folds.empty()) msg << "; " << folds << " (\"Auto cut joins the holes too\" cuts them)";

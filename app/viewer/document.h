@@ -63,11 +63,13 @@ void save_cut(const Document& doc, const std::string& path);
 // Replaces the cut by bfree::auto_cut's (landmarks 0: chosen from the shape; cut_holes: every
 // hole joined to the outer loop too); returns how it cut.
 std::string auto_cut(Document& doc, int landmarks, bool cut_holes);
-// "222 faults at fixed-qh with 6 holes free" (or "filled") where the results on screen were
-// computed with the current cut, which leaves 2 holes or more, and the final free-boundary map
-// (final_paper_faults) has faults: holes are where the stages fold (README, "Method choices and
-// known failure modes"). Empty otherwise.
+// holes_fold_text() of the results on screen, where they were computed with the current cut
+// (whose loops it counts). Empty otherwise.
 std::string free_holes_folds(const Document& doc);
+// Whether Auto cut can leave two holes or more free, so that it offers to join them.
+bool holes_can_stay_free(const Document& doc);
+// Forgets the cut taken from the file's texture seams (--no-cut), as if it had none.
+void drop_file_seams(Document& doc);
 // After any change of doc.cut: topology check and seam colours.
 void cut_changed(Document& doc);
 

@@ -317,12 +317,11 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     // 0 lets the shape choose (AutoCutOptions::landmarks); 1 means nothing, so it reads as auto too.
     ImGui::SliderInt("landmarks", &view.auto_cut_landmarks, 0, 12, view.auto_cut_landmarks < 2 ? "auto" : "%d");
     if (view.auto_cut_landmarks == 1) view.auto_cut_landmarks = 0;
-    // An annulus's one hole is joined anyway; more stay free unless asked (README, "Holes").
-    if (d.report.boundary_loops.size() > 2) {
+    if (holes_can_stay_free(d)) {
         ImGui::Checkbox("Auto cut joins the holes too", &view.auto_cut_holes);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("every hole joined to the outer boundary by a shortest path, as the CLI's --cut-holes:\n"
-                              "holes are where the paper's stages fold (METHOD.md, failure modes); CGAL's pig,\n"
+                              "holes are where the paper's stages fold (README, known failure modes); CGAL's pig,\n"
                               "head, lion and mech-holes-shark fold with their holes free, and none with them cut");
         const std::string folds = free_holes_folds(d);
         if (!folds.empty()) {

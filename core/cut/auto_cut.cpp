@@ -7,6 +7,7 @@
 
 #include "core/cut/cut_check.h"
 #include "core/cut/cut_mesh.h"
+#include "core/cut/edge_chains.h"
 #include "core/error.h"
 #include "core/param/boundary.h"
 
@@ -235,7 +236,8 @@ AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
         steps.push_back(cut.method);
     } else if (r.genus > 0) {
         cut.edges = handle_cut(mesh);
-        for (int k = 0; k < cut.edges.rows(); ++k) cut.paths.push_back({cut.edges(k, 0), cut.edges(k, 1)});
+        // As runs between branch points, not one path per edge (elephant-with-holes: 236 edges, 15 runs).
+        cut.paths = edge_chains(cut.edges, mesh.num_vertices()).polylines;
         steps.push_back("tree-cotree cut through " + std::to_string(r.genus) + (r.genus == 1 ? " handle" : " handles"));
         // The loops alone leave long protrusions uncut, and stage 0 squeezes them (METHOD.md's
         // first failure mode): femur's fixed-qh area_log_abs_mean 4.10 -> 0.55 with branches.

@@ -396,10 +396,15 @@ bool Pipeline::run_to(Stage last) {
     return finished();
 }
 
-std::optional<PaperFaults> final_paper_faults(const std::array<StageRecord, kNumStages>& records) {
-    for (int k = int(Stage::FixedQH); k >= int(Stage::FreeQH); --k)
-        if (records[k].state == StageState::Done) return PaperFaults{Stage(k), fault_count(records[k].result.diagnostics)};
-    return std::nullopt;
+std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops, Holes holes) {
+    for (int k = int(Stage::FixedQH); k >= int(Stage::FreeQH) && loops >= 3; --k) {
+        if (records[k].state != StageState::Done) continue;
+        const int faults = fault_count(records[k].result.diagnostics);
+        if (faults == 0) return "";
+        return std::to_string(faults) + (faults == 1 ? " fault at " : " faults at ") + stage_name(Stage(k)) + " with " +
+               std::to_string(loops - 1) + " holes " + (holes == Holes::Fill ? "filled" : "free");
+    }
+    return "";
 }
 
 std::optional<Stage> Pipeline::last_done() const {

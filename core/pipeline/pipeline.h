@@ -109,14 +109,11 @@ class Pipeline {
     std::unique_ptr<Impl> impl_;
 };
 
-// The last of the paper's free-boundary maps (fixed-qh, else free-qh) that is done and its faults
-// (flipped, degenerate and boundary crossings); nullopt when neither is. On a mesh with holes,
-// whether they folded (README, "Method choices and known failure modes"), so the cut that avoids
-// it can be named.
-struct PaperFaults {
-    Stage stage;
-    int faults;
-};
-std::optional<PaperFaults> final_paper_faults(const std::array<StageRecord, kNumStages>& records);
+// "222 faults at fixed-qh with 6 holes free" ("filled" with Holes::Fill) where the last of the
+// paper's free-boundary maps that is done (fixed-qh, else free-qh) has faults (flipped, degenerate,
+// boundary crossings) and the disk it ran on has `loops` >= 3 boundary loops: holes are where the
+// stages fold (README, "Method choices and known failure modes"), so the CLI and the viewer name
+// the cut that joins them. Empty otherwise.
+std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops, Holes holes);
 
 }  // namespace bfree

@@ -47,7 +47,8 @@ double orientation_by_count(const Mesh& mesh, const RowMatrix2d& UV) {
 
 // X rotated and moved onto `target` (least squares over the vertices of the faces in `kept`),
 // so that a map solved from scratch lies where the input did when the stages are compared side
-// by side. A rigid motion: no metric of METRICS.md changes.
+// by side. A rigid motion: no distortion measure changes, but roundoff can make faults (placed()
+// then keeps SCAF's own placement).
 RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& target, const std::vector<char>& kept) {
     std::vector<char> use(mesh.num_vertices(), 0);
     for (int f = 0; f < mesh.num_faces(); ++f)
@@ -75,7 +76,7 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
 
 // SCAF's map, moved onto the input (aligned), with its check. SCAF's barrier can leave a boundary
 // vertex a hair from an edge, or a face squeezed to det J 1e-21, and the rigid motion's roundoff
-// then pushes it across: camel with 500 holes cut open came back with 2 crossings. Then the map
+// then pushes it across: camel with 500 random one-face holes cut open came back with 2 crossings. Then the map
 // stays where SCAF left it, unless that one is blown up where the moved one is not (femur's
 // squeezed face, flipped by the motion, leaves the other faces' qc_mean at 1.8; unflipped, at 10).
 std::pair<RowMatrix2d, Check> placed(const Setup& in, const WholeChart& w) {
@@ -90,17 +91,19 @@ std::pair<RowMatrix2d, Check> placed(const Setup& in, const WholeChart& w) {
     return {w.UV, std::move(raw)};
 }
 
-// Replaces `best` by SCAF's whole-chart map when that has fewer faults and is not blown up
-// (the rounds' rule), or is valid where `best` is not and no worse than kSqueezedDirichlet: a
-// blown-up but unsqueezed valid map is still a layout, which the Pipeline weighs against the
-// earlier stages' repairs (measured: camel with 461 one-face holes cut open, SCAF's map at
-// area_log_abs_mean 0.82 against the input's 0.21, symmetric Dirichlet 10, had been rejected,
-// and the circle's map taken instead, at 2.87 and qc_mean 36.9). Logs it.
+// Replaces `best` (which has faults: SCAF runs only then) by SCAF's whole-chart map when that has
+// fewer faults and is not blown up (the rounds' rule), or is valid and not squeezed
+// (kSqueezedDirichlet): a blown-up but unsqueezed valid map is still a layout, which the Pipeline
+// weighs against the earlier stages' repairs (measured: camel with 461 one-face holes cut open,
+// SCAF's map at area_log_abs_mean 0.82 against the input's 0.21, symmetric Dirichlet 10, had been
+// rejected, and the circle's map taken instead, at 2.87 and qc_mean 36.9). Logs it.
 void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::string& log) {
     auto [X, c] = placed(in, w);
     StageDiagnostics& d = c.faults;
     const std::string why = blown_up(in, c.kept, true);
-    const bool only_valid = fault_count(d) == 0 && best.faults > 0 && c.kept.sym_dirichlet <= kSqueezedDirichlet;
+    // Over all faces, as the Pipeline's test of a squeezed map (sliver faces SCAF mended count).
+    const auto all_faces = [&] { return summarize(face_distortion(in.mesh.V, in.mesh.F, X, in.mesh.F, Measure::NoAngles), 0); };
+    const bool only_valid = fault_count(d) == 0 && all_faces().sym_dirichlet <= kSqueezedDirichlet;
     const bool rejected = !why.empty() && !only_valid;
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;

@@ -111,8 +111,9 @@ StageResult repair_map(const Mesh& mesh, const RowMatrix2d& UV, const RepairPara
 // The bar for a repair: qc_mean and area_log_abs_mean on the faces that needed none
 // (neither flipped nor degenerate before) at most 10% above their input's.
 constexpr double kDistortionBar = 1.1;
-// A valid map whose symmetric Dirichlet energy (METRICS.md) is above this is squeezed: an isometry
-// has 1; the default repairs of CGAL's meshes end at 1.0-73, femur's squeezed ones at 1e22-1e23.
+// A valid map whose symmetric Dirichlet energy over all its faces is above this is squeezed: an
+// isometry has 1; the default repairs of CGAL's meshes end at 1.0-73 (mpi_triang at 1.3e4,
+// cheese's from the circle at 5.2e3), femur's squeezed ones at 1e22-1e23.
 constexpr double kSqueezedDirichlet = 100.0;
 bool within_bar(const DistortionSummary& after, const DistortionSummary& before);
 

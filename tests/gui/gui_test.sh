@@ -125,7 +125,7 @@ autocut_holes)
     # them, after the run and after the cut); "autocut auto holes" joins them to the outer loop, and fixed-qh is then valid.
     script "autocut auto" "wait" "print" "autocut auto holes" "wait" "print" "screenshot $out.png"
     view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
-    grep -q 'pipeline finished in 0.[0-9]* s; 222 faults at fixed-qh with 6 holes free ("Auto cut joins the holes too" cuts them)' "$out.log"
+    grep -q 'pipeline finished in [0-9.]* s; 222 faults at fixed-qh with 6 holes free ("Auto cut joins the holes too" cuts them)' "$out.log"
     grep -q 'auto cut: no cut needed; its 6 holes stay free ("Auto cut joins the holes too" cuts them)' "$out.log"
     grep -q "auto cut: joined 6 inner loops to the outer one" "$out.log"
     test "$(grep -c '^stage fixed-qh done flipped 0$' "$out.log")" -eq 1
@@ -141,6 +141,10 @@ autocut_holes)
     grep -q "cut along the file's 31 seam edges" "$out-reopen.log"
     grep -q "cut_edges 31 disk 1 check 'disk'" "$out-reopen.log"
     grep -q "^stage fixed-qh done flipped 0$" "$out-reopen.log"
+    # --no-cut: no cut at all, the file's seams neither.
+    script "print"
+    view "$out.glb" --no-cut --script "$out.txt" > "$out-nocut.log"
+    grep -q "cut_edges 0 disk 1 check 'disk with 6 holes'" "$out-nocut.log"
     # A handle cut's edges come as chains between branch points, not one path per edge.
     script "autocut auto" "wait" "print"
     view "$src/tests/data/3torus.off" --script "$out.txt" > "$out-torus.log"
