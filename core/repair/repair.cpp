@@ -76,9 +76,10 @@ RowMatrix2d aligned(const Mesh& mesh, const RowMatrix2d& X, const RowMatrix2d& t
 
 // SCAF's map, moved onto the input (aligned), with its check. SCAF's barrier can leave a boundary
 // vertex a hair from an edge, or a face squeezed to det J 1e-21, and the rigid motion's roundoff
-// then pushes it across: camel with 500 random one-face holes cut open came back with 2 crossings. Then the map
-// stays where SCAF left it, unless that one is blown up where the moved one is not (femur's
-// squeezed face, flipped by the motion, leaves the other faces' qc_mean at 1.8; unflipped, at 10).
+// then pushes it across: camel with 500 random one-face holes cut open came back with 2
+// crossings. Then the map stays where SCAF left it, unless that one is blown up where the moved
+// one is not (femur's squeezed face, flipped by the motion, leaves the other faces' qc_mean at
+// 1.8; unflipped, at 10).
 std::pair<RowMatrix2d, Check> placed(const Setup& in, const WholeChart& w) {
     RowMatrix2d input = in.X0;
     input.col(0) *= in.sign;
@@ -101,9 +102,11 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
     auto [X, c] = placed(in, w);
     StageDiagnostics& d = c.faults;
     const std::string why = blown_up(in, c.kept, true);
-    // Over all faces, as the Pipeline's test of a squeezed map (sliver faces SCAF mended count).
-    const auto all_faces = [&] { return summarize(face_distortion(in.mesh.V, in.mesh.F, X, in.mesh.F, Measure::NoAngles), 0); };
-    const bool only_valid = fault_count(d) == 0 && all_faces().sym_dirichlet <= kSqueezedDirichlet;
+    // Squeezed over all faces, as the Pipeline tests it (the slivers SCAF mended count).
+    const bool only_valid =
+        !why.empty() && fault_count(d) == 0 &&
+        summarize(face_distortion(in.mesh.V, in.mesh.F, X, in.mesh.F, Measure::NoAngles), 0).sym_dirichlet <=
+            kSqueezedDirichlet;
     const bool rejected = !why.empty() && !only_valid;
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
@@ -115,9 +118,9 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
          << (w.beside_rounds ? ", beside the other attempt's rounds" : "") << "): " << w.scaffolds << " scaffolds, ";
     if (w.area_weight > in.params.polish_area_weight) note << "area weight raised to " << w.area_weight << ", ";
     note << fault_count(d) << " faults left"
-         << (rejected       ? " (rejected: " + why + " on the other faces)"
-             : !why.empty() ? " (" + why + " on the other faces; taken, the only valid map)"
-                            : "")
+         << (rejected     ? " (rejected: " + why + " on the other faces)"
+             : only_valid ? " (" + why + " on the other faces; taken, the only valid map)"
+                          : "")
          << ", " << seconds_text(w.seconds) << "; ";
     log += note.str();
     if (fault_count(d) >= best.faults || rejected) return;
