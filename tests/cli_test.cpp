@@ -259,6 +259,15 @@ TEST(Cli, ParamWritesObjStagesAndReport) {
     EXPECT_TRUE(report["stages"][0].contains("seconds"));
     EXPECT_TRUE(report.contains("seconds_total"));
     EXPECT_EQ(report["mesh"]["vertices"], 1197);
+    // Read again, the written map is cut along its texture seams (the hand is closed: it had
+    // needed --cut or --auto-cut), and gives the same stages.
+    const CliResult again = run_cli("param " + d + "/out.obj --report " + d + "/again.json");
+    ASSERT_EQ(again.code, 0) << again.err;
+    const auto j = nlohmann::json::parse(read_text(d + "/again.json"));
+    EXPECT_EQ(j["cut"]["edges"], report["cut"]["edges"]);
+    EXPECT_EQ(j["cut"]["source"], "its " + std::to_string(report["cut"]["edges"].get<int>()) + " texture seam edges");
+    EXPECT_NEAR(j["stages"][3]["metrics"]["qc_mean"].get<double>(), report["stages"][3]["metrics"]["qc_mean"].get<double>(),
+                1e-6);
 }
 
 TEST(Cli, UnwritableOutputsFailBeforeAnythingIsWritten) {
@@ -547,8 +556,13 @@ TEST(CliCut, ThroughAutoAndFormats) {
     EXPECT_NE(r.err.find("the cut has no edges (disk with 6 holes); --cut-holes joins the holes to the outer loop"),
               std::string::npos)
         << r.err;
-    r = run_cli("param " + data_path("pig.off") + " --auto-cut --cut-holes");
+    r = run_cli("param " + data_path("pig.off") + " --auto-cut --cut-holes -o " + d + "/pig.glb");
     EXPECT_EQ(r.out.find("holes free"), std::string::npos) << r.out;
+    // Its export read again keeps the holes cut: the seams join them (a disk with holes already).
+    const CliResult reread = run_cli("param " + d + "/pig.glb --report " + d + "/pig-again.json");
+    ASSERT_EQ(reread.code, 0) << reread.err;
+    EXPECT_EQ(nlohmann::json::parse(read_text(d + "/pig-again.json"))["cut"]["source"], "its 31 texture seam edges");
+    EXPECT_EQ(reread.out.find("holes free"), std::string::npos) << reread.out;
     ASSERT_NE(r.out.find("\nfixed-qh "), std::string::npos) << r.out;
     std::istringstream table(r.out.substr(r.out.find("\nfixed-qh ") + 1));
     std::string stage, seconds, flipped, degenerate;

@@ -132,9 +132,10 @@ std::string free_holes_note(const Pipeline& pipeline, const Input& in, const Pip
     if (folds.empty()) return "";
     const bool cut = in.has_cut && in.cut_edges.rows() > 0;  // an automatic cut of a disk has none
     return (cut ? in.path + " cut by " + in.cut_source : in.path) + ": " + folds + (cut ? " after the cut" : "") +
-           (cut && !in.cut_automatic ? "; joining each to the outer loop in the cut file, or --auto-cut --cut-holes in "
-                                       "place of --cut, cuts them open"
-                                     : "; --auto-cut --cut-holes joins them to the outer loop");
+           (cut && in.cut_origin == CutOrigin::File
+                ? "; joining each to the outer loop in the cut file, or --auto-cut --cut-holes in place of --cut, "
+                  "cuts them open"
+                : "; --auto-cut --cut-holes joins them to the outer loop");
 }
 
 void write_report(const Args& args, const Input& in, const Pipeline& pipeline, const PipelineParams& params,

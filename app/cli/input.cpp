@@ -2,6 +2,7 @@
 
 #include "app/io/mesh_loader.h"
 #include "core/cut/dijkstra.h"
+#include "core/cut/uv_seams.h"
 #include "core/error.h"
 
 namespace bfree::cli {
@@ -29,6 +30,7 @@ CutRequest cut_request(const Args& args) {
         throw UsageError("--landmarks and --cut-holes go with --auto-cut");
     r.auto_options.cut_holes = args.has("--cut-holes");
     r.auto_options.landmarks = args.integer("--landmarks", 0, 2);
+    r.file_seams = r.file.empty() && !r.automatic;
     return r;
 }
 
@@ -39,6 +41,7 @@ Input load_input(const std::string& path, const CutRequest& request) {
     in.report = inspect(in.file.mesh);
     if (!request.file.empty()) {
         in.has_cut = true;
+        in.cut_origin = CutOrigin::File;
         in.cut_source = request.file;
         in.cut_edges = edges_from_file(request.file, in.file.mesh);
     } else if (request.automatic) {
@@ -48,10 +51,17 @@ Input load_input(const std::string& path, const CutRequest& request) {
             const AutoCut cut = auto_cut(in.file.mesh, request.auto_options);
             in.has_cut = true;
             in.cut_source = "auto-cut (" + cut.method + ")";
-            in.cut_automatic = true;
+            in.cut_origin = CutOrigin::Automatic;
             in.cut_edges = cut.edges;
         } catch (const Error& e) {
             throw TopologyError(path + ": " + e.what());
+        }
+    } else if (request.file_seams && in.report.is_manifold()) {
+        in.cut_edges = seam_cut(in.file.mesh, in.file.FUV);
+        if (in.cut_edges.rows() > 0) {
+            in.has_cut = true;
+            in.cut_origin = CutOrigin::Seams;
+            in.cut_source = "its " + std::to_string(in.cut_edges.rows()) + " texture seam edges";
         }
     }
     if (in.cut_edges.rows() == 0 && in.report.is_manifold() && in.report.unreferenced_vertices == 0) {

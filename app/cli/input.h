@@ -17,15 +17,20 @@ struct CutRequest {
     std::string file;            // edge list or CGAL selection; empty = none
     bool automatic = false;      // --auto-cut
     AutoCutOptions auto_options;
+    // Neither: the file's texture seams where they make the mesh a disk (core/cut/uv_seams.h),
+    // so that an exported map re-read is cut as it was.
+    bool file_seams = false;
 };
+
+enum class CutOrigin { None, File, Automatic, Seams };
 
 struct Input {
     std::string path;
     MeshFile file;             // the mesh as read
     MeshReport report;         // inspect() of the mesh as read
     bool has_cut = false;
-    std::string cut_source;    // the cut file, or "auto-cut (method)"
-    bool cut_automatic = false;  // --auto-cut's
+    CutOrigin cut_origin = CutOrigin::None;
+    std::string cut_source;    // the cut file, "auto-cut (method)" or "its N texture seam edges"
     EdgeList cut_edges = EdgeList(0, 2);
     CutMesh disk;              // the mesh cut along cut_edges (or just compacted)
     MeshReport disk_report;

@@ -13,6 +13,7 @@
 #include "app/io/atomic_file.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
+#include "core/cut/uv_seams.h"
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/param/stage_result.h"
@@ -31,39 +32,12 @@ std::string job_name(const Document& doc) {
     return file_name(doc.path) + " cut along " + std::to_string(edges) + (edges == 1 ? " edge" : " edges");
 }
 
-// The edges of `mesh` whose two faces give an endpoint different texture coordinates (FUV, #F by
-// 3): the seams a map made elsewhere, or an exported bfree map, was cut along.
-EdgeList uv_seam_edges(const Mesh& mesh, const RowMatrix3i& FUV) {
-    std::vector<std::array<int, 4>> sides;  // per face edge: its vertices (low, high) and their uv indices
-    sides.reserve(size_t(mesh.num_faces()) * 3);
-    for (int f = 0; f < mesh.num_faces(); ++f)
-        for (int c = 0; c < 3; ++c) {
-            int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3), ua = FUV(f, c), ub = FUV(f, (c + 1) % 3);
-            if (a > b) std::swap(a, b), std::swap(ua, ub);
-            sides.push_back({a, b, ua, ub});
-        }
-    std::sort(sides.begin(), sides.end());  // an edge's two sides next to each other
-    std::vector<std::array<int, 2>> seams;
-    for (size_t k = 1; k < sides.size(); ++k)
-        if (sides[k][0] == sides[k - 1][0] && sides[k][1] == sides[k - 1][1] &&
-            (sides[k][2] != sides[k - 1][2] || sides[k][3] != sides[k - 1][3]))
-            seams.push_back({sides[k][0], sides[k][1]});
-    EdgeList edges(Eigen::Index(seams.size()), 2);
-    for (size_t k = 0; k < seams.size(); ++k) edges.row(Eigen::Index(k)) << seams[k][0], seams[k][1];
-    return edges;
-}
-
-// A file whose texture seams cut its welded mesh into a disk gets those seams as its cut, so that
-// Run works at once and computes the map the file has (a re-imported export had needed a new
-// cut). A disk already is cut only where its seams join its holes (an export with its holes cut
-// open had come back with them free); a slit seam of a map made elsewhere leaves it as it is.
+// A file whose texture seams cut its welded mesh into a disk (seam_cut) gets those seams as its
+// cut, so that Run works at once and computes the map the file has (a re-imported export had
+// needed a new cut; one with its holes cut open had come back with them free).
 void cut_along_file_seams(Document& doc, const MeshFile& file) {
-    if (file.FUV.rows() != doc.mesh.num_faces()) return;
-    const EdgeList seams = uv_seam_edges(doc.mesh, file.FUV);
+    const EdgeList seams = seam_cut(doc.mesh, file.FUV);
     if (seams.rows() == 0) return;
-    const CutCheck cut = check_cut(doc.mesh, seams);
-    if (!cut.is_disk || (doc.check.is_disk && cut.after.boundary_loops.size() >= doc.report.boundary_loops.size()))
-        return;
     doc.cut.set(SeamChains(seams, doc.mesh.num_vertices()).polylines(), {});
     cut_changed(doc);
     doc.cut_from_seams = true;
