@@ -654,24 +654,54 @@ TEST(Repair, FaultsTradedForSliversAreNoRepair) {
     EXPECT_TRUE(warned("more distorted"));
 }
 
+// Every `stride`-th face removed where it shares no vertex with one removed before (as
+// tests/bench/punch_holes.py does), then every hole joined to the outer loop: a disk whose
+// repair starts SCAF in the circle (the boundary of the free stages crosses itself).
+Mesh punched_and_cut_open(Mesh mesh, int stride) {
+    std::vector<char> used(mesh.num_vertices(), 0), drop(mesh.num_faces(), 0);
+    for (int f = 0; f < mesh.num_faces(); f += stride) {
+        if (used[mesh.F(f, 0)] || used[mesh.F(f, 1)] || used[mesh.F(f, 2)]) continue;
+        drop[f] = 1;
+        for (int c = 0; c < 3; ++c) used[mesh.F(f, c)] = 1;
+    }
+    RowMatrix3i F(mesh.num_faces() - std::count(drop.begin(), drop.end(), 1), 3);
+    for (int f = 0, k = 0; f < mesh.num_faces(); ++f)
+        if (!drop[f]) F.row(k++) = mesh.F.row(f);
+    mesh.F = F;
+    return cut_along_edges(mesh, auto_cut(mesh, {0, true}).edges).mesh;
+}
+
+// The fallback chain's repairs of one mesh share SCAF's solve from the circle (CircleChartMemo):
+// the hand with every 29th face removed and its holes cut open starts SCAF in the circle from
+// fixed-qh's and free-qh's maps alike. With the memo, free-qh's repair takes fixed-qh's solve and
+// says so; its map is the one free-qh's own solve gives (placed onto free-qh's map both times).
+TEST(Repair, CircleChartIsSolvedOncePerMesh) {
+    const Mesh disk = punched_and_cut_open(read_mesh(test::data_path("hand.off")).mesh, 29);
+    Pipeline p(disk);
+    ASSERT_TRUE(p.run_all());
+    const RowMatrix2d& fixed = p.record(Stage::FixedQH).result.UV;
+    const RowMatrix2d& free = p.record(Stage::FreeQH).result.UV;
+    RepairParams shared;
+    shared.circle_chart = make_circle_chart_memo();
+    const StageResult a = repair_map(disk, fixed, shared), b = repair_map(disk, free, shared), c = repair_map(disk, free);
+    for (const StageResult* r : {&a, &b, &c}) {
+        expect_valid(*r);
+        EXPECT_NE(r->diagnostics.notes.back().find("inside a circle"), std::string::npos) << r->diagnostics.notes.back();
+    }
+    const std::string reused = "inside a circle, as an earlier stage's repair solved it";
+    EXPECT_EQ(a.diagnostics.notes.back().find(reused), std::string::npos);
+    EXPECT_NE(b.diagnostics.notes.back().find(reused), std::string::npos) << b.diagnostics.notes.back();
+    EXPECT_EQ(c.diagnostics.notes.back().find(reused), std::string::npos);
+    const double size = (c.UV.colwise().maxCoeff() - c.UV.colwise().minCoeff()).norm();
+    EXPECT_LE((b.UV - c.UV).cwiseAbs().maxCoeff(), 1e-6 * size);
+}
+
 // Every 40th face of camel removed where it shares no vertex with another (461 holes), the holes
 // cut open: fixed-qh has 384 faults, and SCAF's valid map, though over the bar (area 0.21 ->
 // 0.82 on the other faces, symmetric Dirichlet 10), is taken as the only valid map. It had been
 // rejected, and the Pipeline then took the circle's map at qc_mean 36.9 after 22 s.
 TEST(PipelineBeyondPaper, ValidButDistortedScafMapBeatsTheCirclesMap) {
-    Mesh camel = read_mesh(test::data_path("camel.off")).mesh;
-    std::vector<char> used(camel.num_vertices(), 0), drop(camel.num_faces(), 0);
-    for (int f = 0; f < camel.num_faces(); f += 40) {
-        if (used[camel.F(f, 0)] || used[camel.F(f, 1)] || used[camel.F(f, 2)]) continue;
-        drop[f] = 1;
-        for (int c = 0; c < 3; ++c) used[camel.F(f, c)] = 1;
-    }
-    RowMatrix3i F(camel.num_faces() - std::count(drop.begin(), drop.end(), 1), 3);
-    for (int f = 0, k = 0; f < camel.num_faces(); ++f)
-        if (!drop[f]) F.row(k++) = camel.F.row(f);
-    camel.F = F;
-    ASSERT_EQ(inspect(camel).boundary_loops.size(), 461u);
-    const Mesh disk = cut_along_edges(camel, auto_cut(camel, {0, true}).edges).mesh;
+    const Mesh disk = punched_and_cut_open(read_mesh(test::data_path("camel.off")).mesh, 40);
     PipelineParams params;
     params.repair = true;
     Pipeline p(disk, params);

@@ -209,13 +209,16 @@ struct Pipeline::Impl {
         const Stage asked = params.repair_source();
         check_source(Stage::Repaired, asked);
         repaired_from = asked;
-        StageResult first = repair_map(mesh, original_uv(asked), repair_params());
+        RepairParams params_first = repair_params();
+        params_first.circle_chart = make_circle_chart_memo();  // the tries below share it
+        StageResult first = repair_map(mesh, original_uv(asked), params_first);
         const bool valid = fault_count(first.diagnostics) == 0;
         if (params.repair_from || (valid && !squeezed(first))) return first;
         std::string tried = std::string(stage_name(asked)) + "'s repair " +
                             (valid ? "left faces squeezed" : "left " + faults_text(first)) + " (" +
                             summary_text(first.metrics) + ", over all faces)";
-        std::optional<StageResult> taken = repair_earlier_stage(asked, t0, valid ? &first : nullptr, tried);
+        std::optional<StageResult> taken =
+            repair_earlier_stage(asked, t0, valid ? &first : nullptr, params_first.circle_chart, tried);
         if (taken) {
             std::ostringstream w;
             w << std::setprecision(4) << "from " << stage_name(repaired_from) << "'s map instead"
@@ -233,12 +236,15 @@ struct Pipeline::Impl {
     // `valid_first`: the default source's repair when it was valid (then a try must beat it).
     // `tried` gets what each try did.
     std::optional<StageResult> repair_earlier_stage(Stage asked, std::chrono::steady_clock::time_point t0,
-                                                    const StageResult* valid_first, std::string& tried) {
+                                                    const StageResult* valid_first,
+                                                    const std::shared_ptr<CircleChartMemo>& circle_chart,
+                                                    std::string& tried) {
         std::optional<StageResult> valid;
         for (int k = int(asked) - 1; k >= 0; --k) {
             if (records[k].state != StageState::Done) continue;
             RepairParams rp = repair_params();
             rp.max_seconds -= seconds_since(t0);  // one time limit for all the tries
+            rp.circle_chart = circle_chart;
             if (rp.max_seconds <= 0.0) {
                 tried += "; the time limit was reached before " + std::string(stage_name(Stage(k))) + "'s";
                 break;

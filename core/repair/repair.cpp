@@ -111,7 +111,8 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;
     note << "whole chart (SCAF from a mean value embedding inside "
-         << (w.input_loop ? "the input's outer loop" : "a circle");
+         << (w.input_loop ? "the input's outer loop" : "a circle")
+         << (w.from_memo ? ", as an earlier stage's repair solved it" : "");
     if (w.input_loop && w.curls > 0) note << ", " << w.curls << " curls of it straightened";
     if (w.input_loop && w.unfolded > 0) note << ", " << w.unfolded << " folds there untangled";
     note << ", smallest det J " << std::setprecision(2) << w.start_min_det

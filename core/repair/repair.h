@@ -51,10 +51,18 @@
 // attempts and the choice between maps); untangle.h, scaffold.h, embedding.h and
 // straighten_curls.h below them.
 #include <functional>
+#include <memory>
 
 #include "core/param/stage_result.h"
 
 namespace bfree {
+
+// SCAF's whole-chart solve from the circle depends on the mesh alone, up to the input map's scale:
+// the Pipeline's fallback repairs of several stages' maps of one mesh share it through this
+// (measured: a plane with 1,600 holes cut open ran it 3 times, 15 s each). Opaque; one repair at
+// a time.
+struct CircleChartMemo;
+std::shared_ptr<CircleChartMemo> make_circle_chart_memo();
 
 // How far SCAF's whole-chart solve goes.
 enum class WholeChartGoal {
@@ -100,6 +108,9 @@ struct RepairParams {
     double max_seconds = 120.0;
     // Asked between untangling iterations and rounds; false stops the repair with CancelledError.
     std::function<bool()> keep_going;
+    // Where set, a whole-chart solve from the circle is taken from here if an earlier repair of
+    // the same mesh made it, else stored (WholeChartGoal::Settled only: Input stops by the input).
+    std::shared_ptr<CircleChartMemo> circle_chart;
 };
 
 // UV: #V by 2, a map of the disk-like mesh (holes allowed). Returns the repaired map with its

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/repair/embedding.h"
 #include "core/repair/region.h"
@@ -10,6 +11,22 @@
 #include "core/repair/straighten_curls.h"
 #include "core/repair/untangle.h"
 #include "core/timing.h"
+
+namespace bfree {
+
+// SCAF's first settled run from the circle, at unit scale (repair.h).
+struct CircleChartMemo {
+    struct Chart {
+        RowMatrix2d UV;  // chart and fan centres, divided by the input's global scale
+        int scaffolds = 0;
+        double start_min_det = 0.0;
+    };
+    std::optional<Chart> chart;
+};
+
+std::shared_ptr<CircleChartMemo> make_circle_chart_memo() { return std::make_shared<CircleChartMemo>(); }
+
+}  // namespace bfree
 
 namespace bfree::repair_detail {
 namespace {
@@ -223,15 +240,36 @@ Weighed raise_area_weight(const Setup& in, const Augmented& a, Weighed best, con
     return best;
 }
 
+
+// SCAF's first run (at the polish's area weight) from the start in `a`, or the memo's where the
+// start is the circle and an earlier repair of this mesh ran it (stored where this one does).
+RowMatrix2d first_scaf(const Setup& in, const Augmented& a, const std::function<bool()>& keep_going,
+                       const std::atomic<int>& threads, WholeChart& w) {
+    CircleChartMemo* memo = !w.input_loop && in.params.whole_chart_goal == WholeChartGoal::Settled
+                                ? in.params.circle_chart.get()
+                                : nullptr;
+    const double s = global_scale(in.mesh, in.X0);
+    if (memo && memo->chart) {
+        w.from_memo = true;
+        w.scaffolds = memo->chart->scaffolds;
+        w.start_min_det = memo->chart->start_min_det;
+        return memo->chart->UV * s;
+    }
+    w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
+    RowMatrix2d X = a.X;  // chart and fan centres
+    w.scaffolds = scaf(in, a, in.params.polish_area_weight, keep_going, threads, X);
+    if (memo && keep_going())  // not cut short by the time limit
+        memo->chart = CircleChartMemo::Chart{X / s, w.scaffolds, w.start_min_det};
+    return X;
+}
+
 }  // namespace
 
 WholeChart whole_chart(const Setup& in, const std::function<bool()>& keep_going, const std::atomic<int>& threads) {
     const auto started = std::chrono::steady_clock::now();
     WholeChart w;
     const Augmented a = whole_chart_start(in, keep_going, threads, w);
-    w.start_min_det = jacobian_determinants(a.problem, a.X).minCoeff();
-    RowMatrix2d X = a.X;  // chart and fan centres
-    w.scaffolds = scaf(in, a, in.params.polish_area_weight, keep_going, threads, X);
+    RowMatrix2d X = first_scaf(in, a, keep_going, threads, w);
     Weighed end = weighed(in, in.params.polish_area_weight, std::move(X));
     if (in.params.whole_chart_goal == WholeChartGoal::Settled)  // AREA WEIGHT above
         end = raise_area_weight(in, a, std::move(end), keep_going, threads, w.scaffolds);

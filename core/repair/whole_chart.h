@@ -20,6 +20,7 @@ struct WholeChart {
     double seconds = 0.0;        // of the whole solve
     double area_weight = 0.0;    // SCAF's lambda at its end (raised where its minimum missed the bar)
     bool beside_rounds = false;  // started beside the other attempt's rounds (WholeChartBeside)
+    bool from_memo = false;      // its first run taken from RepairParams::circle_chart
 };
 
 // The last resort when the rounds leave faults, or would not be local: SCAF (Jiang et al.
