@@ -8,8 +8,17 @@ case_name=$1
 mkdir -p "$GUI_OUT"
 out="$GUI_OUT/$case_name"
 src=$BFREE_SOURCE_DIR
-# The app has its own timeout, shorter than ctest's.
-view() { timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' "$BFREE_VIEW" --timeout 90 "$@"; }
+# Runs "$@" under Xvfb and returns its own exit status: xvfb-run can fail removing its temporary
+# directory after the command has exited (exit 5, "problem while cleaning up temporary
+# directory"), which once failed a CI run whose viewer had done everything right.
+xvfb() {
+    rm -f "$out.rc"
+    RCFILE="$out.rc" timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh -c '"$@"; echo $? > "$RCFILE"' xvfb "$@" || true
+    [ -s "$out.rc" ] || return 124  # it never ran, or timeout killed it
+    return "$(cat "$out.rc")"
+}
+# The app has its own timeout, shorter than xvfb's and ctest's.
+view() { xvfb "$BFREE_VIEW" --timeout 90 "$@"; }
 script() { printf '%s\n' "$@" > "$out.txt"; }
 # A run whose script provokes errors on purpose exits 1 (a batch run learns of them).
 view_with_errors() {
@@ -34,7 +43,7 @@ px=\$((\$3 + \$5 / 2)); py=\$((\$4 + (\$6 + 46) / 2))
 $1
 wait \$app
 EOS
-    timeout 120 xvfb-run -a -s '-screen 0 1280x800x24' sh "$out-drive.sh"
+    xvfb sh "$out-drive.sh"
 }
 
 case $case_name in
