@@ -26,7 +26,7 @@ std::vector<int> label_chains(const EdgeList& edges, const std::vector<std::vect
     return chain;
 }
 
-// One chain's edges in order, walked from an end (a vertex used once) where it has one.
+// One chain's vertices in order, walked from an end (a vertex used once) where it has one.
 std::vector<int> ordered(const EdgeList& edges, const std::vector<int>& members) {
     std::unordered_map<int, std::vector<int>> at;
     for (int e : members) {
