@@ -89,6 +89,7 @@ class App {
     std::optional<bool> view_command(const ScriptCommand& cmd);
     Action set_command(const ScriptCommand& cmd) const;
     void print_state() const;
+    void print_ranges() const;
     void print_layout() const;
 
     ViewerOptions options_;

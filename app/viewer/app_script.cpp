@@ -86,6 +86,17 @@ int pane_index(const ScriptCommand& c, int pane_count) {
 
 }  // namespace
 
+// "ranges: 1-33.1 1-33.1 ..." per pane as its colorbar shows it ("log" after a log one).
+void App::print_ranges() const {
+    if (view_.color == ColorMode::Checker) return;
+    std::cout << "ranges:";
+    for (int i = 0; i < view_.pane_count; ++i) {
+        const ValueRange r = shown_range(view_, ranges_, view_.panes[i].stage);
+        std::cout << " " << r.lo << "-" << r.hi << (r.log ? " log" : "");
+    }
+    std::cout << "\n";
+}
+
 void App::print_state() const {
     if (!doc_) {
         std::cout << "state: no document\n";
@@ -109,6 +120,7 @@ void App::print_state() const {
     std::cout << ")\npanes:";
     for (int i = 0; i < view_.pane_count; ++i) std::cout << " " << stage_name(view_.panes[i].stage);
     std::cout << "\n";
+    print_ranges();
     if (!doc_->file_map.empty()) {  // in every pane until a run; no stage is computed yet
         std::cout << "results: none yet, showing the " << doc_->file_map << " (flipped "
                   << doc_->records[0].result.metrics.flipped << ")\n";
@@ -304,6 +316,7 @@ std::optional<bool> App::view_command(const ScriptCommand& c) {
     else if (w == "marks") view_.mark_faults = on_off(c);
     else if (w == "flat") view_.flat_shading = on_off(c);
     else if (w == "lock") view_.lock_range = on_off(c);
+    else if (w == "qclog") view_.qc_log = on_off(c);
     else if (w == "cuttool") view_.cut_tool = on_off(c);
     else if (w == "rerun") view_.auto_run = on_off(c);  // the sidebar's "re-run after edits"
     else if (w == "help") view_.show_help = on_off(c);

@@ -5,13 +5,22 @@
 
 namespace bfree::viewer {
 
-const char* quantity_label(ColorMode mode) {
+std::string quantity_label(ColorMode mode, const ValueRange& range) {
+    const std::string scale = range.log ? ", log scale" : "";
     switch (mode) {
-        case ColorMode::QC: return "QC = s1/s2";
+        case ColorMode::QC: return "QC = s1/s2" + scale;
         case ColorMode::Area: return "log area ratio UV/3D";
         case ColorMode::Angle: return "angle error (deg)";
         default: return "";
     }
+}
+
+std::vector<float> decade_ticks(const ValueRange& range) {
+    std::vector<float> out;
+    if (!range.log || !(range.lo > 0.0f) || !(range.hi > range.lo)) return out;
+    for (int e = int(std::floor(std::log10(range.lo))) + 1; std::pow(10.0f, float(e)) < range.hi; ++e)
+        out.push_back(std::pow(10.0f, float(e)));
+    return out;
 }
 
 std::vector<float> face_values(const FaceDistortion& d, ColorMode mode) {
@@ -46,19 +55,31 @@ HeatmapRanges compute_ranges(const Document& doc) {
         }
         const double p95 = angle.empty() ? 1.0 : weighted_percentile(values, d.area3, mask, 0.95);
         r.automatic[int(ColorMode::Angle)][k] = {0.0f, std::max(float(p95), 0.1f)};
+        // Up to the true maximum (flips excluded, as in qc_max): nothing is clamped on a log scale.
+        r.qc_log[k] = {1.0f, std::max(float(m.qc_max), 1.01f), true};
     }
     return r;
 }
 
+ValueRange own_range(const ViewState& view, const HeatmapRanges& ranges, Stage stage) {
+    const bool log = view.qc_log && view.color == ColorMode::QC;
+    return log ? ranges.qc_log[int(stage)] : ranges.automatic[int(view.color)][int(stage)];
+}
+
 ValueRange shown_range(const ViewState& view, const HeatmapRanges& ranges, Stage stage) {
-    if (view.manual_range) return view.manual;
-    const auto& per_stage = ranges.automatic[int(view.color)];
-    if (!view.lock_range) return per_stage[int(stage)].hi > per_stage[int(stage)].lo ? per_stage[int(stage)] : ValueRange{};
+    const bool log = view.qc_log && view.color == ColorMode::QC;
+    if (view.manual_range) {
+        ValueRange r = view.manual;
+        r.log = log && r.lo > 0.0f;  // a typed range from 0 stays linear
+        return r;
+    }
+    const ValueRange own = own_range(view, ranges, stage);
+    if (!view.lock_range) return own.hi > own.lo ? own : ValueRange{};
     // Locked: the union over the stages on screen that have a map, so equal colours mean equal
     // values (a pane without one had pulled QC's lower end from 1 down to 0).
-    ValueRange r{0.0f, 0.0f};
+    ValueRange r{0.0f, 0.0f, log};
     for (int p = 0; p < view.pane_count; ++p) {
-        const ValueRange& q = per_stage[int(view.panes[p].stage)];
+        const ValueRange q = own_range(view, ranges, view.panes[p].stage);
         if (q.hi <= q.lo) continue;
         if (r.hi <= r.lo) r = q;
         r.lo = std::min(r.lo, q.lo);
@@ -73,6 +94,7 @@ render::Colormap colormap_of(ColorMode mode) {
 
 float colorbar_position(float v, const ValueRange& range) {
     if (!(range.hi > range.lo) || !std::isfinite(v)) return 1.0f;
+    if (range.log) return v > 0.0f ? std::clamp(std::log(v / range.lo) / std::log(range.hi / range.lo), 0.0f, 1.0f) : 0.0f;
     return std::clamp((v - range.lo) / (range.hi - range.lo), 0.0f, 1.0f);
 }
 

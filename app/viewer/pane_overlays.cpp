@@ -14,9 +14,11 @@
 namespace bfree::viewer {
 namespace {
 
-// Where the panes share a range set by another stage, this stage's own top (its p95) is marked
-// on the bar: on pig, circle's 2.87 against fixed-qh's 33.1 had read as "QC near 1 everywhere".
-void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange& own, ImVec2 p, float w, float h) {
+// Where the panes share a range set by another stage, this stage's own top (its p95, or its max
+// on QC's log scale) is marked on the bar: on pig, circle's 2.87 against fixed-qh's 33.1 had read
+// as "QC near 1 everywhere". `taken`: the label spans on the bar's bottom line, the ends' first.
+void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange& own, ImVec2 p, float w, float h,
+                    std::vector<std::pair<float, float>>& taken) {
     if (!view.lock_range || view.manual_range || !(own.hi > own.lo)) return;
     const float t = colorbar_position(own.hi, r);
     if (t > 0.9f) return;
@@ -29,13 +31,34 @@ void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange
         dl->AddLine(ImVec2(x_lo, p.y - 2), ImVec2(x_lo, p.y + h + 2), white, 2.0f);
     }
     char buf[48];
-    std::snprintf(buf, sizeof buf, "p95 here %.3g", own.hi);
-    const float tw = ImGui::CalcTextSize(buf).x, digits = ImGui::CalcTextSize("0.000").x;
-    // Clear of the ends' numbers (and of log area's 0 in the middle).
-    const float left = p.x + (view.color == ColorMode::Area ? 0.5f * w + 0.5f * digits : digits) + 6;
-    const float right = p.x + w - digits - 6 - tw;
+    std::snprintf(buf, sizeof buf, "%s here %.3g", r.log ? "max" : "p95", own.hi);
+    const float tw = ImGui::CalcTextSize(buf).x, zero = ImGui::CalcTextSize("0").x;
+    // Clear of the ends' numbers, taken[0] and [1] (and of log area's 0 in the middle).
+    const float left = (view.color == ColorMode::Area ? p.x + 0.5f * (w + zero) : taken[0].second) + 6;
+    const float right = taken[1].first - 6 - tw;
     if (right < left) return;
-    dl->AddText(ImVec2(std::clamp(x - 0.5f * tw, left, right), p.y + h + 2), white, buf);
+    const float at = std::clamp(x - 0.5f * tw, left, right);
+    dl->AddText(ImVec2(at, p.y + h + 2), white, buf);
+    taken.emplace_back(at, at + tw);
+}
+
+// A log range's powers of ten, ticked under the bar and labelled where the label is clear of
+// the others (`taken`).
+void decade_labels(const ValueRange& r, ImVec2 p, float w, float h, std::vector<std::pair<float, float>>& taken) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const ImU32 text = IM_COL32(235, 235, 235, 255);
+    for (float v : decade_ticks(r)) {
+        const float x = p.x + w * colorbar_position(v, r);
+        dl->AddLine(ImVec2(x, p.y + h - 4), ImVec2(x, p.y + h + 1), text, 1.0f);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        const float tw = ImGui::CalcTextSize(buf).x, x0 = x - 0.5f * tw, x1 = x + 0.5f * tw;
+        const bool clear = std::none_of(taken.begin(), taken.end(),
+                                        [&](const auto& s) { return x0 < s.second + 6 && s.first < x1 + 6; });
+        if (!clear) continue;
+        dl->AddText(ImVec2(x0, p.y + h + 2), text, buf);
+        taken.emplace_back(x0, x1);
+    }
 }
 
 // The bar's colours, with pointed ends where values beyond the range take the end colour
@@ -61,7 +84,7 @@ void compact_colorbar(const ViewState& view, const ValueRange& r, const ValueRan
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     char lo[32], hi[32];
     std::snprintf(lo, sizeof lo, "%.3g", r.lo);
-    std::snprintf(hi, sizeof hi, "%.3g", r.hi);
+    std::snprintf(hi, sizeof hi, r.log ? "%.3g log" : "%.3g", r.hi);
     const float font = ImGui::GetFontSize(), lw = ImGui::CalcTextSize(lo).x, hw = ImGui::CalcTextSize(hi).x;
     const float w = std::min(200.0f, 0.45f * pane.w), h = 10;
     const ImVec2 p(pane.x + pane.w - w - hw - 24, pane.y + pane.h - font - 8);
@@ -81,7 +104,8 @@ void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own,
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float w = std::min(260.0f, 0.6f * pane.w), h = 14;  // at most 60% of a small pane
     const ImVec2 p(pane.x + pane.w - w - 16, pane.y + pane.h - h - 30);
-    const char* label = quantity_label(view.color);
+    const std::string name = quantity_label(view.color, r);
+    const char* label = name.c_str();
     const char* flip = "flipped";
     const ImVec2 fs = ImGui::CalcTextSize(flip);
     // The quantity's name goes a line higher where it would run into the flip legend (a small
@@ -94,14 +118,19 @@ void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own,
     const ImU32 text = IM_COL32(235, 235, 235, 255);
     dl->AddText(ImVec2(p.x, label_y), text, label);
     char buf[32];
+    std::vector<std::pair<float, float>> taken;  // the labels' spans on the line under the bar
     std::snprintf(buf, sizeof buf, "%.3g", r.lo);
     dl->AddText(ImVec2(p.x, p.y + h + 2), text, buf);
+    taken.emplace_back(p.x, p.x + ImGui::CalcTextSize(buf).x);
     std::snprintf(buf, sizeof buf, "%.3g", r.hi);
-    dl->AddText(ImVec2(p.x + w - ImGui::CalcTextSize(buf).x, p.y + h + 2), text, buf);
+    const float hi_x = p.x + w - ImGui::CalcTextSize(buf).x;
+    dl->AddText(ImVec2(hi_x, p.y + h + 2), text, buf);
+    taken.emplace_back(hi_x, p.x + w);
     if (view.color == ColorMode::Area) {
         dl->AddText(ImVec2(p.x + w * 0.5f - ImGui::CalcTextSize("0").x * 0.5f, p.y + h + 2), text, "0");
     }
-    own_range_tick(view, r, own, p, w, h);
+    own_range_tick(view, r, own, p, w, h, taken);
+    decade_labels(r, p, w, h, taken);
     // Legend of the flip colour, right-aligned above the bar.
     const float fx = p.x + w - fs.x;
     dl->AddRectFilled(ImVec2(fx - 14, p.y - fs.y + 1), ImVec2(fx - 4, p.y - 7), to_u32(render::kFlipColor));
@@ -261,8 +290,7 @@ void pane_overlay(const PanelContext& ctx, ViewState& view, int i, Actions& acti
     pane.header_bottom = 6 + ImGui::GetWindowHeight();
     ImGui::End();
     if (view.color != ColorMode::Checker && ctx.scene.has_stage(pane.stage))
-        colorbar(view, shown_range(view, ctx.ranges, pane.stage), ctx.ranges.automatic[int(view.color)][int(pane.stage)],
-                 pane.rect);
+        colorbar(view, shown_range(view, ctx.ranges, pane.stage), own_range(view, ctx.ranges, pane.stage), pane.rect);
     if (active && view.pane_count > 1)
         ImGui::GetBackgroundDrawList()->AddRect(ImVec2(pane.rect.x + 1, pane.rect.y + 1),
                                                 ImVec2(pane.rect.x + pane.rect.w - 1, pane.rect.y + pane.rect.h - 1),

@@ -9,6 +9,7 @@
 //   run | step | reset | wait | cancel (wait: until the background pipeline is idle)
 //   panes N | stage PANE S | view PANE 3d|uv | color checker|qc|area|angle
 //   wireframe on|off | flat on|off | marks on|off | cells N (4..120) | style checker|grid | lock on|off
+//   qclog on|off (QC on a log scale, 1 to each stage's max)
 //   orbit PANE YAW PITCH (degrees) | zoom PANE F (0.001..1000) | fit | plot histogram|area|angle (the statistics tab)
 //   open MESH | loadcut FILE | savecut FILE | drop FILE...   (drop: as if dropped on the window)
 //   set holes natural|fill | set weights cotan|mean-value | set tensor inverse|literal | set fixed-qh on|off

@@ -270,6 +270,12 @@ void view_section(ViewState& view, Actions& actions) {
     } else {
         ImGui::Checkbox("same range in all panes", &view.lock_range);
         ImGui::Checkbox("manual range", &view.manual_range);
+        if (view.color == ColorMode::QC) {
+            ImGui::Checkbox("log scale, 1 to max", &view.qc_log);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("QC coloured by its logarithm, from 1 to each stage's largest QC: the p95 range\n"
+                                  "gives every face above it the top colour, however distorted");
+        }
         if (view.manual_range) {
             ImGui::SetNextItemWidth(-90);
             ImGui::DragFloat2("range", &view.manual.lo, 0.01f);

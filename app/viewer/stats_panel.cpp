@@ -111,7 +111,10 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const ColorMode mode = view.color == ColorMode::Checker ? ColorMode::QC : view.color;
     const Stage stage = view.panes[view.active_pane].stage;
     const Document& d = *ctx.doc;
-    ImGui::Text("%s, pane %d (%s)", quantity_label(mode), view.active_pane + 1,
+    ViewState as_shown = view;
+    as_shown.color = mode;
+    const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
+    ImGui::Text("%s, pane %d (%s)", quantity_label(mode, r).c_str(), view.active_pane + 1,
                 d.file_map.empty() ? kStageNames[int(stage)] : "file map");
     if (d.records[int(stage)].state != StageState::Done) {
         const StageState state = d.records[int(stage)].state;
@@ -123,9 +126,6 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
                                                                                         : "");
         return;
     }
-    ViewState as_shown = view;
-    as_shown.color = mode;
-    const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
     constexpr int kBins = 48;
     float bins[kBins] = {};
     int below = 0, above = 0;  // beyond the range, counted in an end bin
@@ -143,6 +143,9 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     const float scale = clipped ? 1.1f * inner : tallest;
     ImGui::PlotHistogram("##hist", bins, kBins, 0, nullptr, 0.0f, scale, ImVec2(width, 86));
     const char* range_kind = view.manual_range ? "the range typed in the View section"
+                             : r.log && view.lock_range
+                                 ? "the colour range shared by the panes, log scale (1 to each stage's max, the widest)"
+                             : r.log           ? "this stage's colour range, log scale (1 to its max)"
                              : view.lock_range ? "the colour range shared by the panes (each stage's p95 by 3D area, the widest)"
                                                : "this stage's colour range (its p95 by 3D area)";
     if (ImGui::IsItemHovered())
@@ -177,7 +180,7 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     else if (above == 0) std::snprintf(note, sizeof note, "first bar: +%d faces below", below);
     else std::snprintf(note, sizeof note, "end bars: +%d below, +%d above", below, above);
     const float spare = width - ImGui::CalcTextSize(lo).x - ImGui::CalcTextSize(hi).x - ImGui::CalcTextSize(note).x;
-    if (spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
+    if (outliers > 0 && spare > 4 * ImGui::GetStyle().ItemSpacing.x) {
         ImGui::SameLine(left + 0.5f * (width - ImGui::CalcTextSize(note).x));
         ImGui::TextDisabled("%s", note);
     }

@@ -44,6 +44,7 @@ struct PaneState {
 
 struct ValueRange {
     float lo = 0, hi = 1;
+    bool log = false;  // colours placed by log(v): QC's log scale, lo > 0
 };
 
 struct ViewState {
@@ -62,6 +63,9 @@ struct ViewState {
     std::string hovered_fault;    // the fault under the mouse in a UV pane, as its tooltip says
     bool show_export = false;     // open the sidebar's Export section and scroll to it (next frame)
     bool lock_range = true;       // one colormap range for every pane
+    // QC on a log scale from 1 to each stage's max: a p95 range paints every outlier its top
+    // colour alike (a circle map's QC of 30 and of 7,000 look the same).
+    bool qc_log = false;
     bool manual_range = false;
     ValueRange manual;            // when manual_range
 

@@ -76,6 +76,16 @@ heatmap_qc)
     # viridis ends: dark purple (68,1,84) for QC near 1, yellow at qc_p95 and above
     check color "$out.png" 340 60 450 230 68 1 84 40 300
     check color "$out.png" 340 60 450 230 253 231 37 50 50 ;;
+heatmap_qc_log)
+    # pig's circle map, one pane: on its own p95 range (1-2.87) the faces above it are all
+    # viridis' yellow; on the log scale to its max (84.5) they spread and none is at the top.
+    script "wait" "color qc" "panes 1" "stage 1 circle" "view 1 uv" "lock off" "screenshot $out-lin.png" \
+           "qclog on" "print" "screenshot $out.png"
+    view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
+    grep -qE "^ranges: 1-8[0-9.]+ log$" "$out.log"
+    check color "$out-lin.png" 330 0 950 540 253 231 37 50 5000
+    if check color "$out.png" 330 0 950 540 253 231 37 50 100; then exit 1; fi
+    check color "$out.png" 330 0 950 540 68 1 84 40 30000 ;;
 heatmap_area)
     script "view 1 uv" "color area" "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
