@@ -93,8 +93,8 @@ std::pair<RowMatrix2d, Check> placed(const Setup& in, const WholeChart& w) {
 }
 
 // Replaces `best` (which has faults: SCAF runs only then) by SCAF's whole-chart map when that has
-// fewer faults and is not blown up (the rounds' rule), or is valid and not squeezed
-// (kSqueezedDirichlet): a blown-up but unsqueezed valid map is still a layout, which the Pipeline
+// fewer faults and is not blown up (the rounds' rule), or is valid and not collapsed
+// (kCollapsedDirichlet): a blown-up but uncollapsed valid map is still a layout, which the Pipeline
 // weighs against the earlier stages' repairs (measured: camel with 461 one-face holes cut open,
 // SCAF's map at area_log_abs_mean 0.82 against the input's 0.21, symmetric Dirichlet 10, had been
 // rejected, and the circle's map taken instead, at 2.87 and qc_mean 36.9). Logs it.
@@ -102,11 +102,11 @@ void take_whole_chart(const Setup& in, const WholeChart& w, Attempt& best, std::
     auto [X, c] = placed(in, w);
     StageDiagnostics& d = c.faults;
     const std::string why = blown_up(in, c.kept, true);
-    // Squeezed over all faces, as the Pipeline tests it (the slivers SCAF mended count).
+    // Over all faces, as the Pipeline tests it (the slivers SCAF mended count).
     const bool only_valid =
         !why.empty() && fault_count(d) == 0 &&
         summarize(face_distortion(in.mesh.V, in.mesh.F, X, in.mesh.F, Measure::NoAngles), 0).sym_dirichlet <=
-            kSqueezedDirichlet;
+            kCollapsedDirichlet;
     const bool rejected = !why.empty() && !only_valid;
     // A start squeezed to det J 6e-20 (femur) leaves Newton no room; the note says so.
     std::ostringstream note;

@@ -126,6 +126,13 @@ constexpr double kDistortionBar = 1.1;
 // isometry has 1; the default repairs of CGAL's meshes end at 1.0-73 (mpi_triang at 1.3e4,
 // cheese's from the circle at 5.2e3), femur's squeezed ones at 1e22-1e23.
 constexpr double kSqueezedDirichlet = 100.0;
+// Where every repair leaves faults, SCAF's valid map past the bar is still returned below this
+// (and the Pipeline then weighs it against the earlier stages' repairs as squeezed); above it,
+// faces are collapsed to nothing. Measured, SCAF's map against the circle's, which the Pipeline
+// took otherwise: the wavy plane with 1,600 holes cut open 254 (qc_mean 34, area 5.3, against
+// the circle's 1,302 and 8.0, at 1.5e8); cheese 1.4e4 (85 and 5.0 at 5.2e3); cow with 178 holes
+// free 5.4e20 (qc_mean 65 against the circle's 4.8 at 3.3e21: comparing such sums is meaningless).
+constexpr double kCollapsedDirichlet = 1e4;
 bool within_bar(const DistortionSummary& after, const DistortionSummary& before);
 
 // The same for a result of repair_map(), from its values (true when it had nothing to repair).
