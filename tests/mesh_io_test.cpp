@@ -36,6 +36,25 @@ TEST(MeshIo, ObjQuadIsFanTriangulatedWithUvs) {
     EXPECT_DOUBLE_EQ(m.UV(2, 1), 1.0);
 }
 
+// An L-shaped hexagon in the plane z = 0, its notch at corner 4: the fan from corner 0 would
+// put triangle (0, 3, 4) over the notch, facing down. Ear clipped, its 4 triangles face up and
+// cover the L's area (3) once.
+TEST(MeshIo, ConcavePolygonIsEarClipped) {
+    const MeshFile m = read_mesh_from_string(
+        "l.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 2 3 4 5 6 1\n");
+    ASSERT_EQ(m.mesh.num_faces(), 4);
+    EXPECT_EQ(m.polygons_triangulated, 1);
+    double area = 0.0;
+    for (int f = 0; f < 4; ++f) {
+        const Eigen::RowVector3d a = m.mesh.V.row(m.mesh.F(f, 0)), b = m.mesh.V.row(m.mesh.F(f, 1)) - a,
+                                 c = m.mesh.V.row(m.mesh.F(f, 2)) - a;
+        const double z = (b.x() * c.y() - b.y() * c.x()) / 2.0;
+        EXPECT_GT(z, 0.0) << "triangle " << f;
+        area += z;
+    }
+    EXPECT_DOUBLE_EQ(area, 3.0);
+}
+
 TEST(MeshIo, ObjNegativeIndicesAreRelative) {
     const MeshFile m = read_mesh_from_string("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
     EXPECT_EQ(m.mesh.F.row(0), Eigen::RowVector3i(0, 1, 2));

@@ -75,7 +75,7 @@ std::string refusal_of(const MeshFile& file) {
 }
 }  // namespace
 
-// A defect is named where the file has it: its line, or its face before fan triangulation
+// A defect is named where the file has it: its line, or its face before triangulation
 // (the triangles' numbers had been given, one per quad half).
 TEST(Validate, DefectsAreNamedAsInTheFile) {
     const std::string quads = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n# two quads, the second twice\n"
@@ -87,7 +87,7 @@ TEST(Validate, DefectsAreNamedAsInTheFile) {
     MeshFile binary = read_mesh_from_string("q.obj", quads);
     binary.origin.face_line.clear();  // as from a binary PLY
     EXPECT_EQ(refusal_of(binary),
-              "m: 1 duplicate face (first: face 2 of the file (counting from 0; triangle 4 after fan triangulation))");
+              "m: 1 duplicate face (first: face 2 of the file (counting from 0; triangle 4 after triangulation))");
     const MeshFile bowtie = read_mesh_from_string("b.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
     EXPECT_EQ(refusal_of(bowtie), "m: 1 non-manifold vertex (first: line 1)");
     Mesh plain = grid(1, 1);  // no file: the triangle's number

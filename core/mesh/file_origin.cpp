@@ -9,7 +9,7 @@ std::string FileOrigin::face(int f) const {
     if (known && f < int(face_line.size()) && face_line[f] > 0) return "line " + std::to_string(face_line[f]);
     if (known && face_polygon[f] != f)
         return "face " + std::to_string(face_polygon[f]) + " of the file (counting from 0; triangle " + std::to_string(f) +
-               " after fan triangulation)";
+               " after triangulation)";
     return "face " + std::to_string(f) + " (counting from 0)";
 }
 

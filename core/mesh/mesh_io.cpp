@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/mesh/triangulate_polygon.h"
 #include "core/mesh/weld.h"
 
 namespace bfree {
@@ -105,12 +106,13 @@ void drop_repeated_neighbours(std::vector<long>& poly, std::vector<long>& uv) {
     if (!uv.empty()) uv = std::move(t);
 }
 
-// Collects polygons and fan-triangulates them.
+// Collects the file's faces, checked; finish() triangulates them (triangulate_polygon).
 struct FaceBuilder {
-    std::vector<std::array<int, 3>> tris;
-    std::vector<std::array<int, 3>> uv_tris;
-    std::vector<int> tri_face;    // the file's face of each triangle
-    std::vector<long> tri_line;   // and its line (0: none)
+    struct Polygon {
+        std::vector<long> corners, uv;  // uv: empty, or one per corner
+        long line = 0;                  // 0: none
+    };
+    std::vector<Polygon> faces;
     int polygons = 0;
     int index_base = 0;  // how the file numbers vertices, for messages (OBJ counts from 1)
     void add(std::vector<long> poly, std::vector<long> uv, long nv, long line) {
@@ -121,7 +123,7 @@ struct FaceBuilder {
                 fail("face references vertex " + std::to_string(v + index_base) + " but the file defines " +
                          std::to_string(nv) + " vertices before it", line);
         if (poly.size() > 3) {
-            // Its fan would overlap itself (5 0 1 2 3 1: triangles folded over each other,
+            // Its triangles would overlap each other (5 0 1 2 3 1: folded over each other,
             // every one of them well shaped): refused, as no triangle check could see it.
             std::vector<long> sorted = poly;
             std::sort(sorted.begin(), sorted.end());
@@ -131,29 +133,42 @@ struct FaceBuilder {
                      line);
             ++polygons;
         }
-        const int face = tri_face.empty() ? 0 : tri_face.back() + 1;
-        for (size_t k = 1; k + 1 < poly.size(); ++k) {
-            tris.push_back({int(poly[0]), int(poly[k]), int(poly[k + 1])});
-            tri_face.push_back(face);
-            tri_line.push_back(line);
-            if (!uv.empty()) uv_tris.push_back({int(uv[0]), int(uv[k]), int(uv[k + 1])});
-        }
+        faces.push_back({std::move(poly), std::move(uv), line});
     }
 };
 
-void finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts, FaceBuilder& faces,
-            std::vector<long> vertex_lines = {}) {
+// The mesh from the file's vertices and faces; returns the texture triangles, where the faces
+// have texture corners (OBJ).
+std::vector<std::array<int, 3>> finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts,
+                                       const FaceBuilder& faces, std::vector<long> vertex_lines = {}) {
     out.mesh.V.resize(verts.size(), 3);
     for (size_t i = 0; i < verts.size(); ++i)
         out.mesh.V.row(i) << verts[i][0], verts[i][1], verts[i][2];
-    out.mesh.F.resize(faces.tris.size(), 3);
-    for (size_t f = 0; f < faces.tris.size(); ++f)
-        out.mesh.F.row(f) << faces.tris[f][0], faces.tris[f][1], faces.tris[f][2];
+    std::vector<std::array<int, 3>> tris, uv_tris;
+    std::vector<int> tri_face;   // the file's face of each triangle
+    std::vector<long> tri_line;  // and its line
+    std::vector<std::array<double, 3>> corners;
+    for (size_t f = 0; f < faces.faces.size(); ++f) {
+        const FaceBuilder::Polygon& poly = faces.faces[f];
+        corners.clear();
+        for (long v : poly.corners) corners.push_back(verts[size_t(v)]);
+        for (const auto& t : triangulate_polygon(corners)) {
+            tris.push_back({int(poly.corners[t[0]]), int(poly.corners[t[1]]), int(poly.corners[t[2]])});
+            if (!poly.uv.empty()) uv_tris.push_back({int(poly.uv[t[0]]), int(poly.uv[t[1]]), int(poly.uv[t[2]])});
+            tri_face.push_back(int(f));
+            tri_line.push_back(poly.line);
+        }
+    }
+    out.mesh.F.resize(Eigen::Index(tris.size()), 3);
+    for (size_t f = 0; f < tris.size(); ++f)
+        out.mesh.F.row(Eigen::Index(f)) << tris[f][0], tris[f][1], tris[f][2];
     out.polygons_triangulated = faces.polygons;
-    out.origin = {std::move(faces.tri_face), std::move(faces.tri_line), std::move(vertex_lines)};
+    out.origin = {std::move(tri_face), std::move(tri_line), std::move(vertex_lines)};
     if (faces.polygons > 0)
-        out.notes.push_back(std::to_string(faces.polygons) + " polygons fan-triangulated");
+        out.notes.push_back(std::to_string(faces.polygons) + (faces.polygons == 1 ? " polygon" : " polygons") +
+                            " triangulated");
     if (out.mesh.F.rows() == 0) fail("no faces");
+    return uv_tris;
 }
 
 // ---------------------------------------------------------------- OBJ
@@ -251,13 +266,13 @@ MeshFile parse_obj(std::string_view text) {
     if (unknown > 0)
         out.notes.push_back(std::to_string(unknown) + (unknown == 1 ? " line" : " lines") +
                             " with no OBJ keyword skipped (first: " + first_unknown + ")");
-    finish(out, verts, faces, std::move(vertex_lines));
+    const std::vector<std::array<int, 3>> uv_tris = finish(out, verts, faces, std::move(vertex_lines));
     if (all_faces_have_uv && !uvs.empty()) {
         out.UV.resize(uvs.size(), 2);
         for (size_t i = 0; i < uvs.size(); ++i) out.UV.row(i) << uvs[i][0], uvs[i][1];
-        out.FUV.resize(faces.uv_tris.size(), 3);
-        for (size_t f = 0; f < faces.uv_tris.size(); ++f)
-            out.FUV.row(f) << faces.uv_tris[f][0], faces.uv_tris[f][1], faces.uv_tris[f][2];
+        out.FUV.resize(Eigen::Index(uv_tris.size()), 3);
+        for (size_t f = 0; f < uv_tris.size(); ++f)
+            out.FUV.row(Eigen::Index(f)) << uv_tris[f][0], uv_tris[f][1], uv_tris[f][2];
     }
     return out;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Reading triangle meshes: OBJ, OFF (OFF/COFF/NOFF/CNOFF/4OFF headers, comments, colours),
 // PLY (ascii, binary little/big endian) and STL (ascii, binary; vertices welded exactly).
-// Polygons are fan-triangulated and counted. Throws IoError naming the file, the line
+// Polygons are triangulated (triangulate_polygon.h) and counted. Throws IoError naming the file, the line
 // (where there is one) and the problem.
 #include <string>
 #include <string_view>
@@ -14,7 +14,7 @@ namespace bfree {
 
 struct MeshFile {
     Mesh mesh;
-    int polygons_triangulated = 0;  // faces with more than three corners, split into a fan
+    int polygons_triangulated = 0;  // faces with more than three corners, split into triangles
     std::vector<std::string> notes; // non-fatal findings (ignored elements, ...)
     FileOrigin origin;              // each triangle's face and line in the file, for messages
     // OBJ only: texture coordinates when every face has them.

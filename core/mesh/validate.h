@@ -55,7 +55,7 @@ MeshReport inspect(const Mesh& mesh);
 // Throws InvalidInputError for defects no cut can mend: no faces, non-finite coordinates,
 // non-manifold or inconsistently wound edges, non-manifold vertices, duplicate or zero-area
 // faces. `name` (a file name) starts the message; `origin` (MeshFile::origin) turns the first
-// defect's face or vertex into its line in the file, or its face before fan triangulation.
+// defect's face or vertex into its line in the file, or its face before triangulation.
 void require_clean(const MeshReport& report, const std::string& name, const FileOrigin& origin = {});
 
 // Throws TopologyError unless the surface is one disk (holes allowed): closed, genus > 0 and
