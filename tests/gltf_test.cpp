@@ -181,6 +181,29 @@ TEST(GltfExport, OwnImporterReadsBackWhatWasWritten) {
     }
 }
 
+// A mesh far from the origin is stored about its centre, the node's translation moving it back:
+// the hand moved 1e6 of its sizes away reads back at its place, its map's distortion as it was
+// (stored at their place, floats kept 7 digits of 1e6 and the faces had come back distorted).
+TEST(GltfExport, FarFromTheOriginKeepsItsShape) {
+    ExportInput in = hand_export_input();
+    const double size = (in.disk.mesh.V.colwise().maxCoeff() - in.disk.mesh.V.colwise().minCoeff()).maxCoeff();
+    const Eigen::RowVector3d far(1e6 * size, -3e5 * size, 2e6 * size);
+    in.disk.mesh.V.rowwise() += far;
+    in.original.V.rowwise() += far;
+    const std::string path = temp_dir() + "/far.glb";
+    export_gltf(in, {}, path);
+    expect_valid_gltf(path);
+    const tinygltf::Model model = load_gltf_model(path);
+    ASSERT_EQ(model.nodes[0].translation.size(), 3u);
+    EXPECT_NEAR(model.nodes[0].translation[0], far.x(), 1e-3 * size * 1e6);
+    const MeshFile back = read_gltf_mesh(path);
+    ASSERT_EQ(back.mesh.num_vertices(), in.original.num_vertices());
+    EXPECT_LE((back.mesh.V - in.original.V).cwiseAbs().maxCoeff(), 1e-6 * size);
+    const DistortionSummary s = distortion_summary(back.mesh.V, back.mesh.F, back.UV, back.FUV);
+    EXPECT_NEAR(s.qc_mean, in.maps[0].metrics.qc_mean, 1e-5);
+    EXPECT_NEAR(s.area_log_abs_mean, in.maps[0].metrics.area_log_abs_mean, 1e-5);
+}
+
 // The export's _BFREE_VERTEX ids weld exactly the seam copies: a mesh whose own vertices coincide
 // (here the hand already cut open, whose cut's two sides share positions; CGAL's
 // elephant-with-holes has 65 such vertices) reads back as itself. Welded by position, its cut

@@ -81,6 +81,16 @@ std::vector<float> to_floats(const Matrix& M) {
     return out;
 }
 
+// Where the mesh lies far from the origin (its bounding box's centre further out than the box is
+// wide), the positions are stored about that centre and the node moves them back: in 32-bit
+// floats at their own place, nefertiti moved 1e6 away had come back at qc_mean 1.21 for 1.09.
+Eigen::RowVector3d position_offset(const Mesh& m) {
+    if (m.num_vertices() == 0) return Eigen::RowVector3d::Zero();
+    const Eigen::RowVector3d lo = m.V.colwise().minCoeff(), hi = m.V.colwise().maxCoeff();
+    const Eigen::RowVector3d centre = 0.5 * (lo + hi);
+    return centre.cwiseAbs().maxCoeff() > (hi - lo).maxCoeff() ? centre : Eigen::RowVector3d::Zero();
+}
+
 // glTF's texture origin is the top-left corner: t = 1 - v keeps the texture unmirrored.
 std::vector<float> texcoords(const RowMatrix2d& UV) {
     RowMatrix2d unit = to_unit(UV, unit_frame(UV));
@@ -119,7 +129,8 @@ json primitive(GltfParts& g, const ExportInput& in, const ExportOptions& o, json
     // Each vertex's vertex of the uncut mesh (floats: glTF allows no unsigned ints in attributes;
     // exact below 2^24), so an import welds the seam copies and only those: welded by position,
     // a mesh's own coincident vertices had become one (elephant-with-holes: 65 non-manifold).
-    json attributes = {{"POSITION", add_floats(g, to_floats(m.V), 3, true)},
+    const RowMatrix3d stored = m.V.rowwise() - position_offset(m);
+    json attributes = {{"POSITION", add_floats(g, to_floats(stored), 3, true)},
                        {"NORMAL", add_floats(g, to_floats(disk_normals), 3, false)}};
     if (in.original.num_vertices() < (1 << 24)) {
         std::vector<float> source(size_t(m.num_vertices()));
@@ -170,6 +181,8 @@ GltfParts build(const ExportInput& in, const ExportOptions& o, const std::string
     json prim = primitive(g, in, o, texcoord_names);
     g.doc["asset"]["extras"]["bfree"]["texcoords"] = texcoord_names;
     g.doc["nodes"] = json::array({{{"mesh", 0}, {"name", name}}});
+    if (const Eigen::RowVector3d t = position_offset(in.disk.mesh); !t.isZero())
+        g.doc["nodes"][0]["translation"] = {t.x(), t.y(), t.z()};
     g.doc["meshes"] = json::array(
         {{{"name", name}, {"primitives", json::array({prim})}, {"extras", {{"texcoords", texcoord_names}}}}});
     g.doc["materials"] =
@@ -220,7 +233,7 @@ std::string glb_of(const GltfParts& g) {
 // glTF keeps positions in 32-bit floats: a mesh beyond 3.4e38 across would be written as inf, one
 // whose edges are under about 1e-38 as coinciding points (silent garbage, exit 0).
 void require_float_positions(const Mesh& m, const std::string& path) {
-    const Eigen::MatrixXf P = m.V.cast<float>();
+    const Eigen::MatrixXf P = (m.V.rowwise() - position_offset(m)).cast<float>();
     bool fits = P.allFinite();
     for (int f = 0; fits && f < m.num_faces(); ++f)
         for (int k = 0; k < 3; ++k)
