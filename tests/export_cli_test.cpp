@@ -103,8 +103,7 @@ TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     for (int c = 3; c < 6; ++c) EXPECT_TRUE(values[c] >= 0 && values[c] <= 1) << values[c];
     const std::string mtl = read_text(d + "/hand.mtl");
     EXPECT_NE(mtl.find("newmtl bfree_checker"), std::string::npos);
-    EXPECT_NE(mtl.find("map_Kd -s "), std::string::npos);
-    EXPECT_NE(mtl.find(" hand.png\n"), std::string::npos);
+    EXPECT_NE(mtl.find("\nmap_Kd hand.png\n"), std::string::npos) << mtl;
     const Png tex = read_png(d + "/hand.png");
     EXPECT_EQ(tex.w, 256);
     EXPECT_NE(tex.rgb[0], tex.rgb[3 * 32]);  // the next square along the first row differs
@@ -117,8 +116,13 @@ TEST(ExportCli, ObjMtlPngLayoutAndFaceCsv) {
     ASSERT_EQ(back.mesh.num_vertices(), in.mesh.num_vertices());
     EXPECT_LE((back.mesh.V - in.mesh.V).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_EQ(back.mesh.F, in.mesh.F);
+    // The map moved into the unit square (its longer side [0,1]), as the glTF's TEXCOORD_0.
     ASSERT_EQ(back.UV.rows(), expected.disk.mesh.num_vertices());
-    EXPECT_LE((back.UV - expected.maps[0].UV).cwiseAbs().maxCoeff(), 1e-12);
+    const RowMatrix2d unit = to_unit(expected.maps[0].UV, unit_frame(expected.maps[0].UV));
+    EXPECT_LE((back.UV - unit).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GE(back.UV.minCoeff(), 0.0);
+    EXPECT_LE(back.UV.maxCoeff(), 1.0);
+    EXPECT_NEAR(back.UV.maxCoeff(), 1.0, 1e-12);
     EXPECT_EQ(back.FUV, expected.disk.mesh.F);
 
     const Png layout = read_png(d + "/layout.png");

@@ -101,8 +101,13 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     // stay unwritten are never touched.
     out.reserve(size_t(in.original.num_vertices()) * (78 + 79 + 42) + size_t(map.UV.rows()) * 53 +
                 size_t(in.original.num_faces()) * 101 + 4096);
-    comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + json_text(in.options) +
-                           "\nvt are in the map's own units; the material maps their bounding square onto the texture");
+    // vt in [0,1]^2, as a UV editor expects them (in the map's own units, 1e6-scaled nefertiti's
+    // had sat millions of units off the texture's tile); the comment gives those units back.
+    const UvFrame frame = unit_frame(map.UV);
+    char units[160];
+    std::snprintf(units, sizeof units, "\nvt are the map moved into [0,1]^2, its aspect kept: map = vt / %.17g + (%.17g, %.17g)",
+                  frame.scale, frame.offset[0], frame.offset[1]);
+    comment_lines(out, "bfree " + map.name + " map of " + in.source + "\noptions: " + json_text(in.options) + units);
     out += "mtllib " + mtl_name + "\n";
     RowMatrix3d colors;
     if (o.heatmap != Heatmap::None) {
@@ -115,7 +120,7 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     }
     rows(out, "v", in.original.V, colors.rows() ? &colors : nullptr);
     rows(out, "vn", vertex_normals(in.original));
-    rows(out, "vt", map.UV);
+    rows(out, "vt", to_unit(map.UV, frame));
     out += std::string("usemtl ") + kMaterial + "\n";
     // "f a/b/a c/d/c e/f/e": at most 3 * (3 * 10 + 3) + 2 characters.
     append_in_halves(out, in.original.num_faces(), 101, [&](Eigen::Index begin, Eigen::Index end, std::string& text) {
@@ -137,14 +142,9 @@ std::string obj_text(const ExportInput& in, const ExportOptions& o, const std::s
     return out;
 }
 
-std::string mtl_text(const ExportInput& in, const std::string& png_name) {
-    const UvFrame frame = unit_frame(in.maps.at(0).UV);
-    char map_kd[256];
-    // texture = vt * s + o (the MTL -s/-o convention): the bounding square becomes [0,1]^2.
-    std::snprintf(map_kd, sizeof map_kd, "map_Kd -s %.17g %.17g 1 -o %.17g %.17g 0 ", frame.scale, frame.scale,
-                  -frame.offset[0] * frame.scale, -frame.offset[1] * frame.scale);
-    return std::string("# bfree checker material\nnewmtl ") + kMaterial +
-           "\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\n" + map_kd + png_name + "\n";
+std::string mtl_text(const std::string& png_name) {
+    return std::string("# bfree checker material\nnewmtl ") + kMaterial + "\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd " +
+           png_name + "\n";
 }
 
 }  // namespace
@@ -158,7 +158,7 @@ ObjFiles obj_files(const ExportInput& in, const ExportOptions& o, const std::str
     // The texture is compressed on another thread while the OBJ text is formatted.
     auto png = std::async(std::launch::async, [&o] { return encode_png(checker_texture(o.texture_size, o.checkers)); });
     std::string obj = obj_text(in, o, mtl_name);
-    return {std::move(obj), mtl_text(in, png_name), png.get()};
+    return {std::move(obj), mtl_text(png_name), png.get()};
 }
 
 std::string obj_side_file(const std::string& obj_path, const std::string& ext) {
