@@ -12,6 +12,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "app/io/export_file.h"
+#include "app/io/file_set.h"
 #include "app/io/gltf_import.h"
 #include "app/io/mesh_loader.h"
 #include "app/io/report.h"
@@ -188,6 +189,7 @@ void App::load_initial() {
         doc_ = load_document(mesh, "");
         doc_->generation = next_generation_++;
         add_recent(mesh);
+        log_file_notes();
         if (!options_.cut.empty()) {
             load_cut(*doc_, options_.cut);
             add_recent(options_.cut);
@@ -205,6 +207,10 @@ void App::load_initial() {
         if (options_.headless()) exit_code_ = 2;
     }
     if (doc_) start_document();
+}
+
+void App::log_file_notes() {
+    for (const std::string& note : doc_->file_notes) log("note: " + file_name_of(doc_->path) + ": " + note);
 }
 
 // MESH.cut beside the mesh comes with it (the default bunny's cut, or one saved there: Save
@@ -291,6 +297,7 @@ void App::open_file(const Action& action) {
         view_.confirm.reset();  // a question about the mesh before is moot
         load_sibling_cut();
         log("opened " + path + " (" + doc_->check.message + ")");
+        log_file_notes();
         add_recent(path);
         start_document();
     } catch (const std::exception& e) {

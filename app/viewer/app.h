@@ -90,6 +90,7 @@ class App {
     Action set_command(const ScriptCommand& cmd) const;
     void print_state() const;
     void print_ranges() const;
+    void log_file_notes();  // what reading the open mesh found, in the Messages list
     void print_layout() const;
 
     ViewerOptions options_;

@@ -6,6 +6,7 @@
 // picking use them; every number shown comes from the maps themselves.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -26,12 +27,21 @@ struct DisplayFrame {
     }
 };
 
-// The frame of X's finite rows (#X by 2 or 3).
+// Which vertices a face uses (#V entries, 1 where one does): an unused vertex far away had
+// shrunk the mesh to a dot in its 3D fit.
+inline std::vector<char> referenced_vertices(const Mesh& mesh) {
+    std::vector<char> used(size_t(mesh.num_vertices()), 0);
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+        for (int c = 0; c < 3; ++c) used[size_t(mesh.F(f, c))] = 1;
+    return used;
+}
+
+// The frame of X's finite rows (#X by 2 or 3), of those `used` marks where given.
 template <typename Matrix>
-DisplayFrame display_frame(const Matrix& X) {
+DisplayFrame display_frame(const Matrix& X, const std::vector<char>& used = {}) {
     Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY), hi = -lo;
     for (Eigen::Index i = 0; i < X.rows(); ++i)
-        if (X.row(i).allFinite())
+        if (X.row(i).allFinite() && (used.empty() || used[size_t(i)]))
             for (Eigen::Index c = 0; c < X.cols(); ++c) lo[c] = std::min(lo[c], X(i, c)), hi[c] = std::max(hi[c], X(i, c));
     if (X.cols() == 2) lo.z() = hi.z() = 0;
     DisplayFrame frame;

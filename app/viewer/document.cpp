@@ -11,25 +11,24 @@
 #include <sstream>
 
 #include "app/io/atomic_file.h"
+#include "app/io/file_set.h"
+#include "app/io/mesh_loader.h"
 #include "core/cut/auto_cut.h"
 #include "core/cut/cut_io.h"
 #include "core/cut/uv_seams.h"
 #include "core/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/param/stage_result.h"
-#include "app/io/mesh_loader.h"
 
 namespace bfree::viewer {
 namespace {
-
-std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 std::string job_name(const Document& doc) {
     // Edges, not polylines: a loaded or automatic cut's polylines are its chains between branch
     // points, a count no one drew.
     const Eigen::Index edges = doc.cut.edges().rows();
-    if (edges == 0) return file_name(doc.path);
-    return file_name(doc.path) + " cut along " + std::to_string(edges) + (edges == 1 ? " edge" : " edges");
+    if (edges == 0) return file_name_of(doc.path);
+    return file_name_of(doc.path) + " cut along " + std::to_string(edges) + (edges == 1 ? " edge" : " edges");
 }
 
 // A file whose texture seams cut its welded mesh into a disk (seam_cut) gets those seams as its
@@ -62,7 +61,7 @@ void show_file_map(Document& doc, const MeshFile& file) {
         doc.records[k] = rec;
         doc.distortion[k] = d;
     }
-    doc.file_map = "texture coordinates of " + file_name(doc.path);
+    doc.file_map = "texture coordinates of " + file_name_of(doc.path);
     ++doc.result_revision;
 }
 
@@ -83,8 +82,12 @@ std::unique_ptr<Document> load_document(const std::string& mesh_path, const std:
     require_plain_file(mesh_path);
     MeshFile file = load_mesh_file(mesh_path);  // OBJ/OFF/PLY/STL and glTF/GLB
     doc->mesh = file.mesh;
-    doc->frame = display_frame(doc->mesh.V);
+    doc->frame = display_frame(doc->mesh.V, referenced_vertices(doc->mesh));
     doc->report = inspect(doc->mesh);
+    doc->file_notes = file.notes;
+    if (const int unused = doc->report.unreferenced_vertices; unused > 0)
+        doc->file_notes.push_back(std::to_string(unused) + (unused == 1 ? " vertex" : " vertices") +
+                                  " in no face, left out of the view");
     require_clean(doc->report, mesh_path, file.origin);
     doc->graph = std::make_unique<EdgeGraph>(doc->mesh);
     doc->picker = std::make_unique<Picker>(doc->mesh, doc->frame);

@@ -21,6 +21,7 @@ struct Document {
     Mesh mesh;  // as read; cuts and picks refer to its vertices
     DisplayFrame frame;  // how it is drawn (display_frame.h)
     MeshReport report;
+    std::vector<std::string> file_notes;  // what reading it found (polygons triangulated, unused vertices)
     std::unique_ptr<EdgeGraph> graph;
     std::unique_ptr<Picker> picker;
 

@@ -108,8 +108,10 @@ void Scene::upload_original(const Document& doc) {
     const std::vector<glm::vec3>& normals = normals_;
     glm::vec3 lo(1e30f), hi(-1e30f);
     std::vector<render::MeshVertex> vertices(mesh.num_vertices());
+    const std::vector<char> used = referenced_vertices(mesh);  // the box of what is drawn
     for (int v = 0; v < mesh.num_vertices(); ++v) {
         vertices[v] = {doc.frame.point(mesh.V, v), normals[v], glm::vec2(0)};
+        if (!used[size_t(v)]) continue;
         lo = glm::min(lo, vertices[v].position);
         hi = glm::max(hi, vertices[v].position);
     }
@@ -118,12 +120,13 @@ void Scene::upload_original(const Document& doc) {
     // A sample of the vertices with the box's six extremes, so that no view cuts the shape off.
     fit_points_.clear();
     const int every = std::max(1, mesh.num_vertices() / 4096);  // a fit costs microseconds, not the mesh
-    for (int v = 0; v < mesh.num_vertices(); v += every) fit_points_.push_back(vertices[v].position);
+    for (int v = 0; v < mesh.num_vertices(); v += every)
+        if (used[size_t(v)]) fit_points_.push_back(vertices[v].position);
     for (int axis = 0; axis < 3; ++axis)
         for (const float bound : {lo[axis], hi[axis]})
-            for (const render::MeshVertex& mv : vertices)
-                if (mv.position[axis] == bound) {
-                    fit_points_.push_back(mv.position);
+            for (int v = 0; v < mesh.num_vertices(); ++v)
+                if (used[size_t(v)] && vertices[v].position[axis] == bound) {
+                    fit_points_.push_back(vertices[v].position);
                     break;
                 }
     edge_3d_ = mean_edge_length(mesh.F, [&](int v) { return vertices[v].position; });

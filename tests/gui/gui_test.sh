@@ -70,6 +70,15 @@ extreme_scale)
         check contrast "$out-$s.png" 906 363 280 200 300     # pane 4: fixed-qh's checkered surface
         check contrast "$out-$s.png" 850 60 380 200 300      # pane 2: free-conformal's UV layout
     done ;;
+unused_far_vertex)
+    # pig with one vertex in no face 1e4 away: the fit and the display frame leave it out (it had
+    # shrunk the mesh to a dot), and the log names it.
+    awk 'NR == 2 { print $1 + 1, $2, $3; next } NR == 471 { print "10000 10000 10000" } { print }' \
+        "$src/tests/data/pig.off" > "$out.off"
+    script "wait" "screenshot $out.png"
+    view "$out.off" --no-cut --script "$out.txt" > "$out.log"
+    grep -q "note: $case_name.off: 1 vertex in no face, left out of the view" "$out.log"
+    check contrast "$out.png" 906 363 280 200 300 ;;
 heatmap_qc)
     script "view 1 uv" "color qc"  "screenshot $out.png"
     view --script "$out.txt" > "$out.log"
