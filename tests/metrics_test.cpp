@@ -214,3 +214,27 @@ TEST(Metrics, WeightedPercentileMatchesASortedScan) {
         }
     }
 }
+
+// Two islands of one flat square: the right one mirrored in u, as an atlas of a symmetric asset
+// lays its halves. Per island neither is flipped; one island folded over (a face of it turned)
+// still shows that one face.
+TEST(Metrics, MirroredIslandIsNoFlip) {
+    RowMatrix3d V(6, 3);
+    V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 0, 0, 2, 1, 0;
+    RowMatrix3i F(4, 3);
+    F << 0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2;
+    RowMatrix2d UV(8, 2);  // island A: 0-3 as the 3D square; island B: 4-7, mirrored
+    UV << 0, 0, 1, 0, 1, 1, 0, 1, 3, 0, 2, 0, 2, 1, 3, 1;
+    RowMatrix3i FUV(4, 3);
+    FUV << 0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7;
+    const DistortionSummary s = distortion_summary(V, F, UV, FUV);
+    EXPECT_EQ(s.flipped, 0);
+    EXPECT_NEAR(s.qc_mean, 1.0, 1e-12);
+    FaceDistortion d = face_distortion(V, F, UV, FUV);
+    EXPECT_EQ(std::count(d.flipped.begin(), d.flipped.end(), 1), 2);  // over the whole map: B
+    EXPECT_EQ(orient_per_island(d, FUV), 2);
+    EXPECT_EQ(std::count(d.flipped.begin(), d.flipped.end(), 1), 0);
+    UV.row(7) << 2.2, 0.2;  // B's second face turned over: (4, 6, 7) now runs against (4, 5, 6)
+    const DistortionSummary folded = distortion_summary(V, F, UV, FUV);
+    EXPECT_EQ(folded.flipped, 1);
+}

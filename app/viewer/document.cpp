@@ -17,6 +17,8 @@
 #include "core/cut/cut_io.h"
 #include "core/cut/uv_seams.h"
 #include "core/error.h"
+#include "core/metrics/boundary_intersections.h"
+#include "core/metrics/distortion.h"
 #include "core/mesh/mesh_io.h"
 #include "core/param/stage_result.h"
 
@@ -55,8 +57,9 @@ void show_file_map(Document& doc, const MeshFile& file) {
     StageRecord rec;
     rec.state = StageState::Done;
     rec.result.UV = file.UV;
-    rec.result.diagnostics = diagnose(doc.disk.mesh, file.UV, &rec.result.metrics);
-    const FaceDistortion d = face_distortion(doc.disk.mesh.V, doc.disk.mesh.F, file.UV, doc.disk.mesh.F);
+    FaceDistortion d = face_distortion(doc.disk.mesh.V, doc.disk.mesh.F, file.UV, doc.disk.mesh.F);
+    orient_per_island(d, doc.disk.mesh.F);  // an atlas' mirrored islands are no flips (the CLI's metrics too)
+    rec.result.diagnostics = diagnose(d, boundary_self_intersections(doc.disk.mesh.F, file.UV), &rec.result.metrics);
     for (int k = 0; k < kNumStages; ++k) {
         doc.records[k] = rec;
         doc.distortion[k] = d;

@@ -210,9 +210,36 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
     return s;
 }
 
+int orient_per_island(FaceDistortion& d, const RowMatrix3i& FUV) {
+    const int nf = int(FUV.rows());
+    std::vector<int> parent(size_t(FUV.size() > 0 ? FUV.maxCoeff() + 1 : 0));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+        while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+        return x;
+    };
+    for (int f = 0; f < nf; ++f)
+        for (int c = 1; c < 3; ++c) parent[size_t(find(FUV(f, c)))] = find(FUV(f, 0));
+    std::vector<double> positive(parent.size(), 0.0), negative(parent.size(), 0.0);
+    std::vector<char> is_root(parent.size(), 0);
+    for (int f = 0; f < nf; ++f) {
+        const int root = find(FUV(f, 0));
+        is_root[size_t(root)] = 1;
+        if (!d.degenerate[f]) (d.area2(f) > 0 ? positive : negative)[size_t(root)] += d.area3(f);
+    }
+    for (int f = 0; f < nf; ++f) {
+        const int root = find(FUV(f, 0));
+        const int sign = positive[size_t(root)] >= negative[size_t(root)] ? 1 : -1;
+        d.flipped[f] = !d.degenerate[f] && d.area2(f) * sign < 0;
+    }
+    return int(std::count(is_root.begin(), is_root.end(), 1));
+}
+
 DistortionSummary distortion_summary(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
                                      const RowMatrix3i& FUV) {
-    return summarize(face_distortion(V, F, UV, FUV), count_boundary_self_intersections(FUV, UV));
+    FaceDistortion d = face_distortion(V, F, UV, FUV);
+    orient_per_island(d, FUV);
+    return summarize(d, count_boundary_self_intersections(FUV, UV));
 }
 
 }  // namespace bfree
