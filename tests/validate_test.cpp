@@ -182,3 +182,24 @@ TEST(Validate, MeshesTooSmallToRepresentAreRefused) {
     small.V *= 1e-299;
     EXPECT_NO_THROW(require_clean(inspect(small), "m", FileOrigin{}));
 }
+
+// Pieces that share their positions are a triangle soup, which welding makes one surface; apart,
+// they are to be split. Each message says which (an OBJ soup had been told to split the file).
+TEST(Validate, SoupIsToldToWeldPiecesToSplit) {
+    Mesh soup;
+    soup.V.resize(6, 3);
+    soup.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0;
+    soup.F.resize(2, 3);
+    soup.F << 0, 1, 2, 3, 4, 5;
+    const MeshReport r = inspect(soup);
+    EXPECT_EQ(r.components, 2);
+    EXPECT_EQ(r.coincident_vertices, 4);
+    EXPECT_NE(r.pieces_text().find("4 of its 6 vertices sit where another one does"), std::string::npos) << r.pieces_text();
+    soup.V.row(3) << 5, 0, 0;  // the second triangle moved away from the first
+    soup.V.row(4) << 6, 1, 0;
+    soup.V.row(5) << 5, 1, 0;
+    const MeshReport apart = inspect(soup);
+    EXPECT_EQ(apart.coincident_vertices, 0);
+    EXPECT_NE(apart.pieces_text().find("(split the file)"), std::string::npos) << apart.pieces_text();
+    EXPECT_THROW(require_disk(apart, "two.obj"), TopologyError);
+}

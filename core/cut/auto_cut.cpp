@@ -227,8 +227,7 @@ AutoCut auto_cut(const Mesh& mesh, const AutoCutOptions& options) {
     const MeshReport r = inspect(mesh);
     if (!r.is_manifold()) throw TopologyError("automatic cut: mesh is non-manifold");
     if (r.components != 1)
-        throw TopologyError("automatic cut: mesh has " + std::to_string(r.components) +
-                            " separate pieces; bfree maps one connected piece at a time (split the file)");
+        throw TopologyError("automatic cut: " + r.pieces_text());
     AutoCut cut;
     std::vector<std::string> steps;
     if (r.boundary_loops.empty() && r.genus == 0) {

@@ -21,8 +21,7 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
         c.message = r.topology();
     } else if (c.pieces > 1) {
         // The pieces were there before any cut: no cut can join them.
-        c.message = "mesh has " + std::to_string(r.components) +
-                    " separate pieces; bfree maps one connected piece at a time (split the file)";
+        c.message = r.pieces_text();
     } else if (r.components > 1) {
         c.message = "cut separates the mesh into " + std::to_string(r.components) + " pieces";
     } else if (!r.is_manifold()) {

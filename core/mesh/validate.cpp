@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/mesh/openmesh_adapter.h"
 #include "core/mesh/topology.h"
+#include "core/mesh/weld.h"
 #include "core/parallel.h"
 
 namespace bfree {
@@ -73,6 +74,20 @@ void count_vertex_defects(const Mesh& mesh, const EdgeIncidence& inc, MeshReport
 
 }  // namespace
 
+// Vertices whose exact position another vertex has too (+0 and -0 alike).
+int count_coincident_vertices(const RowMatrix3d& V) {
+    PositionWelder weld;
+    std::vector<int> uses;
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+        const int at = weld.add({V(v, 0), V(v, 1), V(v, 2)});
+        if (at >= int(uses.size())) uses.resize(size_t(at) + 1, 0);
+        ++uses[size_t(at)];
+    }
+    int shared = 0;
+    for (int n : uses) shared += n > 1 ? n : 0;
+    return shared;
+}
+
 MeshReport inspect(const Mesh& mesh) {
     MeshReport r;
     r.vertices = mesh.num_vertices();
@@ -89,6 +104,7 @@ MeshReport inspect(const Mesh& mesh) {
         else if (inc.same_winding[e] > 0) ++r.inconsistent_edges;
     }
     r.components = count_face_components(mesh.F, r.vertices);
+    if (r.components > 1) r.coincident_vertices = count_coincident_vertices(mesh.V);
     for (const auto& loop : boundary_loops(mesh.F, r.vertices))
         r.boundary_loops.push_back({static_cast<int>(loop.size()), loop_length(mesh.V, loop)});
     std::sort(r.boundary_loops.begin(), r.boundary_loops.end(),
@@ -106,6 +122,15 @@ MeshReport inspect(const Mesh& mesh) {
     // so the (costly) conversion runs only when our own checks found one.
     if (!r.is_manifold()) r.openmesh_rejected_faces = static_cast<int>(to_openmesh(mesh).rejected_faces.size());
     return r;
+}
+
+std::string MeshReport::pieces_text() const {
+    std::string text = "mesh has " + std::to_string(components) + " separate pieces; ";
+    // Most of them (a cut's seam copies coincide too, but they are few).
+    if (2 * coincident_vertices < vertices) return text + "bfree maps one connected piece at a time (split the file)";
+    return text + std::to_string(coincident_vertices) + " of its " + std::to_string(vertices) +
+           " vertices sit where another one does, so its faces are stored apart (a triangle soup?): weld the "
+           "vertices by position (Blender: Merge by Distance)";
 }
 
 std::string MeshReport::topology() const {
@@ -173,8 +198,7 @@ void require_disk(const MeshReport& r, const std::string& name, bool allow_annul
     const std::string prefix = name + ": ";
     require_clean(r, name);
     if (r.components > 1)
-        throw TopologyError(prefix + "mesh has " + std::to_string(r.components) +
-                            " connected components; parameterize one piece at a time");
+        throw TopologyError(prefix + r.pieces_text());
     if (r.boundary_loops.empty())
         throw TopologyError(prefix + "mesh is closed (genus " + std::to_string(r.genus) +
                             "); give a cut to open it into a disk (CLI: --cut FILE or --auto-cut; viewer: the cut tool or Auto cut)");

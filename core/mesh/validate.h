@@ -33,6 +33,9 @@ struct MeshReport {
     int zero_area_faces = 0;          // 2A <= 1e-12 * longest edge^2, or repeated corner
     int duplicate_faces = 0;          // faces on the same vertex set as an earlier face
     int unreferenced_vertices = 0;
+    // Where there are several components: vertices at the position of another one (a triangle
+    // soup, each face's corners stored apart, is all of them).
+    int coincident_vertices = 0;
     int non_finite_vertices = 0;
     int huge_vertices = 0;            // |coordinate| > kMaxCoordinate: areas would overflow
     double extent = 0.0;              // bounding box diagonal
@@ -48,6 +51,9 @@ struct MeshReport {
     }
     // "disk", "disk with 2 holes", "closed genus 1", "2 components", ...
     std::string topology() const;
+    // Why several pieces cannot be mapped, and what to do: split the file, or weld its vertices
+    // where the pieces share positions (a soup).
+    std::string pieces_text() const;
 };
 
 MeshReport inspect(const Mesh& mesh);
