@@ -24,22 +24,27 @@ void own_range_tick(const ViewState& view, const ValueRange& r, const ValueRange
     if (t > 0.9f) return;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const ImU32 white = IM_COL32(255, 255, 255, 255);
+    // White on a dark edge: on log area's white middle a white line alone was invisible.
+    auto tick = [&](float x) {
+        dl->AddLine(ImVec2(x, p.y - 3), ImVec2(x, p.y + h + 3), IM_COL32(0, 0, 0, 230), 4.0f);
+        dl->AddLine(ImVec2(x, p.y - 2), ImVec2(x, p.y + h + 2), white, 2.0f);
+    };
     const float x = p.x + w * t;
-    dl->AddLine(ImVec2(x, p.y - 2), ImVec2(x, p.y + h + 2), white, 2.0f);
-    if (view.color == ColorMode::Area) {
-        const float x_lo = p.x + w * colorbar_position(own.lo, r);
-        dl->AddLine(ImVec2(x_lo, p.y - 2), ImVec2(x_lo, p.y + h + 2), white, 2.0f);
-    }
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%s here %.3g", r.log ? "max" : "p95", own.hi);
-    const float tw = ImGui::CalcTextSize(buf).x, zero = ImGui::CalcTextSize("0").x;
-    // Clear of the ends' numbers, taken[0] and [1] (and of log area's 0 in the middle).
+    tick(x);
+    if (view.color == ColorMode::Area) tick(p.x + w * colorbar_position(own.lo, r));
+    const float zero = ImGui::CalcTextSize("0").x;
+    // Clear of the ends' numbers, taken[0] and [1] (and of log area's 0 in the middle); the
+    // shortest wording that fits (log area's half bar has no room for the whole one).
     const float left = (view.color == ColorMode::Area ? p.x + 0.5f * (w + zero) : taken[0].second) + 6;
-    const float right = taken[1].first - 6 - tw;
-    if (right < left) return;
-    const float at = std::clamp(x - 0.5f * tw, left, right);
-    dl->AddText(ImVec2(at, p.y + h + 2), white, buf);
-    taken.emplace_back(at, at + tw);
+    const std::string value = range_text(own.hi);
+    for (const std::string& text : {std::string(r.log ? "max" : "p95") + " here " + value, "here " + value, value}) {
+        const float tw = ImGui::CalcTextSize(text.c_str()).x, right = taken[1].first - 6 - tw;
+        if (right < left) continue;
+        const float at = std::clamp(x - 0.5f * tw, left, right);
+        dl->AddText(ImVec2(at, p.y + h + 2), white, text.c_str());
+        taken.emplace_back(at, at + tw);
+        return;
+    }
 }
 
 // A log range's powers of ten, ticked under the bar and labelled where the label is clear of
@@ -83,8 +88,8 @@ void colorbar_strip(ImDrawList* dl, ColorMode mode, ImVec2 p, float w, float h) 
 void compact_colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own, const Rect& pane) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     char lo[32], hi[32];
-    std::snprintf(lo, sizeof lo, "%.3g", r.lo);
-    std::snprintf(hi, sizeof hi, r.log ? "%.3g log" : "%.3g", r.hi);
+    std::snprintf(lo, sizeof lo, "%s", range_text(r.lo).c_str());
+    std::snprintf(hi, sizeof hi, r.log ? "%s log" : "%s", range_text(r.hi).c_str());
     const float font = ImGui::GetFontSize(), lw = ImGui::CalcTextSize(lo).x, hw = ImGui::CalcTextSize(hi).x;
     const float w = std::min(200.0f, 0.45f * pane.w), h = 10;
     const ImVec2 p(pane.x + pane.w - w - hw - 24, pane.y + pane.h - font - 8);
@@ -119,10 +124,10 @@ void colorbar(const ViewState& view, const ValueRange& r, const ValueRange& own,
     dl->AddText(ImVec2(p.x, label_y), text, label);
     char buf[32];
     std::vector<std::pair<float, float>> taken;  // the labels' spans on the line under the bar
-    std::snprintf(buf, sizeof buf, "%.3g", r.lo);
+    std::snprintf(buf, sizeof buf, "%s", range_text(r.lo).c_str());
     dl->AddText(ImVec2(p.x, p.y + h + 2), text, buf);
     taken.emplace_back(p.x, p.x + ImGui::CalcTextSize(buf).x);
-    std::snprintf(buf, sizeof buf, "%.3g", r.hi);
+    std::snprintf(buf, sizeof buf, "%s", range_text(r.hi).c_str());
     const float hi_x = p.x + w - ImGui::CalcTextSize(buf).x;
     dl->AddText(ImVec2(hi_x, p.y + h + 2), text, buf);
     taken.emplace_back(hi_x, p.x + w);

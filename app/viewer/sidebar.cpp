@@ -248,7 +248,25 @@ void pipeline_section(const PanelContext& ctx, ViewState& view, Actions& actions
     }
 }
 
-void view_section(ViewState& view, Actions& actions) {
+// Where the shared range is one stage's and dwarfs another pane's own (the 1,600-hole plane's
+// circle map, QC to 3,914, beside free-qh's 2.07: that pane all one colour), says what shows both.
+void dominated_range_hint(const PanelContext& ctx, const ViewState& view) {
+    if (!view.lock_range || view.manual_range) return;
+    const ValueRange shared = shown_range(view, ctx.ranges, view.panes[0].stage);
+    float smallest = INFINITY;
+    for (int p = 0; p < view.pane_count; ++p) {
+        const ValueRange own = own_range(view, ctx.ranges, view.panes[p].stage);
+        if (own.hi > own.lo) smallest = std::min(smallest, colorbar_position(own.hi, shared));
+    }
+    if (!(smallest < 0.05f)) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    ImGui::TextWrapped(view.color == ColorMode::QC && !view.qc_log
+                           ? "one stage's range dwarfs another pane's: try the log scale, or untick the shared range"
+                           : "one stage's range dwarfs another pane's: untick the shared range to see each pane's own");
+    ImGui::PopStyleColor();
+}
+
+void view_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
     ImGui::TextUnformatted("panes");
     ImGui::SameLine(80);
     for (int n : {1, 2, 4}) {
@@ -270,6 +288,7 @@ void view_section(ViewState& view, Actions& actions) {
     } else {
         ImGui::Checkbox("same range in all panes", &view.lock_range);
         ImGui::Checkbox("manual range", &view.manual_range);
+        if (ctx.doc) dominated_range_hint(ctx, view);
         if (view.color == ColorMode::QC) {
             ImGui::Checkbox("log scale, 1 to max", &view.qc_log);
             if (ImGui::IsItemHovered())
@@ -419,7 +438,7 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     begin_fixed("bfree-view", rect);
     file_section(ctx, view, actions);
     if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_section(ctx, view, actions);
-    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(view, actions);
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) view_section(ctx, view, actions);
     // The cut's state in its header too: the section's status line is below the fold in
     // windows under 800 pixels high ("###" keeps the header's id as its text changes).
     // Holes left free are named: they are where the stages fold (Auto cut can join them).
@@ -429,7 +448,7 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     const std::string cut_header = !ctx.doc                  ? "Cut###cut"
                                    : folds                    ? "Cut: " + disk + ", which fold###cut"
                                    : ctx.doc->check.is_disk   ? "Cut: " + disk + " \xE2\x9C\x93###cut"
-                                   : ctx.doc->check.pieces > 1 ? "Cut: the mesh is in pieces (no cut joins them)###cut"
+                                   : ctx.doc->check.pieces > 1 ? "Cut: separate pieces###cut"
                                                               : "Cut: no disk yet###cut";
     if (folds) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
     const bool cut_open = ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen);

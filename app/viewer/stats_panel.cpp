@@ -121,15 +121,23 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
         const std::string text = stage_state_text(d, stage);
         if (d.check.pieces > 1) ImGui::TextDisabled("no map: the mesh is in separate pieces");
         else if (!d.check.is_disk) ImGui::TextDisabled("no map until the mesh is cut into a disk");
-        else ImGui::TextDisabled("stage %s%s", text.c_str(), text == "skipped"               ? " (not asked for: Pipeline options)"
-                                                           : state == StageState::Stale ? " (Run computes it)"
-                                                                                        : "");
+        else {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("stage %s%s", text.c_str(), text == "skipped"               ? " (not asked for: Pipeline options)"
+                                                         : state == StageState::Stale ? " (Run computes it)"
+                                                                                      : "");
+            ImGui::PopStyleColor();
+        }
         return;
     }
     constexpr int kBins = 48;
     float bins[kBins] = {};
     int below = 0, above = 0;  // beyond the range, counted in an end bin
-    for (float v : face_values(d.distortion[int(stage)], mode)) {
+    const FaceDistortion& fd = d.distortion[int(stage)];
+    const std::vector<float> values = face_values(fd, mode);
+    for (size_t f = 0; f < values.size(); ++f) {
+        if (fd.degenerate[f]) continue;  // no QC, area or angles: counted in the table's own column
+        const float v = values[f];
         bins[std::min(int(colorbar_position(v, r) * kBins), kBins - 1)] += 1;
         below += v < r.lo;
         above += !(v <= r.lo) && !(v <= r.hi);  // NaN: the top bin, as colorbar_position puts it
@@ -155,7 +163,7 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     // bar's own count over it.
     const ImVec2 box0 = ImGui::GetItemRectMin(), box1 = ImGui::GetItemRectMax();
     char top[48];
-    std::snprintf(top, sizeof top, "%d faces", int(scale));
+    std::snprintf(top, sizeof top, int(scale) == 1 ? "%d face" : "%d faces", int(scale));
     const int argmax = int(std::max_element(clipped ? bins + 1 : bins, clipped ? bins + kBins - 1 : bins + kBins) - bins);
     const bool right = argmax < kBins / 2;
     const float top_w = ImGui::CalcTextSize(top).x + 6;
@@ -170,8 +178,8 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     }
     // The range as an axis under the bars (as an overlay the tallest bars hid it).
     char lo[32], hi[32];
-    std::snprintf(lo, sizeof lo, "%.3g", r.lo);
-    std::snprintf(hi, sizeof hi, "%.3g", r.hi);
+    std::snprintf(lo, sizeof lo, "%s", range_text(r.lo).c_str());
+    std::snprintf(hi, sizeof hi, "%s", range_text(r.hi).c_str());
     const float left = ImGui::GetCursorPosX();
     ImGui::TextUnformatted(lo);
     // The note between the ends where it fits (at 700 pixels wide it ran into both).

@@ -2,6 +2,7 @@
 
 #include <imgui_stdlib.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace bfree::viewer {
@@ -12,6 +13,12 @@ constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowF
                                           ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 }  // namespace
+
+std::string range_text(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, std::abs(v) >= 1e3f && std::abs(v) < 1e5f ? "%.0f" : "%.3g", v);
+    return buf;
+}
 
 ImU32 to_u32(const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
