@@ -863,6 +863,7 @@ bool App::prepare_script() {
     }
     script_.insert(script_.begin(), ScriptCommand{0, {"wait"}});
     script_.push_back({0, {"frames", std::to_string(std::max(options_.frames, 2))}});
+    if (options_.print_layout) script_.push_back({0, {"layout"}});  // of the frames just drawn
     if (!options_.screenshot.empty()) script_.push_back({0, {"screenshot", options_.screenshot}});
     return true;
 }

@@ -19,7 +19,7 @@ struct ViewerOptions {
     bool timing = false;     // print ms per frame at exit
     bool print_layout = false;  // print widget rectangles (for xdotool tests)
     int timeout_s = 60;      // headless: give up after this many seconds
-    bool headless() const { return !screenshot.empty() || !script.empty() || frames > 0; }
+    bool headless() const { return !screenshot.empty() || !script.empty() || frames > 0 || print_layout; }
 };
 
 // Throws std::invalid_argument with a usage message on bad arguments.

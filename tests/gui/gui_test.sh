@@ -102,7 +102,9 @@ heatmap_area)
     check color "$out.png" 340 60 450 180 33 102 172 45 20 ;;
 colorbar)
     # The colorbar of pane 1 sits at its bottom right: both viridis ends must be in it.
-    view --color qc --screenshot "$out.png" > "$out.log"
+    # --print-layout prints the panes' rectangles first (it had been parsed and ignored).
+    view --color qc --print-layout --screenshot "$out.png" > "$out.log"
+    grep -q "^layout pane1 330 0 474 301$" "$out.log"
     check color "$out.png" 520 255 275 18 68 1 84 30 15
     check color "$out.png" 520 255 275 18 253 231 37 30 15 ;;
 flips_pig)
