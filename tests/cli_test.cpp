@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iterator>
+#include <array>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -394,6 +395,32 @@ TEST(Cli, SingleTriangleIsRefused) {
     const std::string d = temp_dir();
     expect_param_fails(write_text(d + "/t.obj", "v 0 0 0\nv 3 0 0\nv 1 2 0\nf 1 2 3\n"), "", 2,
                        "t.obj: mesh is a single triangle");
+}
+
+// A 10 by 10 grid with a quad removed at every other one inside: 16 holes, 17 loops. The text
+// lists the 10 longest and counts the rest; --json has every one.
+TEST(Cli, InfoListsTheLongestLoopsOnly) {
+    std::ostringstream off;
+    std::vector<std::array<int, 3>> faces;
+    for (int j = 0; j < 10; ++j)
+        for (int i = 0; i < 10; ++i) {
+            if (i % 2 == 1 && j % 2 == 1 && i < 9 && j < 9) continue;
+            const int a = j * 11 + i;
+            faces.push_back({a, a + 1, a + 12});
+            faces.push_back({a, a + 12, a + 11});
+        }
+    off << "OFF\n121 " << faces.size() << " 0\n";
+    for (int v = 0; v < 121; ++v) off << v % 11 << " " << v / 11 << " 0\n";
+    for (const auto& f : faces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+    const std::string path = write_text(temp_dir() + "/holes16.off", off.str());
+    const CliResult r = run_cli("info " + path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("boundary loops: 17\n    loop 0: 40 vertices, 3D length 40\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("    loop 9: 4 vertices"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("    loop 10:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("    ... 7 more, none longer than 4 (info --json lists them all)\n"), std::string::npos) << r.out;
+    const CliResult j = run_cli("info " + path + " --json");
+    EXPECT_EQ(nlohmann::json::parse(j.out)["boundary_loops"].size(), 17u);
 }
 
 TEST(Cli, InfoReportsTopologyAndJson) {

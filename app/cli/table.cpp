@@ -61,9 +61,14 @@ std::string info_text(const std::string& name, const MeshReport& r) {
         << r.euler_characteristic << ", genus " << (r.is_manifold() ? std::to_string(r.genus) : "undefined: not a manifold")
         << ")\n"
         << "  boundary loops: " << r.boundary_loops.size() << "\n";
-    for (size_t k = 0; k < r.boundary_loops.size(); ++k)
+    // The longest first; a plane with 1,600 holes had printed 1,601 lines (--json lists them all).
+    constexpr size_t kListed = 10;
+    for (size_t k = 0; k < std::min(r.boundary_loops.size(), kListed); ++k)
         out << "    loop " << k << ": " << r.boundary_loops[k].vertices << " vertices, 3D length "
             << num(r.boundary_loops[k].length, "%.6g") << "\n";
+    if (r.boundary_loops.size() > kListed)
+        out << "    ... " << r.boundary_loops.size() - kListed << " more, none longer than "
+            << num(r.boundary_loops[kListed].length, "%.6g") << " (info --json lists them all)\n";
     const std::pair<const char*, int> defects[] = {
         {"non-manifold edges", r.non_manifold_edges},     {"inconsistently wound edges", r.inconsistent_edges},
         {"non-manifold vertices", r.non_manifold_vertices}, {"zero-area faces", r.zero_area_faces},
