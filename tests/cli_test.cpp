@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <iterator>
 #include <array>
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -397,22 +399,30 @@ TEST(Cli, SingleTriangleIsRefused) {
                        "t.obj: mesh is a single triangle");
 }
 
-// A 10 by 10 grid with a quad removed at every other one inside: 16 holes, 17 loops. The text
-// lists the 10 longest and counts the rest; --json has every one.
-TEST(Cli, InfoListsTheLongestLoopsOnly) {
+// tests/bench/holed_plane.py's plane of n by n quads (wavy: z = 0.3 sin(3x) cos(2y)) with a
+// quad removed at every other one inside, (n / 2 - 1)^2 holes, as an OFF file in the temp dir.
+std::string holed_plane_off(int n, bool wavy) {
     std::ostringstream off;
     std::vector<std::array<int, 3>> faces;
-    for (int j = 0; j < 10; ++j)
-        for (int i = 0; i < 10; ++i) {
-            if (i % 2 == 1 && j % 2 == 1 && i < 9 && j < 9) continue;
-            const int a = j * 11 + i;
-            faces.push_back({a, a + 1, a + 12});
-            faces.push_back({a, a + 12, a + 11});
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            if (i % 2 == 1 && j % 2 == 1 && i < n - 1 && j < n - 1) continue;
+            const int a = j * (n + 1) + i;
+            faces.push_back({a, a + 1, a + n + 2});
+            faces.push_back({a, a + n + 2, a + n + 1});
         }
-    off << "OFF\n121 " << faces.size() << " 0\n";
-    for (int v = 0; v < 121; ++v) off << v % 11 << " " << v / 11 << " 0\n";
+    off << std::setprecision(17) << "OFF\n" << (n + 1) * (n + 1) << " " << faces.size() << " 0\n";
+    for (int v = 0; v < (n + 1) * (n + 1); ++v) {
+        const double x = double(v % (n + 1)) / n, y = double(v / (n + 1)) / n;
+        off << x * n << " " << y * n << " " << (wavy ? 0.3 * n * std::sin(3 * x) * std::cos(2 * y) : 0.0) << "\n";
+    }
     for (const auto& f : faces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
-    const std::string path = write_text(temp_dir() + "/holes16.off", off.str());
+    return write_text(temp_dir() + "/holes" + std::to_string(n) + (wavy ? "w" : "") + ".off", off.str());
+}
+
+// 16 holes, 17 loops: the text lists the 10 longest and counts the rest; --json has every one.
+TEST(Cli, InfoListsTheLongestLoopsOnly) {
+    const std::string path = holed_plane_off(10, false);
     const CliResult r = run_cli("info " + path);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("boundary loops: 17\n    loop 0: 40 vertices, 3D length 40\n"), std::string::npos) << r.out;
@@ -421,6 +431,21 @@ TEST(Cli, InfoListsTheLongestLoopsOnly) {
     EXPECT_NE(r.out.find("    ... 7 more, none longer than 4 (info --json lists them all)\n"), std::string::npos) << r.out;
     const CliResult j = run_cli("info " + path + " --json");
     EXPECT_EQ(nlohmann::json::parse(j.out)["boundary_loops"].size(), 17u);
+}
+
+// The wavy plane with 81 one-quad holes maps validly with them free; cut open, its free stages
+// fold (52 faults at fixed-qh), and the note says leaving them free can be better.
+TEST(Cli, HolesCutOpenThatFoldAreNamed) {
+    const std::string path = holed_plane_off(20, true);
+    const CliResult free = run_cli("param " + path);
+    ASSERT_EQ(free.code, 0) << free.err;
+    EXPECT_EQ((free.out + free.err).find("note:"), std::string::npos) << free.out << free.err;
+    const CliResult cut = run_cli("param " + path + " --auto-cut --cut-holes");
+    ASSERT_EQ(cut.code, 0) << cut.err;
+    EXPECT_NE(cut.out.find("faults at fixed-qh with its 81 holes cut open; many small holes can map better left free "
+                           "(drop --cut-holes)"),
+              std::string::npos)
+        << cut.out;
 }
 
 TEST(Cli, InfoReportsTopologyAndJson) {

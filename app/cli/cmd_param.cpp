@@ -126,8 +126,17 @@ void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
 
 // Holes are where the paper's stages fold (README, "Method choices and known failure modes");
 // where the final free-boundary map has faults and the cut leaves two holes or more, the cut that
-// joins them to the outer loop is named. Returns the note (empty: none), for the report too.
+// joins them to the outer loop is named; where the cut joined them all and the map has faults,
+// leaving them free is. Returns the note (empty: none), for the report too.
 std::string free_holes_note(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
+    const size_t loops_read = in.report.boundary_loops.size();
+    if (in.disk_report.boundary_loops.size() == 1 && loops_read >= 3) {
+        const std::string cut_open = holes_cut_fold_text(pipeline.records(), loops_read - 1);
+        if (!cut_open.empty())
+            return in.path + ": " + cut_open + "; many small holes can map better left free (" +
+                   (in.cut_origin == CutOrigin::Automatic ? "drop --cut-holes" : "a cut that leaves them free") +
+                   ")";
+    }
     const std::string folds = holes_fold_text(pipeline.records(), in.disk_report.boundary_loops.size(), params.holes);
     if (folds.empty()) return "";
     const bool cut = in.has_cut && in.cut_edges.rows() > 0;  // an automatic cut of a disk has none

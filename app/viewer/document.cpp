@@ -225,6 +225,13 @@ std::string free_holes_folds(const Document& doc) {
     return holes_fold_text(doc.records, doc.check.after.boundary_loops.size(), doc.results_params.holes);
 }
 
+std::string cut_holes_folds(const Document& doc) {
+    const size_t loops_read = doc.report.boundary_loops.size();
+    if (doc.results_cut_revision != doc.cut_revision || doc.check.after.boundary_loops.size() != 1 || loops_read < 3)
+        return "";
+    return holes_cut_fold_text(doc.records, loops_read - 1);
+}
+
 bool holes_can_stay_free(const Document& doc) {
     const size_t loops = doc.report.boundary_loops.size();
     // An annulus's one hole is joined anyway; a handle cut can add loops to a mesh with holes.
@@ -255,8 +262,9 @@ std::string adopt_outcome(Document& doc, PipelineOutcome out) {
     else if (out.cancelled) msg << "pipeline cancelled";
     else {  // seconds as the sidebar shows them
         msg << "pipeline finished in " << std::fixed << std::setprecision(2) << out.seconds << " s";
-        const std::string folds = free_holes_folds(doc);
+        const std::string folds = free_holes_folds(doc), cut_open = cut_holes_folds(doc);
         if (!folds.empty()) msg << "; " << folds << " (\"Auto cut joins the holes too\" cuts them)";
+        if (!cut_open.empty()) msg << "; " << cut_open << " (many small holes can map better left free)";
     }
     return msg.str();
 }

@@ -67,6 +67,8 @@ std::string auto_cut(Document& doc, int landmarks, bool cut_holes);
 // holes_fold_text() of the results on screen, where they were computed with the current cut
 // (whose loops it counts). Empty otherwise.
 std::string free_holes_folds(const Document& doc);
+// holes_cut_fold_text() of them, where the current cut joined every hole of the mesh as read.
+std::string cut_holes_folds(const Document& doc);
 // Whether Auto cut can leave two holes or more free, so that it offers to join them.
 bool holes_can_stay_free(const Document& doc);
 // Forgets the cut taken from the file's texture seams (--no-cut), as if it had none.

@@ -357,6 +357,12 @@ void cut_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
                                mended ? " (mended by the repair)" : "");
             ImGui::PopStyleColor();
         }
+        if (const std::string cut_open = cut_holes_folds(d); !cut_open.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+            ImGui::TextWrapped("%s: many small holes can map better left free (Auto cut with this box unticked)",
+                               cut_open.c_str());
+            ImGui::PopStyleColor();
+        }
     }
     ImGui::SetNextItemWidth(-112);
     path_field("##cutfile", view.cut_path);
@@ -445,14 +451,16 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     const size_t holes = ctx.doc ? std::max<size_t>(ctx.doc->check.after.boundary_loops.size(), 1) - 1 : 0;
     const std::string disk = holes == 0 ? "disk" : "disk with " + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
     const bool folds = ctx.doc && !free_holes_folds(*ctx.doc).empty();
+    const bool folds_cut_open = ctx.doc && !cut_holes_folds(*ctx.doc).empty();
     const std::string cut_header = !ctx.doc                  ? "Cut###cut"
                                    : folds                    ? "Cut: " + disk + ", which fold###cut"
+                                   : folds_cut_open           ? "Cut: holes cut open, which fold###cut"
                                    : ctx.doc->check.is_disk   ? "Cut: " + disk + " \xE2\x9C\x93###cut"
                                    : ctx.doc->check.pieces > 1 ? "Cut: separate pieces###cut"
                                                               : "Cut: no disk yet###cut";
-    if (folds) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    if (folds || folds_cut_open) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
     const bool cut_open = ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
-    if (folds) ImGui::PopStyleColor();
+    if (folds || folds_cut_open) ImGui::PopStyleColor();
     if (cut_open) cut_section(ctx, view, actions);
     if (view.show_export) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Export")) {

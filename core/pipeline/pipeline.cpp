@@ -402,15 +402,32 @@ bool Pipeline::run_to(Stage last) {
     return finished();
 }
 
-std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops, Holes holes) {
-    for (int k = int(Stage::FixedQH); k >= int(Stage::FreeQH) && loops >= 3; --k) {
+namespace {
+
+// "222 faults at fixed-qh" for the last of the paper's free-boundary maps that is done, where it
+// has any; empty otherwise.
+std::string free_stage_faults(const std::array<StageRecord, kNumStages>& records) {
+    for (int k = int(Stage::FixedQH); k >= int(Stage::FreeQH); --k) {
         if (records[k].state != StageState::Done) continue;
         const int faults = fault_count(records[k].result.diagnostics);
         if (faults == 0) return "";
-        return std::to_string(faults) + (faults == 1 ? " fault at " : " faults at ") + stage_name(Stage(k)) + " with " +
-               std::to_string(loops - 1) + " holes " + (holes == Holes::Fill ? "filled" : "free");
+        return std::to_string(faults) + (faults == 1 ? " fault at " : " faults at ") + stage_name(Stage(k));
     }
     return "";
+}
+
+}  // namespace
+
+std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops, Holes holes) {
+    const std::string faults = loops >= 3 ? free_stage_faults(records) : "";
+    if (faults.empty()) return "";
+    return faults + " with " + std::to_string(loops - 1) + " holes " + (holes == Holes::Fill ? "filled" : "free");
+}
+
+std::string holes_cut_fold_text(const std::array<StageRecord, kNumStages>& records, size_t holes_cut) {
+    const std::string faults = holes_cut >= 2 ? free_stage_faults(records) : "";
+    if (faults.empty()) return "";
+    return faults + " with its " + std::to_string(holes_cut) + " holes cut open";
 }
 
 std::optional<Stage> Pipeline::last_done() const {
