@@ -174,7 +174,7 @@ TEST(Cli, DefectiveMeshesExit2) {
 TEST(Cli, WrongTopologyExits3WithAdvice) {
     const std::string d = temp_dir();
     expect_param_fails(write_obj(d + "/ball.obj", icosphere(1)), "", 3, "mesh is closed (genus 0); give a cut");
-    expect_param_fails(write_obj(d + "/two.obj", two_pieces()), "", 3, "2 connected components");
+    expect_param_fails(write_obj(d + "/two.obj", two_pieces()), "", 3, "mesh has 2 separate pieces; bfree maps one connected piece at a time (split the file)");
     expect_param_fails(write_obj(d + "/tube.obj", open_cylinder(3, 12, 1.0)), "", 3, "annulus");
     Mesh holed_torus = torus(12, 8);
     holed_torus.F.conservativeResize(holed_torus.F.rows() - 1, 3);
