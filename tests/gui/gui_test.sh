@@ -150,6 +150,21 @@ repair_settings)
     # ...and changes nothing: both prints show the same options
     test "$(grep '^params: ' "$out.log" | sort -u | wc -l)" -eq 1
     test -s "$out.png" ;;
+autocut_holes_fold)
+    # tests/bench/holed_plane.py 20 2: 81 one-quad holes, valid with them free; cut open, fixed-qh
+    # folds, and the log and the Cut header say that leaving them free can be better.
+    awk 'BEGIN { n = 20; print "OFF"; f = 0
+        for (j = 0; j < n; ++j) for (i = 0; i < n; ++i) if (!(i % 2 == 1 && j % 2 == 1 && i < n - 1 && j < n - 1)) f += 2
+        print (n + 1) * (n + 1), f, 0
+        for (j = 0; j <= n; ++j) for (i = 0; i <= n; ++i) printf "%.17g %.17g %.17g\n", i / n, j / n, 0.3 * sin(3 * i / n) * cos(2 * j / n)
+        for (j = 0; j < n; ++j) for (i = 0; i < n; ++i) if (!(i % 2 == 1 && j % 2 == 1 && i < n - 1 && j < n - 1)) {
+            a = j * (n + 1) + i; print 3, a, a + 1, a + n + 2; print 3, a, a + n + 2, a + n + 1 } }' > "$out.off"
+    script "wait" "print" "screenshot $out-free.png" "autocut auto holes" "wait" "print" "screenshot $out.png"
+    view "$out.off" --script "$out.txt" > "$out.log"
+    grep -q "^stage fixed-qh done flipped 0$" "$out.log"
+    if check color "$out-free.png" 0 0 330 800 255 191 77 30 100; then exit 1; fi
+    grep -q 'pipeline finished in [0-9.]* s; [0-9]* faults at fixed-qh with its 81 holes cut open (many small holes can map better left free)' "$out.log"
+    check color "$out.png" 0 0 330 800 255 191 77 30 100 ;;  # the orange header and hint (kWarningColor)
 autocut_holes)
     # pig's 6 holes stay free after a plain auto cut and fold at fixed-qh (the log says how to cut
     # them, after the run and after the cut); "autocut auto holes" joins them to the outer loop, and fixed-qh is then valid.
