@@ -235,6 +235,8 @@ void App::start_document() {
         log("showing the " + doc_->file_map + "; Run (R) computes the stages" +
             (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
         show_file_map_panes();
+    } else if (annulus_collapses(*doc_)) {
+        log("warning: cut: " + annulus_advice(*doc_) + " (the pipeline waits)");
     } else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
     else if (doc_->check.pieces > 1) log("error: " + doc_->path + ": " + doc_->check.message);  // no cut helps
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
@@ -305,16 +307,25 @@ void App::open_file(const Action& action) {
     }
 }
 
-void App::cut_edited() {
+void App::cut_edited(bool whole_cut) {
+    const bool was_current = doc_->results_cut_revision == doc_->cut_revision;  // before this edit
     cut_changed(*doc_);
     view_.preview_path.clear();
     scene_->set_preview(*doc_, {});
+    // A cut loaded or made at once that is no disk is a warning, shown over the panes (the reason
+    // had been below the sidebar's fold); a cut being drawn is no disk until its last pick.
+    const std::string level = whole_cut ? "warning: cut: " : "cut: ";
     if (!doc_->check.is_disk) {
-        log("cut: " + doc_->check.message + " (the pipeline waits for a disk)");
+        log(level + doc_->check.message + " (the pipeline waits for a disk)");
+        return;
+    }
+    if (annulus_collapses(*doc_)) {  // the run would refuse it
+        log(level + annulus_advice(*doc_) + " (the pipeline waits)");
         return;
     }
     if (!runner_.busy() && cut_matches_results(*doc_)) {
-        log("cut: the one the results on screen were computed on, so they are current again");
+        // Said where an undo came back to it, not where a pick added no edge (a new path's first).
+        if (!was_current) log("cut: the one the results on screen were computed on, so they are current again");
         return;
     }
     if (view_.auto_run) submit(rebuild_job(*doc_));
@@ -353,7 +364,7 @@ void App::apply_cut_action(const Action& a) {
         log(std::string("error: ") + e.what());
         return;
     }
-    cut_edited();
+    cut_edited(a.type == Action::Type::LoadCut || a.type == Action::Type::AutoCut);
 }
 
 void App::apply(const Action& a) {
@@ -408,8 +419,14 @@ void App::set_params(const PipelineParams& params) {
     }
     if (doc_->pipeline) doc_->pipeline->set_params(params);
     // A mesh that still needs a cut says so in its panes; an option change waits for the cut.
-    if (view_.auto_run && doc_->check.is_disk)
-        submit(doc_->pipeline ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
+    if (!view_.auto_run || !doc_->check.is_disk) return;
+    if (annulus_collapses(*doc_)) {
+        log("warning: cut: " + annulus_advice(*doc_) + " (the pipeline waits)");
+        return;
+    }
+    // A cut edited since the results (one that waited: an annulus) is cut again, not the old one.
+    const bool same_cut = doc_->results_cut_revision == doc_->cut_revision;
+    submit(doc_->pipeline && same_cut ? continue_job(*doc_, PipelineJob::Mode::RunAll) : rebuild_job(*doc_));
 }
 
 // Turning the refinement or the repair on asks for a map the four paper stages do not show: the

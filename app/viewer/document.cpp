@@ -232,6 +232,14 @@ std::string cut_holes_folds(const Document& doc) {
     return holes_cut_fold_text(doc.records, loops_read - 1);
 }
 
+bool annulus_collapses(const Document& doc) {
+    return doc.check.is_disk && doc.check.after.boundary_loops.size() == 2 && doc.params.holes == Holes::Natural;
+}
+
+std::string annulus_advice(const Document& doc) {
+    return doc.check.message + ": Pipeline's holes: fill, or a path from the hole to the outer boundary";
+}
+
 bool holes_can_stay_free(const Document& doc) {
     const size_t loops = doc.report.boundary_loops.size();
     // An annulus's one hole is joined anyway; a handle cut can add loops to a mesh with holes.

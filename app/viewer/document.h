@@ -69,6 +69,10 @@ std::string auto_cut(Document& doc, int landmarks, bool cut_holes);
 std::string free_holes_folds(const Document& doc);
 // holes_cut_fold_text() of them, where the current cut joined every hole of the mesh as read.
 std::string cut_holes_folds(const Document& doc);
+// The cut makes an annulus and the holes are free: its map collapses, and the run refuses it.
+bool annulus_collapses(const Document& doc);
+// Then: the check's message and what to change ("...: Pipeline's holes: fill, or a path ...").
+std::string annulus_advice(const Document& doc);
 // Whether Auto cut can leave two holes or more free, so that it offers to join them.
 bool holes_can_stay_free(const Document& doc);
 // Forgets the cut taken from the file's texture seams (--no-cut), as if it had none.

@@ -37,6 +37,7 @@ std::vector<float> face_values(const FaceDistortion& d, ColorMode mode) {
 HeatmapRanges compute_ranges(const Document& doc) {
     HeatmapRanges r;
     for (auto& mode : r.automatic) mode.fill(ValueRange{0.0f, 0.0f});  // empty until the stage is done
+    r.qc_log.fill(ValueRange{0.0f, 0.0f, true});  // (a {0, 1} one had made a shared log range start at 0)
     for (int k = 0; k < kNumStages; ++k) {
         if (doc.records[k].state != StageState::Done) continue;
         // The exports' ranges (app/io/heatmap.h), so a baked map matches its pane.
@@ -56,7 +57,7 @@ HeatmapRanges compute_ranges(const Document& doc) {
         const double p95 = angle.empty() ? 1.0 : weighted_percentile(values, d.area3, mask, 0.95);
         r.automatic[int(ColorMode::Angle)][k] = {0.0f, std::max(float(p95), 0.1f)};
         // Up to the true maximum (flips excluded, as in qc_max): nothing is clamped on a log scale.
-        r.qc_log[k] = {1.0f, std::max(float(m.qc_max), 1.01f), true};
+        r.qc_log[k] = {1.0f, std::isfinite(m.qc_max) ? std::max(float(m.qc_max), 1.01f) : 1.01f, true};
     }
     return r;
 }
@@ -94,8 +95,9 @@ render::Colormap colormap_of(ColorMode mode) {
 
 float colorbar_position(float v, const ValueRange& range) {
     if (!(range.hi > range.lo) || !std::isfinite(v)) return 1.0f;
-    if (range.log) return v > 0.0f ? std::clamp(std::log(v / range.lo) / std::log(range.hi / range.lo), 0.0f, 1.0f) : 0.0f;
-    return std::clamp((v - range.lo) / (range.hi - range.lo), 0.0f, 1.0f);
+    const float t = range.log && range.lo > 0.0f ? (v > 0.0f ? std::log(v / range.lo) / std::log(range.hi / range.lo) : 0.0f)
+                                                  : (v - range.lo) / (range.hi - range.lo);
+    return std::isfinite(t) ? std::clamp(t, 0.0f, 1.0f) : 1.0f;  // always an index into the histogram's bins
 }
 
 std::vector<glm::vec4> face_rgba(const Document& doc, Stage stage, ColorMode mode, const ValueRange& range) {

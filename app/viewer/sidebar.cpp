@@ -287,7 +287,10 @@ void view_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
         ImGui::RadioButton("grid", &view.checker_style, 1);
     } else {
         ImGui::Checkbox("same range in all panes", &view.lock_range);
-        ImGui::Checkbox("manual range", &view.manual_range);
+        // A manual range starts from the one on screen (from 0-1, every QC face had been yellow).
+        const ValueRange shown = ctx.doc ? shown_range(view, ctx.ranges, view.panes[view.active_pane].stage) : view.manual;
+        if (ImGui::Checkbox("manual range", &view.manual_range) && view.manual_range && shown.hi > shown.lo)
+            view.manual = ValueRange{shown.lo, shown.hi};
         if (ctx.doc) dominated_range_hint(ctx, view);
         if (view.color == ColorMode::QC) {
             ImGui::Checkbox("log scale, 1 to max", &view.qc_log);
@@ -315,10 +318,11 @@ void view_section(const PanelContext& ctx, ViewState& view, Actions& actions) {
 
 void cut_status(const Document& d) {
     const CutCheck& c = d.check;
-    if (c.is_disk) ImGui::TextColored(kOkColor, "%s \xE2\x9C\x93  (%d cut edges)", c.message.c_str(), c.cut_edges);
+    const bool annulus = annulus_collapses(d);
+    if (c.is_disk && !annulus) ImGui::TextColored(kOkColor, "%s \xE2\x9C\x93  (%d cut edges)", c.message.c_str(), c.cut_edges);
     else {
-        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-        ImGui::TextWrapped("%s", c.message.c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, annulus ? kWarningColor : kErrorColor);
+        ImGui::TextWrapped("%s", annulus ? annulus_advice(d).c_str() : c.message.c_str());
         ImGui::PopStyleColor();
     }
 }
@@ -452,15 +456,18 @@ void draw_sidebar(const PanelContext& ctx, const Rect& rect, ViewState& view, Ac
     const std::string disk = holes == 0 ? "disk" : "disk with " + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
     const bool folds = ctx.doc && !free_holes_folds(*ctx.doc).empty();
     const bool folds_cut_open = ctx.doc && !cut_holes_folds(*ctx.doc).empty();
+    const bool annulus = ctx.doc && annulus_collapses(*ctx.doc);
     const std::string cut_header = !ctx.doc                  ? "Cut###cut"
                                    : folds                    ? "Cut: " + disk + ", which fold###cut"
                                    : folds_cut_open           ? "Cut: holes cut open, which fold###cut"
+                                   : annulus                  ? "Cut: annulus, which collapses###cut"
                                    : ctx.doc->check.is_disk   ? "Cut: " + disk + " \xE2\x9C\x93###cut"
                                    : ctx.doc->check.pieces > 1 ? "Cut: separate pieces###cut"
                                                               : "Cut: no disk yet###cut";
-    if (folds || folds_cut_open) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    const bool warn = folds || folds_cut_open || annulus;
+    if (warn) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
     const bool cut_open = ImGui::CollapsingHeader(cut_header.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
-    if (folds || folds_cut_open) ImGui::PopStyleColor();
+    if (warn) ImGui::PopStyleColor();
     if (cut_open) cut_section(ctx, view, actions);
     if (view.show_export) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Export")) {

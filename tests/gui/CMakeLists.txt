@@ -22,7 +22,7 @@ if(NOT XVFB_RUN)
   return()
 endif()
 
-set(BFREE_GUI_CASES checker unused_far_vertex heatmap_qc heatmap_qc_log heatmap_area flips_pig fault_marks closed_mesh_shown repair_pig repair_settings repair_fallback autocut_holes autocut_holes_fold panes_differ colorbar cut_script bad_input
+set(BFREE_GUI_CASES checker unused_far_vertex heatmap_qc heatmap_qc_log heatmap_area flips_pig fault_marks closed_mesh_shown repair_pig repair_settings repair_fallback autocut_holes autocut_holes_fold annulus_cut panes_differ colorbar cut_script bad_input
     one_pane_uv export reimport file_map open_replaces_drawing write_guards stage_currency hover_check drop_files outdated_cut options_during_run wireframe_dense extreme_scale small_window)
 if(XDOTOOL)
   list(APPEND BFREE_GUI_CASES xdotool_pick_run xdotool_open_typed xdotool_open_browse xdotool_fault_hover xdotool_short_tap xdotool_export_button xdotool_replace_confirm)

@@ -88,10 +88,13 @@ heatmap_qc)
 heatmap_qc_log)
     # pig's circle map, one pane: on its own p95 range (1-2.87) the faces above it are all
     # viridis' yellow; on the log scale to its max (84.5) they spread and none is at the top.
+    # A pane on a stage with no map (refined, skipped) shares the others' log range: its empty one
+    # had started the shared range at 0, and the histogram indexed its bins by NaN (a crash).
     script "wait" "color qc" "panes 1" "stage 1 circle" "view 1 uv" "lock off" "screenshot $out-lin.png" \
-           "qclog on" "print" "screenshot $out.png"
+           "qclog on" "print" "screenshot $out.png" "panes 4" "lock on" "stage 1 refined" "frames 3" "print"
     view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
     grep -qE "^ranges: 1-8[0-9.]+ log$" "$out.log"
+    grep -qE "^ranges: (1-[0-9.]+ log ?){4}$" "$out.log"
     check color "$out-lin.png" 330 0 950 540 253 231 37 50 5000
     if check color "$out.png" 330 0 950 540 253 231 37 50 100; then exit 1; fi
     check color "$out.png" 330 0 950 540 68 1 84 40 30000 ;;
@@ -150,6 +153,17 @@ repair_settings)
     # ...and changes nothing: both prints show the same options
     test "$(grep '^params: ' "$out.log" | sort -u | wc -l)" -eq 1
     test -s "$out.png" ;;
+annulus_cut)
+    # Two separate paths on the closed camel make an annulus, whose map collapses with the hole free:
+    # the viewer says what to change and waits (it had shown the cut as good and run into the
+    # pipeline's refusal); with holes filled it runs.
+    script "cuttool on" "pick 100 900" "wait" "newpath" "pick 2000 2100" "wait" "print" "set holes fill" "wait" "print"
+    view "$src/tests/data/camel.off" --script "$out.txt" > "$out.log" || true
+    grep -q "cut: annulus (disk with 1 hole): .*Pipeline's holes: fill, or a path from the hole to the outer boundary (the pipeline waits)" "$out.log"
+    if grep -q "error" "$out.log"; then exit 1; fi
+    grep -q "current again" "$out.log" && exit 1
+    grep -q "^results: current" "$out.log"
+    grep -q "^stage fixed-qh done flipped [0-9]*$" "$out.log" ;;
 autocut_holes_fold)
     # tests/bench/holed_plane.py 20 2: 81 one-quad holes, valid with them free; cut open, fixed-qh
     # folds, and the log and the Cut header say that leaving them free can be better.
