@@ -329,8 +329,10 @@ open_replaces_drawing)
     if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi
     # A cut drawn and not saved is not thrown away without a question (a drop asks as the Open
     # dialog does; a script's `open` replaces as told).
+    # (The pick makes hand's cut an annulus, which waits for a fix: no run, no error.)
     script "pick 100 200" "drop $src/tests/data/femur.off" "frames 3" "print" "open $src/tests/data/femur.off" "frames 3" "print"
-    view_with_errors "$src/tests/data/hand.off" --script "$out.txt" > "$out-unsaved.log"
+    view "$src/tests/data/hand.off" --script "$out.txt" > "$out-unsaved.log"
+    grep -q "cut: annulus (disk with 1 hole): .*(the pipeline waits)" "$out-unsaved.log"
     grep -q "confirm: The cut drawn on hand.off is not saved (Save keeps it). Discard it and open femur.off?" "$out-unsaved.log"
     test "$(grep -c "^state: mesh .*hand.off picks 2" "$out-unsaved.log")" -eq 1
     test "$(grep -c "^confirm:" "$out-unsaved.log")" -eq 1
