@@ -232,9 +232,32 @@ TEST(Metrics, MirroredIslandIsNoFlip) {
     EXPECT_NEAR(s.qc_mean, 1.0, 1e-12);
     FaceDistortion d = face_distortion(V, F, UV, FUV);
     EXPECT_EQ(std::count(d.flipped.begin(), d.flipped.end(), 1), 2);  // over the whole map: B
-    EXPECT_EQ(orient_per_island(d, FUV), 2);
+    EXPECT_EQ(orient_per_island(d, F, UV, FUV), 2);
     EXPECT_EQ(std::count(d.flipped.begin(), d.flipped.end(), 1), 0);
     UV.row(7) << 2.2, 0.2;  // B's second face turned over: (4, 6, 7) now runs against (4, 5, 6)
     const DistortionSummary folded = distortion_summary(V, F, UV, FUV);
     EXPECT_EQ(folded.flipped, 1);
+}
+
+// Every face with its own texture vertices (as some exporters write them, or a glTF split at
+// hard normals): faces whose shared 3D edge has equal UV ends on both sides are one island, so
+// a fold among them is still a flip (each face had been an island of its own, and none flipped).
+TEST(Metrics, UnsharedTextureVerticesStillMakeOneIsland) {
+    RowMatrix3d V(4, 3);
+    V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+    RowMatrix3i F(2, 3);
+    F << 0, 1, 2, 0, 2, 3;
+    RowMatrix2d UV(6, 2);  // face 0: rows 0-2, face 1: rows 3-5, the diagonal's ends equal
+    UV << 0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1;
+    RowMatrix3i FUV(2, 3);
+    FUV << 0, 1, 2, 3, 4, 5;
+    FaceDistortion d = face_distortion(V, F, UV, FUV);
+    EXPECT_EQ(orient_per_island(d, F, UV, FUV), 1);
+    EXPECT_EQ(distortion_summary(V, F, UV, FUV).flipped, 0);
+    UV.row(5) << 1, 0;  // face 1 turned over the diagonal: the two faces overlap
+    EXPECT_EQ(distortion_summary(V, F, UV, FUV).flipped, 1);
+    UV.row(5) << 0.5, 2;  // face 1 on the far side of its own diagonal copy, which is moved too:
+    UV.row(4) << 2, 2;    // no UV edge shared any more, so two islands, each as it is
+    FaceDistortion apart = face_distortion(V, F, UV, FUV);
+    EXPECT_EQ(orient_per_island(apart, F, UV, FUV), 2);
 }

@@ -58,7 +58,7 @@ void show_file_map(Document& doc, const MeshFile& file) {
     rec.state = StageState::Done;
     rec.result.UV = file.UV;
     FaceDistortion d = face_distortion(doc.disk.mesh.V, doc.disk.mesh.F, file.UV, doc.disk.mesh.F);
-    orient_per_island(d, doc.disk.mesh.F);  // an atlas' mirrored islands are no flips (the CLI's metrics too)
+    orient_per_island(d, doc.mesh.F, file.UV, file.FUV);  // an atlas' mirrored islands are no flips (the CLI's metrics too)
     rec.result.diagnostics = diagnose(d, boundary_self_intersections(doc.disk.mesh.F, file.UV), &rec.result.metrics);
     for (int k = 0; k < kNumStages; ++k) {
         doc.records[k] = rec;

@@ -210,25 +210,62 @@ DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersect
     return s;
 }
 
-int orient_per_island(FaceDistortion& d, const RowMatrix3i& FUV) {
-    const int nf = int(FUV.rows());
-    std::vector<int> parent(size_t(FUV.size() > 0 ? FUV.maxCoeff() + 1 : 0));
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
+namespace {
+
+// Union-find over UV vertices: the islands of orient_per_island().
+struct UvIslands {
+    std::vector<int> parent;
+    explicit UvIslands(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    int find(int x) {
         while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
         return x;
-    };
+    }
+    void join(int a, int b) { parent[size_t(find(a))] = find(b); }
+};
+
+// Faces joined through a shared UV vertex, or across a 3D edge whose two ends have equal UV
+// values on both sides (a file that gives each face its own vt, or a glTF split at hard
+// normals, shares no UV index, and every face had been an island of its own).
+UvIslands uv_islands(const RowMatrix3i& F, const RowMatrix2d& UV, const RowMatrix3i& FUV) {
+    UvIslands islands(size_t(FUV.size() > 0 ? FUV.maxCoeff() + 1 : 0));
+    const int nf = int(FUV.rows());
     for (int f = 0; f < nf; ++f)
-        for (int c = 1; c < 3; ++c) parent[size_t(find(FUV(f, c)))] = find(FUV(f, 0));
-    std::vector<double> positive(parent.size(), 0.0), negative(parent.size(), 0.0);
-    std::vector<char> is_root(parent.size(), 0);
+        for (int c = 1; c < 3; ++c) islands.join(FUV(f, c), FUV(f, 0));
+    struct Side {
+        int lo, hi, face, lo_corner, hi_corner;
+    };
+    std::vector<Side> sides;
+    sides.reserve(size_t(nf) * 3);
+    for (int f = 0; f < nf; ++f)
+        for (int c = 0; c < 3; ++c) {
+            const int a = F(f, c), b = F(f, (c + 1) % 3), ca = c, cb = (c + 1) % 3;
+            sides.push_back(a < b ? Side{a, b, f, ca, cb} : Side{b, a, f, cb, ca});
+        }
+    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
+    for (size_t k = 0; k + 1 < sides.size(); ++k) {
+        const Side &s = sides[k], &t = sides[k + 1];
+        if (s.lo != t.lo || s.hi != t.hi) continue;
+        const int s_lo = FUV(s.face, s.lo_corner), s_hi = FUV(s.face, s.hi_corner);
+        const int t_lo = FUV(t.face, t.lo_corner), t_hi = FUV(t.face, t.hi_corner);
+        if (UV.row(s_lo) == UV.row(t_lo) && UV.row(s_hi) == UV.row(t_hi)) islands.join(s_lo, t_lo);
+    }
+    return islands;
+}
+
+}  // namespace
+
+int orient_per_island(FaceDistortion& d, const RowMatrix3i& F, const RowMatrix2d& UV, const RowMatrix3i& FUV) {
+    const int nf = int(FUV.rows());
+    UvIslands islands = uv_islands(F, UV, FUV);
+    std::vector<double> positive(islands.parent.size(), 0.0), negative(islands.parent.size(), 0.0);
+    std::vector<char> is_root(islands.parent.size(), 0);
     for (int f = 0; f < nf; ++f) {
-        const int root = find(FUV(f, 0));
+        const int root = islands.find(FUV(f, 0));
         is_root[size_t(root)] = 1;
         if (!d.degenerate[f]) (d.area2(f) > 0 ? positive : negative)[size_t(root)] += d.area3(f);
     }
     for (int f = 0; f < nf; ++f) {
-        const int root = find(FUV(f, 0));
+        const int root = islands.find(FUV(f, 0));
         const int sign = positive[size_t(root)] >= negative[size_t(root)] ? 1 : -1;
         d.flipped[f] = !d.degenerate[f] && d.area2(f) * sign < 0;
     }
@@ -238,7 +275,7 @@ int orient_per_island(FaceDistortion& d, const RowMatrix3i& FUV) {
 DistortionSummary distortion_summary(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
                                      const RowMatrix3i& FUV) {
     FaceDistortion d = face_distortion(V, F, UV, FUV);
-    orient_per_island(d, FUV);
+    orient_per_island(d, F, UV, FUV);
     return summarize(d, count_boundary_self_intersections(FUV, UV));
 }
 

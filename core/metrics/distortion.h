@@ -47,12 +47,13 @@ struct DistortionSummary {
 // From a quick check (Measure::NoAngles, no angles in d) the p95s and angle_err_mean_deg are NaN.
 DistortionSummary summarize(const FaceDistortion& d, int boundary_self_intersections);
 
-// A file's texture atlas may hold several UV islands (faces joined through shared UV vertices of
-// FUV, #F by 3), and mirror whole ones (symmetric assets: cube_mirror.obj's three mirrored
-// faces' islands had been 384 "flipped" faces at QC 1.000): flips are judged against each
-// island's own majority orientation (METRICS.md's rule, per island). One island: unchanged.
-// Returns the number of islands.
-int orient_per_island(FaceDistortion& d, const RowMatrix3i& FUV);
+// A file's texture atlas may hold several UV islands (faces joined through a shared UV vertex of
+// FUV, or across a 3D edge of F whose ends have equal UV values on both sides; UV #UV by 2), and
+// mirror whole ones (symmetric assets: cube_mirror.obj's three mirrored faces' islands had been
+// 384 "flipped" faces at QC 1.000): flips are judged against each island's own majority
+// orientation (METRICS.md's rule, per island: an atlas is one map per island). One island:
+// unchanged. Returns the number of islands.
+int orient_per_island(FaceDistortion& d, const RowMatrix3i& F, const RowMatrix2d& UV, const RowMatrix3i& FUV);
 
 // Everything at once for a map with its own UV indexing, its flips judged per island.
 DistortionSummary distortion_summary(const RowMatrix3d& V, const RowMatrix3i& F, const RowMatrix2d& UV,
