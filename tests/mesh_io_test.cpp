@@ -55,6 +55,20 @@ TEST(MeshIo, ConcavePolygonIsEarClipped) {
     EXPECT_DOUBLE_EQ(area, 3.0);
 }
 
+// Two squares meeting at a corner, listed as one 8-gon with two vertices at (1, 1): no ear
+// clipping keeps its triangles facing one way (one had come out reversed, the flat mesh a clean
+// disk); refused with its line, as a polygon repeating a vertex is.
+TEST(MeshIo, SelfTouchingPolygonIsRefused) {
+    const std::string pinch = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 1 0\nv 2 2 0\nv 1 2 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 5 6 7 8\n";
+    EXPECT_EQ(error_of("p.obj", pinch),
+              "p.obj: polygon of 8 corners crosses or touches itself in its plane (no triangulation of it keeps every "
+              "triangle facing one way); split it into simple polygons (line 9)");
+    // A polygon on a line has no plane: it keeps its fan, whose zero-area triangles the mesh
+    // checks name (require_clean).
+    const MeshFile line = read_mesh_from_string("l.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n4 0 1 2 3\n");
+    EXPECT_EQ(line.mesh.num_faces(), 2);
+}
+
 TEST(MeshIo, ObjNegativeIndicesAreRelative) {
     const MeshFile m = read_mesh_from_string("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
     EXPECT_EQ(m.mesh.F.row(0), Eigen::RowVector3i(0, 1, 2));

@@ -106,22 +106,23 @@ void drop_repeated_neighbours(std::vector<long>& poly, std::vector<long>& uv) {
     if (!uv.empty()) uv = std::move(t);
 }
 
-// Collects the file's faces, checked; finish() triangulates them (triangulate_polygon).
+// Collects the file's faces, checked, flat (a face's corners from start[f] to start[f + 1]);
+// finish() triangulates the polygons (triangulate_polygon) once every position is read (a PLY's
+// faces may come before its vertices).
 struct FaceBuilder {
-    struct Polygon {
-        std::vector<long> corners, uv;  // uv: empty, or one per corner
-        long line = 0;                  // 0: none
-    };
-    std::vector<Polygon> faces;
+    std::vector<int> corners, uv;  // uv: one per corner, or empty (no face has texture corners)
+    std::vector<size_t> start{0};
+    std::vector<long> line;  // per face; 0: none
     int polygons = 0;
     int index_base = 0;  // how the file numbers vertices, for messages (OBJ counts from 1)
-    void add(std::vector<long> poly, std::vector<long> uv, long nv, long line) {
-        drop_repeated_neighbours(poly, uv);
-        if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", line);
+    int faces() const { return int(line.size()); }
+    void add(std::vector<long> poly, std::vector<long> poly_uv, long nv, long ln) {
+        drop_repeated_neighbours(poly, poly_uv);
+        if (poly.size() < 3) fail("face with " + std::to_string(poly.size()) + " corners", ln);
         for (long v : poly)
             if (v < 0 || v >= nv)
                 fail("face references vertex " + std::to_string(v + index_base) + " but the file defines " +
-                         std::to_string(nv) + " vertices before it", line);
+                         std::to_string(nv) + " vertices before it", ln);
         if (poly.size() > 3) {
             // Its triangles would overlap each other (5 0 1 2 3 1: folded over each other,
             // every one of them well shaped): refused, as no triangle check could see it.
@@ -130,38 +131,60 @@ struct FaceBuilder {
             if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
                 fail("polygon of " + std::to_string(poly.size()) + " corners repeats vertex " +
                          std::to_string(*twice + index_base),
-                     line);
+                     ln);
             ++polygons;
         }
-        faces.push_back({std::move(poly), std::move(uv), line});
+        for (long v : poly) corners.push_back(int(v));
+        for (long t : poly_uv) uv.push_back(int(t));
+        start.push_back(corners.size());
+        line.push_back(ln);
     }
 };
+
+// The corners of one face of `faces` as triangles (a triangle as it is), in file order.
+template <class Emit>
+void face_triangles(const FaceBuilder& faces, int f, const std::vector<std::array<double, 3>>& verts,
+                    std::vector<std::array<double, 3>>& scratch, Emit emit) {
+    const size_t b = faces.start[size_t(f)], n = faces.start[size_t(f) + 1] - b;
+    if (n == 3) return emit(std::array<int, 3>{0, 1, 2}, b);
+    scratch.clear();
+    for (size_t k = 0; k < n; ++k) scratch.push_back(verts[size_t(faces.corners[b + k])]);
+    const PolygonTriangles t = triangulate_polygon(scratch);
+    if (!t.flat)
+        fail(std::string(faces.line[size_t(f)] > 0 ? "" : "face " + std::to_string(f) + " (counting from 0): ") +
+                 "polygon of " + std::to_string(n) + " corners crosses or touches itself in its plane (no "
+                 "triangulation of it keeps every triangle facing one way); split it into simple polygons",
+             faces.line[size_t(f)]);
+    for (const auto& tri : t.triangles) emit(tri, b);
+}
 
 // The mesh from the file's vertices and faces; returns the texture triangles, where the faces
 // have texture corners (OBJ).
 std::vector<std::array<int, 3>> finish(MeshFile& out, const std::vector<std::array<double, 3>>& verts,
                                        const FaceBuilder& faces, std::vector<long> vertex_lines = {}) {
-    out.mesh.V.resize(verts.size(), 3);
+    out.mesh.V.resize(Eigen::Index(verts.size()), 3);
     for (size_t i = 0; i < verts.size(); ++i)
-        out.mesh.V.row(i) << verts[i][0], verts[i][1], verts[i][2];
-    std::vector<std::array<int, 3>> tris, uv_tris;
+        out.mesh.V.row(Eigen::Index(i)) << verts[i][0], verts[i][1], verts[i][2];
+    size_t triangles = 0;
+    for (int f = 0; f < faces.faces(); ++f) triangles += faces.start[size_t(f) + 1] - faces.start[size_t(f)] - 2;
+    out.mesh.F.resize(Eigen::Index(triangles), 3);
+    std::vector<std::array<int, 3>> uv_tris;
+    const bool with_uv = !faces.uv.empty() && faces.uv.size() == faces.corners.size();  // every face has them
+    if (with_uv) uv_tris.reserve(triangles);
     std::vector<int> tri_face;   // the file's face of each triangle
     std::vector<long> tri_line;  // and its line
-    std::vector<std::array<double, 3>> corners;
-    for (size_t f = 0; f < faces.faces.size(); ++f) {
-        const FaceBuilder::Polygon& poly = faces.faces[f];
-        corners.clear();
-        for (long v : poly.corners) corners.push_back(verts[size_t(v)]);
-        for (const auto& t : triangulate_polygon(corners)) {
-            tris.push_back({int(poly.corners[t[0]]), int(poly.corners[t[1]]), int(poly.corners[t[2]])});
-            if (!poly.uv.empty()) uv_tris.push_back({int(poly.uv[t[0]]), int(poly.uv[t[1]]), int(poly.uv[t[2]])});
-            tri_face.push_back(int(f));
-            tri_line.push_back(poly.line);
-        }
-    }
-    out.mesh.F.resize(Eigen::Index(tris.size()), 3);
-    for (size_t f = 0; f < tris.size(); ++f)
-        out.mesh.F.row(Eigen::Index(f)) << tris[f][0], tris[f][1], tris[f][2];
+    tri_face.reserve(triangles);
+    tri_line.reserve(triangles);
+    std::vector<std::array<double, 3>> scratch;
+    Eigen::Index row = 0;
+    for (int f = 0; f < faces.faces(); ++f)
+        face_triangles(faces, f, verts, scratch, [&](const std::array<int, 3>& t, size_t b) {
+            out.mesh.F.row(row++) << faces.corners[b + size_t(t[0])], faces.corners[b + size_t(t[1])],
+                faces.corners[b + size_t(t[2])];
+            if (with_uv) uv_tris.push_back({faces.uv[b + size_t(t[0])], faces.uv[b + size_t(t[1])], faces.uv[b + size_t(t[2])]});
+            tri_face.push_back(f);
+            tri_line.push_back(faces.line[size_t(f)]);
+        });
     out.polygons_triangulated = faces.polygons;
     out.origin = {std::move(tri_face), std::move(tri_line), std::move(vertex_lines)};
     if (faces.polygons > 0)

@@ -7,12 +7,19 @@
 
 namespace bfree {
 
-// corners: the polygon's positions in order (#corners >= 3). Returns #corners - 2 triangles of
-// corner indices (0-based into `corners`), oriented as the polygon. The plane is the best fit
-// of Newell's normal; a polygon that is not simple there (its edges cross) or has over
-// kMaxEarClippedCorners corners keeps its fan past the first corner no ear is found at.
-std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<std::array<double, 3>>& corners);
+struct PolygonTriangles {
+    std::vector<std::array<int, 3>> triangles;  // #corners - 2, corner indices, oriented as the polygon
+    // No triangle faces the other way in the polygon's plane. False for a polygon that crosses or
+    // touches itself there (two squares meeting at a corner, listed as one 8-gon), whose ears
+    // run out and whose fan then folds.
+    bool flat = true;
+};
 
-constexpr int kMaxEarClippedCorners = 1000;  // ear clipping is quadratic in the corners
+// corners: the polygon's positions in order (#corners >= 3). The plane is the best fit of
+// Newell's normal (a polygon without one, all corners on a line, keeps its fan: its triangles
+// have no area, which the mesh checks name). Over kMaxEarClippedCorners corners, the fan.
+PolygonTriangles triangulate_polygon(const std::vector<std::array<double, 3>>& corners);
+
+constexpr int kMaxEarClippedCorners = 1000;  // ear clipping is cubic in the corners at worst
 
 }  // namespace bfree
