@@ -399,36 +399,15 @@ TEST(Cli, SingleTriangleIsRefused) {
                        "t.obj: mesh is a single triangle");
 }
 
-// tests/bench/holed_plane.py's plane of n by n quads (wavy: z = 0.3 sin(3x) cos(2y)) with a
-// quad removed at every other one inside, (n / 2 - 1)^2 holes, as an OFF file in the temp dir.
-std::string holed_plane_off(int n, bool wavy) {
-    std::ostringstream off;
-    std::vector<std::array<int, 3>> faces;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            if (i % 2 == 1 && j % 2 == 1 && i < n - 1 && j < n - 1) continue;
-            const int a = j * (n + 1) + i;
-            faces.push_back({a, a + 1, a + n + 2});
-            faces.push_back({a, a + n + 2, a + n + 1});
-        }
-    off << std::setprecision(17) << "OFF\n" << (n + 1) * (n + 1) << " " << faces.size() << " 0\n";
-    for (int v = 0; v < (n + 1) * (n + 1); ++v) {
-        const double x = double(v % (n + 1)) / n, y = double(v / (n + 1)) / n;
-        off << x * n << " " << y * n << " " << (wavy ? 0.3 * n * std::sin(3 * x) * std::cos(2 * y) : 0.0) << "\n";
-    }
-    for (const auto& f : faces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
-    return write_text(temp_dir() + "/holes" + std::to_string(n) + (wavy ? "w" : "") + ".off", off.str());
-}
-
 // 16 holes, 17 loops: the text lists the 10 longest and counts the rest; --json has every one.
 TEST(Cli, InfoListsTheLongestLoopsOnly) {
-    const std::string path = holed_plane_off(10, false);
+    const std::string path = write_obj(temp_dir() + "/holes16.obj", holed_plane(10, 2, 0.0));
     const CliResult r = run_cli("info " + path);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("boundary loops: 17\n    loop 0: 40 vertices, 3D length 40\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("boundary loops: 17\n    loop 0: 40 vertices, 3D length 4\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("    loop 9: 4 vertices"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("    loop 10:"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("    ... 7 more, none longer than 4 (info --json lists them all)\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("    ... 7 more, none longer than 0.4 (info --json lists them all)\n"), std::string::npos) << r.out;
     const CliResult j = run_cli("info " + path + " --json");
     EXPECT_EQ(nlohmann::json::parse(j.out)["boundary_loops"].size(), 17u);
 }
@@ -436,7 +415,7 @@ TEST(Cli, InfoListsTheLongestLoopsOnly) {
 // The wavy plane with 81 one-quad holes maps validly with them free; cut open, its free stages
 // fold (52 faults at fixed-qh), and the note says leaving them free can be better.
 TEST(Cli, HolesCutOpenThatFoldAreNamed) {
-    const std::string path = holed_plane_off(20, true);
+    const std::string path = write_obj(temp_dir() + "/holes81.obj", holed_plane(20, 2));
     const CliResult free = run_cli("param " + path);
     ASSERT_EQ(free.code, 0) << free.err;
     EXPECT_EQ((free.out + free.err).find("note:"), std::string::npos) << free.out << free.err;

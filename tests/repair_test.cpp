@@ -715,34 +715,13 @@ TEST(PipelineBeyondPaper, ValidButDistortedScafMapBeatsTheCirclesMap) {
         << rec.result.diagnostics.notes.back();
 }
 
-// tests/bench/holed_plane.py's wavy plane of n by n quads, a quad removed at every step-th
-// one in both directions away from the rim, then every hole joined to the outer loop.
-Mesh holed_plane_cut_open(int n, int step) {
-    Mesh mesh;
-    mesh.V.resize((n + 1) * (n + 1), 3);
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i)
-            mesh.V.row(j * (n + 1) + i) << double(i) / n, double(j) / n,
-                0.3 * std::sin(3.0 * i / n) * std::cos(2.0 * j / n);
-    std::vector<Eigen::RowVector3i> faces;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            if (i >= 1 && i < n - 1 && j >= 1 && j < n - 1 && i % step == 1 && j % step == 1) continue;
-            const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = a + n + 2;
-            faces.emplace_back(a, b, d);
-            faces.emplace_back(a, d, c);
-        }
-    mesh.F.resize(Eigen::Index(faces.size()), 3);
-    for (size_t f = 0; f < faces.size(); ++f) mesh.F.row(Eigen::Index(f)) = faces[f];
-    return cut_along_edges(mesh, auto_cut(mesh, {0, true}).edges).mesh;
-}
-
 // The 60 by 60 plane with 841 one-quad holes cut open: every free stage's boundary crosses
 // itself, and SCAF's valid map from the circle is squeezed (qc_mean 28, area 4.9, symmetric
 // Dirichlet in the hundreds) but not collapsed (kCollapsedDirichlet). It had been rejected, and
 // the Pipeline took the circle's own map, at qc_mean 1,561.
 TEST(PipelineBeyondPaper, SqueezedScafMapBeatsACollapsedCircle) {
-    const Mesh disk = holed_plane_cut_open(60, 2);
+    const Mesh plane = test::holed_plane(60, 2);
+    const Mesh disk = cut_along_edges(plane, auto_cut(plane, {0, true}).edges).mesh;
     PipelineParams params;
     params.repair = true;
     Pipeline p(disk, params);

@@ -5,7 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <vector>
 #include <sstream>
 
 #include "core/cut/auto_cut.h"
@@ -57,6 +59,25 @@ std::string write_obj(const std::string& path, const Mesh& mesh) {
     for (int i = 0; i < mesh.num_vertices(); ++i) out << "v " << mesh.V(i, 0) << " " << mesh.V(i, 1) << " " << mesh.V(i, 2) << "\n";
     for (int f = 0; f < mesh.num_faces(); ++f) out << "f " << mesh.F(f, 0) + 1 << " " << mesh.F(f, 1) + 1 << " " << mesh.F(f, 2) + 1 << "\n";
     return path;
+}
+
+Mesh holed_plane(int n, int step, double wave) {
+    Mesh mesh;
+    mesh.V.resize((n + 1) * (n + 1), 3);
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            mesh.V.row(j * (n + 1) + i) << double(i) / n, double(j) / n, wave * std::sin(3.0 * i / n) * std::cos(2.0 * j / n);
+    std::vector<Eigen::RowVector3i> faces;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            if (i >= 1 && i < n - 1 && j >= 1 && j < n - 1 && i % step == 1 && j % step == 1) continue;
+            const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = a + n + 2;
+            faces.emplace_back(a, b, d);
+            faces.emplace_back(a, d, c);
+        }
+    mesh.F.resize(Eigen::Index(faces.size()), 3);
+    for (size_t f = 0; f < faces.size(); ++f) mesh.F.row(Eigen::Index(f)) = faces[f];
+    return mesh;
 }
 
 std::string write_text(const std::string& path, const std::string& text) {

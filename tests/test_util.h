@@ -20,6 +20,9 @@ std::string write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 // A 2x2 grid with two fins on its boundary edge (0,1): three faces on one edge.
 Mesh finned_grid();
+// tests/bench/holed_plane.py's unit plane of n by n quads, z = wave sin(3x) cos(2y), with the quad
+// removed at every step-th one in both directions away from the rim: a disk with many holes.
+Mesh holed_plane(int n, int step, double wave = 0.3);
 
 // tests/data/camel.off cut open by auto_cut (9.8K vertices, 626 on the boundary), made once.
 const Mesh& camel_disk();

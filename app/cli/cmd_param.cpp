@@ -129,14 +129,11 @@ void warn_shortfalls(const Pipeline& pipeline, const Input& in) {
 // joins them to the outer loop is named; where the cut joined them all and the map has faults,
 // leaving them free is. Returns the note (empty: none), for the report too.
 std::string free_holes_note(const Pipeline& pipeline, const Input& in, const PipelineParams& params) {
-    const size_t loops_read = in.report.boundary_loops.size();
-    if (in.disk_report.boundary_loops.size() == 1 && loops_read >= 3) {
-        const std::string cut_open = holes_cut_fold_text(pipeline.records(), loops_read - 1);
-        if (!cut_open.empty())
-            return in.path + ": " + cut_open + "; many small holes can map better left free (" +
-                   (in.cut_origin == CutOrigin::Automatic ? "drop --cut-holes" : "a cut that leaves them free") +
-                   ")";
-    }
+    const std::string cut_open =
+        holes_cut_fold_text(pipeline.records(), in.report.boundary_loops.size(), in.disk_report.boundary_loops.size());
+    if (!cut_open.empty())
+        return in.path + ": " + cut_open + "; many small holes can map better left free (" +
+               (in.holes_cut_asked ? "drop --cut-holes" : "--cut FILE with a cut that leaves them free") + ")";
     const std::string folds = holes_fold_text(pipeline.records(), in.disk_report.boundary_loops.size(), params.holes);
     if (folds.empty()) return "";
     const bool cut = in.has_cut && in.cut_edges.rows() > 0;  // an automatic cut of a disk has none

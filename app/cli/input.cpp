@@ -52,6 +52,7 @@ Input load_input(const std::string& path, const CutRequest& request) {
             in.has_cut = true;
             in.cut_source = "auto-cut (" + cut.method + ")";
             in.cut_origin = CutOrigin::Automatic;
+            in.holes_cut_asked = request.auto_options.cut_holes;
             in.cut_edges = cut.edges;
         } catch (const Error& e) {
             throw TopologyError(path + ": " + e.what());

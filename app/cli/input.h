@@ -30,6 +30,7 @@ struct Input {
     MeshReport report;         // inspect() of the mesh as read
     bool has_cut = false;
     CutOrigin cut_origin = CutOrigin::None;
+    bool holes_cut_asked = false;  // --auto-cut --cut-holes
     std::string cut_source;    // the cut file, "auto-cut (method)" or "its N texture seam edges"
     EdgeList cut_edges = EdgeList(0, 2);
     CutMesh disk;              // the mesh cut along cut_edges (or just compacted)

@@ -102,7 +102,7 @@ nlohmann::json export_metadata(const ExportInput& in, const ExportOptions& o) {
         {"stage", in.maps.empty() ? "" : in.maps[0].name},
         {"uv_normalization",
          "unit = (uv - uv_offset) * uv_scale, the map's own units uv = unit / uv_scale + uv_offset; glTF's TEXCOORD "
-         "(s, t) = (unit.x, 1 - unit.y), its origin being the top left; an OBJ's vt are uv itself"},
+         "(s, t) = (unit.x, 1 - unit.y), its origin being the top left; an OBJ's vt are unit"},
         {"vertices", in.disk.mesh.num_vertices()},
         {"original_vertices", in.original.num_vertices()},
         {"faces", in.disk.mesh.num_faces()},

@@ -1,10 +1,9 @@
 #pragma once
 // Textured OBJ: `v` lines of the mesh as read in its order (with an sRGB vertex colour when a
-// heatmap is baked), `vn` per `v`, one `vt` per cut-mesh vertex in the map's own units (so seams
-// live in the vt indices, as `bfree param -o OUT.obj` always wrote), faces `f v/vt/vn`, and
-// `mtllib`/`usemtl` naming a material whose `map_Kd` is the checker PNG; `map_Kd -s -o` maps the
-// map's bounding square onto the texture (aspect kept), so the vt values themselves stay as
-// computed.
+// heatmap is baked), `vn` per `v`, one `vt` per cut-mesh vertex, the map moved into [0,1]^2 with
+// its aspect kept (as glTF's TEXCOORD_0; a comment line gives the map's own units back; seams
+// live in the vt indices), faces `f v/vt/vn`, and `mtllib`/`usemtl` naming a material whose
+// `map_Kd` is the checker PNG.
 #include <string>
 
 #include "app/io/export_input.h"

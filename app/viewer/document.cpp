@@ -226,10 +226,8 @@ std::string free_holes_folds(const Document& doc) {
 }
 
 std::string cut_holes_folds(const Document& doc) {
-    const size_t loops_read = doc.report.boundary_loops.size();
-    if (doc.results_cut_revision != doc.cut_revision || doc.check.after.boundary_loops.size() != 1 || loops_read < 3)
-        return "";
-    return holes_cut_fold_text(doc.records, loops_read - 1);
+    if (doc.results_cut_revision != doc.cut_revision) return "";
+    return holes_cut_fold_text(doc.records, doc.report.boundary_loops.size(), doc.check.after.boundary_loops.size());
 }
 
 bool annulus_collapses(const Document& doc) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace bfree::viewer {
 
@@ -57,7 +58,9 @@ HeatmapRanges compute_ranges(const Document& doc) {
         const double p95 = angle.empty() ? 1.0 : weighted_percentile(values, d.area3, mask, 0.95);
         r.automatic[int(ColorMode::Angle)][k] = {0.0f, std::max(float(p95), 0.1f)};
         // Up to the true maximum (flips excluded, as in qc_max): nothing is clamped on a log scale.
-        r.qc_log[k] = {1.0f, std::isfinite(m.qc_max) ? std::max(float(m.qc_max), 1.01f) : 1.01f, true};
+        // (As a float: a finite double past 3.4e38 would be inf.)
+        const float top = float(m.qc_max);
+        r.qc_log[k] = {1.0f, std::isfinite(top) ? std::max(top, 1.01f) : std::numeric_limits<float>::max(), true};
     }
     return r;
 }

@@ -17,7 +17,7 @@ struct ViewerOptions {
     std::string stage;       // stage of pane 1 (the others follow it)
     std::string color = "checker";
     bool timing = false;     // print ms per frame at exit
-    bool print_layout = false;  // print widget rectangles (for xdotool tests)
+    bool print_layout = false;  // print widget rectangles after the first frames, headless (for xdotool tests)
     int timeout_s = 60;      // headless: give up after this many seconds
     bool headless() const { return !screenshot.empty() || !script.empty() || frames > 0 || print_layout; }
 };

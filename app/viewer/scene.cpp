@@ -143,6 +143,7 @@ void Scene::upload_stages(const Document& doc) {
     const Mesh& disk = doc.disk.mesh;
     const std::vector<glm::vec3>& normals = normals_;  // of the loaded mesh (upload_original)
     std::vector<unsigned> triangles(size_t(disk.num_faces()) * 3);
+    const std::vector<char> used = referenced_vertices(disk);
     for (int f = 0; f < disk.num_faces(); ++f)
         for (int c = 0; c < 3; ++c) triangles[size_t(f) * 3 + c] = unsigned(disk.F(f, c));
     for (int k = 0; k < kNumStages; ++k) {
@@ -151,12 +152,14 @@ void Scene::upload_stages(const Document& doc) {
         color_key_[k] = ColorKey{};
         if (!stage_ready_[k]) continue;
         const RowMatrix2d& UV = rec.result.UV;
-        uv_frame_[k] = display_frame(UV);
+        // A file's map may have vt that no face uses (as 3D vertices, upload_original): left out.
+        uv_frame_[k] = display_frame(UV, used);
         std::vector<render::MeshVertex> vertices(disk.num_vertices());
         glm::vec2 uv_lo(1e30f), uv_hi(-1e30f);
         for (int v = 0; v < disk.num_vertices(); ++v) {
             const glm::vec2 uv = uv_frame_[k].uv(UV, v);
             vertices[v] = {doc.frame.point(disk.V, v), normals[doc.disk.to_original[v]], uv};
+            if (!used[size_t(v)]) continue;
             uv_lo = glm::min(uv_lo, uv);
             uv_hi = glm::max(uv_hi, uv);
         }

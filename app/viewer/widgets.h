@@ -21,8 +21,8 @@ inline const char* const kColorNames[kNumColorModes] = {"checkerboard  (K)", "co
 
 ImU32 to_u32(const glm::vec3& c);
 
-// A colour range's end as the colorbars and the histogram write it: 3 digits, whole numbers
-// from 1,000 to 99,999 ("3910", where %.3g wrote "3.91e+03").
+// A colour range's end as the colorbars and the histogram write it: 3 significant digits, but
+// whole numbers from 1,000 to 99,999 ("3914", where %.3g wrote "3.91e+03").
 std::string range_text(float v);
 
 // Stage colours of the Fig. 6 curves and the table's first column.

@@ -20,8 +20,9 @@ CutCheck check_cut(const Mesh& mesh, const EdgeList& edges) {
     } else if (c.is_disk) {
         c.message = r.topology();
     } else if (c.pieces > 1) {
-        // The pieces were there before any cut: no cut can join them.
-        c.message = r.pieces_text();
+        // The pieces were there before any cut: no cut can join them. Counted on the mesh as
+        // read (the cut's seam copies would pass for a soup's coincident vertices).
+        c.message = edges.rows() == 0 ? r.pieces_text() : inspect(mesh).pieces_text();
     } else if (r.components > 1) {
         c.message = "cut separates the mesh into " + std::to_string(r.components) + " pieces";
     } else if (!r.is_manifold()) {

@@ -424,10 +424,10 @@ std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, 
     return faults + " with " + std::to_string(loops - 1) + " holes " + (holes == Holes::Fill ? "filled" : "free");
 }
 
-std::string holes_cut_fold_text(const std::array<StageRecord, kNumStages>& records, size_t holes_cut) {
-    const std::string faults = holes_cut >= 2 ? free_stage_faults(records) : "";
+std::string holes_cut_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops_read, size_t loops_cut) {
+    const std::string faults = loops_read >= 3 && loops_cut == 1 ? free_stage_faults(records) : "";
     if (faults.empty()) return "";
-    return faults + " with its " + std::to_string(holes_cut) + " holes cut open";
+    return faults + " with its " + std::to_string(loops_read - 1) + " holes cut open";
 }
 
 std::optional<Stage> Pipeline::last_done() const {

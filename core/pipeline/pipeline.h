@@ -116,9 +116,10 @@ class Pipeline {
 // the cut that joins them. Empty otherwise.
 std::string holes_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops, Holes holes);
 
-// "99 faults at fixed-qh with its 1600 holes cut open", the same where the cut joined
-// `holes_cut` >= 2 holes to the outer loop: cut open, many small holes can fold where free they
-// do not (the 1,600-hole plane: 0 faults free, 1,870 cut), so both name the other way. Empty otherwise.
-std::string holes_cut_fold_text(const std::array<StageRecord, kNumStages>& records, size_t holes_cut);
+// "99 faults at fixed-qh with its 1600 holes cut open", the same where the cut joined every hole
+// of the mesh as read (`loops_read` >= 3 boundary loops, one left on the disk, `loops_cut`) to
+// the outer loop: cut open, many small holes can fold where free they do not (the 1,600-hole
+// plane: 0 faults free, 1,870 cut), so both name the other way. Empty otherwise.
+std::string holes_cut_fold_text(const std::array<StageRecord, kNumStages>& records, size_t loops_read, size_t loops_cut);
 
 }  // namespace bfree
