@@ -61,6 +61,7 @@ void write_in_place(const std::string& path, const std::function<void(std::ostre
 }
 
 void write_file_atomic(const std::string& asked, const std::function<void(std::ostream&)>& write) {
+    if (asked.empty()) throw IoError("no file name given");  // had read ": cannot write: No such file"
     const std::string path = rename_target(asked);
     if (path.empty()) return write_in_place(asked, write);
     const std::string tmp = temp_path_for(path);

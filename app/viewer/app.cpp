@@ -292,6 +292,9 @@ void App::open_file(const Action& action) {
             return;
         }
         doc->generation = next_generation_++;
+        // The Pipeline options stay as set (a new mesh had reset them unseen, and a pane on the
+        // repaired stage had shown "skipped").
+        if (doc_) doc->params = doc_->params;
         doc_ = std::move(doc);
         runner_.cancel();
         for (auto& p : view_.panes) p.fit_pending = p.fit_uv_pending = p.face_pending = true;

@@ -123,7 +123,7 @@ void folder_browser(ViewState& view, Actions& actions) {
     else if (l.entries.empty()) ImGui::TextDisabled("no folders, meshes or cut files here");
     else if (shown == 0) ImGui::TextDisabled("none of its %zu entries starts '%s'", l.entries.size(), filter.c_str());
     if (l.truncated) ImGui::TextDisabled("(the first %zu entries only)", l.entries.size());
-    if (l.others > 0) ImGui::TextDisabled("%d other files not shown", l.others);
+    if (l.others > 0) ImGui::TextDisabled("%d other %s not shown", l.others, l.others == 1 ? "file" : "files");
     ImGui::EndChild();
     if (!go.empty()) {
         view.open_path = go;

@@ -114,7 +114,7 @@ void histogram(const PanelContext& ctx, const ViewState& view, float width) {
     ViewState as_shown = view;
     as_shown.color = mode;
     const ValueRange r = shown_range(as_shown, ctx.ranges, stage);
-    ImGui::Text("%s, pane %d (%s)", quantity_label(mode, r).c_str(), view.active_pane + 1,
+    ImGui::TextWrapped("%s, pane %d (%s)", quantity_label(mode, r).c_str(), view.active_pane + 1,
                 d.file_map.empty() ? kStageNames[int(stage)] : "file map");
     if (d.records[int(stage)].state != StageState::Done) {
         const StageState state = d.records[int(stage)].state;

@@ -323,9 +323,11 @@ open_replaces_drawing)
     # A second mesh opened by the Open dialog's path (the `open` action): nothing of the first
     # is drawn on it. pig's yellow hole outlines had stayed beside the closed femur, which has
     # no boundary at all, as the new document's revision counters matched the old ones.
-    script "wait" "open $src/tests/data/femur.off" "frames 5" "print" "screenshot $out.png"
+    # The Pipeline options stay as set (they had been reset unseen).
+    script "wait" "set weights mean-value" "wait" "open $src/tests/data/femur.off" "frames 5" "print" "screenshot $out.png"
     view "$src/tests/data/pig.off" --script "$out.txt" > "$out.log"
     grep -q "state: mesh .*femur.off picks 0 polylines 0 cut_edges 0 disk 0" "$out.log"
+    grep -q '^params: .*"weights":"mean-value"' "$out.log"
     if check color "$out.png" 330 0 950 604 255 235 64 40 20; then exit 1; fi
     # A cut drawn and not saved is not thrown away without a question (a drop asks as the Open
     # dialog does; a script's `open` replaces as told).
