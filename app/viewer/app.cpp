@@ -631,7 +631,9 @@ void App::check_preview() {
 // on is shown down for one frame, with the modifiers it went down with, in the order typed: one
 // a frame, since a text field acts on one key a frame, and up for a frame before the same key
 // again. Typed characters go to ImGui in order with those taps; shortcuts need none of this
-// (key_taps_).
+// (key_taps_). A key still down that was typed after others still waiting waits too, kept up
+// for ImGui until its turn: seen down at once, it had shared a frame with a held Backspace, and
+// InputText acts on one of them (a Return typed 0.3 s after two Backspaces was lost under load).
 void App::hold_quick_taps() {
     ImGuiIO& io = ImGui::GetIO();
     auto physically_down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
@@ -644,7 +646,7 @@ void App::hold_quick_taps() {
     if (held_tap_ && !physically_down(held_tap_->key)) io.KeysDown[held_tap_->key] = false, released = held_tap_->key;
     held_tap_.reset();
     for (const Typed& t : typed_)
-        if (t.is_char || (edits_text(t.tap) && !physically_down(t.tap.key))) queued_.push_back(t);
+        if (t.is_char || (edits_text(t.tap) && (!physically_down(t.tap.key) || !queued_.empty()))) queued_.push_back(t);
     typed_.clear();
     // The characters up to the first waiting tap now; that tap held in a frame of its own (with
     // Ctrl down, InputText drops the frame's characters), unless its key must be up for a frame
@@ -657,6 +659,8 @@ void App::hold_quick_taps() {
         ++k;
     }
     queued_.erase(queued_.begin(), queued_.begin() + long(k));
+    for (const Typed& t : queued_)
+        if (!t.is_char && !(held_tap_ && held_tap_->key == t.tap.key)) io.KeysDown[t.tap.key] = false;
     auto down = [&](int left, int right) { return physically_down(left) || physically_down(right); };
     io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) || (held_tap_ && held_tap_->ctrl);
     io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT) || (held_tap_ && held_tap_->shift);
