@@ -236,7 +236,7 @@ void App::start_document() {
             (doc_->cut_from_seams ? " (cut along the file's " + std::to_string(doc_->check.cut_edges) + " seam edges)" : ""));
         show_file_map_panes();
     } else if (annulus_collapses(*doc_)) {
-        log("warning: cut: " + annulus_advice(*doc_) + " (the pipeline waits)");
+        log_annulus_wait("warning: cut: ");
     } else if (doc_->check.is_disk) submit(rebuild_job(*doc_));
     else if (doc_->check.pieces > 1) log("error: " + doc_->path + ": " + doc_->check.message);  // no cut helps
     else log("cut it open: cut tool (C) and click vertices, Auto cut, or load a cut file");
@@ -310,6 +310,9 @@ void App::open_file(const Action& action) {
     }
 }
 
+// An annulus cut with its hole free: no run (it would be refused), the fix named instead.
+void App::log_annulus_wait(const std::string& level) { log(level + annulus_advice(*doc_) + " (the pipeline waits)"); }
+
 void App::cut_edited(bool whole_cut) {
     const bool was_current = doc_->results_cut_revision == doc_->cut_revision;  // before this edit
     cut_changed(*doc_);
@@ -323,7 +326,7 @@ void App::cut_edited(bool whole_cut) {
         return;
     }
     if (annulus_collapses(*doc_)) {  // the run would refuse it
-        log(level + annulus_advice(*doc_) + " (the pipeline waits)");
+        log_annulus_wait(level);
         return;
     }
     if (!runner_.busy() && cut_matches_results(*doc_)) {
@@ -424,7 +427,7 @@ void App::set_params(const PipelineParams& params) {
     // A mesh that still needs a cut says so in its panes; an option change waits for the cut.
     if (!view_.auto_run || !doc_->check.is_disk) return;
     if (annulus_collapses(*doc_)) {
-        log("warning: cut: " + annulus_advice(*doc_) + " (the pipeline waits)");
+        log_annulus_wait("warning: cut: ");
         return;
     }
     // A cut edited since the results (one that waited: an annulus) is cut again, not the old one.

@@ -60,7 +60,8 @@ class App {
     void show_file_map_panes();
     void restore_panes_after_file_map();
     void add_recent(const std::string& path);
-    void cut_edited(bool whole_cut = false);  // whole_cut: loaded or automatic, not drawn pick by pick
+    void cut_edited(bool whole_cut = false);
+    void log_annulus_wait(const std::string& level);  // whole_cut: loaded or automatic, not drawn pick by pick
     void submit(PipelineJob job);
     void export_map(const Action& action, Stage stage);
     bool may_write(const std::vector<std::string>& paths, const Action& action);
